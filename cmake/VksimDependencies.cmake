@@ -1,0 +1,57 @@
+# Finds every dependency. All come from Debian 12 packages; a missing one stops configuration
+# with the name of the package to install (scripts/install-deps.sh installs them all).
+include(FindPackageHandleStandardArgs)
+
+macro(vksim_require found debian_package what)
+  if(NOT ${found})
+    message(FATAL_ERROR "vksim needs ${what}: install the Debian package '${debian_package}' "
+                        "(or run scripts/install-deps.sh)")
+  endif()
+endmacro()
+
+find_package(PkgConfig QUIET)
+vksim_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
+
+find_package(Threads REQUIRED)
+find_package(Python3 COMPONENTS Interpreter QUIET)
+vksim_require(Python3_Interpreter_FOUND python3 "Python 3 (build-time code generation)")
+
+find_package(TBB CONFIG QUIET)
+vksim_require(TBB_FOUND libtbb-dev "oneTBB")
+
+find_package(SPIRV-Tools CONFIG QUIET)
+vksim_require(SPIRV-Tools_FOUND spirv-tools "SPIRV-Tools")
+find_package(SPIRV-Tools-opt CONFIG QUIET)
+vksim_require(SPIRV-Tools-opt_FOUND spirv-tools "SPIRV-Tools optimizer")
+
+find_path(VKSIM_SPIRV_GRAMMAR_DIR spirv.core.grammar.json PATH_SUFFIXES spirv/unified1
+          PATHS /usr/include /usr/share/include)
+vksim_require(VKSIM_SPIRV_GRAMMAR_DIR spirv-headers "the SPIR-V grammar files (SPIRV-Headers)")
+
+find_package(VulkanHeaders CONFIG QUIET)
+find_path(VKSIM_VULKAN_INCLUDE_DIR vulkan/vulkan.h)
+vksim_require(VKSIM_VULKAN_INCLUDE_DIR libvulkan-dev "the Vulkan headers")
+pkg_check_modules(VULKAN_LOADER QUIET IMPORTED_TARGET vulkan)
+vksim_require(VULKAN_LOADER_FOUND libvulkan-dev "the Vulkan loader (libvulkan.so)")
+
+find_program(GLSLANG_VALIDATOR glslangValidator)
+vksim_require(GLSLANG_VALIDATOR glslang-tools "glslangValidator")
+find_program(SPIRV_VAL spirv-val)
+vksim_require(SPIRV_VAL spirv-tools "spirv-val")
+find_program(SPIRV_AS spirv-as)
+vksim_require(SPIRV_AS spirv-tools "spirv-as")
+
+if(VKSIM_BUILD_TESTS)
+  find_package(GTest CONFIG QUIET)
+  if(NOT GTest_FOUND)
+    find_package(GTest QUIET)
+  endif()
+  vksim_require(GTest_FOUND libgtest-dev "GoogleTest")
+endif()
+if(VKSIM_BUILD_BENCH)
+  find_package(benchmark CONFIG QUIET)
+  vksim_require(benchmark_FOUND libbenchmark-dev "Google Benchmark")
+endif()
+
+find_program(VULKANINFO vulkaninfo)
+vksim_require(VULKANINFO vulkan-tools "vulkaninfo")

@@ -1,0 +1,24 @@
+# The one place that sets compile options for every vksim target.
+# Warnings are errors when VKSIM_WERROR is on (CI turns it on).
+option(VKSIM_WERROR "Treat compiler warnings as errors" OFF)
+option(VKSIM_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
+set(VKSIM_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+
+function(vksim_set_default_options target)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
+                                             CXX_VISIBILITY_PRESET hidden
+                                             VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
+                                           -Wimplicit-fallthrough -Wno-missing-field-initializers)
+  if(VKSIM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(VKSIM_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+  if(VKSIM_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${VKSIM_SANITIZE} -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=${VKSIM_SANITIZE})
+  endif()
+endfunction()

@@ -1,0 +1,9 @@
+# simt: the machine both executors run on. Knows nothing of SPIR-V, PTX or Vulkan.
+add_library(vksim_simt STATIC
+  fault.cpp
+  grid_scheduler.cpp
+  machine_config.cpp
+  scalar_semantics.cpp)
+target_include_directories(vksim_simt PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vksim_simt PUBLIC TBB::tbb Threads::Threads)
+vksim_set_default_options(vksim_simt)

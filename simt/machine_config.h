@@ -1,0 +1,25 @@
+// The simulated machine's shape and the host resources it may use. Defaults come from the
+// environment once per process:
+//   VKSIM_WARP_SIZE           lanes per warp (= subgroup size): 4..64, a power of two; default 32
+//   VKSIM_THREADS             host worker threads for workgroups; default: all cores
+//   VKSIM_INSTRUCTION_BUDGET  watchdog: warp instructions one dispatch may execute before the
+//                             device is lost; default 2^36 (tens of seconds of work)
+#pragma once
+
+#include <cstdint>
+
+namespace vksim::simt {
+
+struct MachineConfig {
+  uint32_t warp_width = 32;
+  uint32_t worker_threads = 0;  // 0: all hardware threads
+  uint64_t instruction_budget = uint64_t{1} << 36;
+};
+
+// The process-wide configuration read from the environment (invalid values are reported on
+// stderr once and replaced by the defaults).
+const MachineConfig& DefaultMachineConfig();
+
+bool IsValidWarpWidth(uint32_t width);
+
+}  // namespace vksim::simt

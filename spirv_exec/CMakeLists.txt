@@ -1,0 +1,24 @@
+# spirv_exec: SPIR-V module -> Program; SPIR-V instruction semantics on the simt machine.
+
+# Instruction tables generated at build time from SPIRV-Headers' grammar files.
+set(VKSIM_GRAMMAR_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated/spirv_exec)
+add_custom_command(
+  OUTPUT ${VKSIM_GRAMMAR_OUT}/grammar_tables.h ${VKSIM_GRAMMAR_OUT}/grammar_tables.cpp
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grammar/generate_grammar_tables.py
+          --core ${VKSIM_SPIRV_GRAMMAR_DIR}/spirv.core.grammar.json
+          --glsl ${VKSIM_SPIRV_GRAMMAR_DIR}/extinst.glsl.std.450.grammar.json
+          --out-dir ${VKSIM_GRAMMAR_OUT}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/grammar/generate_grammar_tables.py
+          ${VKSIM_SPIRV_GRAMMAR_DIR}/spirv.core.grammar.json
+          ${VKSIM_SPIRV_GRAMMAR_DIR}/extinst.glsl.std.450.grammar.json
+  COMMENT "Generating SPIR-V grammar tables"
+  VERBATIM)
+
+add_library(vksim_spirv_exec STATIC
+  ${VKSIM_GRAMMAR_OUT}/grammar_tables.cpp
+  module_validation.cpp
+  program.cpp
+  compute_runner.cpp)
+target_include_directories(vksim_spirv_exec PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(vksim_spirv_exec PUBLIC vksim_simt PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)
+vksim_set_default_options(vksim_spirv_exec)
