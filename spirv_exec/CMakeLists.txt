@@ -16,9 +16,19 @@ add_custom_command(
 
 add_library(vksim_spirv_exec STATIC
   ${VKSIM_GRAMMAR_OUT}/grammar_tables.cpp
+  compute_runner.cpp
+  control_flow.cpp
+  module.cpp
   module_validation.cpp
   program.cpp
-  compute_runner.cpp)
+  program_builder.cpp
+  select_arithmetic.cpp
+  select_composite.cpp
+  select_memory.cpp
+  select_stubs.cpp
+  types.cpp)
 target_include_directories(vksim_spirv_exec PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vksim_spirv_exec PUBLIC vksim_simt PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)
 vksim_set_default_options(vksim_spirv_exec)
+# Results must not depend on the compiler fusing multiplies and adds.
+target_compile_options(vksim_spirv_exec PRIVATE -ffp-contract=off)

@@ -1,11 +1,262 @@
-// TEMPORARY stub while the interpreter lands (issue 2).
+// Runs a compute dispatch: workgroups spread over worker threads (simt/grid_scheduler.h);
+// inside a workgroup, its warps are stepped on one thread. A warp stops only at a workgroup
+// barrier, at its end, or on a fault, so a shader without barriers runs each warp to the end
+// in one go and pays nothing for barriers. Per-thread state (register files, arenas, root
+// tables) is created once per dispatch and reused for every workgroup the thread runs.
 #include "spirv_exec/compute_runner.h"
 
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <memory>
+#include <mutex>
+
+#include <spirv/unified1/spirv.hpp11>
+
+#include "simt/grid_scheduler.h"
+#include "spirv_exec/warp.h"
+
 namespace vksim::spirv_exec {
-DispatchResult RunCompute(const DispatchRequest&) {
-  DispatchResult r;
-  r.fault.kind = simt::FaultKind::kInternal;
-  r.fault.detail = "interpreter not built yet";
-  return r;
+
+struct DispatchContext {
+  const Program* program = nullptr;
+  const DispatchRequest* request = nullptr;
+  simt::Dim3 total_groups;  // NumWorkgroups
+  std::vector<RootView> descriptor_roots;  // resolved once; per-thread roots are added later
+  std::atomic<uint64_t> instructions{0};
+  uint64_t budget = 0;
+};
+
+namespace {
+
+struct WorkerState {
+  bool ready = false;
+  std::unique_ptr<std::byte[]> registers;  // all warps' register files (+ scratch)
+  std::unique_ptr<std::byte[]> invocation_arena;
+  std::unique_ptr<std::byte[]> workgroup_arena;
+  std::vector<Warp> warps;
+  std::vector<RootView> roots;  // warps x program roots
+  simt::Fault fault;
+  uint64_t instructions = 0;
+  uint64_t lane_instructions = 0;
+};
+
+uint32_t BuiltinSize(uint32_t builtin) {
+  switch (static_cast<spv::BuiltIn>(builtin)) {
+    case spv::BuiltIn::GlobalInvocationId: case spv::BuiltIn::LocalInvocationId:
+    case spv::BuiltIn::WorkgroupId: case spv::BuiltIn::NumWorkgroups:
+      return 12;
+    case spv::BuiltIn::SubgroupEqMask: case spv::BuiltIn::SubgroupGeMask: case spv::BuiltIn::SubgroupGtMask:
+    case spv::BuiltIn::SubgroupLeMask: case spv::BuiltIn::SubgroupLtMask:
+      return 16;
+    default:
+      return 4;
+  }
 }
+
+void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
+  const Program& p = *ctx.program;
+  const uint32_t warps = p.warps_per_workgroup, width = p.width;
+  const size_t file_bytes = size_t{p.register_bytes} + p.scratch_bytes;
+  ws.registers.reset(new (std::align_val_t{64}) std::byte[file_bytes * warps]);
+  const size_t arena_per_warp = std::max<size_t>(8, p.invocation_bytes * width);
+  ws.invocation_arena.reset(new std::byte[arena_per_warp * warps]());
+  ws.workgroup_arena.reset(new std::byte[std::max<uint64_t>(16, p.workgroup_bytes)]());
+  ws.warps.assign(warps, Warp{});
+  ws.roots.assign(size_t{warps} * p.roots.size(), RootView{});
+  for (uint32_t k = 0; k < warps; ++k) {
+    std::byte* regs = ws.registers.get() + file_bytes * k;
+    std::memcpy(regs, p.constant_image.data(), p.constant_image.size());
+    std::byte* arena = ws.invocation_arena.get() + arena_per_warp * k;
+    RootView* roots = &ws.roots[size_t{k} * p.roots.size()];
+    for (size_t r = 0; r < p.roots.size(); ++r) {
+      const RootInfo& info = p.roots[r];
+      switch (info.kind) {
+        case RootKind::kNull: break;
+        case RootKind::kDescriptor:
+        case RootKind::kPushConstant: roots[r] = ctx.descriptor_roots[r]; break;
+        case RootKind::kWorkgroup:
+          roots[r] = RootView{ws.workgroup_arena.get() + info.offset, info.size, 0, true};
+          break;
+        case RootKind::kInvocation:
+          roots[r] = RootView{arena + info.offset, info.size, p.invocation_bytes, info.writable};
+          break;
+      }
+    }
+    Warp& w = ws.warps[k];
+    w.program = &p;
+    w.dispatch = &ctx;
+    w.regs = regs;
+    w.scratch = regs + p.register_bytes;
+    w.roots = roots;
+    w.width = width;
+    w.observer = ctx.request->observer;
+    w.fault = &ws.fault;
+    w.pending.reserve(16);
+    w.frames.reserve(8);
+  }
+  ws.ready = true;
+}
+
+void FillBuiltins(const DispatchContext& ctx, Warp& w, uint32_t warp_index, const simt::Dim3& group,
+                  std::byte* arena) {
+  const Program& p = *ctx.program;
+  const simt::Dim3 size = p.info.workgroup_size;
+  const uint32_t width = p.width;
+  for (const BuiltinInput& b : p.builtins) {
+    for (uint32_t l = 0; l < width; ++l) {
+      if (!simt::LaneIsSet(w.launched, l)) break;
+      uint32_t v[4] = {0, 0, 0, 0};
+      const uint32_t index = warp_index * width + l;
+      const uint32_t lx = index % size.x, ly = (index / size.x) % size.y, lz = index / (size.x * size.y);
+      switch (static_cast<spv::BuiltIn>(b.builtin)) {
+        case spv::BuiltIn::GlobalInvocationId:
+          v[0] = group.x * size.x + lx; v[1] = group.y * size.y + ly; v[2] = group.z * size.z + lz;
+          break;
+        case spv::BuiltIn::LocalInvocationId: v[0] = lx; v[1] = ly; v[2] = lz; break;
+        case spv::BuiltIn::WorkgroupId: v[0] = group.x; v[1] = group.y; v[2] = group.z; break;
+        case spv::BuiltIn::NumWorkgroups:
+          v[0] = ctx.total_groups.x; v[1] = ctx.total_groups.y; v[2] = ctx.total_groups.z;
+          break;
+        case spv::BuiltIn::LocalInvocationIndex: v[0] = index; break;
+        case spv::BuiltIn::SubgroupSize: v[0] = width; break;
+        case spv::BuiltIn::SubgroupLocalInvocationId: v[0] = l; break;
+        case spv::BuiltIn::SubgroupId: v[0] = warp_index; break;
+        case spv::BuiltIn::NumSubgroups: v[0] = p.warps_per_workgroup; break;
+        case spv::BuiltIn::SubgroupEqMask: case spv::BuiltIn::SubgroupGeMask: case spv::BuiltIn::SubgroupGtMask:
+        case spv::BuiltIn::SubgroupLeMask: case spv::BuiltIn::SubgroupLtMask: {
+          const uint64_t bit = uint64_t{1} << l;
+          const uint64_t all = simt::FullMask(width);
+          uint64_t m = 0;
+          switch (static_cast<spv::BuiltIn>(b.builtin)) {
+            case spv::BuiltIn::SubgroupEqMask: m = bit; break;
+            case spv::BuiltIn::SubgroupGeMask: m = all & ~(bit - 1); break;
+            case spv::BuiltIn::SubgroupGtMask: m = all & ~(bit - 1) & ~bit; break;
+            case spv::BuiltIn::SubgroupLeMask: m = (bit - 1) | bit; break;
+            default: m = bit - 1; break;
+          }
+          v[0] = static_cast<uint32_t>(m);
+          v[1] = static_cast<uint32_t>(m >> 32);
+          break;
+        }
+        default: break;
+      }
+      std::memcpy(arena + size_t{l} * p.invocation_bytes + b.offset, v, BuiltinSize(b.builtin));
+    }
+  }
+}
+
+bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const simt::Dim3& group) {
+  const Program& p = *ctx.program;
+  const uint32_t width = p.width;
+  const uint64_t invocations = p.info.workgroup_size.Volume();
+  if (p.workgroup_bytes > 0) std::memset(ws.workgroup_arena.get(), 0, p.workgroup_bytes);
+  const uint64_t used = ctx.instructions.load(std::memory_order_relaxed);
+  const uint64_t limit = used >= ctx.budget ? 0 : ctx.budget - used;
+  const size_t arena_per_warp = std::max<size_t>(8, p.invocation_bytes * width);
+  for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {
+    Warp& w = ws.warps[k];
+    const uint64_t first = uint64_t{k} * width;
+    const uint32_t lanes = static_cast<uint32_t>(std::min<uint64_t>(width, invocations - first));
+    w.launched = simt::FullMask(lanes);
+    w.active = w.launched;
+    w.exited = 0;
+    w.pc = p.entry_pc;
+    w.state = WarpState::kRunning;
+    w.pending.clear();
+    w.frames.clear();
+    w.pending_base = 0;
+    w.instructions = 0;
+    w.lane_instructions = 0;
+    w.instruction_limit = limit;
+    w.id = simt::WarpId{group, k};
+    std::byte* arena = ws.invocation_arena.get() + arena_per_warp * k;
+    for (const auto& [offset, bytes] : p.invocation_initializers) {
+      for (uint32_t l = 0; l < lanes; ++l) std::memcpy(arena + size_t{l} * p.invocation_bytes + offset, bytes.data(), bytes.size());
+    }
+    FillBuiltins(ctx, w, k, group, arena);
+  }
+  bool faulted = false;
+  for (;;) {
+    bool any_at_barrier = false;
+    for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {
+      Warp& w = ws.warps[k];
+      if (w.state == WarpState::kDone) continue;
+      RunWarp(w);
+      if (w.state == WarpState::kFaulted) {
+        faulted = true;
+        break;
+      }
+      if (w.state == WarpState::kAtBarrier) any_at_barrier = true;
+    }
+    if (faulted || !any_at_barrier) break;
+    // Every warp still running is waiting at the barrier: release them all. (Warps that have
+    // finished count as arrived, as on hardware that retires exited threads from barriers.)
+  }
+  uint64_t total = 0;
+  for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {
+    total += ws.warps[k].instructions;
+    ws.lane_instructions += ws.warps[k].lane_instructions;
+  }
+  ws.instructions += total;
+  const uint64_t after = ctx.instructions.fetch_add(total, std::memory_order_relaxed) + total;
+  if (!faulted && after > ctx.budget) {
+    ws.fault.kind = simt::FaultKind::kInstructionBudgetExceeded;
+    ws.fault.shader = p.name;
+    ws.fault.entry_point = p.info.entry_point;
+    ws.fault.workgroup = group;
+    ws.fault.detail = "the dispatch ran past its instruction budget of " + std::to_string(ctx.budget) +
+                      " warp instructions (set VKSIM_INSTRUCTION_BUDGET to raise it)";
+    faulted = true;
+  }
+  return !faulted;
+}
+
+}  // namespace
+
+DispatchResult RunCompute(const DispatchRequest& request) {
+  DispatchResult result;
+  if (request.program == nullptr) {
+    result.fault.kind = simt::FaultKind::kInternal;
+    result.fault.detail = "no program";
+    return result;
+  }
+  const Program& p = *request.program;
+  const simt::MachineConfig& machine = request.machine ? *request.machine : simt::DefaultMachineConfig();
+  DispatchContext ctx;
+  ctx.program = &p;
+  ctx.request = &request;
+  ctx.total_groups = request.group_count;
+  ctx.budget = machine.instruction_budget;
+  ctx.descriptor_roots.assign(p.roots.size(), RootView{});
+  for (size_t r = 0; r < p.roots.size(); ++r) {
+    const RootInfo& info = p.roots[r];
+    if (info.kind == RootKind::kDescriptor) {
+      const simt::DescriptorSetContents* set = info.set < simt::kMaxBoundDescriptorSets ? request.resources.sets[info.set] : nullptr;
+      const simt::Descriptor* d = set ? set->Find(info.binding, info.element) : nullptr;
+      if (d != nullptr && d->kind != simt::DescriptorKind::kNone && d->buffer.data != nullptr) {
+        ctx.descriptor_roots[r] = RootView{d->buffer.data, d->buffer.size, 0, info.writable};
+      }
+    } else if (info.kind == RootKind::kPushConstant) {
+      ctx.descriptor_roots[r] = RootView{const_cast<std::byte*>(request.resources.push_constants.data()),
+                                         request.resources.push_constants.size(), 0, false};
+    }
+  }
+  const uint32_t threads = std::max(1u, machine.worker_threads);
+  std::vector<WorkerState> workers(threads);
+  simt::RunWorkgroups(request.base_group, request.group_count, threads,
+                      [&](const simt::Dim3& group, uint32_t worker) {
+                        WorkerState& ws = workers[std::min(worker, threads - 1)];
+                        if (!ws.ready) PrepareWorker(ctx, ws);
+                        return RunWorkgroup(ctx, ws, group);
+                      });
+  for (WorkerState& ws : workers) {
+    result.stats.warp_instructions += ws.instructions;
+    result.stats.lane_instructions += ws.lane_instructions;
+    if (ws.fault && !result.fault) result.fault = ws.fault;
+  }
+  result.stats.invocations = request.group_count.Volume() * p.info.workgroup_size.Volume();
+  return result;
+}
+
 }  // namespace vksim::spirv_exec

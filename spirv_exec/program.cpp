@@ -1,14 +1,123 @@
-// TEMPORARY stub while the decoder lands (issue 2).
+// BuildComputeProgram: specialization and optional optimization with SPIRV-Tools, then
+// parsing and decoding into a Program (program_builder.cpp).
 #include "spirv_exec/program.h"
 
+#include <cstring>
+#include <unordered_map>
+
+#include <spirv-tools/optimizer.hpp>
+#include <spirv/unified1/spirv.hpp11>
+
+#include "spirv_exec/module.h"
+#include "spirv_exec/program_builder.h"
+#include "spirv_exec/types.h"
+
 namespace vksim::spirv_exec {
-class Program {
- public:
-  ProgramInfo info;
-};
-BuildResult BuildComputeProgram(std::span<const uint32_t>, std::string_view,
-                                std::span<const SpecializationConstant>, const ProgramOptions&) {
-  return {nullptr, "the SPIR-V decoder is not built yet"};
+namespace {
+
+bool IsSupportedComputeBuiltin(uint32_t builtin) {
+  switch (static_cast<spv::BuiltIn>(builtin)) {
+    case spv::BuiltIn::GlobalInvocationId: case spv::BuiltIn::LocalInvocationId:
+    case spv::BuiltIn::WorkgroupId: case spv::BuiltIn::NumWorkgroups:
+    case spv::BuiltIn::LocalInvocationIndex: case spv::BuiltIn::SubgroupSize:
+    case spv::BuiltIn::SubgroupLocalInvocationId: case spv::BuiltIn::SubgroupId:
+    case spv::BuiltIn::NumSubgroups: case spv::BuiltIn::SubgroupEqMask:
+    case spv::BuiltIn::SubgroupGeMask: case spv::BuiltIn::SubgroupGtMask:
+    case spv::BuiltIn::SubgroupLeMask: case spv::BuiltIn::SubgroupLtMask:
+      return true;
+    default:
+      return false;
+  }
 }
+
+// Specialization constants are applied at the SPIR-V level, so the decoder only ever sees
+// plain constants; then (optionally) the performance passes turn function variables into SSA
+// values, inline calls and fold constants.
+std::string Specialize(std::vector<uint32_t>& words, std::span<const SpecializationConstant> spec, bool optimize) {
+  std::unordered_map<uint32_t, std::vector<uint32_t>> values;
+  for (const SpecializationConstant& c : spec) {
+    std::vector<uint32_t> v((c.bytes.size() + 3) / 4, 0);
+    std::memcpy(v.data(), c.bytes.data(), c.bytes.size());
+    values[c.constant_id] = std::move(v);
+  }
+  std::string messages;
+  auto consumer = [&messages](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
+    if (level <= SPV_MSG_ERROR) messages += std::string(m) + "\n";
+  };
+  spvtools::Optimizer opt(SPV_ENV_VULKAN_1_3);
+  opt.SetMessageConsumer(consumer);
+  opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(values));
+  opt.RegisterPass(spvtools::CreateFreezeSpecConstantValuePass());
+  opt.RegisterPass(spvtools::CreateFoldSpecConstantOpAndCompositePass());
+  opt.RegisterPass(spvtools::CreateUnifyConstantPass());
+  opt.RegisterPass(spvtools::CreateFlattenDecorationPass());
+  std::vector<uint32_t> out;
+  spvtools::ValidatorOptions val;
+  val.SetScalarBlockLayout(true);
+  spvtools::OptimizerOptions options;
+  options.set_run_validator(false);
+  if (!opt.Run(words.data(), words.size(), &out, options)) {
+    return "specialization failed: " + messages;
+  }
+  words = std::move(out);
+  if (optimize) {
+    spvtools::Optimizer perf(SPV_ENV_VULKAN_1_3);
+    perf.SetMessageConsumer(consumer);
+    perf.RegisterPerformancePasses();
+    std::vector<uint32_t> optimized;
+    if (perf.Run(words.data(), words.size(), &optimized, options)) words = std::move(optimized);
+    // On failure the unoptimized module still runs.
+  }
+  return {};
+}
+
+}  // namespace
+
+BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_view entry_point,
+                                std::span<const SpecializationConstant> specialization,
+                                const ProgramOptions& options) {
+  BuildResult result;
+  std::vector<uint32_t> code(words.begin(), words.end());
+  if (std::string error = Specialize(code, specialization, options.optimize); !error.empty()) {
+    result.error = error;
+    return result;
+  }
+  Module module;
+  if (std::string error = ParseModule(std::move(code), module); !error.empty()) {
+    result.error = error;
+    return result;
+  }
+  const EntryPoint* entry = nullptr;
+  for (const EntryPoint& e : module.entry_points) {
+    if (e.name == entry_point && e.execution_model == static_cast<uint32_t>(spv::ExecutionModel::GLCompute)) entry = &e;
+  }
+  if (entry == nullptr) {
+    result.error = "the module has no GLCompute entry point named '" + std::string(entry_point) + "'";
+    return result;
+  }
+  TypeTable types;
+  if (std::string error = types.Build(module); !error.empty()) {
+    result.error = error;
+    return result;
+  }
+  auto program = std::make_shared<Program>();
+  program->width = options.warp_width;
+  program->name = options.name;
+  ProgramBuilder builder(module, types, *program);
+  if (!builder.Build(*entry)) {
+    result.error = builder.error();
+    return result;
+  }
+  for (const BuiltinInput& b : program->builtins) {
+    if (!IsSupportedComputeBuiltin(b.builtin)) {
+      result.error = "vksim does not support the compute builtin " + std::to_string(b.builtin) + " yet";
+      return result;
+    }
+  }
+  result.program = std::move(program);
+  return result;
+}
+
 const ProgramInfo& GetProgramInfo(const Program& program) { return program.info; }
+
 }  // namespace vksim::spirv_exec

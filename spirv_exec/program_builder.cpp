@@ -1,0 +1,746 @@
+// Module -> Program: register allocation, constants, variables and their memory roots, block
+// order, control flow, and instruction selection through the per-family selectors.
+//
+// Block order (used by the warp scheduler, warp.h): a reverse post-order of each function's
+// CFG with back edges removed and, for every loop, an extra edge from its continue target to
+// its merge block, so that lanes leaving a loop wait at the merge until every other lane has
+// left too. For a structured CFG this order puts every merge block after all the blocks of its
+// construct, which is what makes lanes reconverge there.
+#include "spirv_exec/program_builder.h"
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <set>
+
+#include <spirv/unified1/spirv.hpp11>
+
+#include "spirv_exec/handlers.h"
+
+namespace vksim::spirv_exec {
+namespace {
+
+constexpr uint32_t kRegAlign = 32;
+
+uint32_t AlignUp(uint32_t v, uint32_t a) { return (v + a - 1) / a * a; }
+
+bool IsTerminator(spv::Op op) {
+  switch (op) {
+    case spv::Op::OpBranch: case spv::Op::OpBranchConditional: case spv::Op::OpSwitch:
+    case spv::Op::OpReturn: case spv::Op::OpReturnValue: case spv::Op::OpKill:
+    case spv::Op::OpTerminateInvocation: case spv::Op::OpUnreachable:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::vector<uint32_t> Successors(const Block& block) {
+  const Inst& t = block.body.back();
+  switch (static_cast<spv::Op>(t.opcode())) {
+    case spv::Op::OpBranch: return {t.word(1)};
+    case spv::Op::OpBranchConditional: return {t.word(2), t.word(3)};
+    case spv::Op::OpSwitch: {
+      std::vector<uint32_t> s{t.word(2)};
+      for (uint32_t i = 4; i < t.in.count; i += 2) s.push_back(t.word(i));
+      // wider selectors carry 2-word literals: handled by the caller re-reading the table
+      return s;
+    }
+    default: return {};
+  }
+}
+
+simt::MemorySpace SpaceOf(uint32_t storage) {
+  switch (static_cast<spv::StorageClass>(storage)) {
+    case spv::StorageClass::StorageBuffer: return simt::MemorySpace::kStorageBuffer;
+    case spv::StorageClass::Uniform: return simt::MemorySpace::kUniformBuffer;
+    case spv::StorageClass::PushConstant: return simt::MemorySpace::kPushConstant;
+    case spv::StorageClass::Workgroup: return simt::MemorySpace::kWorkgroup;
+    case spv::StorageClass::Input: return simt::MemorySpace::kInput;
+    case spv::StorageClass::PhysicalStorageBuffer: return simt::MemorySpace::kPhysical;
+    default: return simt::MemorySpace::kFunction;
+  }
+}
+
+}  // namespace
+
+uint32_t ProgramBuilder::Reg(uint32_t id) {
+  if (id < regs_.size() && regs_[id] != kNoReg) return regs_[id];
+  if (error_.empty()) error_ = "internal: value " + module_.NameOf(id) + " has no register";
+  return 0;
+}
+
+bool ProgramBuilder::ConstantValue(uint32_t id, uint64_t& value) const {
+  const Inst* def = id < module_.bound ? module_.global_defs[id] : nullptr;
+  if (def == nullptr) return false;
+  switch (static_cast<spv::Op>(def->opcode())) {
+    case spv::Op::OpConstant: {
+      const Type& t = types_.Get(def->word(1));
+      value = def->word(3);
+      if (def->in.count > 4) value |= uint64_t{def->word(4)} << 32;
+      if (t.cls == TypeClass::kInt && t.is_signed && t.width < 64) {  // sign-extend
+        const uint32_t shift = 64 - t.width;
+        value = static_cast<uint64_t>(static_cast<int64_t>(value << shift) >> shift);
+      }
+      return true;
+    }
+    case spv::Op::OpConstantTrue: value = 1; return true;
+    case spv::Op::OpConstantFalse: case spv::Op::OpConstantNull: value = 0; return true;
+    default: return false;
+  }
+}
+
+uint32_t ProgramBuilder::RegLayoutIndex(uint32_t type_id) {
+  auto it = reg_layout_index_.find(type_id);
+  if (it != reg_layout_index_.end()) return it->second;
+  const auto index = static_cast<uint32_t>(program_.reg_layouts.size());
+  program_.reg_layouts.push_back(types_.Get(type_id).regs);
+  reg_layout_index_[type_id] = index;
+  return index;
+}
+
+uint32_t ProgramBuilder::MemLayoutIndex(uint32_t type_id, const LayoutContext& ctx) {
+  const auto key = std::make_tuple(type_id, ctx.matrix_stride, ctx.row_major, ctx.component_stride);
+  auto it = mem_layout_index_.find(key);
+  if (it != mem_layout_index_.end()) return it->second;
+  MemLayout layout;
+  types_.AppendMemLeaves(type_id, ctx, 0, 0, layout.leaves);
+  for (const MemLeaf& leaf : layout.leaves) layout.extent = std::max(layout.extent, leaf.mem_offset + leaf.size);
+  layout.contiguous = layout.leaves.size() == 1;
+  const auto index = static_cast<uint32_t>(program_.mem_layouts.size());
+  program_.mem_layouts.push_back(std::move(layout));
+  mem_layout_index_[key] = index;
+  return index;
+}
+
+const PointerInfo* ProgramBuilder::Pointer(uint32_t id) const {
+  auto it = pointers_.find(id);
+  return it == pointers_.end() ? nullptr : &it->second;
+}
+
+Instr& ProgramBuilder::Emit(Handler handler, const Inst& src) {
+  Instr in;
+  in.run = handler;
+  in.source = static_cast<uint32_t>(program_.sources.size());
+  program_.sources.push_back(SourceRef{src.word_offset, src.opcode(), DescribeInst(module_, src)});
+  program_.code.push_back(in);
+  return program_.code.back();
+}
+
+uint32_t ProgramBuilder::AllocateRegister(uint32_t type_id) {
+  const uint32_t offset = next_reg_;
+  next_reg_ = AlignUp(next_reg_ + std::max(1u, types_.Get(type_id).regs.lane_bytes()) * width(), kRegAlign);
+  return offset;
+}
+
+uint32_t ProgramBuilder::AllocateScratch(uint32_t bytes) {
+  scratch_bytes_ = std::max(scratch_bytes_, bytes);
+  return 0;
+}
+
+bool ProgramBuilder::Fail(const Inst& src, const std::string& why) {
+  if (error_.empty()) error_ = why + " (at " + DescribeInst(module_, src) + ")";
+  return false;
+}
+
+bool ProgramBuilder::Unsupported(const Inst& src, const std::string& what) {
+  std::string name = grammar::OpcodeName(src.opcode());
+  return Fail(src, "vksim does not support " + name + (what.empty() ? "" : " " + what) + " yet");
+}
+
+uint32_t ProgramBuilder::AddRoot(const RootInfo& root) {
+  program_.roots.push_back(root);
+  return static_cast<uint32_t>(program_.roots.size() - 1);
+}
+
+bool ProgramBuilder::ResolveWorkgroupSize(const EntryPoint& entry) {
+  simt::Dim3 size{1, 1, 1};
+  bool found = false;
+  auto modes = module_.execution_modes.find(entry.function);
+  if (modes != module_.execution_modes.end()) {
+    for (const ExecutionMode& mode : modes->second) {
+      const auto m = static_cast<spv::ExecutionMode>(mode.mode);
+      if ((m == spv::ExecutionMode::LocalSize || m == spv::ExecutionMode::LocalSizeId) && mode.args.size() == 3) {
+        uint64_t v[3] = {mode.args[0], mode.args[1], mode.args[2]};
+        if (mode.args_are_ids) {
+          for (int i = 0; i < 3; ++i) {
+            if (!ConstantValue(mode.args[i], v[i])) {
+              error_ = "LocalSizeId operand is not a constant";
+              return false;
+            }
+          }
+        }
+        size = {static_cast<uint32_t>(v[0]), static_cast<uint32_t>(v[1]), static_cast<uint32_t>(v[2])};
+        found = true;
+      }
+    }
+  }
+  // A constant decorated BuiltIn WorkgroupSize overrides the execution mode.
+  for (const Inst& g : module_.globals) {
+    const auto op = static_cast<spv::Op>(g.opcode());
+    if (op != spv::Op::OpConstantComposite) continue;
+    const Decoration* d = module_.FindDecoration(g.word(2), static_cast<uint32_t>(spv::Decoration::BuiltIn));
+    if (d == nullptr || d->args.empty() || d->args[0] != static_cast<uint32_t>(spv::BuiltIn::WorkgroupSize)) continue;
+    uint64_t v[3];
+    for (int i = 0; i < 3; ++i) {
+      if (!ConstantValue(g.word(3 + i), v[i])) {
+        error_ = "WorkgroupSize components are not constants";
+        return false;
+      }
+    }
+    size = {static_cast<uint32_t>(v[0]), static_cast<uint32_t>(v[1]), static_cast<uint32_t>(v[2])};
+    found = true;
+  }
+  if (!found) {
+    error_ = "the entry point declares no workgroup size (LocalSize)";
+    return false;
+  }
+  if (size.Volume() == 0 || size.Volume() > 1024 || size.x > 1024 || size.y > 1024 || size.z > 64) {
+    error_ = "workgroup size " + std::to_string(size.x) + "x" + std::to_string(size.y) + "x" +
+             std::to_string(size.z) + " is outside vksim's limits (1024 invocations; 1024,1024,64)";
+    return false;
+  }
+  program_.info.workgroup_size = size;
+  program_.warps_per_workgroup = static_cast<uint32_t>((size.Volume() + width() - 1) / width());
+  return true;
+}
+
+bool ProgramBuilder::AllocateConstants() {
+  // Leaf values of every constant, so composites can be assembled from their parts.
+  std::unordered_map<uint32_t, std::vector<uint64_t>> leaves;
+  std::vector<std::pair<uint32_t, uint32_t>> placed;  // id, type
+  for (const Inst& g : module_.globals) {
+    const auto op = static_cast<spv::Op>(g.opcode());
+    std::vector<uint64_t> values;
+    uint32_t type = g.word(1), id = g.word(2);
+    switch (op) {
+      case spv::Op::OpConstant: {
+        uint64_t v = g.word(3);
+        if (g.in.count > 4) v |= uint64_t{g.word(4)} << 32;
+        values.push_back(v);
+        break;
+      }
+      case spv::Op::OpConstantTrue: values.push_back(1); break;
+      case spv::Op::OpConstantFalse: values.push_back(0); break;
+      case spv::Op::OpConstantNull: case spv::Op::OpUndef:
+        values.assign(types_.Get(type).regs.leaf_sizes.size(), 0);
+        break;
+      case spv::Op::OpConstantComposite:
+        for (uint32_t i = 3; i < g.in.count; ++i) {
+          auto it = leaves.find(g.word(i));
+          if (it == leaves.end()) {
+            error_ = "constant composite " + module_.NameOf(id) + " uses a non-constant";
+            return false;
+          }
+          values.insert(values.end(), it->second.begin(), it->second.end());
+        }
+        break;
+      case spv::Op::OpSpecConstant: case spv::Op::OpSpecConstantTrue: case spv::Op::OpSpecConstantFalse:
+      case spv::Op::OpSpecConstantComposite: case spv::Op::OpSpecConstantOp:
+        error_ = "specialization constant " + module_.NameOf(id) + " was not folded (unsupported OpSpecConstantOp?)";
+        return false;
+      default:
+        continue;
+    }
+    if (values.size() != types_.Get(type).regs.leaf_sizes.size()) {
+      if (types_.Get(type).regs.leaf_sizes.empty()) continue;  // huge arrays: never a register
+      error_ = "internal: constant " + module_.NameOf(id) + " has the wrong number of leaves";
+      return false;
+    }
+    value_types_[id] = type;
+    leaves[id] = values;
+    regs_[id] = AllocateRegister(type);
+    placed.emplace_back(id, type);
+  }
+  program_.constant_image.assign(next_reg_, std::byte{0});
+  for (auto [id, type] : placed) {
+    const RegLayout& layout = types_.Get(type).regs;
+    const std::vector<uint64_t>& values = leaves[id];
+    for (size_t k = 0; k < values.size(); ++k) {
+      const uint32_t size = layout.leaf_sizes[k];
+      std::byte* base = program_.constant_image.data() + regs_[id] + layout.prefix[k] * width();
+      for (uint32_t l = 0; l < width(); ++l) std::memcpy(base + l * size, &values[k], size);
+    }
+  }
+  return true;
+}
+
+bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
+  (void)entry;
+  program_.roots.assign(1, RootInfo{});  // root 0: null
+  auto place_pointer = [&](uint32_t id, uint32_t type, uint32_t root) {
+    value_types_[id] = type;
+    regs_[id] = AllocateRegister(type);
+    program_.constant_image.resize(next_reg_, std::byte{0});
+    const uint64_t value = uint64_t{root} << kRootShift;
+    for (uint32_t l = 0; l < width(); ++l) {
+      std::memcpy(program_.constant_image.data() + regs_[id] + l * 8, &value, 8);
+    }
+  };
+  for (const Inst& g : module_.globals) {
+    if (static_cast<spv::Op>(g.opcode()) != spv::Op::OpVariable) continue;
+    const uint32_t type = g.word(1), id = g.word(2), storage = g.word(3);
+    const Type& ptr = types_.Get(type);
+    PointerInfo info;
+    info.pointee = ptr.element;
+    info.storage = storage;
+    info.space = SpaceOf(storage);
+    const auto sc = static_cast<spv::StorageClass>(storage);
+    RootInfo root;
+    root.space = info.space;
+    switch (sc) {
+      case spv::StorageClass::StorageBuffer:
+      case spv::StorageClass::Uniform: {
+        const Decoration* set = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::DescriptorSet));
+        const Decoration* binding = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Binding));
+        uint32_t block_type = ptr.element;
+        uint32_t count = 1;
+        bool arrayed = false;
+        if (types_.Get(block_type).cls == TypeClass::kArray) {
+          count = types_.Get(block_type).count;
+          block_type = types_.Get(block_type).element;
+          arrayed = true;
+        } else if (types_.Get(block_type).cls == TypeClass::kRuntimeArray) {
+          error_ = "runtime-sized descriptor arrays (" + module_.NameOf(id) + ") are not supported yet";
+          return false;
+        }
+        const Type& block = types_.Get(block_type);
+        const bool storage_buffer = sc == spv::StorageClass::StorageBuffer || block.is_buffer_block;
+        root.kind = RootKind::kDescriptor;
+        root.space = storage_buffer ? simt::MemorySpace::kStorageBuffer : simt::MemorySpace::kUniformBuffer;
+        root.set = set ? set->args[0] : 0;
+        root.binding = binding ? binding->args[0] : 0;
+        root.writable = storage_buffer &&
+                        module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::NonWritable)) == nullptr;
+        uint32_t first = 0;
+        for (uint32_t e = 0; e < count; ++e) {
+          root.element = e;
+          const uint32_t r = AddRoot(root);
+          if (e == 0) first = r;
+        }
+        info.space = root.space;
+        info.root = arrayed ? 0 : first;
+        info.root_count = count;
+        info.arrayed = arrayed;
+        place_pointer(id, type, first);
+        ResourceUse use;
+        use.set = root.set;
+        use.binding = root.binding;
+        use.array_size = count;
+        use.kind = storage_buffer ? simt::DescriptorKind::kStorageBuffer : simt::DescriptorKind::kUniformBuffer;
+        use.written = root.writable;
+        program_.info.resources.push_back(use);
+        break;
+      }
+      case spv::StorageClass::PushConstant:
+        root.kind = RootKind::kPushConstant;
+        root.writable = false;
+        info.root = AddRoot(root);
+        place_pointer(id, type, info.root);
+        program_.info.push_constant_bytes = std::max<uint32_t>(
+            program_.info.push_constant_bytes, static_cast<uint32_t>(types_.MemSize(ptr.element)));
+        break;
+      case spv::StorageClass::Workgroup: {
+        const uint64_t align = std::max<uint32_t>(types_.MemAlign(ptr.element), 16);
+        program_.workgroup_bytes = (program_.workgroup_bytes + align - 1) / align * align;
+        root.kind = RootKind::kWorkgroup;
+        root.offset = program_.workgroup_bytes;
+        root.size = types_.MemSize(ptr.element);
+        program_.workgroup_bytes += root.size;
+        info.root = AddRoot(root);
+        place_pointer(id, type, info.root);
+        break;
+      }
+      case spv::StorageClass::Private:
+      case spv::StorageClass::Input: {
+        const uint64_t align = std::max<uint32_t>(types_.MemAlign(ptr.element), 8);
+        program_.invocation_bytes = (program_.invocation_bytes + align - 1) / align * align;
+        root.kind = RootKind::kInvocation;
+        root.offset = program_.invocation_bytes;
+        root.size = types_.MemSize(ptr.element);
+        root.writable = sc == spv::StorageClass::Private;
+        program_.invocation_bytes += root.size;
+        info.root = AddRoot(root);
+        place_pointer(id, type, info.root);
+        if (sc == spv::StorageClass::Input) {
+          const Decoration* builtin = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::BuiltIn));
+          if (builtin == nullptr || builtin->args.empty()) {
+            error_ = "compute input " + module_.NameOf(id) + " is not a builtin";
+            return false;
+          }
+          program_.builtins.push_back(BuiltinInput{builtin->args[0], root.offset});
+        } else if (g.in.count > 4) {
+          // Initializer: a constant, written into each lane's copy at warp start.
+          const uint32_t init = g.word(4);
+          std::vector<MemLeaf> leaves;
+          types_.AppendMemLeaves(ptr.element, {}, 0, 0, leaves);
+          std::vector<std::byte> bytes(root.size);
+          const uint32_t src = Reg(init);
+          for (const MemLeaf& leaf : leaves) {
+            std::memcpy(bytes.data() + leaf.mem_offset,
+                        program_.constant_image.data() + src + leaf.reg_prefix * width(), leaf.size);
+          }
+          program_.invocation_initializers.emplace_back(static_cast<uint32_t>(root.offset), std::move(bytes));
+        }
+        break;
+      }
+      case spv::StorageClass::Output:
+        error_ = "compute shaders have no outputs (" + module_.NameOf(id) + ")";
+        return false;
+      case spv::StorageClass::UniformConstant:
+        // Images and samplers arrive with the images issue; unused ones are harmless.
+        place_pointer(id, type, 0);
+        break;
+      default:
+        error_ = "variable " + module_.NameOf(id) + " has an unsupported storage class " + std::to_string(storage);
+        return false;
+    }
+    pointers_[id] = info;
+  }
+  return true;
+}
+
+bool ProgramBuilder::CollectFunctions(uint32_t entry_function) {
+  std::set<uint32_t> on_stack, done;
+  std::function<bool(uint32_t)> visit = [&](uint32_t id) -> bool {
+    if (done.count(id)) return true;
+    if (on_stack.count(id)) {
+      error_ = "function " + module_.NameOf(id) + " is recursive, which SPIR-V for Vulkan forbids";
+      return false;
+    }
+    const Function* fn = module_.FindFunction(id);
+    if (fn == nullptr) {
+      error_ = "call to undefined function " + module_.NameOf(id);
+      return false;
+    }
+    on_stack.insert(id);
+    for (const Block& block : fn->blocks) {
+      for (const Inst& inst : block.body) {
+        if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpFunctionCall && !visit(inst.word(3))) return false;
+      }
+    }
+    on_stack.erase(id);
+    done.insert(id);
+    reachable_functions_.push_back(id);
+    return true;
+  };
+  if (!visit(entry_function)) return false;
+  // Entry first, so it starts at pc 0.
+  std::reverse(reachable_functions_.begin(), reachable_functions_.end());
+  for (uint32_t i = 0; i < reachable_functions_.size(); ++i) function_index_[reachable_functions_[i]] = i;
+  program_.functions.resize(reachable_functions_.size());
+  block_pcs_.resize(reachable_functions_.size());
+  return true;
+}
+
+uint32_t ProgramBuilder::MakeEdge(const Function& fn, uint32_t from, uint32_t to,
+                                  const std::unordered_map<uint32_t, uint32_t>& block_index,
+                                  const std::vector<uint32_t>& order) {
+  Edge e;
+  const uint32_t target = block_index.at(to);
+  e.target_order = order[target];
+  e.first_copy = static_cast<uint32_t>(program_.phi_copies.size());
+  std::set<uint32_t> phi_results;
+  for (const Inst& inst : fn.blocks[target].body) {
+    if (static_cast<spv::Op>(inst.opcode()) != spv::Op::OpPhi) break;
+    phi_results.insert(inst.word(2));
+  }
+  for (const Inst& inst : fn.blocks[target].body) {
+    if (static_cast<spv::Op>(inst.opcode()) != spv::Op::OpPhi) break;
+    for (uint32_t i = 3; i + 1 < inst.in.count; i += 2) {
+      if (inst.word(i + 1) != from) continue;
+      const uint32_t src = inst.word(i);
+      if (phi_results.count(src)) e.copies_overlap = true;
+      program_.phi_copies.push_back(PhiCopy{Reg(inst.word(2)), Reg(src), RegLayoutIndex(inst.word(1))});
+      ++e.copy_count;
+    }
+  }
+  if (e.copies_overlap) {
+    uint32_t bytes = 0;
+    for (uint32_t i = 0; i < e.copy_count; ++i) {
+      bytes += program_.reg_layouts[program_.phi_copies[e.first_copy + i].layout].lane_bytes() * width();
+    }
+    AllocateScratch(bytes);
+  }
+  const auto index = static_cast<uint32_t>(program_.edges.size());
+  program_.edges.push_back(e);
+  edge_fixups_.push_back(PendingEdge{index, function_index_.at(fn.id), target});
+  return index;
+}
+
+bool ProgramBuilder::EmitTerminator(const Function& fn, const Block& block, const Inst& t, uint32_t block_length,
+                                    const std::unordered_map<uint32_t, uint32_t>& block_index,
+                                    const std::vector<uint32_t>& order) {
+  const auto op = static_cast<spv::Op>(t.opcode());
+  switch (op) {
+    case spv::Op::OpBranch: {
+      const uint32_t edge = MakeEdge(fn, block.label, t.word(1), block_index, order);
+      Instr& in = Emit(handlers::Branch, t);
+      in.a = edge;
+      in.n = block_length;
+      return true;
+    }
+    case spv::Op::OpBranchConditional: {
+      const uint32_t cond = Reg(t.word(1));
+      const uint32_t on_true = MakeEdge(fn, block.label, t.word(2), block_index, order);
+      const uint32_t on_false = MakeEdge(fn, block.label, t.word(3), block_index, order);
+      Instr& in = Emit(handlers::BranchConditional, t);
+      in.r = cond;
+      in.a = on_true;
+      in.b = on_false;
+      in.n = block_length;
+      return true;
+    }
+    case spv::Op::OpSwitch: {
+      SwitchTable table;
+      const uint32_t selector_type = ValueType(t.word(1));
+      const uint32_t bytes = types_.Get(selector_type).width / 8;
+      table.selector_bytes = bytes;
+      const uint32_t literal_words = bytes > 4 ? 2 : 1;
+      table.default_edge = MakeEdge(fn, block.label, t.word(2), block_index, order);
+      for (uint32_t i = 3; i + literal_words < t.in.count; i += literal_words + 1) {
+        uint64_t v = t.word(i);
+        if (literal_words == 2) v |= uint64_t{t.word(i + 1)} << 32;
+        if (bytes < 4) v &= (uint64_t{1} << (bytes * 8)) - 1;
+        table.values.push_back(v);
+        table.edges.push_back(MakeEdge(fn, block.label, t.word(i + literal_words), block_index, order));
+      }
+      program_.switches.push_back(std::move(table));
+      Instr& in = Emit(handlers::Switch, t);
+      in.r = Reg(t.word(1));
+      in.aux = static_cast<uint32_t>(program_.switches.size() - 1);
+      in.n = block_length;
+      return true;
+    }
+    case spv::Op::OpReturn: Emit(handlers::Return, t).n = block_length; return true;
+    case spv::Op::OpReturnValue: {
+      Instr& in = Emit(handlers::ReturnValue, t);
+      in.a = Reg(t.word(1));
+      in.n = block_length;
+      return true;
+    }
+    case spv::Op::OpKill: case spv::Op::OpTerminateInvocation:
+      Emit(handlers::Terminate, t).n = block_length;
+      return true;
+    case spv::Op::OpUnreachable: Emit(handlers::Unreachable, t).n = block_length; return true;
+    default: return Unsupported(t, "as a terminator");
+  }
+}
+
+bool ProgramBuilder::EmitFunction(const Function& fn, uint32_t function_index) {
+  if (fn.blocks.empty()) {
+    error_ = "function " + module_.NameOf(fn.id) + " has no body";
+    return false;
+  }
+  std::unordered_map<uint32_t, uint32_t> block_index;
+  for (uint32_t i = 0; i < fn.blocks.size(); ++i) block_index[fn.blocks[i].label] = i;
+  // Successors, plus continue -> merge for loops (see the file comment).
+  const auto n = static_cast<uint32_t>(fn.blocks.size());
+  std::vector<std::vector<uint32_t>> succ(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    const Block& b = fn.blocks[i];
+    if (b.body.empty() || !IsTerminator(static_cast<spv::Op>(b.body.back().opcode()))) {
+      error_ = "block " + module_.NameOf(b.label) + " has no terminator";
+      return false;
+    }
+    for (uint32_t s : Successors(b)) {
+      auto it = block_index.find(s);
+      if (it != block_index.end()) succ[i].push_back(it->second);
+    }
+    if (b.is_loop_header) {
+      auto c = block_index.find(b.continue_target);
+      auto m = block_index.find(b.merge);
+      if (c != block_index.end() && m != block_index.end() && c->second != i) succ[c->second].push_back(m->second);
+      if (m != block_index.end()) succ[i].push_back(m->second);
+    } else if (b.merge != 0) {
+      auto m = block_index.find(b.merge);
+      if (m != block_index.end()) succ[i].push_back(m->second);
+    }
+  }
+  // Iterative DFS post-order from the entry block.
+  std::vector<uint32_t> post;
+  std::vector<uint8_t> state(n, 0);  // 0 new, 1 on stack, 2 done
+  std::vector<std::pair<uint32_t, uint32_t>> stack{{0, 0}};
+  state[0] = 1;
+  while (!stack.empty()) {
+    auto& [node, next] = stack.back();
+    if (next < succ[node].size()) {
+      const uint32_t s = succ[node][next++];
+      if (state[s] == 0) {
+        state[s] = 1;
+        stack.emplace_back(s, 0);
+      }
+      continue;
+    }
+    state[node] = 2;
+    post.push_back(node);
+    stack.pop_back();
+  }
+  std::vector<uint32_t> order(n, 0);
+  std::vector<uint32_t> emit_order(post.rbegin(), post.rend());
+  for (uint32_t i = 0; i < n; ++i) {
+    if (state[i] == 0) emit_order.push_back(i);  // unreachable: last
+  }
+  for (uint32_t i = 0; i < n; ++i) order[emit_order[i]] = i;
+
+  FunctionInfo& info = program_.functions[function_index];
+  info.entry_pc = static_cast<uint32_t>(program_.code.size());
+  block_pcs_[function_index].assign(n, 0);
+  for (uint32_t bi : emit_order) {
+    const Block& block = fn.blocks[bi];
+    block_pcs_[function_index][bi] = static_cast<uint32_t>(program_.code.size());
+    const size_t start = program_.code.size();
+    for (size_t k = 0; k + 1 < block.body.size(); ++k) {
+      if (!EmitInstruction(block.body[k])) return false;
+    }
+    const auto length = static_cast<uint32_t>(program_.code.size() - start + 1);
+    if (!EmitTerminator(fn, block, block.body.back(), length, block_index, order)) return false;
+  }
+  return error_.empty();
+}
+
+bool ProgramBuilder::EmitInstruction(const Inst& inst) {
+  const auto op = static_cast<spv::Op>(inst.opcode());
+  switch (op) {
+    case spv::Op::OpPhi: case spv::Op::OpSelectionMerge: case spv::Op::OpLoopMerge:
+    case spv::Op::OpLine: case spv::Op::OpNoLine: case spv::Op::OpNop:
+      return true;
+    case spv::Op::OpExtInst: {
+      const auto set = module_.ext_inst_sets.find(inst.word(3));
+      if (set != module_.ext_inst_sets.end() && set->second.rfind("NonSemantic.", 0) == 0) return true;
+      break;
+    }
+    case spv::Op::OpFunctionCall: {
+      const Function* callee = module_.FindFunction(inst.word(3));
+      CallSite call;
+      call.function = function_index_.at(inst.word(3));
+      const Type& rt = types_.Get(inst.word(1));
+      call.has_result = rt.cls != TypeClass::kVoid;
+      if (call.has_result) {
+        call.result_reg = Reg(inst.word(2));
+        call.result_layout = RegLayoutIndex(inst.word(1));
+        program_.functions[call.function].result_layout = call.result_layout;
+      }
+      for (uint32_t i = 4; i < inst.in.count; ++i) {
+        const uint32_t param = callee->params[i - 4];
+        call.args.push_back(PhiCopy{Reg(param), Reg(inst.word(i)), RegLayoutIndex(callee->param_types[i - 4])});
+        // A pointer parameter takes its static facts from the argument when every call agrees.
+        if (const PointerInfo* p = Pointer(inst.word(i))) {
+          auto it = pointers_.find(param);
+          if (it == pointers_.end()) {
+            PointerInfo info = *p;
+            info.root = 0;  // roots differ per call site: read at run time from the value
+            pointers_[param] = info;
+          }
+        }
+      }
+      program_.calls.push_back(std::move(call));
+      Instr& in = Emit(handlers::FunctionCall, inst);
+      in.aux = static_cast<uint32_t>(program_.calls.size() - 1);
+      in.n = 1;
+      return true;
+    }
+    case spv::Op::OpControlBarrier: {
+      uint64_t scope = 0;
+      if (!ConstantValue(inst.word(1), scope)) return Fail(inst, "barrier scope is not a constant");
+      const bool workgroup = scope == static_cast<uint64_t>(spv::Scope::Workgroup) ||
+                             scope == static_cast<uint64_t>(spv::Scope::Device);
+      if (workgroup && program_.warps_per_workgroup > 1) {
+        program_.info.uses_barriers = true;
+        Emit(handlers::WorkgroupBarrier, inst);
+      }
+      // One warp, or subgroup scope: the warp runs in lockstep on one thread already.
+      return true;
+    }
+    case spv::Op::OpMemoryBarrier:
+      // Workgroups run on one host thread and buffer stores are plain stores into memory the
+      // whole process sees in order; a memory barrier needs no work of its own.
+      return true;
+    default: break;
+  }
+  bool handled = false;
+  for (auto* select : {SelectArithmetic, SelectComposite, SelectMemory, SelectAtomic, SelectGlsl450, SelectSubgroup}) {
+    if (!select(*this, inst, handled)) return false;
+    if (handled) return error_.empty();
+  }
+  return Unsupported(inst);
+}
+
+bool ProgramBuilder::Build(const EntryPoint& entry) {
+  program_.info.entry_point = entry.name;
+  program_.info.warp_width = width();
+  regs_.assign(module_.bound, kNoReg);
+  value_types_.assign(module_.bound, 0);
+  if (!ResolveWorkgroupSize(entry)) return false;
+  if (!AllocateConstants()) return false;
+  if (!AllocateVariables(entry)) return false;
+  if (!CollectFunctions(entry.function)) return false;
+  // Registers for every SSA value and parameter of every reachable function.
+  for (uint32_t fid : reachable_functions_) {
+    const Function& fn = *module_.FindFunction(fid);
+    for (size_t i = 0; i < fn.params.size(); ++i) {
+      value_types_[fn.params[i]] = fn.param_types[i];
+      regs_[fn.params[i]] = AllocateRegister(fn.param_types[i]);
+    }
+    for (const Block& block : fn.blocks) {
+      for (const Inst& inst : block.body) {
+        const grammar::InstructionInfo* info = grammar::FindInstruction(inst.opcode());
+        if (info == nullptr || !info->has_result || !info->has_result_type) continue;
+        const uint32_t id = inst.word(2), type = inst.word(1);
+        if (id >= module_.bound || !types_.IsType(type)) continue;
+        value_types_[id] = type;
+        if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpVariable) continue;  // placed by SelectMemory
+        regs_[id] = AllocateRegister(type);
+      }
+    }
+  }
+  // Function variables (any function: no recursion, so one static copy each) are roots in
+  // the per-lane arena; their addresses are constants.
+  for (uint32_t fid : reachable_functions_) {
+    const Function& fn = *module_.FindFunction(fid);
+    for (const Block& block : fn.blocks) {
+      for (const Inst& inst : block.body) {
+        if (static_cast<spv::Op>(inst.opcode()) != spv::Op::OpVariable) continue;
+        const uint32_t type = inst.word(1), id = inst.word(2);
+        const uint32_t pointee = types_.Get(type).element;
+        RootInfo root;
+        root.kind = RootKind::kInvocation;
+        root.space = simt::MemorySpace::kFunction;
+        const uint64_t align = std::max<uint32_t>(types_.MemAlign(pointee), 8);
+        program_.invocation_bytes = (program_.invocation_bytes + align - 1) / align * align;
+        root.offset = program_.invocation_bytes;
+        root.size = types_.MemSize(pointee);
+        program_.invocation_bytes += root.size;
+        const uint32_t r = AddRoot(root);
+        regs_[id] = AllocateRegister(type);
+        program_.constant_image.resize(next_reg_, std::byte{0});
+        const uint64_t value = uint64_t{r} << kRootShift;
+        for (uint32_t l = 0; l < width(); ++l) std::memcpy(program_.constant_image.data() + regs_[id] + l * 8, &value, 8);
+        PointerInfo info;
+        info.pointee = pointee;
+        info.storage = static_cast<uint32_t>(spv::StorageClass::Function);
+        info.space = simt::MemorySpace::kFunction;
+        info.root = r;
+        pointers_[id] = info;
+      }
+    }
+  }
+  if (program_.roots.size() >= (1u << 16)) {
+    error_ = "too many memory roots";
+    return false;
+  }
+  for (uint32_t i = 0; i < reachable_functions_.size(); ++i) {
+    if (!EmitFunction(*module_.FindFunction(reachable_functions_[i]), i)) return false;
+  }
+  for (const PendingEdge& fix : edge_fixups_) {
+    program_.edges[fix.edge].target_pc = block_pcs_[fix.function][fix.block];
+  }
+  program_.entry_pc = program_.functions[0].entry_pc;
+  program_.register_bytes = AlignUp(next_reg_, 64);
+  program_.scratch_bytes = AlignUp(scratch_bytes_, 64);
+  program_.info.workgroup_memory_bytes = static_cast<uint32_t>(program_.workgroup_bytes);
+  program_.info.instruction_count = static_cast<uint32_t>(program_.code.size());
+  return error_.empty();
+}
+
+}  // namespace vksim::spirv_exec

@@ -1,0 +1,110 @@
+// The decoder's working state while it turns a Module into a Program, shared with the
+// per-family instruction selectors (select_*.cpp). Each selector looks at one SPIR-V
+// instruction and appends the Instr(s) that run it, or reports it unsupported by name.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "spirv_exec/module.h"
+#include "spirv_exec/program_internal.h"
+#include "spirv_exec/types.h"
+
+namespace vksim::spirv_exec {
+
+// What the decoder knows statically about a pointer value.
+struct PointerInfo {
+  uint32_t pointee = 0;     // type id
+  LayoutContext ctx;        // layout of the pointee (row-major columns, matrix strides)
+  uint32_t storage = 0;     // spv::StorageClass
+  simt::MemorySpace space = simt::MemorySpace::kFunction;
+  uint32_t root = 0;        // static root when known (0: dynamic)
+  uint32_t root_count = 1;  // > 1: an arrayed descriptor whose first index picks the root
+  bool arrayed = false;
+};
+
+class ProgramBuilder {
+ public:
+  ProgramBuilder(const Module& module, const TypeTable& types, Program& program)
+      : module_(module), types_(types), program_(program) {}
+
+  const Module& module() const { return module_; }
+  const TypeTable& types() const { return types_; }
+  Program& program() { return program_; }
+  uint32_t width() const { return program_.width; }
+
+  // Register offset of a value (constant, variable address or SSA result).
+  uint32_t Reg(uint32_t id);
+  bool HasReg(uint32_t id) const { return id < regs_.size() && regs_[id] != kNoReg; }
+  uint32_t ValueType(uint32_t id) const { return id < value_types_.size() ? value_types_[id] : 0; }
+  // A plain scalar integer constant's value (false when `id` is not one).
+  bool ConstantValue(uint32_t id, uint64_t& value) const;
+
+  uint32_t RegLayoutIndex(uint32_t type_id);
+  uint32_t MemLayoutIndex(uint32_t type_id, const LayoutContext& ctx);
+  const PointerInfo* Pointer(uint32_t id) const;
+  void SetPointer(uint32_t id, const PointerInfo& info) { pointers_[id] = info; }
+
+  // Appends an instruction that came from `src`.
+  Instr& Emit(Handler handler, const Inst& src);
+  // Allocates a result register for `id` of type `type` (SSA results are preallocated; this
+  // is for values a selector creates itself).
+  uint32_t AllocateRegister(uint32_t type_id);
+  uint32_t AllocateScratch(uint32_t bytes);
+
+  bool Fail(const Inst& src, const std::string& why);
+  bool Unsupported(const Inst& src, const std::string& what = {});
+  const std::string& error() const { return error_; }
+
+  // Builds everything; returns false with error() set.
+  bool Build(const EntryPoint& entry);
+
+  static constexpr uint32_t kNoReg = ~0u;
+
+ private:
+  bool AllocateConstants();
+  bool AllocateVariables(const EntryPoint& entry);
+  bool CollectFunctions(uint32_t entry_function);
+  bool EmitFunction(const Function& fn, uint32_t function_index);
+  bool EmitInstruction(const Inst& inst);
+  bool EmitTerminator(const Function& fn, const Block& block, const Inst& inst, uint32_t block_length,
+                       const std::unordered_map<uint32_t, uint32_t>& block_index,
+                       const std::vector<uint32_t>& order);
+  uint32_t MakeEdge(const Function& fn, uint32_t from_label, uint32_t to_label,
+                    const std::unordered_map<uint32_t, uint32_t>& block_index,
+                    const std::vector<uint32_t>& order);
+  bool ResolveWorkgroupSize(const EntryPoint& entry);
+  uint32_t AddRoot(const RootInfo& root);
+
+  const Module& module_;
+  const TypeTable& types_;
+  Program& program_;
+  std::string error_;
+  std::vector<uint32_t> regs_;
+  std::vector<uint32_t> value_types_;
+  std::unordered_map<uint32_t, PointerInfo> pointers_;
+  std::map<uint32_t, uint32_t> reg_layout_index_;
+  std::map<std::tuple<uint32_t, uint32_t, bool, uint32_t>, uint32_t> mem_layout_index_;
+  std::vector<uint32_t> reachable_functions_;  // in call order
+  std::unordered_map<uint32_t, uint32_t> function_index_;
+  std::unordered_map<uint32_t, const Inst*> phi_defs_;  // phi result -> instruction
+  struct PendingEdge { uint32_t edge; uint32_t function; uint32_t block; };
+  std::vector<PendingEdge> edge_fixups_;
+  std::vector<std::vector<uint32_t>> block_pcs_;  // per function index, per block index
+  uint32_t next_reg_ = 0;
+  uint32_t scratch_bytes_ = 0;
+};
+
+// Per-family selectors. Each returns false only on failure (error set); `handled` tells
+// whether the family recognised the opcode.
+bool SelectArithmetic(ProgramBuilder& b, const Inst& inst, bool& handled);
+bool SelectComposite(ProgramBuilder& b, const Inst& inst, bool& handled);
+bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled);
+bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled);
+bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled);
+bool SelectSubgroup(ProgramBuilder& b, const Inst& inst, bool& handled);
+
+}  // namespace vksim::spirv_exec

@@ -1,0 +1,176 @@
+// The decoded Program and the instruction encoding the interpreter runs (private to
+// spirv_exec). A Program is immutable after BuildComputeProgram and shared by every warp.
+//
+// Registers: every SSA value has a fixed slot in a per-warp register file, laid out
+// lane-contiguous (structure of arrays). A value is a list of scalar "leaves" (a vec3 has 3,
+// a struct flattens recursively); leaf k of a value at byte `slot` lives at
+// slot + width * prefix(k), its lanes contiguous, so an elementwise operation on a vector is
+// one loop over components*width elements. Constants and variable addresses live at the start
+// of the file, broadcast over lanes, copied once into each pooled warp.
+//
+// Pointers are 64-bit per lane: (root << 48) | byte offset. A root is one binding, one
+// workgroup variable or one per-invocation variable; its bounds are checked on every access.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "simt/lane_mask.h"
+#include "simt/observer.h"
+#include "simt/resources.h"
+#include "spirv_exec/program.h"
+
+namespace vksim::spirv_exec {
+
+struct Warp;
+struct Instr;
+
+// A handler runs one instruction on a warp. It returns false when the warp must stop
+// (barrier, exit, fault); control-flow handlers set warp.pc themselves.
+using Handler = bool (*)(const Instr&, Warp&);
+
+struct Instr {
+  Handler run = nullptr;
+  uint32_t r = 0;  // result register offset (bytes)
+  uint32_t a = 0, b = 0, c = 0;  // operand register offsets, or handler-specific
+  uint32_t n = 1;  // components (elementwise ops) or leaf count
+  uint32_t aux = 0;  // index into a Program side table, handler-specific
+  uint32_t source = 0;  // index into Program::sources, for traces and reports
+};
+
+inline constexpr uint32_t kRootShift = 48;
+inline constexpr uint64_t kOffsetMask = (uint64_t{1} << kRootShift) - 1;
+inline constexpr uint64_t kOutOfRangeOffset = kOffsetMask;  // never inside any root
+
+enum class RootKind : uint8_t {
+  kNull,           // root 0: nothing is inside it
+  kDescriptor,     // a buffer descriptor: set, binding, element
+  kPushConstant,
+  kWorkgroup,      // per workgroup, offset into the workgroup arena
+  kInvocation,     // per lane: Function, Private and Input variables, in the warp arena
+};
+
+struct RootInfo {
+  RootKind kind = RootKind::kNull;
+  simt::MemorySpace space = simt::MemorySpace::kStorageBuffer;
+  uint32_t set = 0, binding = 0, element = 0;
+  uint64_t offset = 0;  // workgroup/invocation: offset in the arena (per lane for invocation)
+  uint64_t size = 0;    // workgroup/invocation: bytes
+  bool writable = true;
+};
+
+// One scalar of a value in memory, in register leaf order.
+struct MemLeaf {
+  uint32_t mem_offset;  // bytes from the pointer
+  uint32_t reg_prefix;  // register offset = reg_prefix * width
+  uint32_t size;        // bytes (1, 2, 4 or 8)
+};
+
+struct MemLayout {
+  uint32_t extent = 0;  // bytes from the pointer to the end of the last leaf
+  std::vector<MemLeaf> leaves;
+  bool contiguous = false;  // a single leaf, or leaves packed exactly like registers
+};
+
+// A type's register leaves (sizes in order).
+struct RegLayout {
+  std::vector<uint8_t> leaf_sizes;
+  std::vector<uint32_t> prefix;  // prefix[k] = bytes per lane before leaf k; size leaves+1
+  uint32_t lane_bytes() const { return prefix.empty() ? 0 : prefix.back(); }
+};
+
+struct AccessStep {
+  uint32_t index_reg;  // register of the index
+  uint32_t index_bytes;  // 4 or 8 (or 2/1)
+  bool index_signed;
+  uint64_t stride;
+};
+
+struct AccessChain {
+  uint64_t constant_offset = 0;
+  std::vector<AccessStep> steps;
+  // Arrayed descriptors: the first index selects the root (root += index, up to count).
+  bool selects_root = false;
+  AccessStep root_step{};
+  uint32_t root_count = 0;
+};
+
+struct PhiCopy {
+  uint32_t dst, src;
+  uint32_t layout;  // RegLayout index
+};
+
+struct Edge {
+  uint32_t target_pc = 0;
+  uint32_t target_order = 0;  // scheduling priority: lower runs first
+  uint32_t first_copy = 0, copy_count = 0;
+  bool copies_overlap = false;  // a phi reads another phi of the same block: copy via scratch
+};
+
+struct SwitchTable {
+  uint32_t selector_bytes = 4;
+  uint32_t default_edge = 0;
+  std::vector<uint64_t> values;
+  std::vector<uint32_t> edges;
+};
+
+struct FunctionInfo {
+  uint32_t entry_pc = 0;
+  uint32_t result_reg = 0;
+  uint32_t result_layout = 0;
+};
+
+struct CallSite {
+  uint32_t function = 0;  // FunctionInfo index
+  std::vector<PhiCopy> args;  // argument -> parameter copies
+  uint32_t result_reg = 0;
+  uint32_t result_layout = 0;
+  bool has_result = false;
+};
+
+struct BuiltinInput {
+  uint32_t builtin = 0;  // spv::BuiltIn
+  uint64_t offset = 0;   // in the per-lane invocation arena
+};
+
+struct SourceRef {
+  uint32_t word_offset = 0;  // the SPIR-V instruction
+  uint32_t opcode = 0;
+  std::string text;  // disassembled
+};
+
+class Program {
+ public:
+  ProgramInfo info;
+  std::string name;
+  uint32_t width = 32;
+
+  std::vector<Instr> code;
+  uint32_t entry_pc = 0;
+  uint32_t register_bytes = 0;   // per warp
+  std::vector<std::byte> constant_image;  // registers [0, constant_image.size())
+  uint32_t scratch_bytes = 0;    // per warp, for overlapping phi copies and temporaries
+
+  std::vector<RootInfo> roots;  // roots[0] is the null root
+  uint64_t invocation_bytes = 0;  // per lane arena
+  uint64_t workgroup_bytes = 0;
+  std::vector<std::pair<uint32_t, std::vector<std::byte>>> invocation_initializers;  // offset, bytes
+  std::vector<BuiltinInput> builtins;
+  uint32_t warps_per_workgroup = 1;
+
+  std::vector<MemLayout> mem_layouts;
+  std::vector<RegLayout> reg_layouts;
+  std::vector<AccessChain> access_chains;
+  std::vector<Edge> edges;
+  std::vector<PhiCopy> phi_copies;
+  std::vector<SwitchTable> switches;
+  std::vector<FunctionInfo> functions;
+  std::vector<CallSite> calls;
+  std::vector<uint32_t> extra;  // handler-specific operand lists
+  std::vector<SourceRef> sources;
+};
+
+}  // namespace vksim::spirv_exec

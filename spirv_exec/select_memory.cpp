@@ -1,0 +1,411 @@
+// Memory instructions: variables, access chains, loads, stores, OpCopyMemory and
+// OpArrayLength. Every access is checked against its root's bounds; out of bounds, loads
+// give zero and stores are dropped (robustBufferAccess2 rules), and the observer hears of it.
+#include <algorithm>
+#include <cstring>
+
+#include <spirv/unified1/spirv.hpp11>
+
+#include "spirv_exec/program_builder.h"
+#include "spirv_exec/warp.h"
+
+namespace vksim::spirv_exec {
+namespace {
+
+inline uint64_t ReadIndex(const Warp& w, const AccessStep& step, uint32_t lane, bool& bad) {
+  const std::byte* p = w.regs + step.index_reg + size_t{lane} * step.index_bytes;
+  int64_t v = 0;
+  switch (step.index_bytes) {
+    case 1: { uint8_t x; std::memcpy(&x, p, 1); v = step.index_signed ? static_cast<int8_t>(x) : x; break; }
+    case 2: { uint16_t x; std::memcpy(&x, p, 2); v = step.index_signed ? static_cast<int16_t>(x) : x; break; }
+    case 4: { uint32_t x; std::memcpy(&x, p, 4); v = step.index_signed ? static_cast<int32_t>(x) : static_cast<int64_t>(x); break; }
+    default: { std::memcpy(&v, p, 8); if (!step.index_signed && v < 0) bad = true; break; }
+  }
+  if (v < 0 || v > (int64_t{1} << 40)) bad = true;
+  return static_cast<uint64_t>(v);
+}
+
+inline uint64_t Advance(const Warp& w, const AccessChain& ac, uint64_t pointer, uint32_t lane) {
+  uint64_t root = pointer >> kRootShift;
+  uint64_t offset = pointer & kOffsetMask;
+  bool bad = false;
+  if (ac.selects_root) {
+    const uint64_t index = ReadIndex(w, ac.root_step, lane, bad);
+    if (bad || index >= ac.root_count) return kOutOfRangeOffset;  // root 0: the null root
+    root += index;
+  }
+  if (offset == kOutOfRangeOffset) return (root << kRootShift) | kOutOfRangeOffset;
+  offset += ac.constant_offset;
+  for (const AccessStep& step : ac.steps) offset += ReadIndex(w, step, lane, bad) * step.stride;
+  if (bad || offset > kOffsetMask) offset = kOutOfRangeOffset;
+  return (root << kRootShift) | offset;
+}
+
+bool AccessChainHandler(const Instr& in, Warp& w) {
+  const AccessChain& ac = w.program->access_chains[in.aux];
+  const uint64_t* base = w.Reg<uint64_t>(in.a);
+  uint64_t* r = w.Reg<uint64_t>(in.r);
+  if (w.AllActive() && ac.steps.size() == 1 && !ac.selects_root) {
+    // The common case (buffer[index]): one loop the compiler can keep tight.
+    const AccessStep& step = ac.steps[0];
+    for (uint32_t l = 0; l < w.width; ++l) r[l] = Advance(w, ac, base[l], l);
+    (void)step;
+    return true;
+  }
+  simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = Advance(w, ac, base[l], l); });
+  return true;
+}
+
+// Constant-only chains: a fixed offset added to every lane's pointer.
+bool AccessChainConstantHandler(const Instr& in, Warp& w) {
+  const uint64_t* base = w.Reg<uint64_t>(in.a);
+  uint64_t* r = w.Reg<uint64_t>(in.r);
+  const uint64_t add = uint64_t{in.b} | (uint64_t{in.c} << 32);
+  auto one = [&](uint32_t l) {
+    const uint64_t p = base[l];
+    const uint64_t off = p & kOffsetMask;
+    r[l] = off == kOutOfRangeOffset ? p : p + add;
+  };
+  if (w.AllActive()) {
+    for (uint32_t l = 0; l < w.width; ++l) one(l);
+  } else {
+    simt::ForEachLane(w.active, one);
+  }
+  return true;
+}
+
+void ReportAccess(Warp& w, const Instr& in, simt::MemoryAccessKind kind, uint32_t bytes, LaneMask oob) {
+  uint64_t offsets[simt::kMaxWarpWidth] = {};
+  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
+  for (uint32_t l = 0; l < w.width; ++l) offsets[l] = ptr[l] & kOffsetMask;
+  const uint64_t first = ptr[std::countr_zero(w.active | (LaneMask{1} << 63))] >> kRootShift;
+  const simt::MemorySpace space = first < w.program->roots.size() ? w.program->roots[first].space
+                                                                  : simt::MemorySpace::kStorageBuffer;
+  simt::MemoryAccess access{kind, space, bytes, w.active, oob, std::span<const uint64_t>(offsets, w.width)};
+  w.observer->OnMemoryAccess(w.id, static_cast<uint32_t>(&in - w.program->code.data()), access);
+}
+
+// r: destination register, a: pointer register, aux: MemLayout.
+bool LoadHandler(const Instr& in, Warp& w) {
+  const MemLayout& layout = w.program->mem_layouts[in.aux];
+  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
+  const uint32_t width = w.width;
+  LaneMask oob = 0;
+  simt::ForEachLane(w.active, [&](uint32_t l) {
+    const uint64_t p = ptr[l];
+    const RootView& root = w.roots[p >> kRootShift];
+    const uint64_t offset = p & kOffsetMask;
+    if (offset + layout.extent > root.size) {
+      oob |= LaneMask{1} << l;
+      for (const MemLeaf& leaf : layout.leaves) std::memset(w.regs + in.r + leaf.reg_prefix * width + l * leaf.size, 0, leaf.size);
+      return;
+    }
+    const std::byte* src = root.base + l * root.lane_stride + offset;
+    for (const MemLeaf& leaf : layout.leaves) {
+      std::memcpy(w.regs + in.r + leaf.reg_prefix * width + l * leaf.size, src + leaf.mem_offset, leaf.size);
+    }
+  });
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, layout.extent, oob);
+  return true;
+}
+
+// A scalar of sizeof(T) bytes: the load of almost every buffer element.
+template <typename T>
+bool LoadScalarHandler(const Instr& in, Warp& w) {
+  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
+  T* dst = w.Reg<T>(in.r);
+  LaneMask oob = 0;
+  auto one = [&](uint32_t l) {
+    const uint64_t p = ptr[l];
+    const RootView& root = w.roots[p >> kRootShift];
+    const uint64_t offset = p & kOffsetMask;
+    if (offset + sizeof(T) > root.size) {
+      oob |= LaneMask{1} << l;
+      dst[l] = T{};
+      return;
+    }
+    std::memcpy(&dst[l], root.base + l * root.lane_stride + offset, sizeof(T));
+  };
+  if (w.AllActive()) {
+    for (uint32_t l = 0; l < w.width; ++l) one(l);
+  } else {
+    simt::ForEachLane(w.active, one);
+  }
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, sizeof(T), oob);
+  return true;
+}
+
+// a: pointer register, b: value register, aux: MemLayout.
+bool StoreHandler(const Instr& in, Warp& w) {
+  const MemLayout& layout = w.program->mem_layouts[in.aux];
+  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
+  const uint32_t width = w.width;
+  LaneMask oob = 0;
+  simt::ForEachLane(w.active, [&](uint32_t l) {
+    const uint64_t p = ptr[l];
+    const RootView& root = w.roots[p >> kRootShift];
+    const uint64_t offset = p & kOffsetMask;
+    if (!root.writable || offset + layout.extent > root.size) {
+      oob |= LaneMask{1} << l;
+      return;
+    }
+    std::byte* dst = root.base + l * root.lane_stride + offset;
+    for (const MemLeaf& leaf : layout.leaves) {
+      std::memcpy(dst + leaf.mem_offset, w.regs + in.b + leaf.reg_prefix * width + l * leaf.size, leaf.size);
+    }
+  });
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, layout.extent, oob);
+  return true;
+}
+
+template <typename T>
+bool StoreScalarHandler(const Instr& in, Warp& w) {
+  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
+  const T* src = w.Reg<T>(in.b);
+  LaneMask oob = 0;
+  auto one = [&](uint32_t l) {
+    const uint64_t p = ptr[l];
+    const RootView& root = w.roots[p >> kRootShift];
+    const uint64_t offset = p & kOffsetMask;
+    if (!root.writable || offset + sizeof(T) > root.size) {
+      oob |= LaneMask{1} << l;
+      return;
+    }
+    std::memcpy(root.base + l * root.lane_stride + offset, &src[l], sizeof(T));
+  };
+  if (w.AllActive()) {
+    for (uint32_t l = 0; l < w.width; ++l) one(l);
+  } else {
+    simt::ForEachLane(w.active, one);
+  }
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, sizeof(T), oob);
+  return true;
+}
+
+// r: uint32 result, a: struct pointer, b: offset of the runtime array, c: its stride.
+bool ArrayLengthHandler(const Instr& in, Warp& w) {
+  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
+  uint32_t* r = w.Reg<uint32_t>(in.r);
+  simt::ForEachLane(w.active, [&](uint32_t l) {
+    const RootView& root = w.roots[ptr[l] >> kRootShift];
+    const uint64_t size = root.size;
+    r[l] = size > in.b ? static_cast<uint32_t>(std::min<uint64_t>((size - in.b) / in.c, 0xffffffffu)) : 0;
+  });
+  return true;
+}
+
+Handler SelectLoad(const MemLayout& layout) {
+  if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0) {
+    switch (layout.leaves[0].size) {
+      case 1: return LoadScalarHandler<uint8_t>;
+      case 2: return LoadScalarHandler<uint16_t>;
+      case 4: return LoadScalarHandler<uint32_t>;
+      case 8: return LoadScalarHandler<uint64_t>;
+      default: break;
+    }
+  }
+  return LoadHandler;
+}
+
+Handler SelectStore(const MemLayout& layout) {
+  if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0) {
+    switch (layout.leaves[0].size) {
+      case 1: return StoreScalarHandler<uint8_t>;
+      case 2: return StoreScalarHandler<uint16_t>;
+      case 4: return StoreScalarHandler<uint32_t>;
+      case 8: return StoreScalarHandler<uint64_t>;
+      default: break;
+    }
+  }
+  return StoreHandler;
+}
+
+bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
+  const TypeTable& types = b.types();
+  const uint32_t result = inst.word(2), base_id = inst.word(3);
+  const PointerInfo* base = b.Pointer(base_id);
+  if (base == nullptr) return b.Fail(inst, "access chain on a pointer vksim cannot trace to a variable");
+  PointerInfo info = *base;
+  AccessChain ac;
+  uint32_t type = base->pointee;
+  LayoutContext ctx = base->ctx;
+  uint32_t first_index = 4;
+  auto add_step = [&](uint32_t index_id, uint64_t stride) -> bool {
+    uint64_t value = 0;
+    if (b.ConstantValue(index_id, value)) {
+      ac.constant_offset += value * stride;
+      return true;
+    }
+    const Type& it = types.Get(b.ValueType(index_id));
+    if (it.cls != TypeClass::kInt) return b.Fail(inst, "access chain index is not an integer");
+    ac.steps.push_back(AccessStep{b.Reg(index_id), it.width / 8, it.is_signed, stride});
+    return true;
+  };
+  if (ptr_chain) {
+    const uint64_t stride = types.Get(b.ValueType(base_id)).array_stride;
+    uint64_t element = 0;
+    if (stride == 0 && !(b.ConstantValue(inst.word(4), element) && element == 0)) {
+      return b.Fail(inst, "OpPtrAccessChain on a pointer without ArrayStride");
+    }
+    if (!add_step(inst.word(4), stride)) return false;
+    first_index = 5;
+  }
+  for (uint32_t i = first_index; i < inst.in.count; ++i) {
+    const uint32_t index_id = inst.word(i);
+    const Type& t = types.Get(type);
+    if (info.arrayed && i == first_index && !ptr_chain) {
+      // Arrayed descriptor: the first index picks the binding element (the root). Constant
+      // indices have registers too, so one rule serves both.
+      const Type& it = types.Get(b.ValueType(index_id));
+      ac.selects_root = true;
+      ac.root_step = AccessStep{b.Reg(index_id), it.width / 8, it.is_signed, 0};
+      ac.root_count = base->root_count;
+      info.root = 0;
+      info.arrayed = false;
+      info.root_count = 1;
+      type = t.element;
+      continue;
+    }
+    switch (t.cls) {
+      case TypeClass::kStruct: {
+        uint64_t member = 0;
+        if (!b.ConstantValue(index_id, member) || member >= t.members.size()) {
+          return b.Fail(inst, "struct index is not a valid constant");
+        }
+        ac.constant_offset += types.MemberOffset(type, static_cast<uint32_t>(member));
+        ctx = types.MemberContext(type, static_cast<uint32_t>(member));
+        type = t.members[member];
+        break;
+      }
+      case TypeClass::kArray:
+      case TypeClass::kRuntimeArray:
+        if (!add_step(index_id, types.ElementStride(type))) return false;
+        type = t.element;
+        // Arrays of matrices keep the member's matrix layout.
+        break;
+      case TypeClass::kMatrix: {
+        const uint32_t comp = types.Get(types.Get(t.element).element).width / 8;
+        LayoutContext column;
+        if (ctx.row_major && ctx.matrix_stride != 0) {
+          if (!add_step(index_id, comp)) return false;
+          column.component_stride = ctx.matrix_stride;
+        } else {
+          const uint64_t stride = ctx.matrix_stride != 0 ? ctx.matrix_stride : types.MemSize(t.element);
+          if (!add_step(index_id, stride)) return false;
+        }
+        ctx = column;
+        type = t.element;
+        break;
+      }
+      case TypeClass::kVector: {
+        const uint64_t comp = types.Get(t.element).width / 8;
+        if (!add_step(index_id, ctx.component_stride != 0 ? ctx.component_stride : comp)) return false;
+        ctx = LayoutContext{};
+        type = t.element;
+        break;
+      }
+      default:
+        return b.Fail(inst, "access chain indexes into a " + types.Describe(type));
+    }
+  }
+  info.pointee = type;
+  info.ctx = ctx;
+  b.SetPointer(result, info);
+  const uint32_t base_reg = b.Reg(base_id), result_reg = b.Reg(result);
+  if (ac.steps.empty() && !ac.selects_root) {
+    Instr& in = b.Emit(AccessChainConstantHandler, inst);
+    in.r = result_reg;
+    in.a = base_reg;
+    in.b = static_cast<uint32_t>(ac.constant_offset);
+    in.c = static_cast<uint32_t>(ac.constant_offset >> 32);
+    return true;
+  }
+  b.program().access_chains.push_back(std::move(ac));
+  Instr& in = b.Emit(AccessChainHandler, inst);
+  in.r = result_reg;
+  in.a = base_reg;
+  in.aux = static_cast<uint32_t>(b.program().access_chains.size() - 1);
+  return true;
+}
+
+}  // namespace
+
+bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
+  handled = true;
+  const auto op = static_cast<spv::Op>(inst.opcode());
+  switch (op) {
+    case spv::Op::OpVariable: {
+      if (inst.in.count <= 4) return true;  // no initializer: the address is a constant
+      const PointerInfo* p = b.Pointer(inst.word(2));
+      const uint32_t layout = b.MemLayoutIndex(p->pointee, p->ctx);
+      Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout]), inst);
+      in.a = b.Reg(inst.word(2));
+      in.b = b.Reg(inst.word(4));
+      in.aux = layout;
+      return true;
+    }
+    case spv::Op::OpAccessChain:
+    case spv::Op::OpInBoundsAccessChain:
+      return EmitAccessChain(b, inst, false);
+    case spv::Op::OpPtrAccessChain:
+    case spv::Op::OpInBoundsPtrAccessChain:
+      return EmitAccessChain(b, inst, true);
+    case spv::Op::OpLoad: {
+      const PointerInfo* p = b.Pointer(inst.word(3));
+      if (p == nullptr) return b.Fail(inst, "load through a pointer vksim cannot trace to a variable");
+      const TypeClass cls = b.types().Get(inst.word(1)).cls;
+      if (cls == TypeClass::kOpaque) return b.Unsupported(inst, "of an image or sampler (images are not supported yet)");
+      const uint32_t layout = b.MemLayoutIndex(inst.word(1), p->ctx);
+      Instr& in = b.Emit(SelectLoad(b.program().mem_layouts[layout]), inst);
+      in.r = b.Reg(inst.word(2));
+      in.a = b.Reg(inst.word(3));
+      in.aux = layout;
+      return true;
+    }
+    case spv::Op::OpStore: {
+      const PointerInfo* p = b.Pointer(inst.word(1));
+      if (p == nullptr) return b.Fail(inst, "store through a pointer vksim cannot trace to a variable");
+      const uint32_t layout = b.MemLayoutIndex(p->pointee, p->ctx);
+      Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout]), inst);
+      in.a = b.Reg(inst.word(1));
+      in.b = b.Reg(inst.word(2));
+      in.aux = layout;
+      return true;
+    }
+    case spv::Op::OpCopyMemory: {
+      const PointerInfo* dst = b.Pointer(inst.word(1));
+      const PointerInfo* src = b.Pointer(inst.word(2));
+      if (dst == nullptr || src == nullptr) return b.Fail(inst, "copy through untraceable pointers");
+      const uint32_t temp = b.AllocateRegister(src->pointee);
+      const uint32_t load_layout = b.MemLayoutIndex(src->pointee, src->ctx);
+      const uint32_t store_layout = b.MemLayoutIndex(dst->pointee, dst->ctx);
+      Instr& load = b.Emit(SelectLoad(b.program().mem_layouts[load_layout]), inst);
+      load.r = temp;
+      load.a = b.Reg(inst.word(2));
+      load.aux = load_layout;
+      Instr& store = b.Emit(SelectStore(b.program().mem_layouts[store_layout]), inst);
+      store.a = b.Reg(inst.word(1));
+      store.b = temp;
+      store.aux = store_layout;
+      return true;
+    }
+    case spv::Op::OpArrayLength: {
+      const PointerInfo* p = b.Pointer(inst.word(3));
+      if (p == nullptr) return b.Fail(inst, "array length of an untraceable pointer");
+      const uint32_t member = inst.word(4);
+      const Type& st = b.types().Get(p->pointee);
+      if (st.cls != TypeClass::kStruct || member >= st.members.size()) return b.Fail(inst, "bad OpArrayLength");
+      Instr& in = b.Emit(ArrayLengthHandler, inst);
+      in.r = b.Reg(inst.word(2));
+      in.a = b.Reg(inst.word(3));
+      in.b = static_cast<uint32_t>(b.types().MemberOffset(p->pointee, member));
+      in.c = static_cast<uint32_t>(std::max<uint64_t>(1, b.types().ElementStride(st.members[member])));
+      return true;
+    }
+    default:
+      handled = false;
+      return true;
+  }
+}
+
+}  // namespace vksim::spirv_exec

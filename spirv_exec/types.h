@@ -1,0 +1,77 @@
+// The module's types as the decoder needs them: what each type is, how its values sit in
+// registers (a list of scalar leaves), and how they sit in memory. Memory layouts come from
+// the decorations (Offset, ArrayStride, MatrixStride, RowMajor) where the module gives them
+// (buffers: std140, std430, scalar), and from a natural packing otherwise (function,
+// private and workgroup variables, which the application never sees).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "spirv_exec/module.h"
+#include "spirv_exec/program_internal.h"
+
+namespace vksim::spirv_exec {
+
+enum class TypeClass : uint8_t {
+  kVoid, kBool, kInt, kFloat, kVector, kMatrix, kArray, kRuntimeArray, kStruct, kPointer,
+  kFunction, kOpaque,
+};
+
+struct Type {
+  TypeClass cls = TypeClass::kOpaque;
+  uint32_t width = 0;        // bits: int, float
+  bool is_signed = false;
+  uint32_t element = 0;      // vector/matrix/array element, pointer pointee
+  uint32_t count = 0;        // vector components, matrix columns, array length
+  std::vector<uint32_t> members;
+  uint32_t storage = 0;      // pointer storage class
+  uint32_t array_stride = 0; // ArrayStride decoration (arrays, runtime arrays, pointers)
+  bool is_block = false;     // Block or BufferBlock
+  bool is_buffer_block = false;
+  RegLayout regs;            // register leaves
+};
+
+// Memory layout context inherited from a struct member (matrices) or a matrix (its columns).
+struct LayoutContext {
+  uint32_t matrix_stride = 0;
+  bool row_major = false;
+  uint32_t component_stride = 0;  // a column of a row-major matrix: bytes between components
+};
+
+class TypeTable {
+ public:
+  // Builds every type of `module`; returns an error (empty on success).
+  std::string Build(const Module& module);
+
+  const Type& Get(uint32_t id) const { return types_[id]; }
+  bool IsType(uint32_t id) const { return id < types_.size() && is_type_[id]; }
+
+  // The scalar type at the bottom of vectors/matrices (bool, int or float).
+  const Type& Scalar(uint32_t id) const;
+  uint32_t ScalarId(uint32_t id) const;
+  // Components of a scalar or vector (1 for scalars).
+  uint32_t Components(uint32_t id) const;
+
+  // Size and alignment of `id` in memory under `ctx`; natural when undecorated.
+  uint64_t MemSize(uint32_t id, const LayoutContext& ctx = {}) const;
+  uint32_t MemAlign(uint32_t id) const;
+  uint64_t ElementStride(uint32_t array_id) const;  // arrays and runtime arrays
+  uint64_t MemberOffset(uint32_t struct_id, uint32_t member) const;
+  LayoutContext MemberContext(uint32_t struct_id, uint32_t member) const;
+
+  // Leaves of a value of type `id` placed at memory offset `base`, appended to `out` with
+  // register prefixes starting at `reg_base`.
+  void AppendMemLeaves(uint32_t id, const LayoutContext& ctx, uint64_t base, uint32_t reg_base,
+                       std::vector<MemLeaf>& out) const;
+
+  std::string Describe(uint32_t id) const;
+
+ private:
+  const Module* module_ = nullptr;
+  std::vector<Type> types_;
+  std::vector<bool> is_type_;
+};
+
+}  // namespace vksim::spirv_exec

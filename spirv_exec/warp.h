@@ -1,0 +1,151 @@
+// A warp: plain mutable data stepped by the interpreter (registers, masks, pc, call stack,
+// the lanes waiting at other blocks). The Program it runs is read through a const pointer.
+//
+// Lane masks (docs/architecture.md, "Control flow on a warp"):
+//   launched  lanes that exist (the last warp of a workgroup may be partial)
+//   active    lanes executing the current block
+//   exited    lanes that returned from the entry point or were terminated
+// Lanes that are neither active nor exited wait in `pending` at the block they go to next.
+// A warp runs the waiting group whose block comes first in the function's structured order,
+// so lanes that split at a branch meet again at its merge block (reconvergence), and loops
+// run until every lane has left them.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "simt/fault.h"
+#include "simt/lane_mask.h"
+#include "simt/observer.h"
+#include "spirv_exec/program_internal.h"
+
+namespace vksim::spirv_exec {
+
+using simt::LaneMask;
+
+struct RootView {
+  std::byte* base = nullptr;
+  uint64_t size = 0;
+  uint64_t lane_stride = 0;  // per-invocation roots: bytes between lanes
+  bool writable = false;
+};
+
+struct PendingEntry {
+  uint32_t order;
+  uint32_t pc;
+  LaneMask mask;
+};
+
+struct Frame {
+  uint32_t return_pc = 0;
+  uint32_t pending_base = 0;  // pending entries below this belong to callers
+  LaneMask returned = 0;      // lanes that have returned from this call
+  uint32_t call = 0;          // CallSite index
+};
+
+enum class WarpState : uint8_t { kRunning, kAtBarrier, kDone, kFaulted };
+
+struct DispatchContext;  // compute_runner.cpp
+
+struct Warp {
+  const Program* program = nullptr;
+  const DispatchContext* dispatch = nullptr;
+  std::byte* regs = nullptr;
+  std::byte* scratch = nullptr;
+  const RootView* roots = nullptr;
+  uint32_t width = 32;
+  LaneMask launched = 0;
+  LaneMask active = 0;
+  LaneMask exited = 0;
+  uint32_t pc = 0;
+  WarpState state = WarpState::kRunning;
+  std::vector<PendingEntry> pending;  // sorted by order, highest first: back() runs next
+  std::vector<Frame> frames;
+  uint32_t pending_base = 0;
+
+  uint64_t instructions = 0;       // warp instructions issued (watchdog and statistics)
+  uint64_t lane_instructions = 0;
+  uint64_t instruction_limit = 0;  // the watchdog: past this the warp faults
+  simt::Observer* observer = nullptr;
+  simt::WarpId id{};
+  simt::Fault* fault = nullptr;  // where a fault is written (first one wins)
+
+  template <typename T>
+  T* Reg(uint32_t offset) {
+    return reinterpret_cast<T*>(regs + offset);
+  }
+  bool AllActive() const { return active == launched; }
+};
+
+// Runs the warp until it finishes, reaches a workgroup barrier, or faults.
+void RunWarp(Warp& warp);
+
+// Records a fault for the warp's current instruction and stops the warp.
+bool RaiseFault(Warp& warp, const Instr& instr, simt::FaultKind kind, uint32_t lane,
+                std::string detail);
+
+// ---- Elementwise helpers: loop over components x lanes once, here. ----
+// With every lane active the loop runs over all n*width elements unmasked, so the compiler
+// vectorizes it; otherwise only active lanes are written (inactive lanes keep their values).
+
+template <typename R, typename A, typename F>
+inline void ApplyUnary(Warp& w, const Instr& in, F f) {
+  R* __restrict r = w.Reg<R>(in.r);
+  const A* __restrict a = w.Reg<A>(in.a);
+  const uint32_t width = w.width;
+  if (w.AllActive()) {
+    const uint32_t total = in.n * width;
+    for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i]);
+    return;
+  }
+  for (uint32_t c = 0; c < in.n; ++c) {
+    simt::ForEachLane(w.active, [&](uint32_t l) { r[c * width + l] = f(a[c * width + l]); });
+  }
+}
+
+template <typename R, typename A, typename B, typename F>
+inline void ApplyBinary(Warp& w, const Instr& in, F f) {
+  R* __restrict r = w.Reg<R>(in.r);
+  const A* __restrict a = w.Reg<A>(in.a);
+  const B* __restrict b = w.Reg<B>(in.b);
+  const uint32_t width = w.width;
+  if (w.AllActive()) {
+    const uint32_t total = in.n * width;
+    for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i], b[i]);
+    return;
+  }
+  for (uint32_t c = 0; c < in.n; ++c) {
+    simt::ForEachLane(w.active, [&](uint32_t l) {
+      const uint32_t i = c * width + l;
+      r[i] = f(a[i], b[i]);
+    });
+  }
+}
+
+template <typename R, typename A, typename B, typename C, typename F>
+inline void ApplyTernary(Warp& w, const Instr& in, F f) {
+  R* __restrict r = w.Reg<R>(in.r);
+  const A* __restrict a = w.Reg<A>(in.a);
+  const B* __restrict b = w.Reg<B>(in.b);
+  const C* __restrict c3 = w.Reg<C>(in.c);
+  const uint32_t width = w.width;
+  if (w.AllActive()) {
+    const uint32_t total = in.n * width;
+    for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i], b[i], c3[i]);
+    return;
+  }
+  for (uint32_t c = 0; c < in.n; ++c) {
+    simt::ForEachLane(w.active, [&](uint32_t l) {
+      const uint32_t i = c * width + l;
+      r[i] = f(a[i], b[i], c3[i]);
+    });
+  }
+}
+
+// Copies a value's leaves [first, first+count) of `layout` between register offsets, for the
+// active lanes only (or all of `mask`).
+void CopyLeaves(Warp& w, uint32_t dst, uint32_t src, const RegLayout& layout, LaneMask mask);
+void CopyValue(Warp& w, uint32_t dst, uint32_t src, const RegLayout& layout, LaneMask mask);
+
+}  // namespace vksim::spirv_exec
