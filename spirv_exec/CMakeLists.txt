@@ -23,9 +23,11 @@ add_library(vksim_spirv_exec STATIC
   program.cpp
   program_builder.cpp
   select_arithmetic.cpp
+  select_atomic.cpp
   select_composite.cpp
+  select_glsl450.cpp
   select_memory.cpp
-  select_stubs.cpp
+  select_subgroup.cpp
   types.cpp)
 target_include_directories(vksim_spirv_exec PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vksim_spirv_exec PUBLIC vksim_simt PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)

@@ -107,4 +107,8 @@ bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectSubgroup(ProgramBuilder& b, const Inst& inst, bool& handled);
 
+// A store of register `src` through pointer `ptr_id` for the active lanes (select_memory.cpp),
+// for instructions with a pointer output (GLSL.std.450 Modf, Frexp).
+bool EmitStoreThrough(ProgramBuilder& b, const Inst& inst, uint32_t ptr_id, uint32_t src);
+
 }  // namespace vksim::spirv_exec

@@ -409,3 +409,20 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
 }
 
 }  // namespace vksim::spirv_exec
+
+namespace vksim::spirv_exec {
+
+// A store of register `src` through pointer `ptr_id`, for instructions with a pointer output
+// (GLSL.std.450 Modf and Frexp).
+bool EmitStoreThrough(ProgramBuilder& b, const Inst& inst, uint32_t ptr_id, uint32_t src) {
+  const PointerInfo* p = b.Pointer(ptr_id);
+  if (p == nullptr) return b.Fail(inst, "store through a pointer vksim cannot trace to a variable");
+  const uint32_t layout = b.MemLayoutIndex(p->pointee, p->ctx);
+  Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout]), inst);
+  in.a = b.Reg(ptr_id);
+  in.b = src;
+  in.aux = layout;
+  return true;
+}
+
+}  // namespace vksim::spirv_exec

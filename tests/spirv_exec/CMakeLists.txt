@@ -1,0 +1,19 @@
+# Tests of the SPIR-V executor, run directly (no Vulkan).
+vksim_add_shaders(vksim_spirv_exec_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
+  SOURCES
+    shaders/builtins_3d.comp
+    shaders/divergent_loops.comp
+    shaders/endless_loop.comp
+    shaders/histogram.comp
+    shaders/math_mix.comp
+    shaders/out_of_bounds.comp
+    shaders/shared_reduction.comp
+    shaders/subgroup_ops.comp)
+
+add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp)
+target_link_libraries(vksim_spirv_exec_tests PRIVATE vksim_spirv_exec GTest::gtest_main)
+target_compile_definitions(vksim_spirv_exec_tests PRIVATE VKSIM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+add_dependencies(vksim_spirv_exec_tests vksim_spirv_exec_test_shaders)
+vksim_set_default_options(vksim_spirv_exec_tests)
+include(GoogleTest)
+gtest_discover_tests(vksim_spirv_exec_tests DISCOVERY_TIMEOUT 60)

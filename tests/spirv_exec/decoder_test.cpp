@@ -1,0 +1,66 @@
+// The grammar-generated tables and the decoder's refusals.
+#include <gtest/gtest.h>
+
+#include <spirv/unified1/spirv.hpp11>
+
+#include "spirv_exec/grammar_tables.h"
+#include "tests/spirv_exec/shader_runner.h"
+
+namespace vksim::testing {
+namespace {
+
+TEST(Grammar, KnowsOpcodeNamesAndOperands) {
+  const auto* load = spirv_exec::grammar::FindInstruction(static_cast<uint32_t>(spv::Op::OpLoad));
+  ASSERT_NE(load, nullptr);
+  EXPECT_STREQ(load->name, "OpLoad");
+  EXPECT_TRUE(load->has_result);
+  EXPECT_TRUE(load->has_result_type);
+  ASSERT_GE(load->operand_count, 3u);
+  EXPECT_STREQ(load->operands[2].name, "pointer");
+  EXPECT_EQ(spirv_exec::grammar::FindInstruction(0xfffe), nullptr);
+  EXPECT_STREQ(spirv_exec::grammar::GlslStd450Name(31), "Sqrt");
+}
+
+TEST(Grammar, TypedViewsNameOperands) {
+  const uint32_t words[] = {(4u << 16) | static_cast<uint32_t>(spv::Op::OpLoad), 7, 9, 11};
+  spirv_exec::grammar::views::OpLoad load{{words, 4}};
+  EXPECT_EQ(load.result_type(), 7u);
+  EXPECT_EQ(load.result(), 9u);
+  EXPECT_EQ(load.pointer(), 11u);
+  EXPECT_FALSE(load.has_memory_access());
+}
+
+TEST(Validation, RejectsCorruptModules) {
+  std::vector<uint32_t> words = LoadSpirv("divergent_loops.comp");
+  ASSERT_GT(words.size(), 20u);
+  EXPECT_EQ(spirv_exec::ValidateModule(words), "");
+  std::vector<uint32_t> bad_magic = words;
+  bad_magic[0] = 0x12345678;
+  EXPECT_NE(spirv_exec::ValidateModule(bad_magic), "");
+  std::vector<uint32_t> truncated(words.begin(), words.begin() + static_cast<long>(words.size() / 2));
+  EXPECT_NE(spirv_exec::ValidateModule(truncated), "");
+  EXPECT_NE(spirv_exec::ValidateModule({}), "");
+}
+
+TEST(Decoder, MissingEntryPointIsReported) {
+  const std::vector<uint32_t> words = LoadSpirv("divergent_loops.comp");
+  spirv_exec::ProgramOptions options;
+  auto built = spirv_exec::BuildComputeProgram(words, "not_main", {}, options);
+  EXPECT_EQ(built.program, nullptr);
+  EXPECT_NE(built.error.find("not_main"), std::string::npos) << built.error;
+}
+
+TEST(Decoder, ReportsWorkgroupSizeAndResources) {
+  const std::vector<uint32_t> words = LoadSpirv("histogram.comp");
+  spirv_exec::ProgramOptions options;
+  auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
+  ASSERT_NE(built.program, nullptr) << built.error;
+  const auto& info = spirv_exec::GetProgramInfo(*built.program);
+  EXPECT_EQ(info.workgroup_size, (simt::Dim3{128, 1, 1}));
+  EXPECT_TRUE(info.uses_barriers);
+  ASSERT_EQ(info.resources.size(), 2u);
+  EXPECT_EQ(info.workgroup_memory_bytes, 64u * 4u);
+}
+
+}  // namespace
+}  // namespace vksim::testing

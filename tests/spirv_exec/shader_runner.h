@@ -1,0 +1,87 @@
+// Test harness for the SPIR-V executor without Vulkan: loads a module compiled at build time,
+// builds a Program for a warp width, binds plain host vectors as storage buffers (set 0,
+// binding = position) and runs a dispatch.
+#pragma once
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "spirv_exec/compute_runner.h"
+#include "spirv_exec/module_validation.h"
+
+namespace vksim::testing {
+
+inline std::vector<uint32_t> LoadSpirv(const std::string& name) {
+  std::ifstream file(std::string(VKSIM_TEST_SHADER_DIR) + "/" + name + ".spv", std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::vector<uint32_t> words(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), words.size() * 4);
+  return words;
+}
+
+struct ShaderRun {
+  uint32_t warp_width = 32;
+  bool optimize = true;
+  std::vector<spirv_exec::SpecializationConstant> specialization;
+  std::vector<std::span<std::byte>> buffers;
+  std::vector<std::byte> push_constants;
+  simt::Dim3 groups{1, 1, 1};
+  uint32_t threads = 2;
+  uint64_t budget = uint64_t{1} << 32;
+
+  std::string build_error;
+  spirv_exec::DispatchResult result;
+
+  template <typename T>
+  void Bind(std::vector<T>& v) {
+    buffers.emplace_back(reinterpret_cast<std::byte*>(v.data()), v.size() * sizeof(T));
+  }
+  template <typename T>
+  void Push(const T& value) {
+    push_constants.resize(sizeof(T));
+    std::memcpy(push_constants.data(), &value, sizeof(T));
+  }
+  void SpecializeU32(uint32_t id, uint32_t value) {
+    spirv_exec::SpecializationConstant c;
+    c.constant_id = id;
+    c.bytes.resize(4);
+    std::memcpy(c.bytes.data(), &value, 4);
+    specialization.push_back(c);
+  }
+
+  // Returns false if the program did not build (build_error says why).
+  bool Run(const std::string& shader) {
+    const std::vector<uint32_t> words = LoadSpirv(shader);
+    spirv_exec::ProgramOptions options;
+    options.warp_width = warp_width;
+    options.optimize = optimize;
+    options.name = shader;
+    spirv_exec::BuildResult built = spirv_exec::BuildComputeProgram(words, "main", specialization, options);
+    if (!built.program) {
+      build_error = built.error;
+      return false;
+    }
+    simt::DescriptorSetContents set;
+    for (std::span<std::byte> b : buffers) {
+      set.bindings.push_back({simt::Descriptor{simt::DescriptorKind::kStorageBuffer, {b.data(), b.size()}}});
+    }
+    simt::MachineConfig machine;
+    machine.warp_width = warp_width;
+    machine.worker_threads = threads;
+    machine.instruction_budget = budget;
+    spirv_exec::DispatchRequest request;
+    request.program = built.program.get();
+    request.resources.sets[0] = &set;
+    request.resources.push_constants = push_constants;
+    request.group_count = groups;
+    request.machine = &machine;
+    result = spirv_exec::RunCompute(request);
+    return true;
+  }
+};
+
+}  // namespace vksim::testing
