@@ -14,6 +14,7 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "simt/grid_scheduler.h"
+#include "spirv_exec/builtins.h"
 #include "spirv_exec/warp.h"
 
 namespace vksim::spirv_exec {
@@ -40,19 +41,6 @@ struct WorkerState {
   uint64_t instructions = 0;
   uint64_t lane_instructions = 0;
 };
-
-uint32_t BuiltinSize(uint32_t builtin) {
-  switch (static_cast<spv::BuiltIn>(builtin)) {
-    case spv::BuiltIn::GlobalInvocationId: case spv::BuiltIn::LocalInvocationId:
-    case spv::BuiltIn::WorkgroupId: case spv::BuiltIn::NumWorkgroups:
-      return 12;
-    case spv::BuiltIn::SubgroupEqMask: case spv::BuiltIn::SubgroupGeMask: case spv::BuiltIn::SubgroupGtMask:
-    case spv::BuiltIn::SubgroupLeMask: case spv::BuiltIn::SubgroupLtMask:
-      return 16;
-    default:
-      return 4;
-  }
-}
 
 void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
   const Program& p = *ctx.program;
@@ -98,50 +86,18 @@ void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
   ws.ready = true;
 }
 
-void FillBuiltins(const DispatchContext& ctx, Warp& w, uint32_t warp_index, const simt::Dim3& group,
-                  std::byte* arena) {
+// Each lane's builtin values in its input memory, for shaders that index builtins dynamically.
+void FillBuiltins(const DispatchContext& ctx, const Warp& w, std::byte* arena) {
   const Program& p = *ctx.program;
-  const simt::Dim3 size = p.info.workgroup_size;
-  const uint32_t width = p.width;
+  const BuiltinContext bctx{p.info.workgroup_size, w.id.workgroup, ctx.total_groups, w.id.warp,
+                            p.warps_per_workgroup, p.width};
   for (const BuiltinInput& b : p.builtins) {
-    for (uint32_t l = 0; l < width; ++l) {
-      if (!simt::LaneIsSet(w.launched, l)) break;
+    const auto builtin = static_cast<spv::BuiltIn>(b.builtin);
+    for (uint32_t l = 0; l < p.width && simt::LaneIsSet(w.launched, l); ++l) {
       uint32_t v[4] = {0, 0, 0, 0};
-      const uint32_t index = warp_index * width + l;
-      const uint32_t lx = index % size.x, ly = (index / size.x) % size.y, lz = index / (size.x * size.y);
-      switch (static_cast<spv::BuiltIn>(b.builtin)) {
-        case spv::BuiltIn::GlobalInvocationId:
-          v[0] = group.x * size.x + lx; v[1] = group.y * size.y + ly; v[2] = group.z * size.z + lz;
-          break;
-        case spv::BuiltIn::LocalInvocationId: v[0] = lx; v[1] = ly; v[2] = lz; break;
-        case spv::BuiltIn::WorkgroupId: v[0] = group.x; v[1] = group.y; v[2] = group.z; break;
-        case spv::BuiltIn::NumWorkgroups:
-          v[0] = ctx.total_groups.x; v[1] = ctx.total_groups.y; v[2] = ctx.total_groups.z;
-          break;
-        case spv::BuiltIn::LocalInvocationIndex: v[0] = index; break;
-        case spv::BuiltIn::SubgroupSize: v[0] = width; break;
-        case spv::BuiltIn::SubgroupLocalInvocationId: v[0] = l; break;
-        case spv::BuiltIn::SubgroupId: v[0] = warp_index; break;
-        case spv::BuiltIn::NumSubgroups: v[0] = p.warps_per_workgroup; break;
-        case spv::BuiltIn::SubgroupEqMask: case spv::BuiltIn::SubgroupGeMask: case spv::BuiltIn::SubgroupGtMask:
-        case spv::BuiltIn::SubgroupLeMask: case spv::BuiltIn::SubgroupLtMask: {
-          const uint64_t bit = uint64_t{1} << l;
-          const uint64_t all = simt::FullMask(width);
-          uint64_t m = 0;
-          switch (static_cast<spv::BuiltIn>(b.builtin)) {
-            case spv::BuiltIn::SubgroupEqMask: m = bit; break;
-            case spv::BuiltIn::SubgroupGeMask: m = all & ~(bit - 1); break;
-            case spv::BuiltIn::SubgroupGtMask: m = all & ~(bit - 1) & ~bit; break;
-            case spv::BuiltIn::SubgroupLeMask: m = (bit - 1) | bit; break;
-            default: m = bit - 1; break;
-          }
-          v[0] = static_cast<uint32_t>(m);
-          v[1] = static_cast<uint32_t>(m >> 32);
-          break;
-        }
-        default: break;
-      }
-      std::memcpy(arena + size_t{l} * p.invocation_bytes + b.offset, v, BuiltinSize(b.builtin));
+      const uint32_t n = BuiltinComponents(builtin);
+      for (uint32_t c = 0; c < n; ++c) v[c] = BuiltinValue(builtin, c, bctx, l);
+      std::memcpy(arena + size_t{l} * p.invocation_bytes + b.offset, v, n * sizeof(uint32_t));
     }
   }
 }
@@ -159,6 +115,7 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const simt::Dim3& group
     const uint64_t first = uint64_t{k} * width;
     const uint32_t lanes = static_cast<uint32_t>(std::min<uint64_t>(width, invocations - first));
     w.launched = simt::FullMask(lanes);
+    w.lanes = lanes;
     w.active = w.launched;
     w.exited = 0;
     w.pc = p.entry_pc;
@@ -174,7 +131,8 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const simt::Dim3& group
     for (const auto& [offset, bytes] : p.invocation_initializers) {
       for (uint32_t l = 0; l < lanes; ++l) std::memcpy(arena + size_t{l} * p.invocation_bytes + offset, bytes.data(), bytes.size());
     }
-    FillBuiltins(ctx, w, k, group, arena);
+    w.dispatch_groups = ctx.total_groups;
+    if (p.builtins_in_memory) FillBuiltins(ctx, w, arena);
   }
   bool faulted = false;
   for (;;) {

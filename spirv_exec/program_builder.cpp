@@ -369,6 +369,7 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
             return false;
           }
           program_.builtins.push_back(BuiltinInput{builtin->args[0], root.offset});
+          info.builtin = builtin->args[0];
         } else if (g.in.count > 4) {
           // Initializer: a constant, written into each lane's copy at warp start.
           const uint32_t init = g.word(4);
@@ -630,6 +631,8 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
           if (it == pointers_.end()) {
             PointerInfo info = *p;
             info.root = 0;  // roots differ per call site: read at run time from the value
+            if (info.builtin != PointerInfo::kNotBuiltin) program_.builtins_in_memory = true;
+            info.builtin = PointerInfo::kNotBuiltin;
             pointers_[param] = info;
           }
         }

@@ -159,6 +159,9 @@ class Program {
   uint64_t workgroup_bytes = 0;
   std::vector<std::pair<uint32_t, std::vector<std::byte>>> invocation_initializers;  // offset, bytes
   std::vector<BuiltinInput> builtins;
+  // Builtins are read through memory (a dynamic index, a pointer passed to a function): the
+  // runner then writes each lane's builtin values into its arena. Otherwise loads compute them.
+  bool builtins_in_memory = false;
   uint32_t warps_per_workgroup = 1;
 
   std::vector<MemLayout> mem_layouts;

@@ -6,6 +6,7 @@
 
 #include <spirv/unified1/spirv.hpp11>
 
+#include "spirv_exec/builtins.h"
 #include "spirv_exec/program_builder.h"
 #include "spirv_exec/warp.h"
 
@@ -53,6 +54,30 @@ bool AccessChainHandler(const Instr& in, Warp& w) {
     return true;
   }
   simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = Advance(w, ac, base[l], l); });
+  return true;
+}
+
+// The common chain `buffer.member[index]`: one 32-bit index, a small stride, a constant
+// offset. b: index register, c: stride (< 2^16), n: constant offset (< 2^32).
+template <bool kSigned>
+bool AccessChainOneIndexHandler(const Instr& in, Warp& w) {
+  const uint64_t* base = w.Reg<uint64_t>(in.a);
+  const uint32_t* index = w.Reg<uint32_t>(in.b);
+  uint64_t* r = w.Reg<uint64_t>(in.r);
+  const uint64_t stride = in.c, add = in.n;
+  auto one = [&](uint32_t l) {
+    const uint64_t p = base[l];
+    const uint64_t offset = p & kOffsetMask;
+    const uint64_t i = kSigned ? static_cast<uint64_t>(static_cast<int64_t>(static_cast<int32_t>(index[l]))) : index[l];
+    uint64_t o = offset + add + i * stride;  // cannot overflow 64 bits: offset < 2^48, i * stride < 2^48
+    if (offset == kOutOfRangeOffset || o > kOffsetMask) o = kOutOfRangeOffset;
+    r[l] = (p & ~kOffsetMask) | o;
+  };
+  if (w.AllActive()) {
+    for (uint32_t l = 0; l < w.width; ++l) one(l);
+  } else {
+    simt::ForEachLane(w.active, one);
+  }
   return true;
 }
 
@@ -127,12 +152,57 @@ bool LoadScalarHandler(const Instr& in, Warp& w) {
     std::memcpy(&dst[l], root.base + l * root.lane_stride + offset, sizeof(T));
   };
   if (w.AllActive()) {
-    for (uint32_t l = 0; l < w.width; ++l) one(l);
+    for (uint32_t l = 0; l < w.lanes; ++l) one(l);
   } else {
     simt::ForEachLane(w.active, one);
   }
   if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, sizeof(T), oob);
   return true;
+}
+
+// Scalar loads through a pointer whose root is known at decode (c: root): one bounds check
+// for the whole warp when every lane is active and inside.
+template <typename T>
+bool LoadScalarStaticHandler(const Instr& in, Warp& w) {
+  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
+  T* dst = w.Reg<T>(in.r);
+  const RootView& root = w.roots[in.c];
+  if (w.AllActive() && w.observer == nullptr) {
+    uint64_t highest = 0;
+    for (uint32_t l = 0; l < w.lanes; ++l) highest = std::max(highest, ptr[l] & kOffsetMask);
+    if (highest + sizeof(T) <= root.size) {
+      if (root.lane_stride == 0) {
+        for (uint32_t l = 0; l < w.lanes; ++l) std::memcpy(&dst[l], root.base + (ptr[l] & kOffsetMask), sizeof(T));
+      } else {
+        for (uint32_t l = 0; l < w.lanes; ++l) std::memcpy(&dst[l], root.base + l * root.lane_stride + (ptr[l] & kOffsetMask), sizeof(T));
+      }
+      return true;
+    }
+  }
+  return LoadScalarHandler<T>(in, w);
+}
+
+template <typename T>
+bool StoreScalarHandler(const Instr& in, Warp& w);
+
+template <typename T>
+bool StoreScalarStaticHandler(const Instr& in, Warp& w) {
+  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
+  const T* src = w.Reg<T>(in.b);
+  const RootView& root = w.roots[in.c];
+  if (w.AllActive() && w.observer == nullptr && root.writable) {
+    uint64_t highest = 0;
+    for (uint32_t l = 0; l < w.lanes; ++l) highest = std::max(highest, ptr[l] & kOffsetMask);
+    if (highest + sizeof(T) <= root.size) {
+      if (root.lane_stride == 0) {
+        for (uint32_t l = 0; l < w.lanes; ++l) std::memcpy(root.base + (ptr[l] & kOffsetMask), &src[l], sizeof(T));
+      } else {
+        for (uint32_t l = 0; l < w.lanes; ++l) std::memcpy(root.base + l * root.lane_stride + (ptr[l] & kOffsetMask), &src[l], sizeof(T));
+      }
+      return true;
+    }
+  }
+  return StoreScalarHandler<T>(in, w);
 }
 
 // a: pointer register, b: value register, aux: MemLayout.
@@ -174,7 +244,7 @@ bool StoreScalarHandler(const Instr& in, Warp& w) {
     std::memcpy(root.base + l * root.lane_stride + offset, &src[l], sizeof(T));
   };
   if (w.AllActive()) {
-    for (uint32_t l = 0; l < w.width; ++l) one(l);
+    for (uint32_t l = 0; l < w.lanes; ++l) one(l);
   } else {
     simt::ForEachLane(w.active, one);
   }
@@ -182,19 +252,57 @@ bool StoreScalarHandler(const Instr& in, Warp& w) {
   return true;
 }
 
-// r: uint32 result, a: struct pointer, b: offset of the runtime array, c: its stride.
+// r: uint32 result, a: struct pointer, b: offset of the runtime array, c: its stride,
+// aux: the static root (0: read each lane's root from its pointer).
 bool ArrayLengthHandler(const Instr& in, Warp& w) {
   const uint64_t* ptr = w.Reg<uint64_t>(in.a);
   uint32_t* r = w.Reg<uint32_t>(in.r);
-  simt::ForEachLane(w.active, [&](uint32_t l) {
-    const RootView& root = w.roots[ptr[l] >> kRootShift];
-    const uint64_t size = root.size;
-    r[l] = size > in.b ? static_cast<uint32_t>(std::min<uint64_t>((size - in.b) / in.c, 0xffffffffu)) : 0;
-  });
+  auto length = [&](uint64_t size) {
+    return size > in.b ? static_cast<uint32_t>(std::min<uint64_t>((size - in.b) / in.c, 0xffffffffu)) : 0u;
+  };
+  if (in.aux != 0) {  // the same binding for every lane: one value, written to all lanes
+    const uint32_t value = length(w.roots[in.aux].size);
+    for (uint32_t l = 0; l < w.width; ++l) r[l] = value;
+    return true;
+  }
+  simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = length(w.roots[ptr[l] >> kRootShift].size); });
   return true;
 }
 
-Handler SelectLoad(const MemLayout& layout) {
+// Loads of builtin inputs compute the values (the same every time for a lane, so every lane
+// may be written, active or not). aux: spv::BuiltIn, b: first component, n: components.
+bool BuiltinLoadHandler(const Instr& in, Warp& w) {
+  const Program& p = *w.program;
+  const BuiltinContext ctx{p.info.workgroup_size, w.id.workgroup, w.dispatch_groups, w.id.warp,
+                           p.warps_per_workgroup, w.width};
+  const auto builtin = static_cast<spv::BuiltIn>(in.aux);
+  const uint32_t width = w.width;
+  uint32_t* r = w.Reg<uint32_t>(in.r);
+  for (uint32_t k = 0; k < in.n; ++k) {
+    const uint32_t c = in.b + k;
+    uint32_t* out = r + k * width;
+    const bool linear_x = c == 0 && ctx.workgroup_size.y == 1 && ctx.workgroup_size.z == 1;
+    if (linear_x && (builtin == spv::BuiltIn::GlobalInvocationId || builtin == spv::BuiltIn::LocalInvocationId)) {
+      // 1-D workgroups: consecutive ids, the case worth a loop the compiler vectorizes.
+      const uint32_t base = BuiltinValue(builtin, 0, ctx, 0);
+      for (uint32_t l = 0; l < width; ++l) out[l] = base + l;
+      continue;
+    }
+    for (uint32_t l = 0; l < width; ++l) out[l] = BuiltinValue(builtin, c, ctx, l);
+  }
+  return true;
+}
+
+Handler SelectLoad(const MemLayout& layout, bool static_root) {
+  if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0 && static_root) {
+    switch (layout.leaves[0].size) {
+      case 1: return LoadScalarStaticHandler<uint8_t>;
+      case 2: return LoadScalarStaticHandler<uint16_t>;
+      case 4: return LoadScalarStaticHandler<uint32_t>;
+      case 8: return LoadScalarStaticHandler<uint64_t>;
+      default: break;
+    }
+  }
   if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0) {
     switch (layout.leaves[0].size) {
       case 1: return LoadScalarHandler<uint8_t>;
@@ -207,7 +315,16 @@ Handler SelectLoad(const MemLayout& layout) {
   return LoadHandler;
 }
 
-Handler SelectStore(const MemLayout& layout) {
+Handler SelectStore(const MemLayout& layout, bool static_root) {
+  if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0 && static_root) {
+    switch (layout.leaves[0].size) {
+      case 1: return StoreScalarStaticHandler<uint8_t>;
+      case 2: return StoreScalarStaticHandler<uint16_t>;
+      case 4: return StoreScalarStaticHandler<uint32_t>;
+      case 8: return StoreScalarStaticHandler<uint64_t>;
+      default: break;
+    }
+  }
   if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0) {
     switch (layout.leaves[0].size) {
       case 1: return StoreScalarHandler<uint8_t>;
@@ -310,6 +427,15 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
   }
   info.pointee = type;
   info.ctx = ctx;
+  if (base->builtin != PointerInfo::kNotBuiltin) {
+    uint64_t component = 0;
+    if (inst.in.count == 5 && !ptr_chain && b.ConstantValue(inst.word(4), component)) {
+      info.builtin_component = base->builtin_component + static_cast<uint32_t>(component);
+    } else {
+      info.builtin = PointerInfo::kNotBuiltin;
+      b.program().builtins_in_memory = true;
+    }
+  }
   b.SetPointer(result, info);
   const uint32_t base_reg = b.Reg(base_id), result_reg = b.Reg(result);
   if (ac.steps.empty() && !ac.selects_root) {
@@ -318,6 +444,16 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
     in.a = base_reg;
     in.b = static_cast<uint32_t>(ac.constant_offset);
     in.c = static_cast<uint32_t>(ac.constant_offset >> 32);
+    return true;
+  }
+  if (!ac.selects_root && ac.steps.size() == 1 && ac.steps[0].index_bytes == 4 && ac.steps[0].stride < (1u << 16) &&
+      ac.constant_offset < (uint64_t{1} << 32)) {
+    Instr& in = b.Emit(ac.steps[0].index_signed ? AccessChainOneIndexHandler<true> : AccessChainOneIndexHandler<false>, inst);
+    in.r = result_reg;
+    in.a = base_reg;
+    in.b = ac.steps[0].index_reg;
+    in.c = static_cast<uint32_t>(ac.steps[0].stride);
+    in.n = static_cast<uint32_t>(ac.constant_offset);
     return true;
   }
   b.program().access_chains.push_back(std::move(ac));
@@ -338,9 +474,10 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       if (inst.in.count <= 4) return true;  // no initializer: the address is a constant
       const PointerInfo* p = b.Pointer(inst.word(2));
       const uint32_t layout = b.MemLayoutIndex(p->pointee, p->ctx);
-      Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout]), inst);
+      Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout], p->root != 0), inst);
       in.a = b.Reg(inst.word(2));
       in.b = b.Reg(inst.word(4));
+      in.c = p->root;
       in.aux = layout;
       return true;
     }
@@ -355,10 +492,20 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       if (p == nullptr) return b.Fail(inst, "load through a pointer vksim cannot trace to a variable");
       const TypeClass cls = b.types().Get(inst.word(1)).cls;
       if (cls == TypeClass::kOpaque) return b.Unsupported(inst, "of an image or sampler (images are not supported yet)");
+      if (p->builtin != PointerInfo::kNotBuiltin) {
+        Instr& in = b.Emit(BuiltinLoadHandler, inst);
+        in.r = b.Reg(inst.word(2));
+        in.aux = p->builtin;
+        in.b = p->builtin_component;
+        in.n = b.types().Components(inst.word(1));
+        return true;
+      }
+      if (p->space == simt::MemorySpace::kInput) b.program().builtins_in_memory = true;
       const uint32_t layout = b.MemLayoutIndex(inst.word(1), p->ctx);
-      Instr& in = b.Emit(SelectLoad(b.program().mem_layouts[layout]), inst);
+      Instr& in = b.Emit(SelectLoad(b.program().mem_layouts[layout], p->root != 0), inst);
       in.r = b.Reg(inst.word(2));
       in.a = b.Reg(inst.word(3));
+      in.c = p->root;
       in.aux = layout;
       return true;
     }
@@ -366,9 +513,10 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const PointerInfo* p = b.Pointer(inst.word(1));
       if (p == nullptr) return b.Fail(inst, "store through a pointer vksim cannot trace to a variable");
       const uint32_t layout = b.MemLayoutIndex(p->pointee, p->ctx);
-      Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout]), inst);
+      Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout], p->root != 0), inst);
       in.a = b.Reg(inst.word(1));
       in.b = b.Reg(inst.word(2));
+      in.c = p->root;
       in.aux = layout;
       return true;
     }
@@ -379,11 +527,13 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const uint32_t temp = b.AllocateRegister(src->pointee);
       const uint32_t load_layout = b.MemLayoutIndex(src->pointee, src->ctx);
       const uint32_t store_layout = b.MemLayoutIndex(dst->pointee, dst->ctx);
-      Instr& load = b.Emit(SelectLoad(b.program().mem_layouts[load_layout]), inst);
+      Instr& load = b.Emit(SelectLoad(b.program().mem_layouts[load_layout], src->root != 0), inst);
+      load.c = src->root;
       load.r = temp;
       load.a = b.Reg(inst.word(2));
       load.aux = load_layout;
-      Instr& store = b.Emit(SelectStore(b.program().mem_layouts[store_layout]), inst);
+      Instr& store = b.Emit(SelectStore(b.program().mem_layouts[store_layout], dst->root != 0), inst);
+      store.c = dst->root;
       store.a = b.Reg(inst.word(1));
       store.b = temp;
       store.aux = store_layout;
@@ -400,6 +550,7 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       in.a = b.Reg(inst.word(3));
       in.b = static_cast<uint32_t>(b.types().MemberOffset(p->pointee, member));
       in.c = static_cast<uint32_t>(std::max<uint64_t>(1, b.types().ElementStride(st.members[member])));
+      in.aux = p->root;
       return true;
     }
     default:
@@ -418,9 +569,10 @@ bool EmitStoreThrough(ProgramBuilder& b, const Inst& inst, uint32_t ptr_id, uint
   const PointerInfo* p = b.Pointer(ptr_id);
   if (p == nullptr) return b.Fail(inst, "store through a pointer vksim cannot trace to a variable");
   const uint32_t layout = b.MemLayoutIndex(p->pointee, p->ctx);
-  Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout]), inst);
+  Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout], p->root != 0), inst);
   in.a = b.Reg(ptr_id);
   in.b = src;
+  in.c = p->root;
   in.aux = layout;
   return true;
 }

@@ -56,6 +56,7 @@ struct Warp {
   const RootView* roots = nullptr;
   uint32_t width = 32;
   LaneMask launched = 0;
+  uint32_t lanes = 0;  // launched lanes (always the lowest ones); memory is touched only by these
   LaneMask active = 0;
   LaneMask exited = 0;
   uint32_t pc = 0;
@@ -69,6 +70,7 @@ struct Warp {
   uint64_t instruction_limit = 0;  // the watchdog: past this the warp faults
   simt::Observer* observer = nullptr;
   simt::WarpId id{};
+  simt::Dim3 dispatch_groups{};  // NumWorkgroups
   simt::Fault* fault = nullptr;  // where a fault is written (first one wins)
 
   template <typename T>

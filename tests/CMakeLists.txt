@@ -1,1 +1,17 @@
-# tests (being built)
+# The test suite. Folders mirror the sources; each is one set of ctest tests:
+#   simt/        unit tests of the simt machine's contracts (lane masks, scalar semantics)
+#   spirv_exec/  decoder and instruction semantics            (when that folder exists)
+#   vulkan/      the ICD's handle plumbing                    (when that folder exists)
+#   cases/       data-driven shader cases                     (when that folder exists)
+#   e2e/         whole programs through the system Vulkan loader
+# Folders written by other engineers are added only once they exist, so the suite configures
+# at every step of the project's growth.
+include(GoogleTest)
+
+add_subdirectory(simt)
+foreach(folder IN ITEMS spirv_exec vulkan cases)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
+add_subdirectory(e2e)

@@ -4,7 +4,7 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "spirv_exec/grammar_tables.h"
-#include "tests/spirv_exec/shader_runner.h"
+#include "tests/support/shader_runner.h"
 
 namespace vksim::testing {
 namespace {
@@ -31,7 +31,7 @@ TEST(Grammar, TypedViewsNameOperands) {
 }
 
 TEST(Validation, RejectsCorruptModules) {
-  std::vector<uint32_t> words = LoadSpirv("divergent_loops.comp");
+  std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "divergent_loops.comp");
   ASSERT_GT(words.size(), 20u);
   EXPECT_EQ(spirv_exec::ValidateModule(words), "");
   std::vector<uint32_t> bad_magic = words;
@@ -43,7 +43,7 @@ TEST(Validation, RejectsCorruptModules) {
 }
 
 TEST(Decoder, MissingEntryPointIsReported) {
-  const std::vector<uint32_t> words = LoadSpirv("divergent_loops.comp");
+  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "divergent_loops.comp");
   spirv_exec::ProgramOptions options;
   auto built = spirv_exec::BuildComputeProgram(words, "not_main", {}, options);
   EXPECT_EQ(built.program, nullptr);
@@ -51,7 +51,7 @@ TEST(Decoder, MissingEntryPointIsReported) {
 }
 
 TEST(Decoder, ReportsWorkgroupSizeAndResources) {
-  const std::vector<uint32_t> words = LoadSpirv("histogram.comp");
+  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "histogram.comp");
   spirv_exec::ProgramOptions options;
   auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
   ASSERT_NE(built.program, nullptr) << built.error;

@@ -8,7 +8,7 @@
 #include <numeric>
 #include <tuple>
 
-#include "tests/spirv_exec/shader_runner.h"
+#include "tests/support/shader_runner.h"
 
 namespace vksim::testing {
 namespace {
@@ -22,6 +22,7 @@ class Interpreter : public ::testing::TestWithParam<Config> {
  protected:
   ShaderRun NewRun() {
     ShaderRun run;
+    run.shader_dir = VKSIM_TEST_SHADER_DIR;
     run.warp_width = GetParam().warp_width;
     run.optimize = GetParam().optimize;
     return run;

@@ -1,10 +1,11 @@
-// Test harness for the SPIR-V executor without Vulkan: loads a module compiled at build time,
-// builds a Program for a warp width, binds plain host vectors as storage buffers (set 0,
-// binding = position) and runs a dispatch.
+// Harness for running the SPIR-V executor without Vulkan (tests and microbenchmarks): loads a
+// module compiled at build time, builds a Program for a warp width, binds plain host vectors as
+// storage buffers (set 0, binding = position) and runs a dispatch.
 #pragma once
 
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <iterator>
 #include <span>
 #include <string>
@@ -15,8 +16,9 @@
 
 namespace vksim::testing {
 
-inline std::vector<uint32_t> LoadSpirv(const std::string& name) {
-  std::ifstream file(std::string(VKSIM_TEST_SHADER_DIR) + "/" + name + ".spv", std::ios::binary);
+// `name` is a module compiled into `directory` as <name>.spv.
+inline std::vector<uint32_t> LoadSpirv(const std::string& directory, const std::string& name) {
+  std::ifstream file(directory + "/" + name + ".spv", std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   std::vector<uint32_t> words(bytes.size() / 4);
   std::memcpy(words.data(), bytes.data(), words.size() * 4);
@@ -54,8 +56,16 @@ struct ShaderRun {
   }
 
   // Returns false if the program did not build (build_error says why).
+  std::string shader_dir;
+  std::shared_ptr<const spirv_exec::Program> program;  // kept between runs of the same shader
+
   bool Run(const std::string& shader) {
-    const std::vector<uint32_t> words = LoadSpirv(shader);
+    if (!Build(shader)) return false;
+    return Dispatch();
+  }
+
+  bool Build(const std::string& shader) {
+    const std::vector<uint32_t> words = LoadSpirv(shader_dir, shader);
     spirv_exec::ProgramOptions options;
     options.warp_width = warp_width;
     options.optimize = optimize;
@@ -65,6 +75,11 @@ struct ShaderRun {
       build_error = built.error;
       return false;
     }
+    program = built.program;
+    return true;
+  }
+
+  bool Dispatch() {
     simt::DescriptorSetContents set;
     for (std::span<std::byte> b : buffers) {
       set.bindings.push_back({simt::Descriptor{simt::DescriptorKind::kStorageBuffer, {b.data(), b.size()}}});
@@ -74,7 +89,7 @@ struct ShaderRun {
     machine.worker_threads = threads;
     machine.instruction_budget = budget;
     spirv_exec::DispatchRequest request;
-    request.program = built.program.get();
+    request.program = program.get();
     request.resources.sets[0] = &set;
     request.resources.push_constants = push_constants;
     request.group_count = groups;

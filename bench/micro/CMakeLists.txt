@@ -1,0 +1,13 @@
+# Microbenchmarks of the interpreter's hot paths (Google Benchmark), on the executor directly.
+vksim_add_shaders(vksim_micro_bench_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
+  SOURCES
+    shaders/mandelbrot.comp
+    shaders/matmul_tiled.comp
+    shaders/reduce_subgroup.comp
+    shaders/saxpy.comp
+    shaders/vecadd.comp)
+add_executable(vksim-micro-bench interpreter_bench.cpp)
+target_link_libraries(vksim-micro-bench PRIVATE vksim_spirv_exec benchmark::benchmark)
+target_compile_definitions(vksim-micro-bench PRIVATE VKSIM_BENCH_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+add_dependencies(vksim-micro-bench vksim_micro_bench_shaders)
+vksim_set_default_options(vksim-micro-bench)

@@ -1,0 +1,66 @@
+# The data-driven shader suite: every <family>/<name>.case under this folder runs through the
+# real Vulkan loader. One ctest entry per family (and, on vksim, per simulated warp width),
+# so failures name their instruction family and ctest -j spreads the work.
+#   VKSIM_CASES_DRIVER  ICD manifest the tests load (default: the vksim one in the build tree;
+#                       /usr/share/vulkan/icd.d/lvp_icd.x86_64.json runs the suite on lavapipe)
+#   VKSIM_CASES_WARP_SIZES  warp widths run as separate entries when the driver is vksim
+# Shaders are compiled (glslangValidator / spirv-as, then spirv-val) when a test first runs and
+# cached by content hash under spv_cache/ in this build folder; see README.md for the format.
+set(VKSIM_CASES_DRIVER "${CMAKE_BINARY_DIR}/vksim_icd.json" CACHE FILEPATH
+    "Vulkan ICD manifest that the shader case suite runs on")
+set(VKSIM_CASES_WARP_SIZES "8;32;64" CACHE STRING "VKSIM_WARP_SIZE values the case suite runs with")
+# Families whose results cannot depend on the warp width run once, at the default width, to keep
+# the suite fast (large_grid dispatches over a million workgroups).
+set(VKSIM_CASES_WARP_INDEPENDENT "large_grid" CACHE STRING "Case families run at one warp width only")
+
+add_executable(vksim_case_runner case_runner.cpp case_file.cpp)
+vksim_set_default_options(vksim_case_runner)
+target_include_directories(vksim_case_runner PRIVATE ${VKSIM_VULKAN_INCLUDE_DIR})
+target_link_libraries(vksim_case_runner PRIVATE GTest::gtest PkgConfig::VULKAN_LOADER)
+target_compile_definitions(vksim_case_runner PRIVATE
+  VKSIM_GLSLANG="${GLSLANG_VALIDATOR}"
+  VKSIM_SPIRV_AS="${SPIRV_AS}"
+  VKSIM_SPIRV_VAL="${SPIRV_VAL}"
+  VKSIM_CASES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  VKSIM_CASES_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/spv_cache")
+
+# Families are the subfolders holding .case files (gen/ holds only the generators).
+file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.case)
+set(families)
+foreach(file IN LISTS case_files)
+  get_filename_component(dir ${file} DIRECTORY)
+  get_filename_component(family ${dir} NAME)
+  list(APPEND families ${family})
+endforeach()
+list(REMOVE_DUPLICATES families)
+list(SORT families)
+
+if(VKSIM_CASES_DRIVER STREQUAL "${CMAKE_BINARY_DIR}/vksim_icd.json")
+  set(warp_sizes ${VKSIM_CASES_WARP_SIZES})
+else()
+  set(warp_sizes "")  # another driver has its own fixed subgroup size
+endif()
+
+foreach(family IN LISTS families)
+  set(family_warps ${warp_sizes})
+  if(family IN_LIST VKSIM_CASES_WARP_INDEPENDENT)
+    set(family_warps 32)
+  endif()
+  if(warp_sizes)
+    foreach(warp IN LISTS family_warps)
+      add_test(NAME cases.${family}.warp${warp}
+               COMMAND vksim_case_runner --gtest_filter=${family}.* --gtest_brief=1)
+      set_tests_properties(cases.${family}.warp${warp} PROPERTIES
+        LABELS "cases"
+        TIMEOUT 300
+        ENVIRONMENT "VK_DRIVER_FILES=${VKSIM_CASES_DRIVER};VKSIM_WARP_SIZE=${warp}")
+    endforeach()
+  else()
+    add_test(NAME cases.${family}
+             COMMAND vksim_case_runner --gtest_filter=${family}.* --gtest_brief=1)
+    set_tests_properties(cases.${family} PROPERTIES
+      LABELS "cases"
+      TIMEOUT 300
+      ENVIRONMENT "VK_DRIVER_FILES=${VKSIM_CASES_DRIVER}")
+  endif()
+endforeach()

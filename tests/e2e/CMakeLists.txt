@@ -1,0 +1,82 @@
+# End-to-end tests: whole programs through the system Vulkan loader, with VK_DRIVER_FILES naming
+# the driver under test. That is vksim's manifest by default; point VKSIM_E2E_DRIVER at another
+# driver's manifest (e.g. Mesa's lavapipe) to check the tests themselves, and set
+# VKSIM_E2E_DEVICE_NAME to a regex matching that driver's device name. For example:
+#   -DVKSIM_E2E_DRIVER=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json -DVKSIM_E2E_DEVICE_NAME=llvmpipe
+# (invalid_module only passes on a driver that validates SPIR-V and prefixes its messages with
+# VKSIM_E2E_MESSAGE_PREFIX: lavapipe accepts corrupt modules, so it fails there by design.)
+set(VKSIM_E2E_DRIVER "${CMAKE_BINARY_DIR}/vksim_icd.json" CACHE FILEPATH
+    "ICD manifest the end-to-end tests load through VK_DRIVER_FILES")
+set(VKSIM_E2E_DEVICE_NAME "vksim" CACHE STRING
+    "Regex the device name reported by the e2e driver must match")
+set(VKSIM_E2E_MESSAGE_PREFIX "vksim:" CACHE STRING
+    "Prefix of the driver's diagnostics on stderr (checked by e2e.invalid_module)")
+
+# Every e2e test: the driver under test and nothing else, and a time limit so that a hung
+# simulation fails the test instead of the CI job.
+set(e2e_environment "VK_DRIVER_FILES=${VKSIM_E2E_DRIVER}")
+function(vksim_e2e_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "COMMAND;ENVIRONMENT" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_test(NAME ${name} COMMAND ${ARG_COMMAND})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${e2e_environment};${ARG_ENVIRONMENT}"
+                                          TIMEOUT ${ARG_TIMEOUT} LABELS e2e)
+endfunction()
+
+# The samples as a user runs them, then under the validation layer (any warning or error fails
+# the run), then on machine shapes other than the default (VKSIM_* is ignored by other drivers).
+foreach(sample IN LISTS VKSIM_SAMPLES)
+  vksim_e2e_test(e2e.sample.${sample} COMMAND $<TARGET_FILE:${sample}>)
+  vksim_e2e_test(e2e.sample.${sample}.validation COMMAND $<TARGET_FILE:${sample}> --validate)
+  vksim_e2e_test(e2e.sample.${sample}.warp4 COMMAND $<TARGET_FILE:${sample}>
+                 ENVIRONMENT VKSIM_WARP_SIZE=4)
+  vksim_e2e_test(e2e.sample.${sample}.warp64_one_thread COMMAND $<TARGET_FILE:${sample}>
+                 ENVIRONMENT VKSIM_WARP_SIZE=64 VKSIM_THREADS=1)
+endforeach()
+
+# vulkaninfo lists the device, and its full report has no error lines.
+set(check_vulkaninfo ${CMAKE_CURRENT_SOURCE_DIR}/check_vulkaninfo.cmake)
+vksim_e2e_test(e2e.vulkaninfo.summary_lists_device
+               COMMAND ${CMAKE_COMMAND} -DVULKANINFO=${VULKANINFO} -DMODE=summary
+                       -DDEVICE_NAME=${VKSIM_E2E_DEVICE_NAME}
+                       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${check_vulkaninfo})
+vksim_e2e_test(e2e.vulkaninfo.full_report_has_no_errors
+               COMMAND ${CMAKE_COMMAND} -DVULKANINFO=${VULKANINFO} -DMODE=full
+                       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${check_vulkaninfo})
+
+# Corrupt SPIR-V is rejected at vkCreateShaderModule with a failing VkResult and a message.
+add_executable(vksim_e2e_invalid_module invalid_module.cpp)
+target_link_libraries(vksim_e2e_invalid_module PRIVATE vksim_sample_common)
+vksim_set_default_options(vksim_e2e_invalid_module)
+add_dependencies(vksim_e2e_invalid_module vksim_sample_shaders)
+vksim_e2e_test(e2e.invalid_module_is_rejected
+               COMMAND $<TARGET_FILE:vksim_e2e_invalid_module>
+                       ${VKSIM_SHADER_DIR}/vecadd.comp.spv ${VKSIM_E2E_MESSAGE_PREFIX})
+
+# Someone else's compute program, with its SPIR-V embedded the way many applications ship it
+# (glslangValidator --vn), built for Vulkan 1.0 / SPIR-V 1.0 and checked with spirv-val first.
+set(foreign_spv ${CMAKE_CURRENT_BINARY_DIR}/foreign_compute.comp.spv)
+set(foreign_header ${CMAKE_CURRENT_BINARY_DIR}/foreign_compute_spv.h)
+add_custom_command(
+  OUTPUT ${foreign_header}
+  COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.0 -o ${foreign_spv}
+          ${CMAKE_CURRENT_SOURCE_DIR}/foreign_compute.comp
+  COMMAND ${SPIRV_VAL} --target-env vulkan1.0 ${foreign_spv}
+  COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.0 --vn kForeignComputeSpv
+          -o ${foreign_header} ${CMAKE_CURRENT_SOURCE_DIR}/foreign_compute.comp
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/foreign_compute.comp
+  COMMENT "glslang foreign_compute.comp (embedded SPIR-V)"
+  VERBATIM)
+add_executable(vksim_e2e_foreign_compute foreign_compute.cpp ${foreign_header})
+target_include_directories(vksim_e2e_foreign_compute PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(vksim_e2e_foreign_compute PRIVATE PkgConfig::VULKAN_LOADER)
+vksim_set_default_options(vksim_e2e_foreign_compute)
+vksim_e2e_test(e2e.foreign_compute COMMAND $<TARGET_FILE:vksim_e2e_foreign_compute>)
+# The same program under the validation layer, enabled from outside as a user would: the layer
+# logs to stdout when the application installs no messenger.
+vksim_e2e_test(e2e.foreign_compute.validation COMMAND $<TARGET_FILE:vksim_e2e_foreign_compute>
+               ENVIRONMENT VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation)
+set_tests_properties(e2e.foreign_compute.validation PROPERTIES
+                     FAIL_REGULAR_EXPRESSION "Validation (Error|Warning|Performance Warning)")

@@ -1,0 +1,267 @@
+// Tests of simt/scalar_semantics.h, the one definition of the results that C++ leaves undefined
+// and that both executors must agree on: integer division and remainder by zero, INT_MIN / -1,
+// shifts by the width or more, float-to-int conversion out of range or NaN, and min/max with
+// NaN operands and signed zeros. Each test names the rule it pins.
+#include "simt/scalar_semantics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace vksim::simt {
+namespace {
+
+template <typename T>
+constexpr T Min() {
+  return std::numeric_limits<T>::min();
+}
+template <typename T>
+constexpr T Max() {
+  return std::numeric_limits<T>::max();
+}
+constexpr float kNanF = std::numeric_limits<float>::quiet_NaN();
+constexpr double kNanD = std::numeric_limits<double>::quiet_NaN();
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+
+// --- integer division and remainder -------------------------------------------------------
+
+TEST(ScalarSemanticsTest, UDivByZeroIsAllOnes) {
+  EXPECT_EQ(UDiv<uint32_t>(7, 0), 0xffffffffu);
+  EXPECT_EQ(UDiv<uint32_t>(0, 0), 0xffffffffu);
+  EXPECT_EQ(UDiv<uint64_t>(7, 0), ~uint64_t{0});
+  EXPECT_EQ(UDiv<uint16_t>(7, 0), uint16_t{0xffff});
+}
+
+TEST(ScalarSemanticsTest, UDivTruncates) {
+  EXPECT_EQ(UDiv<uint32_t>(7, 2), 3u);
+  EXPECT_EQ(UDiv<uint32_t>(0xffffffffu, 1), 0xffffffffu);
+}
+
+TEST(ScalarSemanticsTest, UModByZeroIsDividend) {
+  EXPECT_EQ(UMod<uint32_t>(7, 0), 7u);
+  EXPECT_EQ(UMod<uint64_t>(~uint64_t{0}, 0), ~uint64_t{0});
+  EXPECT_EQ(UMod<uint32_t>(7, 3), 1u);
+}
+
+TEST(ScalarSemanticsTest, SDivByZeroIsAllOnes) {
+  EXPECT_EQ(SDiv<int32_t>(7, 0), -1);
+  EXPECT_EQ(SDiv<int32_t>(-7, 0), -1);
+  EXPECT_EQ(SDiv<int32_t>(0, 0), -1);
+  EXPECT_EQ(SDiv<int64_t>(Min<int64_t>(), 0), int64_t{-1});
+}
+
+TEST(ScalarSemanticsTest, SDivIntMinByMinusOneWrapsToIntMin) {
+  EXPECT_EQ(SDiv<int32_t>(Min<int32_t>(), -1), Min<int32_t>());
+  EXPECT_EQ(SDiv<int64_t>(Min<int64_t>(), -1), Min<int64_t>());
+  EXPECT_EQ(SDiv<int16_t>(Min<int16_t>(), -1), Min<int16_t>());
+}
+
+TEST(ScalarSemanticsTest, SDivByMinusOneNegates) {
+  EXPECT_EQ(SDiv<int32_t>(5, -1), -5);
+  EXPECT_EQ(SDiv<int32_t>(Max<int32_t>(), -1), -Max<int32_t>());
+}
+
+TEST(ScalarSemanticsTest, SDivRoundsTowardZero) {
+  EXPECT_EQ(SDiv<int32_t>(-7, 2), -3);
+  EXPECT_EQ(SDiv<int32_t>(7, -2), -3);
+  EXPECT_EQ(SDiv<int32_t>(-7, -2), 3);
+}
+
+TEST(ScalarSemanticsTest, SRemByZeroIsDividend) {
+  EXPECT_EQ(SRem<int32_t>(-7, 0), -7);
+  EXPECT_EQ(SRem<int32_t>(Min<int32_t>(), 0), Min<int32_t>());
+}
+
+TEST(ScalarSemanticsTest, SRemIntMinByMinusOneIsZero) {
+  EXPECT_EQ(SRem<int32_t>(Min<int32_t>(), -1), 0);
+  EXPECT_EQ(SRem<int64_t>(Min<int64_t>(), -1), int64_t{0});
+}
+
+TEST(ScalarSemanticsTest, SRemSignFollowsDividend) {
+  EXPECT_EQ(SRem<int32_t>(-7, 3), -1);
+  EXPECT_EQ(SRem<int32_t>(7, -3), 1);
+  EXPECT_EQ(SRem<int32_t>(-7, -3), -1);
+  EXPECT_EQ(SRem<int32_t>(6, -3), 0);
+}
+
+TEST(ScalarSemanticsTest, SModSignFollowsDivisor) {
+  EXPECT_EQ(SMod<int32_t>(-7, 3), 2);
+  EXPECT_EQ(SMod<int32_t>(7, -3), -2);
+  EXPECT_EQ(SMod<int32_t>(-7, -3), -1);
+  EXPECT_EQ(SMod<int32_t>(7, 3), 1);
+  EXPECT_EQ(SMod<int32_t>(-6, 3), 0);  // an exact multiple stays 0, not the divisor
+}
+
+TEST(ScalarSemanticsTest, SModByZeroIsDividend) { EXPECT_EQ(SMod<int32_t>(-7, 0), -7); }
+
+TEST(ScalarSemanticsTest, SModIntMinByMinusOneIsZero) {
+  EXPECT_EQ(SMod<int32_t>(Min<int32_t>(), -1), 0);
+}
+
+// --- shifts ----------------------------------------------------------------------------------
+
+TEST(ScalarSemanticsTest, ShiftLeftByWidthOrMoreIsZero) {
+  EXPECT_EQ((ShiftLeft<uint32_t, uint32_t>(1, 32)), 0u);
+  EXPECT_EQ((ShiftLeft<uint32_t, uint32_t>(0xffffffffu, 33)), 0u);
+  EXPECT_EQ((ShiftLeft<uint32_t, uint32_t>(1, 0xffffffffu)), 0u);
+  EXPECT_EQ((ShiftLeft<uint64_t, uint32_t>(1, 64)), uint64_t{0});
+  EXPECT_EQ((ShiftLeft<int32_t, uint32_t>(-1, 32)), 0);
+}
+
+TEST(ScalarSemanticsTest, ShiftLeftBelowWidthShifts) {
+  EXPECT_EQ((ShiftLeft<uint32_t, uint32_t>(1, 31)), 0x80000000u);
+  EXPECT_EQ((ShiftLeft<uint64_t, uint32_t>(1, 63)), uint64_t{1} << 63);
+  // Shifting into the sign bit of a signed type is defined here (two's complement).
+  EXPECT_EQ((ShiftLeft<int32_t, uint32_t>(1, 31)), Min<int32_t>());
+  EXPECT_EQ((ShiftLeft<int32_t, uint32_t>(-1, 4)), -16);
+}
+
+TEST(ScalarSemanticsTest, ShiftByNegativeSignedAmountIsPastTheWidth) {
+  // A signed shift amount is read as unsigned, so -1 is a huge shift.
+  EXPECT_EQ((ShiftLeft<uint32_t, int32_t>(1, -1)), 0u);
+  EXPECT_EQ((ShiftRightLogical<uint32_t, int32_t>(0x80000000u, -1)), 0u);
+  EXPECT_EQ((ShiftRightArithmetic<int32_t, int32_t>(-5, -1)), -1);
+}
+
+TEST(ScalarSemanticsTest, ShiftRightLogicalByWidthOrMoreIsZero) {
+  EXPECT_EQ((ShiftRightLogical<uint32_t, uint32_t>(0x80000000u, 32)), 0u);
+  EXPECT_EQ((ShiftRightLogical<uint64_t, uint32_t>(~uint64_t{0}, 64)), uint64_t{0});
+  EXPECT_EQ((ShiftRightLogical<int32_t, uint32_t>(-1, 40)), 0);
+}
+
+TEST(ScalarSemanticsTest, ShiftRightLogicalOfSignedValueFillsZeros) {
+  EXPECT_EQ((ShiftRightLogical<int32_t, uint32_t>(-1, 1)), Max<int32_t>());
+  EXPECT_EQ((ShiftRightLogical<int32_t, uint32_t>(Min<int32_t>(), 31)), 1);
+}
+
+TEST(ScalarSemanticsTest, ShiftRightArithmeticByWidthOrMoreIsSignFill) {
+  EXPECT_EQ((ShiftRightArithmetic<int32_t, uint32_t>(-8, 32)), -1);
+  EXPECT_EQ((ShiftRightArithmetic<int32_t, uint32_t>(-8, 40)), -1);
+  EXPECT_EQ((ShiftRightArithmetic<int32_t, uint32_t>(8, 32)), 0);
+  EXPECT_EQ((ShiftRightArithmetic<int64_t, uint32_t>(Min<int64_t>(), 64)), int64_t{-1});
+}
+
+TEST(ScalarSemanticsTest, ShiftRightArithmeticOfUnsignedValueFillsTheTopBit) {
+  EXPECT_EQ((ShiftRightArithmetic<uint32_t, uint32_t>(0x80000000u, 4)), 0xf8000000u);
+  EXPECT_EQ((ShiftRightArithmetic<uint32_t, uint32_t>(0x80000000u, 32)), 0xffffffffu);
+  EXPECT_EQ((ShiftRightArithmetic<uint32_t, uint32_t>(0x40000000u, 32)), 0u);
+}
+
+TEST(ScalarSemanticsTest, ShiftRightArithmeticBelowWidthRoundsTowardMinusInfinity) {
+  EXPECT_EQ((ShiftRightArithmetic<int32_t, uint32_t>(-8, 1)), -4);
+  EXPECT_EQ((ShiftRightArithmetic<int32_t, uint32_t>(-7, 1)), -4);
+  EXPECT_EQ((ShiftRightArithmetic<int32_t, uint32_t>(-1, 31)), -1);
+}
+
+// --- float to integer ------------------------------------------------------------------------
+
+TEST(ScalarSemanticsTest, FloatToIntOfNanIsZero) {
+  EXPECT_EQ(FloatToInt<int32_t>(kNanF), 0);
+  EXPECT_EQ(FloatToInt<uint32_t>(kNanF), 0u);
+  EXPECT_EQ(FloatToInt<int64_t>(kNanD), int64_t{0});
+  EXPECT_EQ(FloatToInt<uint64_t>(kNanD), uint64_t{0});
+}
+
+TEST(ScalarSemanticsTest, FloatToIntRoundsTowardZero) {
+  EXPECT_EQ(FloatToInt<int32_t>(2.9f), 2);
+  EXPECT_EQ(FloatToInt<int32_t>(-2.9f), -2);
+  EXPECT_EQ(FloatToInt<uint32_t>(2.9f), 2u);
+  EXPECT_EQ(FloatToInt<int32_t>(-0.0f), 0);
+}
+
+TEST(ScalarSemanticsTest, FloatToSignedIntSaturatesAtTheLimits) {
+  EXPECT_EQ(FloatToInt<int32_t>(3e9f), Max<int32_t>());
+  EXPECT_EQ(FloatToInt<int32_t>(-3e9f), Min<int32_t>());
+  EXPECT_EQ(FloatToInt<int32_t>(kInfF), Max<int32_t>());
+  EXPECT_EQ(FloatToInt<int32_t>(-kInfF), Min<int32_t>());
+  EXPECT_EQ(FloatToInt<int32_t>(2147483648.0f), Max<int32_t>());   // 2^31: first out of range
+  EXPECT_EQ(FloatToInt<int32_t>(-2147483648.0f), Min<int32_t>());  // -2^31: exactly in range
+  EXPECT_EQ(FloatToInt<int64_t>(1e19), Max<int64_t>());
+  EXPECT_EQ(FloatToInt<int64_t>(-1e19), Min<int64_t>());
+  EXPECT_EQ(FloatToInt<int64_t>(9223372036854775808.0), Max<int64_t>());  // 2^63
+}
+
+TEST(ScalarSemanticsTest, FloatToSignedIntKeepsTheLargestRepresentableValues) {
+  EXPECT_EQ(FloatToInt<int32_t>(2147483520.0f), 2147483520);     // largest float below 2^31
+  EXPECT_EQ(FloatToInt<int32_t>(2147483647.0), Max<int32_t>());  // exact in double
+  EXPECT_EQ(FloatToInt<int64_t>(9223372036854774784.0), int64_t{9223372036854774784});
+}
+
+TEST(ScalarSemanticsTest, FloatToUnsignedIntSaturatesAtTheLimits) {
+  EXPECT_EQ(FloatToInt<uint32_t>(-1.5f), 0u);
+  EXPECT_EQ(FloatToInt<uint32_t>(-kInfF), 0u);
+  EXPECT_EQ(FloatToInt<uint32_t>(kInfF), Max<uint32_t>());
+  EXPECT_EQ(FloatToInt<uint32_t>(5e9f), Max<uint32_t>());
+  EXPECT_EQ(FloatToInt<uint32_t>(4294967296.0f), Max<uint32_t>());  // 2^32
+  EXPECT_EQ(FloatToInt<uint32_t>(4294967040.0f), 4294967040u);      // largest float below 2^32
+  EXPECT_EQ(FloatToInt<uint64_t>(2e19), Max<uint64_t>());
+  EXPECT_EQ(FloatToInt<uint64_t>(18446744073709551616.0), Max<uint64_t>());  // 2^64
+  EXPECT_EQ(FloatToInt<uint64_t>(1e19), uint64_t{10000000000000000000u});
+}
+
+TEST(ScalarSemanticsTest, FloatToSmallIntSaturates) {
+  EXPECT_EQ(FloatToInt<int8_t>(200.0f), int8_t{127});
+  EXPECT_EQ(FloatToInt<int8_t>(-200.0f), int8_t{-128});
+  EXPECT_EQ(FloatToInt<uint16_t>(70000.0f), uint16_t{65535});
+}
+
+// --- min, max, clamp -------------------------------------------------------------------------
+
+TEST(ScalarSemanticsTest, FMinWithOneNanReturnsTheOtherOperand) {
+  EXPECT_EQ(FMin(kNanF, 1.0f), 1.0f);
+  EXPECT_EQ(FMin(1.0f, kNanF), 1.0f);
+  EXPECT_EQ(FMin(kNanD, -2.0), -2.0);
+}
+
+TEST(ScalarSemanticsTest, FMaxWithOneNanReturnsTheOtherOperand) {
+  EXPECT_EQ(FMax(kNanF, 1.0f), 1.0f);
+  EXPECT_EQ(FMax(1.0f, kNanF), 1.0f);
+  EXPECT_EQ(FMax(-2.0, kNanD), -2.0);
+}
+
+TEST(ScalarSemanticsTest, FMinAndFMaxOfTwoNansAreNan) {
+  EXPECT_TRUE(std::isnan(FMin(kNanF, kNanF)));
+  EXPECT_TRUE(std::isnan(FMax(kNanF, kNanF)));
+}
+
+TEST(ScalarSemanticsTest, FMinOrdersNegativeZeroBelowPositiveZero) {
+  EXPECT_TRUE(std::signbit(FMin(-0.0f, 0.0f)));
+  EXPECT_TRUE(std::signbit(FMin(0.0f, -0.0f)));
+  EXPECT_TRUE(std::signbit(FMin(-0.0, 0.0)));
+}
+
+TEST(ScalarSemanticsTest, FMaxOrdersPositiveZeroAboveNegativeZero) {
+  EXPECT_FALSE(std::signbit(FMax(-0.0f, 0.0f)));
+  EXPECT_FALSE(std::signbit(FMax(0.0f, -0.0f)));
+  EXPECT_FALSE(std::signbit(FMax(0.0, -0.0)));
+}
+
+TEST(ScalarSemanticsTest, FMinAndFMaxOrderOrdinaryValues) {
+  EXPECT_EQ(FMin(1.0f, 2.0f), 1.0f);
+  EXPECT_EQ(FMin(2.0f, 1.0f), 1.0f);
+  EXPECT_EQ(FMax(1.0f, 2.0f), 2.0f);
+  EXPECT_EQ(FMax(-kInfF, -1e30f), -1e30f);
+  EXPECT_EQ(FMin(-kInfF, -1e30f), -kInfF);
+}
+
+TEST(ScalarSemanticsTest, FClampOfNanIsTheLowerBound) {
+  EXPECT_EQ(FClamp(kNanF, 0.0f, 1.0f), 0.0f);
+}
+
+TEST(ScalarSemanticsTest, FClampLimitsToTheRange) {
+  EXPECT_EQ(FClamp(2.0f, 0.0f, 1.0f), 1.0f);
+  EXPECT_EQ(FClamp(-2.0f, 0.0f, 1.0f), 0.0f);
+  EXPECT_EQ(FClamp(0.5f, 0.0f, 1.0f), 0.5f);
+}
+
+// The header promises constexpr-friendly rules; keep that promise checked at compile time.
+static_assert(SDiv<int32_t>(1, 0) == -1);
+static_assert(SMod<int32_t>(7, -3) == -2);
+static_assert(ShiftRightLogical<uint32_t, uint32_t>(1, 32) == 0);
+static_assert(FloatToInt<int32_t>(-3e9) == std::numeric_limits<int32_t>::min());
+static_assert(FMax(-0.0f, 0.0f) == 0.0f);
+
+}  // namespace
+}  // namespace vksim::simt

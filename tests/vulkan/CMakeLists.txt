@@ -1,0 +1,33 @@
+# Tests of the ICD (vulkan/). Three executables:
+#   vksim_vulkan_unit_test     internals: handles, proc tables, descriptors, caches, queries
+#   vksim_vulkan_loader_test   through the real loader, no shader execution needed
+#   vksim_vulkan_compute_test  through the loader, dispatching shaders (needs spirv_exec)
+# The loader tests also run with VK_LAYER_KHRONOS_validation, which must stay silent.
+include(GoogleTest)
+
+add_executable(vksim_vulkan_unit_test handle_test.cpp descriptor_test.cpp)
+target_link_libraries(vksim_vulkan_unit_test PRIVATE vksim_vulkan GTest::gtest_main)
+vksim_set_default_options(vksim_vulkan_unit_test)
+gtest_discover_tests(vksim_vulkan_unit_test TEST_PREFIX "vulkan_unit.")
+
+vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
+                  SOURCES shaders/add.comp shaders/scale.comp shaders/spin.comp)
+
+foreach(name loader compute)
+  set(target vksim_vulkan_${name}_test)
+  add_executable(${target} ${name}_test.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE PkgConfig::VULKAN_LOADER GTest::gtest_main
+                                          ${CMAKE_DL_LIBS} Threads::Threads)
+  target_compile_definitions(${target} PRIVATE
+    VKSIM_ICD_MANIFEST="${VKSIM_ICD_MANIFEST}"
+    VKSIM_ICD_LIBRARY="$<TARGET_FILE:vksim_icd>"
+    VKSIM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+  add_dependencies(${target} vksim_icd vksim_vulkan_test_shaders)
+  vksim_set_default_options(${target})
+  # The watchdog budget keeps the runaway-shader test short; XDG_RUNTIME_DIR quiets loader WSI.
+  set(env "VKSIM_INSTRUCTION_BUDGET=50000000")
+  gtest_discover_tests(${target} TEST_PREFIX "vulkan_${name}." PROPERTIES ENVIRONMENT "${env}")
+  gtest_discover_tests(${target} TEST_PREFIX "vulkan_${name}_validation."
+                       PROPERTIES ENVIRONMENT "${env};VKSIM_TEST_VALIDATION=1")
+endforeach()

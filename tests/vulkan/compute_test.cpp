@@ -1,0 +1,303 @@
+// End-to-end compute tests through the loader: dispatch with push constants over 1-D and 2-D
+// grids, dispatch base, indirect dispatch, dynamic offsets, push descriptors, specialization
+// constants, pipeline statistics, and device loss from a runaway shader. These need the SPIR-V
+// interpreter (spirv_exec); they fail, not skip, while it is missing.
+#include <cstring>
+#include <numeric>
+
+#include "loader_fixture.h"
+
+namespace vksim::test {
+namespace {
+
+class Compute : public LoaderTest {
+ protected:
+  struct Pipeline {
+    VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+  };
+
+  void TearDown() override {
+    for (auto& p : pipelines_) {
+      vkDestroyPipeline(device_, p.pipeline, nullptr);
+      vkDestroyPipelineLayout(device_, p.layout, nullptr);
+      vkDestroyDescriptorSetLayout(device_, p.set_layout, nullptr);
+    }
+    if (descriptor_pool_ != VK_NULL_HANDLE) vkDestroyDescriptorPool(device_, descriptor_pool_, nullptr);
+    LoaderTest::TearDown();
+  }
+
+  // A compute pipeline over `shader` whose set 0 holds `types` at bindings 0..n-1.
+  Pipeline MakePipeline(const char* shader, std::vector<VkDescriptorType> types,
+                        uint32_t push_bytes = 0, const VkSpecializationInfo* spec = nullptr,
+                        VkDescriptorSetLayoutCreateFlags set_flags = 0,
+                        VkPipelineCreateFlags pipeline_flags = 0) {
+    Pipeline p;
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (uint32_t i = 0; i < types.size(); ++i) {
+      bindings.push_back({i, types[i], 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    }
+    VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    set_info.flags = set_flags;
+    set_info.bindingCount = static_cast<uint32_t>(bindings.size());
+    set_info.pBindings = bindings.data();
+    EXPECT_EQ(vkCreateDescriptorSetLayout(device_, &set_info, nullptr, &p.set_layout), VK_SUCCESS);
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes};
+    VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layout_info.setLayoutCount = 1;
+    layout_info.pSetLayouts = &p.set_layout;
+    layout_info.pushConstantRangeCount = push_bytes > 0 ? 1 : 0;
+    layout_info.pPushConstantRanges = &range;
+    EXPECT_EQ(vkCreatePipelineLayout(device_, &layout_info, nullptr, &p.layout), VK_SUCCESS);
+    std::vector<uint32_t> words = ReadSpirv(std::string(VKSIM_TEST_SHADER_DIR) + "/" + shader);
+    VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    module_info.codeSize = words.size() * 4;
+    module_info.pCode = words.data();
+    VkShaderModule module = VK_NULL_HANDLE;
+    EXPECT_EQ(vkCreateShaderModule(device_, &module_info, nullptr, &module), VK_SUCCESS);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.flags = pipeline_flags;
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = module;
+    info.stage.pName = "main";
+    info.stage.pSpecializationInfo = spec;
+    info.layout = p.layout;
+    EXPECT_EQ(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &p.pipeline),
+              VK_SUCCESS);
+    vkDestroyShaderModule(device_, module, nullptr);
+    pipelines_.push_back(p);
+    return p;
+  }
+
+  VkDescriptorSet MakeSet(const Pipeline& p, std::vector<std::pair<VkDescriptorType, VkDescriptorBufferInfo>> writes) {
+    if (descriptor_pool_ == VK_NULL_HANDLE) {
+      VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16},
+                                       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, 16}};
+      VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+      info.maxSets = 8;
+      info.poolSizeCount = 2;
+      info.pPoolSizes = sizes;
+      EXPECT_EQ(vkCreateDescriptorPool(device_, &info, nullptr, &descriptor_pool_), VK_SUCCESS);
+    }
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = descriptor_pool_;
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &p.set_layout;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    EXPECT_EQ(vkAllocateDescriptorSets(device_, &alloc, &set), VK_SUCCESS);
+    std::vector<VkWriteDescriptorSet> w(writes.size(), {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+    for (uint32_t i = 0; i < writes.size(); ++i) {
+      w[i].dstSet = set;
+      w[i].dstBinding = i;
+      w[i].descriptorCount = 1;
+      w[i].descriptorType = writes[i].first;
+      w[i].pBufferInfo = &writes[i].second;
+    }
+    vkUpdateDescriptorSets(device_, static_cast<uint32_t>(w.size()), w.data(), 0, nullptr);
+    return set;
+  }
+
+  struct Push {
+    uint32_t width, count;
+    int32_t bias;
+  };
+
+  std::vector<Pipeline> pipelines_;
+  VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
+};
+
+TEST_F(Compute, VecAdd16384WithPushConstants) {
+  constexpr uint32_t kCount = 16384;
+  Buffer a = MakeBuffer(kCount * 4), b = MakeBuffer(kCount * 4);
+  for (uint32_t i = 0; i < kCount; ++i) {
+    a.As<int32_t>()[i] = int32_t(i);
+    b.As<int32_t>()[i] = 3 * int32_t(i);
+  }
+  Pipeline p = MakePipeline("add.comp.spv", {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                             VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, sizeof(Push));
+  VkDescriptorSet set = MakeSet(p, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {a.buffer, 0, VK_WHOLE_SIZE}},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {b.buffer, 0, VK_WHOLE_SIZE}}});
+  VkCommandBuffer cb = BeginCommands();
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
+  Push push{kCount, kCount, 5};
+  vkCmdPushConstants(cb, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+  vkCmdDispatch(cb, kCount / 64, 1, 1);
+  vkEndCommandBuffer(cb);
+  SubmitAndWait(cb);
+  for (uint32_t i = 0; i < kCount; ++i) {
+    ASSERT_EQ(a.As<int32_t>()[i], 4 * int32_t(i) + 5) << "at " << i;
+  }
+}
+
+TEST_F(Compute, TwoDimensionalGridAndDispatchBase) {
+  constexpr uint32_t kWidth = 100, kHeight = 7, kCount = kWidth * kHeight;
+  Buffer a = MakeBuffer(kCount * 4), b = MakeBuffer(kCount * 4);
+  for (uint32_t i = 0; i < kCount; ++i) b.As<int32_t>()[i] = 1;
+  Pipeline p = MakePipeline("add.comp.spv", {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                             VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, sizeof(Push),
+                            nullptr, 0, VK_PIPELINE_CREATE_DISPATCH_BASE_BIT);
+  VkDescriptorSet set = MakeSet(p, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {a.buffer, 0, VK_WHOLE_SIZE}},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {b.buffer, 0, VK_WHOLE_SIZE}}});
+  VkCommandBuffer cb = BeginCommands();
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
+  Push push{kWidth, kCount, 0};
+  vkCmdPushConstants(cb, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+  vkCmdDispatch(cb, 2, kHeight, 1);  // every cell once
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+  vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                       0, 1, &barrier, 0, nullptr, 0, nullptr);
+  vkCmdDispatchBase(cb, 0, 3, 0, 2, 1, 1);  // row 3 once more
+  vkEndCommandBuffer(cb);
+  SubmitAndWait(cb);
+  for (uint32_t y = 0; y < kHeight; ++y) {
+    for (uint32_t x = 0; x < kWidth; ++x) {
+      ASSERT_EQ(a.As<int32_t>()[y * kWidth + x], y == 3 ? 2 : 1) << x << "," << y;
+    }
+  }
+}
+
+TEST_F(Compute, IndirectDispatchAndDynamicOffsets) {
+  constexpr uint32_t kHalf = 256;
+  Buffer a = MakeBuffer(2 * kHalf * 4), b = MakeBuffer(2 * kHalf * 4);
+  Buffer indirect = MakeBuffer(64, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+  for (uint32_t i = 0; i < 2 * kHalf; ++i) b.As<int32_t>()[i] = int32_t(i);
+  auto* groups = indirect.As<VkDispatchIndirectCommand>();
+  groups[1] = {kHalf / 64, 1, 1};
+  Pipeline p = MakePipeline("add.comp.spv", {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC,
+                                             VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC}, sizeof(Push));
+  VkDescriptorSet set = MakeSet(p, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, {a.buffer, 0, kHalf * 4}},
+                                    {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC, {b.buffer, 0, kHalf * 4}}});
+  VkCommandBuffer cb = BeginCommands();
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+  const uint32_t offsets[2] = {kHalf * 4, 0};  // a's second half += b's first half
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 2, offsets);
+  Push push{kHalf, kHalf, 0};
+  vkCmdPushConstants(cb, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+  vkCmdDispatchIndirect(cb, indirect.buffer, sizeof(VkDispatchIndirectCommand));
+  vkEndCommandBuffer(cb);
+  SubmitAndWait(cb);
+  for (uint32_t i = 0; i < kHalf; ++i) {
+    ASSERT_EQ(a.As<int32_t>()[i], 0) << i;
+    ASSERT_EQ(a.As<int32_t>()[kHalf + i], int32_t(i)) << i;
+  }
+}
+
+TEST_F(Compute, PushDescriptorsAndPipelineStatistics) {
+  constexpr uint32_t kCount = 1024;
+  Buffer a = MakeBuffer(kCount * 4), b = MakeBuffer(kCount * 4);
+  for (uint32_t i = 0; i < kCount; ++i) b.As<int32_t>()[i] = 2;
+  Pipeline p = MakePipeline("add.comp.spv", {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                             VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, sizeof(Push),
+                            nullptr, VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR);
+  VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  query_info.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
+  query_info.queryCount = 1;
+  query_info.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT;
+  VkQueryPool queries;
+  ASSERT_EQ(vkCreateQueryPool(device_, &query_info, nullptr, &queries), VK_SUCCESS);
+  auto push_descriptor = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+      vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+  ASSERT_NE(push_descriptor, nullptr);
+  VkDescriptorBufferInfo infos[2] = {{a.buffer, 0, VK_WHOLE_SIZE}, {b.buffer, 0, VK_WHOLE_SIZE}};
+  VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                    {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+  for (uint32_t i = 0; i < 2; ++i) {
+    writes[i].dstBinding = i;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  VkCommandBuffer cb = BeginCommands();
+  vkCmdResetQueryPool(cb, queries, 0, 1);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+  push_descriptor(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 2, writes);
+  Push push{kCount, kCount, 0};
+  vkCmdPushConstants(cb, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+  vkCmdBeginQuery(cb, queries, 0, 0);
+  vkCmdDispatch(cb, kCount / 64, 1, 1);
+  vkCmdEndQuery(cb, queries, 0);
+  vkEndCommandBuffer(cb);
+  SubmitAndWait(cb);
+  EXPECT_EQ(a.As<int32_t>()[kCount - 1], 2);
+  uint64_t invocations = 0;
+  ASSERT_EQ(vkGetQueryPoolResults(device_, queries, 0, 1, 8, &invocations, 8,
+                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+            VK_SUCCESS);
+  EXPECT_EQ(invocations, kCount);
+  vkDestroyQueryPool(device_, queries, nullptr);
+}
+
+TEST_F(Compute, SpecializationConstantsSetFactorAndWorkgroupSize) {
+  constexpr uint32_t kCount = 96;
+  Buffer d = MakeBuffer(kCount * 4);
+  for (uint32_t i = 0; i < kCount; ++i) d.As<int32_t>()[i] = int32_t(i);
+  const int32_t values[2] = {3, 32};
+  VkSpecializationMapEntry entries[2] = {{0, 0, 4}, {1, 4, 4}};
+  VkSpecializationInfo spec{2, entries, sizeof(values), values};
+  Pipeline p = MakePipeline("scale.comp.spv", {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, 0, &spec);
+  VkDescriptorSet set = MakeSet(p, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {d.buffer, 0, VK_WHOLE_SIZE}}});
+  VkCommandBuffer cb = BeginCommands();
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
+  vkCmdDispatch(cb, kCount / 32, 1, 1);
+  vkEndCommandBuffer(cb);
+  SubmitAndWait(cb);
+  for (uint32_t i = 0; i < kCount; ++i) ASSERT_EQ(d.As<int32_t>()[i], 3 * int32_t(i)) << i;
+}
+
+TEST_F(Compute, RunawayShaderLosesTheDeviceAndANewDeviceWorks) {
+  Buffer d = MakeBuffer(64);
+  Pipeline p = MakePipeline("spin.comp.spv", {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  VkDescriptorSet set = MakeSet(p, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {d.buffer, 0, VK_WHOLE_SIZE}}});
+  VkCommandBuffer cb = BeginCommands();
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
+  vkCmdDispatch(cb, 1, 1, 1);
+  vkEndCommandBuffer(cb);
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence;
+  ASSERT_EQ(vkCreateFence(device_, &fence_info, nullptr, &fence), VK_SUCCESS);
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cb;
+  testing::internal::CaptureStderr();
+  ASSERT_EQ(vkQueueSubmit(queue_, 1, &submit, fence), VK_SUCCESS);
+  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 60'000'000'000ull), VK_ERROR_DEVICE_LOST);
+  EXPECT_EQ(vkQueueWaitIdle(queue_), VK_ERROR_DEVICE_LOST);
+  std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("vksim: device lost: "), std::string::npos) << err;
+  EXPECT_EQ(vkQueueSubmit(queue_, 1, &submit, VK_NULL_HANDLE), VK_ERROR_DEVICE_LOST);
+  vkDestroyFence(device_, fence, nullptr);
+  // Throw the device away (TearDown-style) and make a new one: it works.
+  for (auto& pipeline : pipelines_) {
+    vkDestroyPipeline(device_, pipeline.pipeline, nullptr);
+    vkDestroyPipelineLayout(device_, pipeline.layout, nullptr);
+    vkDestroyDescriptorSetLayout(device_, pipeline.set_layout, nullptr);
+  }
+  pipelines_.clear();
+  vkDestroyDescriptorPool(device_, descriptor_pool_, nullptr);
+  descriptor_pool_ = VK_NULL_HANDLE;
+  for (auto& b : buffers_) {
+    vkDestroyBuffer(device_, b.buffer, nullptr);
+    vkFreeMemory(device_, b.memory, nullptr);
+  }
+  buffers_.clear();
+  vkDestroyCommandPool(device_, pool_, nullptr);
+  vkDestroyDevice(device_, nullptr);
+  CreateDevice();
+  Buffer a = MakeBuffer(64);
+  VkCommandBuffer fill = BeginCommands();
+  vkCmdFillBuffer(fill, a.buffer, 0, VK_WHOLE_SIZE, 1);
+  vkEndCommandBuffer(fill);
+  SubmitAndWait(fill);
+  EXPECT_EQ(a.As<uint32_t>()[0], 1u);
+}
+
+}  // namespace
+}  // namespace vksim::test

@@ -1,0 +1,127 @@
+// Unit tests of the ICD's plumbing: the loader's magic word at the start of dispatchable
+// handles, handle <-> object casts, the proc-address tables, allocation callbacks.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "vulkan/command_buffer.h"
+#include "vulkan/entry_points.h"
+#include "vulkan/instance.h"
+#include "vulkan/object.h"
+#include "vulkan/sync.h"
+
+namespace vksim::icd {
+namespace {
+
+TEST(Handle, DispatchableHandleStartsWithLoaderMagic) {
+  Instance instance(VK_API_VERSION_1_3);
+  VkInstance handle = ToHandle(&instance);
+  uintptr_t first_word;
+  std::memcpy(&first_word, reinterpret_cast<const void*>(handle), sizeof(first_word));
+  EXPECT_EQ(first_word, uintptr_t{ICD_LOADER_MAGIC});
+  EXPECT_TRUE(valid_loader_magic_value(reinterpret_cast<void*>(handle)));
+  VkPhysicalDevice physical = ToHandle(&instance.physical_device());
+  EXPECT_TRUE(valid_loader_magic_value(reinterpret_cast<void*>(physical)));
+}
+
+TEST(Handle, DispatchableRoundTripSurvivesLoaderOverwritingTheFirstWord) {
+  Instance instance(VK_API_VERSION_1_3);
+  VkPhysicalDevice handle = ToHandle(&instance.physical_device());
+  // The loader stores its dispatch table pointer in the first word; the cast must not care.
+  static int loader_table;
+  reinterpret_cast<VK_LOADER_DATA*>(handle)->loaderData = &loader_table;
+  EXPECT_EQ(FromHandle<PhysicalDevice>(handle), &instance.physical_device());
+  EXPECT_EQ(FromHandle<PhysicalDevice>(handle)->instance(), &instance);
+}
+
+TEST(Handle, NonDispatchableRoundTripAndNull) {
+  Fence fence(true);
+  VkFence handle = ToHandle(&fence);
+  EXPECT_EQ(FromHandle<Fence>(handle), &fence);
+  EXPECT_EQ(FromHandle<Fence>(VK_NULL_HANDLE), nullptr);
+  EXPECT_EQ(FromHandle<Instance>(VK_NULL_HANDLE), nullptr);
+}
+
+TEST(EntryPoints, GlobalLevelOffersOnlyGlobalCommands) {
+  EXPECT_NE(LookUpCommand("vkCreateInstance", CommandLevel::kGlobal), nullptr);
+  EXPECT_NE(LookUpCommand("vkEnumerateInstanceVersion", CommandLevel::kGlobal), nullptr);
+  EXPECT_NE(LookUpCommand("vkGetInstanceProcAddr", CommandLevel::kGlobal), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCreateDevice", CommandLevel::kGlobal), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCmdDispatch", CommandLevel::kGlobal), nullptr);
+}
+
+TEST(EntryPoints, DeviceLevelExcludesInstanceCommands) {
+  EXPECT_NE(LookUpCommand("vkCmdDispatch", CommandLevel::kDevice), nullptr);
+  EXPECT_NE(LookUpCommand("vkQueueSubmit2KHR", CommandLevel::kDevice), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCreateDevice", CommandLevel::kDevice), nullptr);
+  EXPECT_EQ(LookUpCommand("vkGetPhysicalDeviceProperties", CommandLevel::kDevice), nullptr);
+}
+
+TEST(EntryPoints, PhysicalDeviceLevelForTheLoaderLookup) {
+  EXPECT_NE(LookUpCommand("vkGetPhysicalDeviceFeatures2KHR", CommandLevel::kPhysicalDevice), nullptr);
+  EXPECT_EQ(LookUpCommand("vkDestroyInstance", CommandLevel::kPhysicalDevice), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCmdDispatch", CommandLevel::kPhysicalDevice), nullptr);
+}
+
+TEST(EntryPoints, AliasesResolveToTheSameFunction) {
+  EXPECT_EQ(LookUpCommand("vkCmdPipelineBarrier2KHR", CommandLevel::kInstance),
+            LookUpCommand("vkCmdPipelineBarrier2", CommandLevel::kInstance));
+  EXPECT_EQ(LookUpCommand("vkGetPhysicalDeviceProperties2KHR", CommandLevel::kInstance),
+            LookUpCommand("vkGetPhysicalDeviceProperties2", CommandLevel::kInstance));
+}
+
+TEST(EntryPoints, UnimplementedCommandsAreNull) {
+  // Graphics does not exist yet: these must not resolve to anything.
+  EXPECT_EQ(LookUpCommand("vkCreateGraphicsPipelines", CommandLevel::kInstance), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCmdDraw", CommandLevel::kInstance), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCreateSwapchainKHR", CommandLevel::kInstance), nullptr);
+  EXPECT_EQ(LookUpCommand("vkNotAThing", CommandLevel::kInstance), nullptr);
+  EXPECT_EQ(LookUpCommand(nullptr, CommandLevel::kInstance), nullptr);
+}
+
+struct CountingAllocator {
+  int allocations = 0;
+  int frees = 0;
+  static void* VKAPI_PTR Allocate(void* user, size_t size, size_t alignment,
+                                  VkSystemAllocationScope) {
+    ++static_cast<CountingAllocator*>(user)->allocations;
+    return ::operator new(size, std::align_val_t{alignment});
+  }
+  static void VKAPI_PTR Free(void* user, void* memory) {
+    if (memory == nullptr) return;
+    ++static_cast<CountingAllocator*>(user)->frees;
+    ::operator delete(memory, std::align_val_t{alignof(std::max_align_t)});
+  }
+  VkAllocationCallbacks Callbacks() {
+    VkAllocationCallbacks callbacks{};
+    callbacks.pUserData = this;
+    callbacks.pfnAllocation = &Allocate;
+    callbacks.pfnFree = &Free;
+    return callbacks;
+  }
+};
+
+TEST(Allocation, ApplicationCallbacksAreUsedForApiObjects) {
+  CountingAllocator counter;
+  VkAllocationCallbacks callbacks = counter.Callbacks();
+  VkFenceCreateInfo info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence = VK_NULL_HANDLE;
+  ASSERT_EQ(vkCreateFence(VK_NULL_HANDLE, &info, &callbacks, &fence), VK_SUCCESS);
+  EXPECT_EQ(counter.allocations, 1);
+  vkDestroyFence(VK_NULL_HANDLE, fence, &callbacks);
+  EXPECT_EQ(counter.frees, 1);
+}
+
+TEST(Allocation, FailingCallbacksGiveOutOfHostMemory) {
+  VkAllocationCallbacks callbacks{};
+  callbacks.pfnAllocation = [](void*, size_t, size_t, VkSystemAllocationScope) -> void* {
+    return nullptr;
+  };
+  callbacks.pfnFree = [](void*, void*) {};
+  VkFenceCreateInfo info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence = VK_NULL_HANDLE;
+  EXPECT_EQ(vkCreateFence(VK_NULL_HANDLE, &info, &callbacks, &fence), VK_ERROR_OUT_OF_HOST_MEMORY);
+}
+
+}  // namespace
+}  // namespace vksim::icd
