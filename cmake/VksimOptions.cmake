@@ -1,7 +1,9 @@
 # The one place that sets compile options for every vksim target.
 # Warnings are errors when VKSIM_WERROR is on (CI turns it on).
 option(VKSIM_WERROR "Treat compiler warnings as errors" OFF)
-option(VKSIM_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
+# The interpreter's handlers are loops over the lanes of a warp; with the build machine's vector
+# units (AVX2/AVX-512) they run about 3x faster. Turn off to build binaries for other machines.
+option(VKSIM_NATIVE "Tune for the build machine's CPU (-march=native)" ON)
 set(VKSIM_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 
 function(vksim_set_default_options target)

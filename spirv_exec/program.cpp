@@ -30,6 +30,33 @@ bool IsSupportedComputeBuiltin(uint32_t builtin) {
   }
 }
 
+// The optimizer's folding rules fuse a multiply feeding an add into Fma, which SPIR-V allows
+// unless the multiply is NoContraction. vksim's precise mode keeps every operation rounded as
+// the module wrote it, so each float multiply, add and subtract is marked NoContraction before
+// the optimizer runs. (The annotation section sits just before the first type declaration.)
+void PreventContraction(std::vector<uint32_t>& words) {
+  std::vector<uint32_t> results;
+  size_t insert_at = 0;
+  for (size_t pos = 5; pos < words.size();) {
+    const uint32_t count = words[pos] >> 16;
+    const auto op = static_cast<spv::Op>(words[pos] & 0xffffu);
+    if (count == 0 || pos + count > words.size()) return;  // malformed: leave it to the parser
+    if (insert_at == 0 && op >= spv::Op::OpTypeVoid && op <= spv::Op::OpTypeForwardPointer) insert_at = pos;
+    if ((op == spv::Op::OpFMul || op == spv::Op::OpFAdd || op == spv::Op::OpFSub ||
+         op == spv::Op::OpVectorTimesScalar) && count > 2) {
+      results.push_back(words[pos + 2]);
+    }
+    pos += count;
+  }
+  if (insert_at == 0 || results.empty()) return;
+  std::vector<uint32_t> decorations;
+  for (uint32_t id : results) {
+    decorations.insert(decorations.end(), {(3u << 16) | static_cast<uint32_t>(spv::Op::OpDecorate), id,
+                                           static_cast<uint32_t>(spv::Decoration::NoContraction)});
+  }
+  words.insert(words.begin() + static_cast<std::ptrdiff_t>(insert_at), decorations.begin(), decorations.end());
+}
+
 // Specialization constants are applied at the SPIR-V level, so the decoder only ever sees
 // plain constants; then (optionally) the performance passes turn function variables into SSA
 // values, inline calls and fold constants.
@@ -61,6 +88,7 @@ std::string Specialize(std::vector<uint32_t>& words, std::span<const Specializat
   }
   words = std::move(out);
   if (optimize) {
+    PreventContraction(words);
     spvtools::Optimizer perf(SPV_ENV_VULKAN_1_3);
     perf.SetMessageConsumer(consumer);
     perf.RegisterPerformancePasses();

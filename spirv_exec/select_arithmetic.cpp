@@ -206,6 +206,20 @@ bool BitcastOp(const Instr& in, Warp& w) {
   return true;
 }
 
+// OpAny / OpAll: r (bool) <- reduction of a bool vector of n components.
+template <bool kAll>
+bool BoolReduce(const Instr& in, Warp& w) {
+  uint8_t* r = w.Reg<uint8_t>(in.r);
+  const uint8_t* a = w.Reg<uint8_t>(in.a);
+  const uint32_t width = w.width;
+  simt::ForEachLane(w.active, [&](uint32_t l) {
+    uint8_t v = kAll ? 1 : 0;
+    for (uint32_t c = 0; c < in.n; ++c) v = kAll ? (v & a[c * width + l]) : (v | a[c * width + l]);
+    r[l] = v;
+  });
+  return true;
+}
+
 // ---- OpSelect ----
 // Per-component condition (vector bool) over elements of sizeof(T).
 template <typename T>
@@ -518,6 +532,10 @@ bool SelectArithmetic(ProgramBuilder& b, const Inst& inst, bool& handled) {
       return emit(PickConvert(from.cls, from_signed, from.width, to.cls, to_signed, to.width),
                   types.Components(result_type)) != nullptr;
     }
+    case spv::Op::OpAny:
+      return emit(BoolReduce<false>, types.Components(b.ValueType(inst.word(3)))) != nullptr;
+    case spv::Op::OpAll:
+      return emit(BoolReduce<true>, types.Components(b.ValueType(inst.word(3)))) != nullptr;
     case spv::Op::OpQuantizeToF16:
       return emit(QuantizeToF16, types.Components(result_type)) != nullptr;
     case spv::Op::OpBitcast: {

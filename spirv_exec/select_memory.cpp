@@ -81,6 +81,41 @@ bool AccessChainOneIndexHandler(const Instr& in, Warp& w) {
   return true;
 }
 
+// Chains of two or three 32-bit indices with small strides (2-D shared arrays, arrays of
+// structs of arrays): aux: AccessChain. Sums cannot overflow: each product is below 2^48.
+template <uint32_t kSteps>
+bool AccessChainFewIndicesHandler(const Instr& in, Warp& w) {
+  const AccessChain& ac = w.program->access_chains[in.aux];
+  const uint64_t* base = w.Reg<uint64_t>(in.a);
+  uint64_t* r = w.Reg<uint64_t>(in.r);
+  const uint32_t* index[kSteps];
+  uint64_t stride[kSteps];
+  bool is_signed[kSteps];
+  for (uint32_t s = 0; s < kSteps; ++s) {
+    index[s] = w.Reg<uint32_t>(ac.steps[s].index_reg);
+    stride[s] = ac.steps[s].stride;
+    is_signed[s] = ac.steps[s].index_signed;
+  }
+  const uint64_t add = ac.constant_offset;
+  auto one = [&](uint32_t l) {
+    const uint64_t p = base[l];
+    const uint64_t offset = p & kOffsetMask;
+    uint64_t o = offset + add;
+    for (uint32_t s = 0; s < kSteps; ++s) {
+      const uint64_t i = is_signed[s] ? static_cast<uint64_t>(static_cast<int64_t>(static_cast<int32_t>(index[s][l]))) : index[s][l];
+      o += i * stride[s];
+    }
+    if (offset == kOutOfRangeOffset || o > kOffsetMask) o = kOutOfRangeOffset;
+    r[l] = (p & ~kOffsetMask) | o;
+  };
+  if (w.AllActive()) {
+    for (uint32_t l = 0; l < w.width; ++l) one(l);
+  } else {
+    simt::ForEachLane(w.active, one);
+  }
+  return true;
+}
+
 // Constant-only chains: a fixed offset added to every lane's pointer.
 bool AccessChainConstantHandler(const Instr& in, Warp& w) {
   const uint64_t* base = w.Reg<uint64_t>(in.a);
@@ -456,8 +491,13 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
     in.n = static_cast<uint32_t>(ac.constant_offset);
     return true;
   }
+  bool small = !ac.selects_root && ac.constant_offset < (uint64_t{1} << 32) && (ac.steps.size() == 2 || ac.steps.size() == 3);
+  for (const AccessStep& step : ac.steps) small = small && step.index_bytes == 4 && step.stride < (1u << 16);
+  const size_t steps = ac.steps.size();
   b.program().access_chains.push_back(std::move(ac));
-  Instr& in = b.Emit(AccessChainHandler, inst);
+  Handler handler = AccessChainHandler;
+  if (small) handler = steps == 2 ? AccessChainFewIndicesHandler<2> : AccessChainFewIndicesHandler<3>;
+  Instr& in = b.Emit(handler, inst);
   in.r = result_reg;
   in.a = base_reg;
   in.aux = static_cast<uint32_t>(b.program().access_chains.size() - 1);
