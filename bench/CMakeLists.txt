@@ -41,6 +41,9 @@ target_compile_definitions(vksim-bench PRIVATE
   VKSIM_BENCH_SHADER_DIR="${VKSIM_BENCH_SHADER_DIR}"
   VKSIM_BENCH_VKSIM_MANIFEST="${VKSIM_ICD_MANIFEST}")
 vksim_set_default_options(vksim-bench)
+# The CPU references round every multiply and add separately, as the `precise` shaders do; GCC
+# would otherwise fuse them into FMAs in C++ wherever the target has FMA (-march=native).
+target_compile_options(vksim-bench PRIVATE -ffp-contract=off)
 add_dependencies(vksim-bench vksim_bench_shaders)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/micro/CMakeLists.txt)

@@ -13,6 +13,11 @@ function(vksim_set_default_options target)
                                              VISIBILITY_INLINES_HIDDEN ON)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
                                            -Wimplicit-fallthrough -Wno-missing-field-initializers)
+  # GCC 12 at -O3 reports false -Wrestrict/-Wstringop-overflow inside libstdc++'s std::string
+  # (GCC bugs 105329, 105651); they are not about our code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-restrict -Wno-stringop-overflow)
+  endif()
   if(VKSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

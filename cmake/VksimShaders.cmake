@@ -1,8 +1,14 @@
 # Compiles GLSL sources to SPIR-V with glslang at build time and checks each module with spirv-val.
-#   vksim_add_shaders(<target> OUTPUT_DIR <dir> SOURCES <file.comp>...)
+#   vksim_add_shaders(<target> OUTPUT_DIR <dir> [TARGET_ENV <env>] SOURCES <file.comp>...)
 # Each <name>.<stage> becomes <dir>/<name>.<stage>.spv; <target> depends on all of them.
+# TARGET_ENV (default vulkan1.3, i.e. SPIR-V 1.6) is glslang's and spirv-val's --target-env.
+# Programs that ask for an older Vulkan version need an older one: SPIR-V 1.6 from glslang uses
+# LocalSizeId, which the validation layer rejects unless maintenance4 is enabled.
 function(vksim_add_shaders target)
-  cmake_parse_arguments(ARG "" "OUTPUT_DIR" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "OUTPUT_DIR;TARGET_ENV" "SOURCES" ${ARGN})
+  if(NOT ARG_TARGET_ENV)
+    set(ARG_TARGET_ENV vulkan1.3)
+  endif()
   set(outputs)
   foreach(src IN LISTS ARG_SOURCES)
     get_filename_component(abs ${src} ABSOLUTE)
@@ -11,8 +17,8 @@ function(vksim_add_shaders target)
     add_custom_command(
       OUTPUT ${out}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_OUTPUT_DIR}
-      COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.3 -g -o ${out} ${abs}
-      COMMAND ${SPIRV_VAL} --target-env vulkan1.3 ${out}
+      COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env ${ARG_TARGET_ENV} -g -o ${out} ${abs}
+      COMMAND ${SPIRV_VAL} --target-env ${ARG_TARGET_ENV} ${out}
       DEPENDS ${abs}
       COMMENT "glslang ${name}"
       VERBATIM)

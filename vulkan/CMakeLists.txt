@@ -1,1 +1,65 @@
-# vulkan (being built)
+# vulkan: the ICD. API objects, command recording and replay, queues.
+#
+# vksim_vulkan is an object library holding the whole driver, so unit tests can link the
+# internals; vksim_icd is the shared library the Vulkan loader opens. Only the three vk_icd*
+# symbols are exported (hidden visibility plus the version script vksim_icd.map).
+add_library(vksim_vulkan OBJECT
+  buffer.cpp
+  command_buffer.cpp
+  commands.cpp
+  descriptor.cpp
+  device.cpp
+  entry_points.cpp
+  instance.cpp
+  memory.cpp
+  object.cpp
+  physical_device.cpp
+  pipeline.cpp
+  query.cpp
+  queue.cpp
+  shader_module.cpp
+  sync.cpp)
+target_include_directories(vksim_vulkan PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
+target_compile_definitions(vksim_vulkan PUBLIC VK_NO_PROTOTYPES)
+target_link_libraries(vksim_vulkan PUBLIC vksim_spirv_exec vksim_simt Threads::Threads)
+vksim_set_default_options(vksim_vulkan)
+
+add_library(vksim_icd SHARED)
+target_link_libraries(vksim_icd PRIVATE vksim_vulkan)
+vksim_set_default_options(vksim_icd)
+set(VKSIM_ICD_MAP ${CMAKE_CURRENT_SOURCE_DIR}/vksim_icd.map)
+# -z nodelete: the loader dlcloses the ICD at vkDestroyInstance, but oneTBB's worker threads
+# outlive it and may still be running (or parked in) code of ours; unmapping it would crash them.
+target_link_options(vksim_icd PRIVATE -Wl,--version-script=${VKSIM_ICD_MAP} -Wl,--no-undefined
+                    -Wl,-Bsymbolic -Wl,-z,nodelete)
+set_target_properties(vksim_icd PROPERTIES LINK_DEPENDS ${VKSIM_ICD_MAP}
+                                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Manifests (loader "ICD manifest file format" 1.0.0). library_path is relative to the manifest:
+# the build-tree one sits at the top of the build directory, the installed one in
+# share/vulkan/icd.d, each pointing at the library where that layout puts it.
+set(VKSIM_ICD_API_VERSION "1.3.239")
+function(vksim_write_icd_manifest output library_path)
+  file(WRITE ${output}
+    "{\n"
+    "    \"file_format_version\": \"1.0.0\",\n"
+    "    \"ICD\": {\n"
+    "        \"library_path\": \"${library_path}\",\n"
+    "        \"api_version\": \"${VKSIM_ICD_API_VERSION}\"\n"
+    "    }\n"
+    "}\n")
+endfunction()
+file(RELATIVE_PATH VKSIM_BUILD_LIB_REL ${CMAKE_BINARY_DIR}
+     ${CMAKE_CURRENT_BINARY_DIR}/libvksim_icd.so)
+vksim_write_icd_manifest(${CMAKE_BINARY_DIR}/vksim_icd.json "./${VKSIM_BUILD_LIB_REL}")
+set(VKSIM_ICD_MANIFEST ${CMAKE_BINARY_DIR}/vksim_icd.json CACHE INTERNAL
+    "The build-tree ICD manifest (VK_DRIVER_FILES)")
+
+# For the install layout: a path from <prefix>/share/vulkan/icd.d to <prefix>/<libdir>.
+file(RELATIVE_PATH VKSIM_INSTALL_LIB_REL /prefix/${CMAKE_INSTALL_DATADIR}/vulkan/icd.d
+     /prefix/${CMAKE_INSTALL_LIBDIR}/libvksim_icd.so)
+vksim_write_icd_manifest(${CMAKE_CURRENT_BINARY_DIR}/install/vksim_icd.json
+                         "${VKSIM_INSTALL_LIB_REL}")
+install(TARGETS vksim_icd LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/install/vksim_icd.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/vulkan/icd.d)

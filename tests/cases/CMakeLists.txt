@@ -24,6 +24,14 @@ target_compile_definitions(vksim_case_runner PRIVATE
   VKSIM_CASES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VKSIM_CASES_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/spv_cache")
 
+# Building the runner also builds the driver it loads, when the driver's target is known.
+foreach(icd_target IN ITEMS ${VKSIM_ICD_TARGET} vksim_icd vksim_vulkan)
+  if(TARGET ${icd_target})
+    add_dependencies(vksim_case_runner ${icd_target})
+    break()
+  endif()
+endforeach()
+
 # Families are the subfolders holding .case files (gen/ holds only the generators).
 file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.case)
 set(families)

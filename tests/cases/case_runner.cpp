@@ -667,10 +667,14 @@ std::string SanitizedName(std::string name) {
 }
 
 // Registers one test per (case, shape); a file that does not parse becomes a failing test.
-int RegisterCases(const fs::path& root) {
+// `only_family` (from a `--gtest_filter=<family>.*` filter) skips parsing the other folders,
+// which keeps each per-family ctest entry from expanding every case's generators.
+int RegisterCases(const fs::path& root, const std::string& only_family) {
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".case") files.push_back(entry.path());
+    if (!entry.is_regular_file() || entry.path().extension() != ".case") continue;
+    if (!only_family.empty() && entry.path().parent_path().filename() != only_family) continue;
+    files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   for (const fs::path& file : files) {
@@ -715,7 +719,13 @@ int RegisterCases(const fs::path& root) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   const std::string root = vksim::cases::EnvOr("VKSIM_CASES_DIR", VKSIM_CASES_SOURCE_DIR);
-  if (vksim::cases::RegisterCases(root) == 0) {
+  std::string only_family;
+  const std::string filter = testing::GTEST_FLAG(filter);
+  if (filter.size() > 2 && filter.compare(filter.size() - 2, 2, ".*") == 0 &&
+      filter.find_first_of(":*?-", 0) == filter.size() - 1) {
+    only_family = filter.substr(0, filter.size() - 2);
+  }
+  if (vksim::cases::RegisterCases(root, only_family) == 0) {
     std::fprintf(stderr, "no .case files under %s\n", root.c_str());
     return 1;
   }

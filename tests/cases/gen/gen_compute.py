@@ -408,6 +408,38 @@ def atomics():
            "void main() {\n  uint t = atomicAdd(counter, 1u);\n  atomicAdd(marks[t], 1u);\n}\n", 512, [], [],
            extra=lambda c: (c.buffer(0, ["  uint32 fill(513, 0)"]), c.expect(0, ["  uint32 512", "  uint32 fill(512, 1)"])))
 
+    # Float atomics (GL_EXT_shader_atomic_float / float2): integer-valued addends keep the
+    # sum exact in any order; min/max are order-free anyway.
+    v = [float(x % 201 - 100) for x in random_ints(1024, 8400, 0, 1 << 20)]
+    sums = [sum(v[s::16]) for s in range(16)]
+    simple(fam, "float_add_buffer", "atomicAdd on float storage-buffer words (16 slots, 1024 "
+           "integer-valued addends, so any order is exact).",
+           header(["GL_EXT_shader_atomic_float"]) + SHAPE_DECL +
+           "layout(std430, binding = 0) readonly buffer In { float inv[]; };\n"
+           "layout(std430, binding = 1) buffer R { float slots[16]; };\nvoid main() {\n  uint i = " + LINEAR_INDEX + ";\n"
+           "  atomicAdd(slots[i % 16u], inv[i]);\n}\n", 1024, [(0, "float", v)], [(1, "float", sums)],
+           reqs=["atomic_float_add"])
+    simple(fam, "float_add_shared", "atomicAdd on float shared memory per workgroup, then one "
+           "atomicAdd per slot into the buffer.",
+           header(["GL_EXT_shader_atomic_float"]) + "layout(local_size_x = 128) in;\n"
+           "layout(std430, binding = 0) readonly buffer In { float inv[]; };\n"
+           "layout(std430, binding = 1) buffer R { float slots[16]; };\nshared float s[16];\n"
+           "void main() {\n  uint l = gl_LocalInvocationIndex;\n  if (l < 16u) s[l] = 0.0;\n  barrier();\n"
+           "  atomicAdd(s[l % 16u], inv[gl_WorkGroupID.x * 128u + l]);\n  barrier();\n"
+           "  if (l < 16u) atomicAdd(slots[l], s[l]);\n}\n", 0, [(0, "float", v)], [(1, "float", sums)],
+           shapes=None, reqs=["atomic_float_add", "shared_atomic_float_add"], extra=lambda c: c.line("dispatch 8"))
+    fv = random_floats(1024, 8401, -1000, 1000)
+    simple(fam, "float_min_max_buffer", "atomicMin and atomicMax on float storage-buffer words "
+           "(GL_EXT_shader_atomic_float2).",
+           header(["GL_EXT_shader_atomic_float2"]) + SHAPE_DECL +
+           "layout(std430, binding = 0) readonly buffer In { float inv[]; };\n"
+           "layout(std430, binding = 1) buffer R { float lo[16]; float hi[16]; };\nvoid main() {\n  uint i = " + LINEAR_INDEX + ";\n"
+           "  atomicMin(lo[i % 16u], inv[i]);\n  atomicMax(hi[i % 16u], inv[i]);\n}\n", 1024,
+           [(0, "float", fv)], [], reqs=["atomic_float_minmax"],
+           extra=lambda c: (c.buffer(1, ["  float fill(16, inf)", "  float fill(16, -inf)"]),
+                            c.expect(1, values_lines("float", [min(fv[s::16]) for s in range(16)] +
+                                                     [max(fv[s::16]) for s in range(16)]))))
+
 
 def builtins():
     fam = "builtins"

@@ -545,9 +545,65 @@ def memory():
     c.write(GEN)
 
 
+def buffer_reference():
+    """Physical storage buffers (GL_EXT_buffer_reference): pointers in push constants and in
+    buffers, including a linked list whose next pointers the runner patches with real device
+    addresses (`address <binding> <offset>` chunk lines)."""
+    fam = "memory"
+    c = Case(fam, "buffer_reference_push", "Buffer references passed in push constants: read through "
+             "one pointer, write through another (OpConvertUToPtr-free PhysicalStorageBuffer access).")
+    c.shader(header(["GL_EXT_buffer_reference"]) + "layout(local_size_x = 64) in;\n"
+             "layout(buffer_reference, std430, buffer_reference_align = 4) buffer UintArray { uint v[]; };\n"
+             "layout(push_constant) uniform PC { UintArray src; UintArray dst; uint scale; } pc;\n"
+             "void main() {\n  uint i = gl_GlobalInvocationID.x;\n  pc.dst.v[i] = pc.src.v[i] * pc.scale + i;\n}\n")
+    c.require("buffer_device_address").line("dispatch 2")
+    src = random_ints(128, 9700, 0, 1 << 20)
+    c.push(["  address 0", "  address 1", "  uint32 7"])
+    c.buffer(0, values_lines("uint32", src)).buffer(1, ["  uint32 fill(128, 0)"])
+    c.expect(1, values_lines("uint32", [(v * 7 + i) & U32 for i, v in enumerate(src)]))
+    c.write(GEN)
+
+    nodes = 16
+    perm = list(range(1, nodes)) + [0]
+    order = random_ints(nodes, 9701, 0, 1000)
+    nxt = [0] * nodes
+    # A single cycle through all nodes in a shuffled order.
+    cyc = sorted(range(nodes), key=lambda k: order[k])
+    for k in range(nodes):
+        nxt[cyc[k]] = cyc[(k + 1) % nodes]
+    values = random_ints(nodes, 9702, 0, 1000)
+    c = Case(fam, "buffer_reference_linked_list", "A cyclic linked list of 16 nodes {uint value; "
+             "Node next;} whose next fields hold device addresses; each invocation starts at its "
+             "own head pointer and sums 5 + (i % 7) values along the list.")
+    c.shader(header(["GL_EXT_buffer_reference"]) + "layout(local_size_x = 32) in;\n"
+             "layout(buffer_reference) buffer Node;\n"
+             "layout(buffer_reference, std430, buffer_reference_align = 16) buffer Node { uint value; Node next; };\n"
+             "layout(std430, binding = 1) readonly buffer Heads { Node heads[]; };\n"
+             "layout(std430, binding = 2) writeonly buffer Out { uint o[]; };\n"
+             "void main() {\n  uint i = gl_LocalInvocationIndex;\n  Node n = heads[i % 16u];\n  uint s = 0u;\n"
+             "  for (uint k = 0u; k < 5u + i % 7u; ++k) { s += n.value; n = n.next; }\n  o[i] = s;\n}\n")
+    c.require("buffer_device_address").line("dispatch 1")
+    chunks = []
+    for k in range(nodes):
+        chunks += ["  at %d" % (16 * k), "  uint32 %d" % values[k], "  address 0 %d" % (16 * nxt[k])]
+    c.buffer(0, chunks, size=16 * nodes)
+    c.buffer(1, ["  address 0 %d" % (16 * k) for k in range(nodes)])
+    c.buffer(2, ["  uint32 fill(32, 0)"])
+    exp = []
+    for i in range(32):
+        n, s = i % 16, 0
+        for _ in range(5 + i % 7):
+            s += values[n]
+            n = nxt[n]
+        exp.append(s)
+    c.expect(2, values_lines("uint32", exp))
+    c.write(GEN)
+
+
 if __name__ == "__main__":
     matrix()
     geometric()
     composite()
     select_phi()
     memory()
+    buffer_reference()

@@ -1,0 +1,72 @@
+// vecadd: the seed thesis's compute workload, A[i] = A[i] + B[i] on 16384 ints (shaders/
+// vecadd.comp), checked element by element against the same loop on the CPU. An ordinary Vulkan
+// program: run it with VK_DRIVER_FILES=<manifest> to pick the driver.
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+#include "common/sample_app.h"
+
+namespace {
+
+constexpr uint32_t kElements = 16384;
+constexpr uint32_t kWorkgroupSize = 64;  // local_size_x in vecadd.comp
+
+samples::Outcome RunVecadd(samples::Context& context, const samples::Options& options) {
+  const std::vector<uint32_t> spirv = samples::ReadSpirv(options.shader_dir + "/vecadd.comp.spv");
+  const std::vector<VkDescriptorType> bindings(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  const samples::ComputePipeline pipeline = context.CreateComputePipeline(spirv, bindings, 0);
+
+  const VkDeviceSize bytes = kElements * sizeof(int32_t);
+  const samples::HostBuffer a = context.CreateHostBuffer(bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  const samples::HostBuffer b = context.CreateHostBuffer(bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  context.BindBuffers(pipeline, bindings, {&a, &b});
+
+  // Inputs with negative values and carries, so a wrong sign or width would show.
+  auto* a_data = static_cast<int32_t*>(a.mapped);
+  auto* b_data = static_cast<int32_t*>(b.mapped);
+  std::vector<int32_t> expected(kElements);
+  for (uint32_t i = 0; i < kElements; ++i) {
+    a_data[i] = static_cast<int32_t>(i * 7u) - 50000;
+    b_data[i] = static_cast<int32_t>(i * i % 65521u);
+    expected[i] = a_data[i] + b_data[i];
+  }
+  context.FlushToDevice(a);
+  context.FlushToDevice(b);
+
+  samples::Outcome outcome;
+  outcome.setup_ms = context.SinceStartMs();
+  outcome.dispatch_ms = context.SubmitAndWait([&](VkCommandBuffer commands) {
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline);
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout, 0, 1,
+                            &pipeline.set, 0, nullptr);
+    vkCmdDispatch(commands, kElements / kWorkgroupSize, 1, 1);
+    // Make the shader's writes visible to the host's reads after the fence.
+    VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
+                            VK_ACCESS_HOST_READ_BIT};
+    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                         0, 1, &to_host, 0, nullptr, 0, nullptr);
+  });
+  context.InvalidateFromDevice(a);
+
+  uint32_t mismatches = 0;
+  for (uint32_t i = 0; i < kElements; ++i) {
+    if (a_data[i] != expected[i]) {
+      if (mismatches < 5) {
+        std::printf("mismatch at %u: got %d, expected %d\n", i, a_data[i], expected[i]);
+      }
+      ++mismatches;
+    }
+  }
+  std::printf("computed: A[i] = A[i] + B[i] for %u ints\n", kElements);
+  for (const uint32_t i : {0u, 1u, 4097u, kElements - 1}) {
+    std::printf("  A[%u] = %d (expected %d)\n", i, a_data[i], expected[i]);
+  }
+  if (mismatches != 0) std::printf("%u of %u elements wrong\n", mismatches, kElements);
+  outcome.correct = mismatches == 0;
+  return outcome;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return samples::RunSample(argc, argv, "vecadd", RunVecadd); }

@@ -1,0 +1,116 @@
+// Buffers and their memory requirements and binding (Vulkan spec, "Resource Creation"). A
+// buffer's contents live in the memory it is bound to; vksim adds no storage of its own. Images
+// and buffer views (texel buffers) do not exist yet: their creation fails with
+// VK_ERROR_FEATURE_NOT_PRESENT and a message, instead of handing out objects that do nothing.
+#include "vulkan/buffer.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "vulkan/entry_points.h"
+#include "vulkan/memory.h"
+#include "vulkan/physical_device.h"
+
+namespace vksim::icd {
+
+simt::BufferView Buffer::View(VkDeviceSize offset, VkDeviceSize range) const {
+  if (data_ == nullptr || offset >= size_) return {data_ == nullptr ? nullptr : data_ + size_, 0};
+  VkDeviceSize available = size_ - offset;
+  return {data_ + offset, range == VK_WHOLE_SIZE ? available : std::min(range, available)};
+}
+
+namespace {
+
+VkMemoryRequirements Requirements(VkDeviceSize size) {
+  VkMemoryRequirements r{};
+  r.alignment = kBufferAlignment;
+  r.size = (size + kBufferAlignment - 1) / kBufferAlignment * kBufferAlignment;
+  r.memoryTypeBits = (1u << kMemoryTypeCount) - 1;
+  return r;
+}
+
+void FillRequirements2(VkDeviceSize size, VkMemoryRequirements2* out) {
+  out->memoryRequirements = Requirements(size);
+  for (auto* s = static_cast<VkBaseOutStructure*>(out->pNext); s; s = s->pNext) {
+    if (s->sType == VK_STRUCTURE_TYPE_MEMORY_DEDICATED_REQUIREMENTS) {
+      auto* d = reinterpret_cast<VkMemoryDedicatedRequirements*>(s);
+      d->prefersDedicatedAllocation = VK_FALSE;
+      d->requiresDedicatedAllocation = VK_FALSE;
+    }
+  }
+}
+
+}  // namespace
+
+VkResult vkCreateBuffer(VkDevice, const VkBufferCreateInfo* pCreateInfo,
+                        const VkAllocationCallbacks* pAllocator, VkBuffer* pBuffer) {
+  if (pCreateInfo->flags & (VK_BUFFER_CREATE_SPARSE_BINDING_BIT | VK_BUFFER_CREATE_PROTECTED_BIT)) {
+    std::fprintf(stderr, "vksim: sparse and protected buffers are not supported\n");
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  return CreateObject<Buffer>(pAllocator, pBuffer, pCreateInfo->size, pCreateInfo->usage);
+}
+
+void vkDestroyBuffer(VkDevice, VkBuffer buffer, const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<Buffer>(buffer));
+}
+
+void vkGetBufferMemoryRequirements(VkDevice, VkBuffer buffer,
+                                   VkMemoryRequirements* pMemoryRequirements) {
+  *pMemoryRequirements = Requirements(FromHandle<Buffer>(buffer)->size());
+}
+
+void vkGetBufferMemoryRequirements2(VkDevice, const VkBufferMemoryRequirementsInfo2* pInfo,
+                                    VkMemoryRequirements2* pMemoryRequirements) {
+  FillRequirements2(FromHandle<Buffer>(pInfo->buffer)->size(), pMemoryRequirements);
+}
+
+void vkGetDeviceBufferMemoryRequirements(VkDevice, const VkDeviceBufferMemoryRequirements* pInfo,
+                                         VkMemoryRequirements2* pMemoryRequirements) {
+  FillRequirements2(pInfo->pCreateInfo->size, pMemoryRequirements);
+}
+
+VkResult vkBindBufferMemory(VkDevice, VkBuffer buffer, VkDeviceMemory memory,
+                            VkDeviceSize memoryOffset) {
+  FromHandle<Buffer>(buffer)->Bind(FromHandle<DeviceMemory>(memory)->data() + memoryOffset);
+  return VK_SUCCESS;
+}
+
+VkResult vkBindBufferMemory2(VkDevice, uint32_t bindInfoCount,
+                             const VkBindBufferMemoryInfo* pBindInfos) {
+  for (uint32_t i = 0; i < bindInfoCount; ++i) {
+    FromHandle<Buffer>(pBindInfos[i].buffer)
+        ->Bind(FromHandle<DeviceMemory>(pBindInfos[i].memory)->data() + pBindInfos[i].memoryOffset);
+  }
+  return VK_SUCCESS;
+}
+
+VkDeviceAddress vkGetBufferDeviceAddress(VkDevice, const VkBufferDeviceAddressInfo* pInfo) {
+  // The host address is the device address. The bufferDeviceAddress feature stays off until
+  // the interpreter reads PhysicalStorageBuffer pointers (issue 4).
+  return reinterpret_cast<VkDeviceAddress>(FromHandle<Buffer>(pInfo->buffer)->data());
+}
+
+VkResult vkCreateBufferView(VkDevice, const VkBufferViewCreateInfo*, const VkAllocationCallbacks*,
+                            VkBufferView* pView) {
+  std::fprintf(stderr, "vksim: texel buffer views are not supported yet (images issue)\n");
+  *pView = VK_NULL_HANDLE;
+  return VK_ERROR_FEATURE_NOT_PRESENT;
+}
+
+void vkDestroyBufferView(VkDevice, VkBufferView, const VkAllocationCallbacks*) {
+  // Creation always fails, so the only valid handle here is VK_NULL_HANDLE.
+}
+
+VkResult vkCreateImage(VkDevice, const VkImageCreateInfo*, const VkAllocationCallbacks*,
+                       VkImage* pImage) {
+  std::fprintf(stderr, "vksim: images are not supported yet (images issue)\n");
+  *pImage = VK_NULL_HANDLE;
+  return VK_ERROR_FEATURE_NOT_PRESENT;
+}
+
+void vkDestroyImage(VkDevice, VkImage, const VkAllocationCallbacks*) {
+  // Creation always fails, so the only valid handle here is VK_NULL_HANDLE.
+}
+
+}  // namespace vksim::icd

@@ -1,0 +1,314 @@
+// Descriptor set layouts, pools, sets, updates (writes and copies), update templates
+// (Vulkan spec, "Resource Descriptors"). vksim supports storage and uniform buffers, plain and
+// dynamic; other descriptor types are accepted in layouts (vkCreateDescriptorSetLayout cannot
+// fail for them) with a message, stay unbound, and any pipeline that uses them fails to build.
+// Dynamic descriptors are ordered by binding number, then array element, which is the order of
+// the offsets given to vkCmdBindDescriptorSets.
+#include "vulkan/descriptor.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "vulkan/buffer.h"
+#include "vulkan/entry_points.h"
+
+namespace vksim::icd {
+
+bool IsDynamic(VkDescriptorType type) {
+  return type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC ||
+         type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC;
+}
+
+bool IsBufferDescriptor(VkDescriptorType type) {
+  return KindOf(type) != simt::DescriptorKind::kNone;
+}
+
+simt::DescriptorKind KindOf(VkDescriptorType type) {
+  switch (type) {
+    case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER:
+    case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC:
+      return simt::DescriptorKind::kStorageBuffer;
+    case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER:
+    case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC:
+      return simt::DescriptorKind::kUniformBuffer;
+    default:
+      return simt::DescriptorKind::kNone;  // a Vulkan enum: every other type is unsupported
+  }
+}
+
+const char* DescriptorTypeName(VkDescriptorType type) {
+  switch (type) {
+    case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER: return "storage buffer";
+    case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC: return "dynamic storage buffer";
+    case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER: return "uniform buffer";
+    case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC: return "dynamic uniform buffer";
+    case VK_DESCRIPTOR_TYPE_SAMPLER: return "sampler";
+    case VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER: return "combined image sampler";
+    case VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE: return "sampled image";
+    case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE: return "storage image";
+    case VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER: return "uniform texel buffer";
+    case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER: return "storage texel buffer";
+    case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT: return "input attachment";
+    case VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK: return "inline uniform block";
+    default: return "unknown descriptor type";
+  }
+}
+
+const DescriptorBinding* DescriptorSetLayoutInfo::Find(uint32_t binding) const {
+  auto it = std::lower_bound(bindings.begin(), bindings.end(), binding,
+                             [](const DescriptorBinding& b, uint32_t n) { return b.binding < n; });
+  return it != bindings.end() && it->binding == binding ? &*it : nullptr;
+}
+
+DescriptorStore::DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> layout)
+    : layout_(std::move(layout)) {
+  contents_.bindings.resize(layout_->binding_slots);
+  room_.resize(layout_->binding_slots);
+  for (const DescriptorBinding& b : layout_->bindings) {
+    contents_.bindings[b.binding].resize(b.count);
+    room_[b.binding].resize(b.count, 0);
+  }
+}
+
+bool DescriptorStore::Advance(uint32_t* binding, uint32_t* element) const {
+  ++*element;
+  while (*binding < contents_.bindings.size() && *element >= contents_.bindings[*binding].size()) {
+    ++*binding;
+    *element = 0;
+  }
+  return *binding < contents_.bindings.size();
+}
+
+void DescriptorStore::WriteOne(uint32_t binding, uint32_t element,
+                               const VkDescriptorBufferInfo& info) {
+  const DescriptorBinding* b = layout_->Find(binding);
+  if (b == nullptr || element >= b->count) return;
+  simt::Descriptor& d = contents_.bindings[binding][element];
+  const Buffer* buffer = FromHandle<Buffer>(info.buffer);
+  if (buffer == nullptr) {  // a null descriptor (robustness2)
+    d = {};
+    room_[binding][element] = 0;
+    return;
+  }
+  d.kind = KindOf(b->type);
+  d.buffer = buffer->View(info.offset, info.range);
+  room_[binding][element] = info.offset < buffer->size() ? buffer->size() - info.offset : 0;
+}
+
+void DescriptorStore::CopyFrom(const DescriptorStore& source, uint32_t source_binding,
+                               uint32_t source_element, uint32_t binding, uint32_t element,
+                               uint32_t count) {
+  for (uint32_t i = 0; i < count; ++i) {
+    if (i > 0 && (!source.Advance(&source_binding, &source_element) || !Advance(&binding, &element))) {
+      return;
+    }
+    if (source_binding >= source.contents_.bindings.size() ||
+        source_element >= source.contents_.bindings[source_binding].size() ||
+        binding >= contents_.bindings.size() || element >= contents_.bindings[binding].size()) {
+      return;
+    }
+    contents_.bindings[binding][element] = source.contents_.bindings[source_binding][source_element];
+    room_[binding][element] = source.room_[source_binding][source_element];
+  }
+}
+
+void DescriptorStore::Resolve(std::span<const uint32_t> dynamic_offsets,
+                              simt::DescriptorSetContents* out) const {
+  *out = contents_;
+  for (const DescriptorBinding& b : layout_->bindings) {
+    if (!IsDynamic(b.type)) continue;
+    for (uint32_t e = 0; e < b.count; ++e) {
+      uint32_t index = b.first_dynamic + e;
+      if (index >= dynamic_offsets.size()) return;
+      simt::BufferView& view = out->bindings[b.binding][e].buffer;
+      if (view.data == nullptr) continue;
+      VkDeviceSize room = room_[b.binding][e];
+      VkDeviceSize offset = std::min<VkDeviceSize>(dynamic_offsets[index], room);
+      view.data += offset;
+      view.size = std::min(view.size, room - offset);  // never past the buffer's end
+    }
+  }
+}
+
+void ApplyWrite(DescriptorStore& store, const VkWriteDescriptorSet& write) {
+  if (!IsBufferDescriptor(write.descriptorType)) return;  // cannot be written: no such objects
+  store.WriteBuffers(write.dstBinding, write.dstArrayElement, write.descriptorCount,
+                     [&](uint32_t i) { return write.pBufferInfo[i]; });
+}
+
+void DescriptorUpdateTemplate::Apply(DescriptorStore& store, const void* data) const {
+  const auto* bytes = static_cast<const std::byte*>(data);
+  for (const DescriptorUpdateEntry& entry : entries_) {
+    if (!IsBufferDescriptor(entry.type)) continue;
+    store.WriteBuffers(entry.binding, entry.element, entry.count, [&](uint32_t i) {
+      return *reinterpret_cast<const VkDescriptorBufferInfo*>(bytes + entry.offset +
+                                                              i * entry.stride);
+    });
+  }
+}
+
+VkResult DescriptorPool::Allocate(std::shared_ptr<const DescriptorSetLayoutInfo> layout,
+                                  DescriptorSet** out) {
+  if (sets_.size() >= max_sets_) return VK_ERROR_OUT_OF_POOL_MEMORY;
+  auto* set = new DescriptorSet(this, std::move(layout));
+  sets_.insert(set);
+  *out = set;
+  return VK_SUCCESS;
+}
+
+void DescriptorPool::Free(DescriptorSet* set) {
+  if (sets_.erase(set) != 0) delete set;
+}
+
+void DescriptorPool::Reset() {
+  for (DescriptorSet* set : sets_) delete set;
+  sets_.clear();
+}
+
+// --- Commands -----------------------------------------------------------------------------
+
+namespace {
+
+std::shared_ptr<DescriptorSetLayoutInfo> MakeLayoutInfo(
+    const VkDescriptorSetLayoutCreateInfo& info, bool report) {
+  auto layout = std::make_shared<DescriptorSetLayoutInfo>();
+  layout->push_descriptor =
+      (info.flags & VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR) != 0;
+  for (uint32_t i = 0; i < info.bindingCount; ++i) {
+    const auto& b = info.pBindings[i];
+    if (b.descriptorCount > 0 && !IsBufferDescriptor(b.descriptorType) && report) {
+      std::fprintf(stderr,
+                   "vksim: descriptor type '%s' (binding %u) is not supported yet; it stays "
+                   "unbound\n",
+                   DescriptorTypeName(b.descriptorType), b.binding);
+    }
+    layout->bindings.push_back({b.binding, b.descriptorType, b.descriptorCount, b.stageFlags, 0});
+    layout->binding_slots = std::max(layout->binding_slots, b.binding + 1);
+  }
+  std::sort(layout->bindings.begin(), layout->bindings.end(),
+            [](const DescriptorBinding& a, const DescriptorBinding& b) { return a.binding < b.binding; });
+  for (DescriptorBinding& b : layout->bindings) {
+    if (!IsDynamic(b.type)) continue;
+    b.first_dynamic = layout->dynamic_count;
+    layout->dynamic_count += b.count;
+  }
+  return layout;
+}
+
+}  // namespace
+
+VkResult vkCreateDescriptorSetLayout(VkDevice, const VkDescriptorSetLayoutCreateInfo* pCreateInfo,
+                                     const VkAllocationCallbacks* pAllocator,
+                                     VkDescriptorSetLayout* pSetLayout) {
+  return CreateObject<DescriptorSetLayout>(pAllocator, pSetLayout,
+                                           MakeLayoutInfo(*pCreateInfo, true));
+}
+
+void vkDestroyDescriptorSetLayout(VkDevice, VkDescriptorSetLayout descriptorSetLayout,
+                                  const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<DescriptorSetLayout>(descriptorSetLayout));
+}
+
+void vkGetDescriptorSetLayoutSupport(VkDevice, const VkDescriptorSetLayoutCreateInfo* pCreateInfo,
+                                     VkDescriptorSetLayoutSupport* pSupport) {
+  bool supported = true;
+  for (uint32_t i = 0; i < pCreateInfo->bindingCount; ++i) {
+    const auto& b = pCreateInfo->pBindings[i];
+    supported = supported && (b.descriptorCount == 0 || IsBufferDescriptor(b.descriptorType));
+  }
+  pSupport->supported = supported ? VK_TRUE : VK_FALSE;
+  for (auto* s = static_cast<VkBaseOutStructure*>(pSupport->pNext); s; s = s->pNext) {
+    if (s->sType == VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_LAYOUT_SUPPORT) {
+      reinterpret_cast<VkDescriptorSetVariableDescriptorCountLayoutSupport*>(s)
+          ->maxVariableDescriptorCount = 0;
+    }
+  }
+}
+
+VkResult vkCreateDescriptorPool(VkDevice, const VkDescriptorPoolCreateInfo* pCreateInfo,
+                                const VkAllocationCallbacks* pAllocator,
+                                VkDescriptorPool* pDescriptorPool) {
+  return CreateObject<DescriptorPool>(pAllocator, pDescriptorPool, pCreateInfo->maxSets);
+}
+
+void vkDestroyDescriptorPool(VkDevice, VkDescriptorPool descriptorPool,
+                             const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<DescriptorPool>(descriptorPool));
+}
+
+VkResult vkResetDescriptorPool(VkDevice, VkDescriptorPool descriptorPool,
+                               VkDescriptorPoolResetFlags) {
+  FromHandle<DescriptorPool>(descriptorPool)->Reset();
+  return VK_SUCCESS;
+}
+
+VkResult vkAllocateDescriptorSets(VkDevice device, const VkDescriptorSetAllocateInfo* pAllocateInfo,
+                                  VkDescriptorSet* pDescriptorSets) {
+  auto* pool = FromHandle<DescriptorPool>(pAllocateInfo->descriptorPool);
+  for (uint32_t i = 0; i < pAllocateInfo->descriptorSetCount; ++i) {
+    DescriptorSet* set = nullptr;
+    VkResult result =
+        pool->Allocate(FromHandle<DescriptorSetLayout>(pAllocateInfo->pSetLayouts[i])->info(), &set);
+    if (result != VK_SUCCESS) {
+      // All or nothing: free what this call allocated, and null every handle.
+      vkFreeDescriptorSets(device, pAllocateInfo->descriptorPool, i, pDescriptorSets);
+      for (uint32_t j = 0; j < pAllocateInfo->descriptorSetCount; ++j) pDescriptorSets[j] = VK_NULL_HANDLE;
+      return result;
+    }
+    pDescriptorSets[i] = ToHandle(set);
+  }
+  return VK_SUCCESS;
+}
+
+VkResult vkFreeDescriptorSets(VkDevice, VkDescriptorPool descriptorPool, uint32_t descriptorSetCount,
+                              const VkDescriptorSet* pDescriptorSets) {
+  auto* pool = FromHandle<DescriptorPool>(descriptorPool);
+  for (uint32_t i = 0; i < descriptorSetCount; ++i) {
+    if (DescriptorSet* set = FromHandle<DescriptorSet>(pDescriptorSets[i])) pool->Free(set);
+  }
+  return VK_SUCCESS;
+}
+
+void vkUpdateDescriptorSets(VkDevice, uint32_t descriptorWriteCount,
+                            const VkWriteDescriptorSet* pDescriptorWrites,
+                            uint32_t descriptorCopyCount, const VkCopyDescriptorSet* pDescriptorCopies) {
+  for (uint32_t i = 0; i < descriptorWriteCount; ++i) {
+    const VkWriteDescriptorSet& write = pDescriptorWrites[i];
+    ApplyWrite(FromHandle<DescriptorSet>(write.dstSet)->store(), write);
+  }
+  for (uint32_t i = 0; i < descriptorCopyCount; ++i) {
+    const VkCopyDescriptorSet& copy = pDescriptorCopies[i];
+    FromHandle<DescriptorSet>(copy.dstSet)
+        ->store()
+        .CopyFrom(FromHandle<DescriptorSet>(copy.srcSet)->store(), copy.srcBinding,
+                  copy.srcArrayElement, copy.dstBinding, copy.dstArrayElement, copy.descriptorCount);
+  }
+}
+
+VkResult vkCreateDescriptorUpdateTemplate(VkDevice,
+                                          const VkDescriptorUpdateTemplateCreateInfo* pCreateInfo,
+                                          const VkAllocationCallbacks* pAllocator,
+                                          VkDescriptorUpdateTemplate* pDescriptorUpdateTemplate) {
+  std::vector<DescriptorUpdateEntry> entries;
+  for (uint32_t i = 0; i < pCreateInfo->descriptorUpdateEntryCount; ++i) {
+    const auto& e = pCreateInfo->pDescriptorUpdateEntries[i];
+    entries.push_back({e.dstBinding, e.dstArrayElement, e.descriptorCount, e.descriptorType,
+                       e.offset, e.stride});
+  }
+  return CreateObject<DescriptorUpdateTemplate>(pAllocator, pDescriptorUpdateTemplate,
+                                                std::move(entries));
+}
+
+void vkDestroyDescriptorUpdateTemplate(VkDevice, VkDescriptorUpdateTemplate descriptorUpdateTemplate,
+                                       const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<DescriptorUpdateTemplate>(descriptorUpdateTemplate));
+}
+
+void vkUpdateDescriptorSetWithTemplate(VkDevice, VkDescriptorSet descriptorSet,
+                                       VkDescriptorUpdateTemplate descriptorUpdateTemplate,
+                                       const void* pData) {
+  FromHandle<DescriptorUpdateTemplate>(descriptorUpdateTemplate)
+      ->Apply(FromHandle<DescriptorSet>(descriptorSet)->store(), pData);
+}
+
+}  // namespace vksim::icd

@@ -1,0 +1,144 @@
+// Descriptor set layouts, pools, sets and update templates. A set's contents are kept directly
+// in the executor's shape (simt::DescriptorSetContents: BufferViews into device memory), so a
+// dispatch hands them over without translation; only dynamic offsets need a resolved copy.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <unordered_set>
+#include <vector>
+
+#include "simt/resources.h"
+#include "vulkan/object.h"
+
+namespace vksim::icd {
+
+class DescriptorPool;
+
+struct DescriptorBinding {
+  uint32_t binding = 0;
+  VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  uint32_t count = 0;
+  VkShaderStageFlags stages = 0;
+  uint32_t first_dynamic = 0;  // index of its first element among the set's dynamic offsets
+};
+
+bool IsDynamic(VkDescriptorType type);
+bool IsBufferDescriptor(VkDescriptorType type);
+simt::DescriptorKind KindOf(VkDescriptorType type);
+const char* DescriptorTypeName(VkDescriptorType type);
+
+// Immutable after creation and shared (sets and pipeline layouts outlive their layout handle).
+struct DescriptorSetLayoutInfo {
+  std::vector<DescriptorBinding> bindings;  // sorted by binding number
+  uint32_t dynamic_count = 0;               // dynamic descriptors, in binding/element order
+  uint32_t binding_slots = 0;               // highest binding + 1
+  bool push_descriptor = false;
+
+  const DescriptorBinding* Find(uint32_t binding) const;
+};
+
+class DescriptorSetLayout {
+ public:
+  using VkHandle = VkDescriptorSetLayout;
+  explicit DescriptorSetLayout(std::shared_ptr<const DescriptorSetLayoutInfo> info)
+      : info_(std::move(info)) {}
+  const std::shared_ptr<const DescriptorSetLayoutInfo>& info() const { return info_; }
+
+ private:
+  std::shared_ptr<const DescriptorSetLayoutInfo> info_;
+};
+
+// The contents of one set (or of one push-descriptor snapshot).
+class DescriptorStore {
+ public:
+  explicit DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> layout);
+
+  const DescriptorSetLayoutInfo& layout() const { return *layout_; }
+  const simt::DescriptorSetContents& contents() const { return contents_; }
+
+  // Writes `count` consecutive descriptors from (binding, element), rolling over into the next
+  // bindings as vkUpdateDescriptorSets specifies. `info(i)` gives the i-th buffer info.
+  template <typename InfoAt>
+  void WriteBuffers(uint32_t binding, uint32_t element, uint32_t count, InfoAt&& info);
+  void CopyFrom(const DescriptorStore& source, uint32_t source_binding, uint32_t source_element,
+                uint32_t binding, uint32_t element, uint32_t count);
+
+  // The contents with the dynamic offsets applied (one per dynamic descriptor, in order).
+  void Resolve(std::span<const uint32_t> dynamic_offsets, simt::DescriptorSetContents* out) const;
+
+ private:
+  // Steps (binding, element) forward by one descriptor, skipping empty bindings.
+  bool Advance(uint32_t* binding, uint32_t* element) const;
+  void WriteOne(uint32_t binding, uint32_t element, const VkDescriptorBufferInfo& info);
+
+  std::shared_ptr<const DescriptorSetLayoutInfo> layout_;
+  simt::DescriptorSetContents contents_;
+  // Per descriptor: bytes from the view's first byte to the end of its buffer, the room a
+  // dynamic offset may move the view within.
+  std::vector<std::vector<VkDeviceSize>> room_;
+};
+
+class DescriptorSet {
+ public:
+  using VkHandle = VkDescriptorSet;
+  DescriptorSet(DescriptorPool* pool, std::shared_ptr<const DescriptorSetLayoutInfo> layout)
+      : pool_(pool), store_(std::move(layout)) {}
+  DescriptorPool* pool() const { return pool_; }
+  DescriptorStore& store() { return store_; }
+  const DescriptorStore& store() const { return store_; }
+
+ private:
+  DescriptorPool* pool_;
+  DescriptorStore store_;
+};
+
+class DescriptorPool {
+ public:
+  using VkHandle = VkDescriptorPool;
+  explicit DescriptorPool(uint32_t max_sets) : max_sets_(max_sets) {}
+  ~DescriptorPool() { Reset(); }
+  DescriptorPool(const DescriptorPool&) = delete;
+  DescriptorPool& operator=(const DescriptorPool&) = delete;
+
+  VkResult Allocate(std::shared_ptr<const DescriptorSetLayoutInfo> layout, DescriptorSet** out);
+  void Free(DescriptorSet* set);
+  void Reset();
+
+ private:
+  uint32_t max_sets_;
+  std::unordered_set<DescriptorSet*> sets_;
+};
+
+struct DescriptorUpdateEntry {
+  uint32_t binding, element, count;
+  VkDescriptorType type;
+  size_t offset, stride;
+};
+
+class DescriptorUpdateTemplate {
+ public:
+  using VkHandle = VkDescriptorUpdateTemplate;
+  explicit DescriptorUpdateTemplate(std::vector<DescriptorUpdateEntry> entries)
+      : entries_(std::move(entries)) {}
+  // Applies the template's entries, read from `data`, to `store`.
+  void Apply(DescriptorStore& store, const void* data) const;
+
+ private:
+  std::vector<DescriptorUpdateEntry> entries_;
+};
+
+// Applies one VkWriteDescriptorSet to a store (vkUpdateDescriptorSets, vkCmdPushDescriptorSetKHR).
+void ApplyWrite(DescriptorStore& store, const VkWriteDescriptorSet& write);
+
+template <typename InfoAt>
+void DescriptorStore::WriteBuffers(uint32_t binding, uint32_t element, uint32_t count,
+                                   InfoAt&& info) {
+  for (uint32_t i = 0; i < count; ++i) {
+    if (i > 0 && !Advance(&binding, &element)) return;
+    WriteOne(binding, element, info(i));
+  }
+}
+
+}  // namespace vksim::icd

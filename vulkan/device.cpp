@@ -1,0 +1,173 @@
+// Device creation and destruction, queues lookup, wait idle, device loss, memory accounting and
+// private data (Vulkan spec, "Devices", "Private Data"). Creating a device checks every
+// requested extension and feature: asking for something vksim does not do fails with
+// VK_ERROR_EXTENSION_NOT_PRESENT / VK_ERROR_FEATURE_NOT_PRESENT and a message naming it.
+#include "vulkan/device.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "vulkan/entry_points.h"
+#include "vulkan/physical_device.h"
+#include "vulkan/queue.h"
+
+namespace vksim::icd {
+
+Device::Device(PhysicalDevice* physical_device, const VkDeviceCreateInfo& info,
+               const VkAllocationCallbacks*)
+    : physical_device_(physical_device) {
+  for (uint32_t i = 0; i < info.queueCreateInfoCount; ++i) {
+    const VkDeviceQueueCreateInfo& q = info.pQueueCreateInfos[i];
+    for (uint32_t index = 0; index < q.queueCount; ++index) {
+      queues_.push_back(std::make_unique<Queue>(this, q.queueFamilyIndex, index, q.flags));
+    }
+  }
+}
+
+Device::~Device() {
+  stopping_.store(true, std::memory_order_release);
+  ChangeSyncState([] {});  // wake queue threads blocked on semaphores or events
+  queues_.clear();         // joins the queue threads
+}
+
+Queue* Device::GetQueue(uint32_t family, uint32_t index) const {
+  for (const auto& queue : queues_) {
+    if (queue->family() == family && queue->index() == index) return queue.get();
+  }
+  return nullptr;
+}
+
+VkResult Device::WaitIdle() {
+  VkResult result = VK_SUCCESS;
+  for (const auto& queue : queues_) {
+    VkResult r = queue->WaitIdle();
+    if (r != VK_SUCCESS) result = r;
+  }
+  return lost() ? VK_ERROR_DEVICE_LOST : result;
+}
+
+void Device::Lose(const std::string& report) {
+  bool was_lost = lost_.exchange(true, std::memory_order_acq_rel);
+  if (!was_lost) std::fprintf(stderr, "vksim: device lost: %s\n", report.c_str());
+  ChangeSyncState([] {});
+}
+
+bool Device::ReserveMemory(VkDeviceSize size) {
+  std::lock_guard lock(memory_mutex_);
+  if (allocation_count_ >= kMaxMemoryAllocationCount) return false;
+  if (size > physical_device_->heap_size() - allocated_bytes_) return false;
+  ++allocation_count_;
+  allocated_bytes_ += size;
+  return true;
+}
+
+void Device::ReleaseMemory(VkDeviceSize size) {
+  std::lock_guard lock(memory_mutex_);
+  --allocation_count_;
+  allocated_bytes_ -= size;
+}
+
+void Device::SetPrivateData(uint64_t slot, uint64_t object, uint64_t data) {
+  std::lock_guard lock(private_data_mutex_);
+  private_data_[{slot, object}] = data;
+}
+
+uint64_t Device::GetPrivateData(uint64_t slot, uint64_t object) {
+  std::lock_guard lock(private_data_mutex_);
+  auto it = private_data_.find({slot, object});
+  return it == private_data_.end() ? 0 : it->second;
+}
+
+void Device::ForgetPrivateDataSlot(uint64_t slot) {
+  std::lock_guard lock(private_data_mutex_);
+  for (auto it = private_data_.begin(); it != private_data_.end();) {
+    it = it->first.first == slot ? private_data_.erase(it) : std::next(it);
+  }
+}
+
+// --- Commands -----------------------------------------------------------------------------
+
+VkResult vkCreateDevice(VkPhysicalDevice physicalDevice, const VkDeviceCreateInfo* pCreateInfo,
+                        const VkAllocationCallbacks* pAllocator, VkDevice* pDevice) {
+  auto* physical = FromHandle<PhysicalDevice>(physicalDevice);
+  auto extensions = PhysicalDevice::DeviceExtensions();
+  for (uint32_t i = 0; i < pCreateInfo->enabledExtensionCount; ++i) {
+    const char* name = pCreateInfo->ppEnabledExtensionNames[i];
+    bool known = false;
+    for (const auto& e : extensions) known = known || std::strcmp(e.extensionName, name) == 0;
+    if (!known) {
+      std::fprintf(stderr, "vksim: device extension %s is not supported\n", name);
+      return VK_ERROR_EXTENSION_NOT_PRESENT;
+    }
+  }
+  std::string missing;
+  if (!physical->SupportsRequestedFeatures(*pCreateInfo, &missing)) {
+    std::fprintf(stderr, "vksim: a requested device feature is not supported: %s\n",
+                 missing.c_str());
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  for (uint32_t i = 0; i < pCreateInfo->queueCreateInfoCount; ++i) {
+    const auto& q = pCreateInfo->pQueueCreateInfos[i];
+    if (q.queueFamilyIndex >= kQueueFamilyCount ||
+        q.queueCount > kQueuesPerFamily[q.queueFamilyIndex]) {
+      return VK_ERROR_INITIALIZATION_FAILED;
+    }
+  }
+  auto* device = NewObject<Device>(pAllocator, VK_SYSTEM_ALLOCATION_SCOPE_DEVICE, physical,
+                                   *pCreateInfo, pAllocator);
+  if (device == nullptr) return VK_ERROR_OUT_OF_HOST_MEMORY;
+  *pDevice = ToHandle(device);
+  return VK_SUCCESS;
+}
+
+void vkDestroyDevice(VkDevice device, const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<Device>(device));
+}
+
+void vkGetDeviceQueue(VkDevice device, uint32_t queueFamilyIndex, uint32_t queueIndex,
+                      VkQueue* pQueue) {
+  Queue* queue = FromHandle<Device>(device)->GetQueue(queueFamilyIndex, queueIndex);
+  *pQueue = queue != nullptr ? ToHandle(queue) : VK_NULL_HANDLE;
+}
+
+void vkGetDeviceQueue2(VkDevice device, const VkDeviceQueueInfo2* pQueueInfo, VkQueue* pQueue) {
+  Queue* queue =
+      FromHandle<Device>(device)->GetQueue(pQueueInfo->queueFamilyIndex, pQueueInfo->queueIndex);
+  // A queue is found by vkGetDeviceQueue2 only with the flags it was created with.
+  *pQueue = queue != nullptr && queue->flags() == pQueueInfo->flags ? ToHandle(queue)
+                                                                     : VK_NULL_HANDLE;
+}
+
+VkResult vkDeviceWaitIdle(VkDevice device) { return FromHandle<Device>(device)->WaitIdle(); }
+
+VkResult vkCreatePrivateDataSlot(VkDevice, const VkPrivateDataSlotCreateInfo*,
+                                 const VkAllocationCallbacks* pAllocator,
+                                 VkPrivateDataSlot* pPrivateDataSlot) {
+  // A slot is only a key; allocate one byte so that the handle is unique.
+  void* key = HostAllocate(pAllocator, 1, 1, VK_SYSTEM_ALLOCATION_SCOPE_OBJECT);
+  if (key == nullptr) return VK_ERROR_OUT_OF_HOST_MEMORY;
+  *pPrivateDataSlot = reinterpret_cast<VkPrivateDataSlot>(key);
+  return VK_SUCCESS;
+}
+
+void vkDestroyPrivateDataSlot(VkDevice device, VkPrivateDataSlot privateDataSlot,
+                              const VkAllocationCallbacks* pAllocator) {
+  if (privateDataSlot == VK_NULL_HANDLE) return;
+  FromHandle<Device>(device)->ForgetPrivateDataSlot(reinterpret_cast<uint64_t>(privateDataSlot));
+  HostFree(pAllocator, reinterpret_cast<void*>(privateDataSlot));
+}
+
+VkResult vkSetPrivateData(VkDevice device, VkObjectType, uint64_t objectHandle,
+                          VkPrivateDataSlot privateDataSlot, uint64_t data) {
+  FromHandle<Device>(device)->SetPrivateData(reinterpret_cast<uint64_t>(privateDataSlot),
+                                             objectHandle, data);
+  return VK_SUCCESS;
+}
+
+void vkGetPrivateData(VkDevice device, VkObjectType, uint64_t objectHandle,
+                      VkPrivateDataSlot privateDataSlot, uint64_t* pData) {
+  *pData = FromHandle<Device>(device)->GetPrivateData(reinterpret_cast<uint64_t>(privateDataSlot),
+                                                      objectHandle);
+}
+
+}  // namespace vksim::icd
