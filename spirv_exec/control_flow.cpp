@@ -4,6 +4,9 @@
 // removed, each loop's continue construct before its merge) is built in program_builder.cpp.
 #include <algorithm>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "spirv_exec/handlers.h"
 #include "spirv_exec/warp.h"
@@ -77,6 +80,25 @@ void CopyPhis(Warp& w, const Edge& e, LaneMask mask) {
   }
 }
 
+}  // namespace
+
+// Bit l set where the bool byte of lane l is 1.
+LaneMask Ballot(const uint8_t* bools, uint32_t width) {
+  LaneMask t = 0;
+  uint32_t l = 0;
+#if defined(__SSE2__)
+  for (; l + 16 <= width; l += 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bools + l));
+    const auto bits = static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpgt_epi8(v, _mm_setzero_si128())));
+    t |= LaneMask{bits} << l;
+  }
+#endif
+  for (; l < width; ++l) t |= LaneMask{bools[l] & 1u} << l;
+  return t;
+}
+
+namespace {
+
 bool CountBlock(Warp& w, const Instr& in) {
   w.instructions += in.n;
   w.lane_instructions += uint64_t{in.n} * simt::LaneCount(w.active);
@@ -136,7 +158,16 @@ bool RaiseFault(Warp& w, const Instr& in, simt::FaultKind kind, uint32_t lane, s
 void CopyValue(Warp& w, uint32_t dst, uint32_t src, const RegLayout& layout, LaneMask mask) {
   const uint32_t width = w.width;
   if (mask == w.launched) {
-    std::memmove(w.regs + dst, w.regs + src, size_t{layout.lane_bytes()} * width);
+    // Register slots never overlap; most values are a few 16-byte blocks, which an inline
+    // loop copies faster than a call to memcpy.
+    const size_t bytes = size_t{layout.lane_bytes()} * width;
+    std::byte* __restrict d = w.regs + dst;
+    const std::byte* __restrict s = w.regs + src;
+    if (bytes % 16 == 0 && bytes <= 1024) {
+      for (size_t i = 0; i < bytes; i += 16) std::memcpy(d + i, s + i, 16);
+    } else {
+      std::memcpy(d, s, bytes);
+    }
     return;
   }
   const size_t leaves = layout.leaf_sizes.size();
@@ -175,10 +206,7 @@ bool Branch(const Instr& in, Warp& w) {
 
 bool BranchConditional(const Instr& in, Warp& w) {
   if (!CountBlock(w, in)) return BudgetExceeded(w, in);
-  const uint8_t* cond = w.Reg<uint8_t>(in.r);
-  LaneMask t = 0;
-  for (uint32_t l = 0; l < w.width; ++l) t |= LaneMask{cond[l] & 1u} << l;
-  t &= w.active;
+  const LaneMask t = Ballot(w.Reg<uint8_t>(in.r), w.width) & w.active;
   const Edge& on_true = w.program->edges[in.a];
   const Edge& on_false = w.program->edges[in.b];
   if (t == w.active) return TakeEdge(w, on_true);

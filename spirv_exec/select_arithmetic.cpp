@@ -256,10 +256,17 @@ bool VectorTimesScalar(const Instr& in, Warp& w) {
 // Dot product: r scalar, a, b vectors of n components. Multiply-adds are not fused.
 template <typename T>
 bool Dot(const Instr& in, Warp& w) {
-  T* r = w.Reg<T>(in.r);
-  const T* a = w.Reg<T>(in.a);
-  const T* b = w.Reg<T>(in.b);
-  const uint32_t width = w.width;
+  T* __restrict r = w.Reg<T>(in.r);
+  const T* __restrict a = w.Reg<T>(in.a);
+  const T* __restrict b = w.Reg<T>(in.b);
+  const uint32_t width = w.width, n = in.n;
+  if (w.AllActive()) {  // components outer, lanes inner: the same sums, vectorized over lanes
+    for (uint32_t l = 0; l < width; ++l) r[l] = static_cast<T>(a[l] * b[l]);
+    for (uint32_t c = 1; c < n; ++c) {
+      for (uint32_t l = 0; l < width; ++l) r[l] = static_cast<T>(r[l] + static_cast<T>(a[c * width + l] * b[c * width + l]));
+    }
+    return true;
+  }
   simt::ForEachLane(w.active, [&](uint32_t l) {
     T sum = static_cast<T>(a[l] * b[l]);
     for (uint32_t c = 1; c < in.n; ++c) sum = static_cast<T>(sum + static_cast<T>(a[c * width + l] * b[c * width + l]));

@@ -61,9 +61,9 @@ bool AccessChainHandler(const Instr& in, Warp& w) {
 // offset. b: index register, c: stride (< 2^16), n: constant offset (< 2^32).
 template <bool kSigned>
 bool AccessChainOneIndexHandler(const Instr& in, Warp& w) {
-  const uint64_t* base = w.Reg<uint64_t>(in.a);
-  const uint32_t* index = w.Reg<uint32_t>(in.b);
-  uint64_t* r = w.Reg<uint64_t>(in.r);
+  const uint64_t* __restrict base = w.Reg<uint64_t>(in.a);
+  const uint32_t* __restrict index = w.Reg<uint32_t>(in.b);
+  uint64_t* __restrict r = w.Reg<uint64_t>(in.r);
   const uint64_t stride = in.c, add = in.n;
   auto one = [&](uint32_t l) {
     const uint64_t p = base[l];
@@ -74,7 +74,8 @@ bool AccessChainOneIndexHandler(const Instr& in, Warp& w) {
     r[l] = (p & ~kOffsetMask) | o;
   };
   if (w.AllActive()) {
-    for (uint32_t l = 0; l < w.width; ++l) one(l);
+    const uint32_t width = w.width;
+    for (uint32_t l = 0; l < width; ++l) one(l);
   } else {
     simt::ForEachLane(w.active, one);
   }
@@ -86,8 +87,8 @@ bool AccessChainOneIndexHandler(const Instr& in, Warp& w) {
 template <uint32_t kSteps>
 bool AccessChainFewIndicesHandler(const Instr& in, Warp& w) {
   const AccessChain& ac = w.program->access_chains[in.aux];
-  const uint64_t* base = w.Reg<uint64_t>(in.a);
-  uint64_t* r = w.Reg<uint64_t>(in.r);
+  const uint64_t* __restrict base = w.Reg<uint64_t>(in.a);
+  uint64_t* __restrict r = w.Reg<uint64_t>(in.r);
   const uint32_t* index[kSteps];
   uint64_t stride[kSteps];
   bool is_signed[kSteps];
@@ -109,7 +110,8 @@ bool AccessChainFewIndicesHandler(const Instr& in, Warp& w) {
     r[l] = (p & ~kOffsetMask) | o;
   };
   if (w.AllActive()) {
-    for (uint32_t l = 0; l < w.width; ++l) one(l);
+    const uint32_t width = w.width;
+    for (uint32_t l = 0; l < width; ++l) one(l);
   } else {
     simt::ForEachLane(w.active, one);
   }
@@ -197,19 +199,24 @@ bool LoadScalarHandler(const Instr& in, Warp& w) {
 
 // Scalar loads through a pointer whose root is known at decode (c: root): one bounds check
 // for the whole warp when every lane is active and inside.
+// The gather and scatter loops below keep every pointer in a __restrict local so the
+// compiler can turn them into vector gathers/scatters (AVX-512) instead of lane-by-lane code.
 template <typename T>
 bool LoadScalarStaticHandler(const Instr& in, Warp& w) {
-  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
-  T* dst = w.Reg<T>(in.r);
-  const RootView& root = w.roots[in.c];
+  const uint64_t* __restrict ptr = w.Reg<uint64_t>(in.a);
+  T* __restrict dst = w.Reg<T>(in.r);
+  const RootView root = w.roots[in.c];
+  const uint32_t lanes = w.lanes;
   if (w.AllActive() && w.observer == nullptr) {
     uint64_t highest = 0;
-    for (uint32_t l = 0; l < w.lanes; ++l) highest = std::max(highest, ptr[l] & kOffsetMask);
+    for (uint32_t l = 0; l < lanes; ++l) highest = std::max(highest, ptr[l] & kOffsetMask);
     if (highest + sizeof(T) <= root.size) {
+      const std::byte* __restrict base = root.base;
       if (root.lane_stride == 0) {
-        for (uint32_t l = 0; l < w.lanes; ++l) std::memcpy(&dst[l], root.base + (ptr[l] & kOffsetMask), sizeof(T));
+        for (uint32_t l = 0; l < lanes; ++l) dst[l] = *reinterpret_cast<const T*>(base + (ptr[l] & kOffsetMask));
       } else {
-        for (uint32_t l = 0; l < w.lanes; ++l) std::memcpy(&dst[l], root.base + l * root.lane_stride + (ptr[l] & kOffsetMask), sizeof(T));
+        const uint64_t stride = root.lane_stride;
+        for (uint32_t l = 0; l < lanes; ++l) dst[l] = *reinterpret_cast<const T*>(base + l * stride + (ptr[l] & kOffsetMask));
       }
       return true;
     }
@@ -222,17 +229,22 @@ bool StoreScalarHandler(const Instr& in, Warp& w);
 
 template <typename T>
 bool StoreScalarStaticHandler(const Instr& in, Warp& w) {
-  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
-  const T* src = w.Reg<T>(in.b);
-  const RootView& root = w.roots[in.c];
+  const uint64_t* __restrict ptr = w.Reg<uint64_t>(in.a);
+  const T* __restrict src = w.Reg<T>(in.b);
+  const RootView root = w.roots[in.c];
+  const uint32_t lanes = w.lanes;
   if (w.AllActive() && w.observer == nullptr && root.writable) {
     uint64_t highest = 0;
-    for (uint32_t l = 0; l < w.lanes; ++l) highest = std::max(highest, ptr[l] & kOffsetMask);
+    for (uint32_t l = 0; l < lanes; ++l) highest = std::max(highest, ptr[l] & kOffsetMask);
     if (highest + sizeof(T) <= root.size) {
+      std::byte* __restrict base = root.base;
+      // Lanes store in lane order: when two lanes hit the same address the higher lane wins,
+      // as the scatter instructions of vector hardware do.
       if (root.lane_stride == 0) {
-        for (uint32_t l = 0; l < w.lanes; ++l) std::memcpy(root.base + (ptr[l] & kOffsetMask), &src[l], sizeof(T));
+        for (uint32_t l = 0; l < lanes; ++l) *reinterpret_cast<T*>(base + (ptr[l] & kOffsetMask)) = src[l];
       } else {
-        for (uint32_t l = 0; l < w.lanes; ++l) std::memcpy(root.base + l * root.lane_stride + (ptr[l] & kOffsetMask), &src[l], sizeof(T));
+        const uint64_t stride = root.lane_stride;
+        for (uint32_t l = 0; l < lanes; ++l) *reinterpret_cast<T*>(base + l * stride + (ptr[l] & kOffsetMask)) = src[l];
       }
       return true;
     }

@@ -16,12 +16,7 @@ namespace vksim::spirv_exec {
 namespace {
 
 LaneMask BallotOf(const Warp& w, uint32_t reg) {
-  const uint8_t* v = reinterpret_cast<const uint8_t*>(w.regs + reg);
-  LaneMask m = 0;
-  simt::ForEachLane(w.active, [&](uint32_t l) {
-    if (v[l] & 1u) m |= LaneMask{1} << l;
-  });
-  return m;
+  return Ballot(reinterpret_cast<const uint8_t*>(w.regs + reg), w.width) & w.active;
 }
 
 void WriteBool(Warp& w, uint32_t reg, LaneMask lanes_true) {

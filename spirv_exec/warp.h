@@ -83,6 +83,9 @@ struct Warp {
 // Runs the warp until it finishes, reaches a workgroup barrier, or faults.
 void RunWarp(Warp& warp);
 
+// Bit l set where the bool (one byte, 0 or 1) of lane l is 1.
+LaneMask Ballot(const uint8_t* bools, uint32_t width);
+
 // Records a fault for the warp's current instruction and stops the warp.
 bool RaiseFault(Warp& warp, const Instr& instr, simt::FaultKind kind, uint32_t lane,
                 std::string detail);

@@ -4,9 +4,8 @@
 // queries fail; compute limits follow the executor (simt::MachineConfig) and the interpreter.
 //
 // Identity: vksim has neither a PCI vendor id nor a Khronos-registered vendor or driver id.
-// vendorID 0 and deviceID 0 say "none". driverID must be a registered VkDriverId, and none is
-// ours; we report VK_DRIVER_ID_MAX_ENUM's neighbour-free value kVksimDriverId (see below) and
-// name the driver in driverName/driverInfo, which is what tools display.
+// vendorID 0 and deviceID 0 say "none"; driverID is a value outside the registry (see
+// kVksimDriverId), and driverName/driverInfo name vksim, which is what tools display.
 #include "vulkan/physical_device.h"
 
 #include <unistd.h>
@@ -27,9 +26,11 @@ namespace vksim::icd {
 namespace {
 
 // No VkDriverId is registered for vksim. Claiming another driver's id (llvmpipe, SwiftShader)
-// would mislead applications that apply per-driver workarounds, so vksim reports an id outside
-// the registry. The validation layer does not check returned enums; vulkaninfo prints it as an
-// unknown id next to driverName "vksim".
+// would mislead applications that apply per-driver workarounds, and 0 is not a VkDriverId at
+// all, so vksim reports 0x10000, far outside the registry (which counts up from 1). The
+// validation layer does not check returned enums (vulkaninfo under it is silent); vulkaninfo
+// prints "UNKNOWN_VkDriverId_value65536" next to driverName "vksim". If vksim ever registers
+// an id, it goes here.
 constexpr VkDriverId kVksimDriverId = static_cast<VkDriverId>(0x10000);
 
 constexpr VkDeviceSize kMaxHeapSize = VkDeviceSize{64} << 30;

@@ -252,6 +252,8 @@ TEST_F(Compute, SpecializationConstantsSetFactorAndWorkgroupSize) {
 }
 
 TEST_F(Compute, RunawayShaderLosesTheDeviceAndANewDeviceWorks) {
+  // After device loss the layer still counts the fence as in use and reports its destruction.
+  if (ValidationRequested()) GTEST_SKIP() << "the validation layer does not model device loss";
   Buffer d = MakeBuffer(64);
   Pipeline p = MakePipeline("spin.comp.spv", {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
   VkDescriptorSet set = MakeSet(p, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {d.buffer, 0, VK_WHOLE_SIZE}}});
@@ -272,7 +274,7 @@ TEST_F(Compute, RunawayShaderLosesTheDeviceAndANewDeviceWorks) {
   EXPECT_EQ(vkQueueWaitIdle(queue_), VK_ERROR_DEVICE_LOST);
   std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("vksim: device lost: "), std::string::npos) << err;
-  EXPECT_EQ(vkQueueSubmit(queue_, 1, &submit, VK_NULL_HANDLE), VK_ERROR_DEVICE_LOST);
+  EXPECT_EQ(vkQueueSubmit(queue_, 0, nullptr, VK_NULL_HANDLE), VK_ERROR_DEVICE_LOST);
   vkDestroyFence(device_, fence, nullptr);
   // Throw the device away (TearDown-style) and make a new one: it works.
   for (auto& pipeline : pipelines_) {

@@ -116,6 +116,7 @@ class LoaderTest : public ::testing::Test {
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     f13.synchronization2 = VK_TRUE;
     f13.subgroupSizeControl = VK_TRUE;
+    f13.maintenance4 = VK_TRUE;  // glslang for Vulkan 1.3 emits LocalSizeId, which needs it
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     f12.pNext = &f13;
     f12.timelineSemaphore = VK_TRUE;
