@@ -42,10 +42,21 @@ struct DescriptorSetContents {
 inline constexpr uint32_t kMaxBoundDescriptorSets = 8;
 inline constexpr uint32_t kMaxPushConstantsSize = 256;
 
+// Buffer device addresses (VK_KHR_buffer_device_address, SPIR-V PhysicalStorageBuffer): the
+// device address of a byte is its host address, so the shader's 64-bit pointers need no
+// translation, only a bounds check: Find returns the live allocation (or buffer) that contains
+// `address`, or an empty view. Called concurrently from worker threads; must not block long.
+class DeviceAddressMap {
+ public:
+  virtual ~DeviceAddressMap() = default;
+  virtual BufferView Find(uint64_t address) const = 0;
+};
+
 // Everything bound for one dispatch or draw.
 struct BoundResources {
   std::array<const DescriptorSetContents*, kMaxBoundDescriptorSets> sets{};  // null: not bound
   std::span<const std::byte> push_constants;
+  const DeviceAddressMap* addresses = nullptr;  // null: no buffer device addresses
 };
 
 }  // namespace vksim::simt

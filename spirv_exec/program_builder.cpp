@@ -396,6 +396,10 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         error_ = "variable " + module_.NameOf(id) + " has an unsupported storage class " + std::to_string(storage);
         return false;
     }
+    info.uniform = info.root != 0 && (info.space == simt::MemorySpace::kStorageBuffer ||
+                                      info.space == simt::MemorySpace::kUniformBuffer ||
+                                      info.space == simt::MemorySpace::kPushConstant ||
+                                      info.space == simt::MemorySpace::kWorkgroup);
     pointers_[id] = info;
   }
   return true;
@@ -632,6 +636,7 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
             PointerInfo info = *p;
             info.root = 0;  // roots differ per call site: read at run time from the value
             if (info.builtin != PointerInfo::kNotBuiltin) program_.builtins_in_memory = true;
+            info.uniform = false;
             info.builtin = PointerInfo::kNotBuiltin;
             pointers_[param] = info;
           }

@@ -24,6 +24,9 @@ struct PointerInfo {
   uint32_t root = 0;        // static root when known (0: dynamic)
   uint32_t root_count = 1;  // > 1: an arrayed descriptor whose first index picks the root
   bool arrayed = false;
+  // Every lane holds the same address: a variable shared by the workgroup or dispatch
+  // (buffers, push constants, workgroup memory) reached through constant indices only.
+  bool uniform = false;
   // Builtin inputs: loads of these (or of one constant component) compute the value in
   // registers instead of reading a per-lane copy in memory.
   uint32_t builtin = kNotBuiltin;

@@ -199,6 +199,15 @@ bool LoadScalarHandler(const Instr& in, Warp& w) {
 
 // Scalar loads through a pointer whose root is known at decode (c: root): one bounds check
 // for the whole warp when every lane is active and inside.
+// Whether lane l's offset is lane 0's plus l elements: a coalesced access, done as one copy.
+template <typename T>
+bool IsContiguous(const uint64_t* __restrict ptr, uint32_t lanes) {
+  const uint64_t first = ptr[0] & kOffsetMask;
+  uint64_t mismatch = 0;
+  for (uint32_t l = 0; l < lanes; ++l) mismatch |= (ptr[l] & kOffsetMask) ^ (first + uint64_t{l} * sizeof(T));
+  return mismatch == 0;
+}
+
 // The gather and scatter loops below keep every pointer in a __restrict local so the
 // compiler can turn them into vector gathers/scatters (AVX-512) instead of lane-by-lane code.
 template <typename T>
@@ -208,6 +217,14 @@ bool LoadScalarStaticHandler(const Instr& in, Warp& w) {
   const RootView root = w.roots[in.c];
   const uint32_t lanes = w.lanes;
   if (w.AllActive() && w.observer == nullptr) {
+    // Coalesced: lane l reads element l of one contiguous run (buffer[base + lane]).
+    if (root.lane_stride == 0 && IsContiguous<T>(ptr, lanes)) {
+      const uint64_t first = ptr[0] & kOffsetMask;
+      if (first + uint64_t{lanes} * sizeof(T) <= root.size) {
+        std::memcpy(dst, root.base + first, size_t{lanes} * sizeof(T));
+        return true;
+      }
+    }
     uint64_t highest = 0;
     for (uint32_t l = 0; l < lanes; ++l) highest = std::max(highest, ptr[l] & kOffsetMask);
     if (highest + sizeof(T) <= root.size) {
@@ -234,6 +251,13 @@ bool StoreScalarStaticHandler(const Instr& in, Warp& w) {
   const RootView root = w.roots[in.c];
   const uint32_t lanes = w.lanes;
   if (w.AllActive() && w.observer == nullptr && root.writable) {
+    if (root.lane_stride == 0 && IsContiguous<T>(ptr, lanes)) {
+      const uint64_t first = ptr[0] & kOffsetMask;
+      if (first + uint64_t{lanes} * sizeof(T) <= root.size) {
+        std::memcpy(root.base + first, src, size_t{lanes} * sizeof(T));
+        return true;
+      }
+    }
     uint64_t highest = 0;
     for (uint32_t l = 0; l < lanes; ++l) highest = std::max(highest, ptr[l] & kOffsetMask);
     if (highest + sizeof(T) <= root.size) {
@@ -337,6 +361,42 @@ bool BuiltinLoadHandler(const Instr& in, Warp& w) {
     }
     for (uint32_t l = 0; l < width; ++l) out[l] = BuiltinValue(builtin, c, ctx, l);
   }
+  return true;
+}
+
+// A load every lane makes from the same address (uniform pointer, c: its root): one bounds
+// check and one read, then the value is given to each active lane.
+bool LoadUniformHandler(const Instr& in, Warp& w) {
+  const MemLayout& layout = w.program->mem_layouts[in.aux];
+  const RootView& root = w.roots[in.c];
+  const uint32_t first = static_cast<uint32_t>(std::countr_zero(w.active));
+  const uint64_t offset = w.Reg<uint64_t>(in.a)[first] & kOffsetMask;
+  const bool inside = offset + layout.extent <= root.size;
+  const uint32_t width = w.width;
+  uint8_t sel[simt::kMaxWarpWidth];
+  ExpandMask(w.active, width, sel);
+  for (const MemLeaf& leaf : layout.leaves) {
+    uint64_t value = 0;
+    if (inside) std::memcpy(&value, root.base + offset + leaf.mem_offset, leaf.size);
+    std::byte* dst = w.regs + in.r + leaf.reg_prefix * width;
+    switch (leaf.size) {
+      case 4: {
+        uint32_t* __restrict d = reinterpret_cast<uint32_t*>(dst);
+        const auto v = static_cast<uint32_t>(value);
+        for (uint32_t l = 0; l < width; ++l) d[l] = sel[l] ? v : d[l];
+        break;
+      }
+      case 8: {
+        uint64_t* __restrict d = reinterpret_cast<uint64_t*>(dst);
+        for (uint32_t l = 0; l < width; ++l) d[l] = sel[l] ? value : d[l];
+        break;
+      }
+      default:
+        simt::ForEachLane(w.active, [&](uint32_t l) { std::memcpy(dst + l * leaf.size, &value, leaf.size); });
+        break;
+    }
+  }
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, layout.extent, inside ? 0 : w.active);
   return true;
 }
 
@@ -474,6 +534,7 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
   }
   info.pointee = type;
   info.ctx = ctx;
+  info.uniform = base->uniform && ac.steps.empty() && !ac.selects_root && info.root != 0;
   if (base->builtin != PointerInfo::kNotBuiltin) {
     uint64_t component = 0;
     if (inst.in.count == 5 && !ptr_chain && b.ConstantValue(inst.word(4), component)) {
@@ -554,7 +615,7 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       }
       if (p->space == simt::MemorySpace::kInput) b.program().builtins_in_memory = true;
       const uint32_t layout = b.MemLayoutIndex(inst.word(1), p->ctx);
-      Instr& in = b.Emit(SelectLoad(b.program().mem_layouts[layout], p->root != 0), inst);
+      Instr& in = b.Emit(p->uniform ? LoadUniformHandler : SelectLoad(b.program().mem_layouts[layout], p->root != 0), inst);
       in.r = b.Reg(inst.word(2));
       in.a = b.Reg(inst.word(3));
       in.c = p->root;

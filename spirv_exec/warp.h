@@ -92,7 +92,14 @@ bool RaiseFault(Warp& warp, const Instr& instr, simt::FaultKind kind, uint32_t l
 
 // ---- Elementwise helpers: loop over components x lanes once, here. ----
 // With every lane active the loop runs over all n*width elements unmasked, so the compiler
-// vectorizes it; otherwise only active lanes are written (inactive lanes keep their values).
+// vectorizes it. Otherwise every lane is still computed (these operations have no side
+// effects and never trap) and only active lanes keep the result, through a per-lane select
+// the compiler turns into masked vector stores; inactive lanes keep their values.
+
+// sel[l] = 1 for active lanes.
+inline void ExpandMask(LaneMask mask, uint32_t width, uint8_t* sel) {
+  for (uint32_t l = 0; l < width; ++l) sel[l] = static_cast<uint8_t>((mask >> l) & 1u);
+}
 
 template <typename R, typename A, typename F>
 inline void ApplyUnary(Warp& w, const Instr& in, F f) {
@@ -104,8 +111,15 @@ inline void ApplyUnary(Warp& w, const Instr& in, F f) {
     for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i]);
     return;
   }
+  uint8_t sel[simt::kMaxWarpWidth];
+  ExpandMask(w.active, width, sel);
   for (uint32_t c = 0; c < in.n; ++c) {
-    simt::ForEachLane(w.active, [&](uint32_t l) { r[c * width + l] = f(a[c * width + l]); });
+    R* __restrict rc = r + c * width;
+    const A* __restrict ac = a + c * width;
+    for (uint32_t l = 0; l < width; ++l) {
+      const R v = f(ac[l]);
+      rc[l] = sel[l] ? v : rc[l];
+    }
   }
 }
 
@@ -120,11 +134,16 @@ inline void ApplyBinary(Warp& w, const Instr& in, F f) {
     for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i], b[i]);
     return;
   }
+  uint8_t sel[simt::kMaxWarpWidth];
+  ExpandMask(w.active, width, sel);
   for (uint32_t c = 0; c < in.n; ++c) {
-    simt::ForEachLane(w.active, [&](uint32_t l) {
-      const uint32_t i = c * width + l;
-      r[i] = f(a[i], b[i]);
-    });
+    R* __restrict rc = r + c * width;
+    const A* __restrict ac = a + c * width;
+    const B* __restrict bc = b + c * width;
+    for (uint32_t l = 0; l < width; ++l) {
+      const R v = f(ac[l], bc[l]);
+      rc[l] = sel[l] ? v : rc[l];
+    }
   }
 }
 
@@ -140,11 +159,17 @@ inline void ApplyTernary(Warp& w, const Instr& in, F f) {
     for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i], b[i], c3[i]);
     return;
   }
+  uint8_t sel[simt::kMaxWarpWidth];
+  ExpandMask(w.active, width, sel);
   for (uint32_t c = 0; c < in.n; ++c) {
-    simt::ForEachLane(w.active, [&](uint32_t l) {
-      const uint32_t i = c * width + l;
-      r[i] = f(a[i], b[i], c3[i]);
-    });
+    R* __restrict rc = r + c * width;
+    const A* __restrict ac = a + c * width;
+    const B* __restrict bc = b + c * width;
+    const C* __restrict cc = c3 + c * width;
+    for (uint32_t l = 0; l < width; ++l) {
+      const R v = f(ac[l], bc[l], cc[l]);
+      rc[l] = sel[l] ? v : rc[l];
+    }
   }
 }
 

@@ -15,3 +15,4 @@ foreach(folder IN ITEMS spirv_exec vulkan cases)
   endif()
 endforeach()
 add_subdirectory(e2e)
+add_subdirectory(accuracy)  # TEMPORARY (accuracy engineer): the lead wires this

@@ -16,8 +16,8 @@ struct ChildOutcome {
   std::string stderr_text;
   bool timed_out = false;
   bool spawn_failed = false;
-  int exit_code = -1;    // valid when it exited
-  int signal = 0;        // nonzero when a signal ended it (SIGKILL after a time-out)
+  int exit_code = -1;     // valid when it exited
+  int signal = 0;         // nonzero when a signal ended it (SIGKILL after a time-out)
   long peak_rss_kib = 0;  // ru_maxrss of the child
 };
 

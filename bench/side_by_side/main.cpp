@@ -8,14 +8,14 @@
 // Child protocol, one fact per line on stdout: "device <name>", "run_ms <ms>" per submission (the
 // first is the warm-up), "invocations <n>", "lane_ops <n>", "check PASS" or "check <mismatch>",
 // and "error <message>" when it could not finish.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
-#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -76,8 +76,8 @@ int RunChildMode(const Options& options) {
   const Sizes sizes = options.quick ? QuickSizes() : FullSizes();
   try {
     if (options.child == kHostStreamChild) {
-      const HostStreamResult result = RunHostStream(sizes.elements, options.threads,
-                                                    options.inner, options.budget_ms);
+      const HostStreamResult result =
+          RunHostStream(sizes.elements, options.threads, options.inner, options.budget_ms);
       std::printf("device host\n");
       for (double ms : result.run_ms) std::printf("run_ms %.6f\n", ms);
       std::printf("invocations %u\nlane_ops 0\n", sizes.elements);
@@ -172,12 +172,13 @@ ChildRecord ParseChild(const ChildOutcome& outcome, double timeout_s) {
                                " s, " + std::to_string(record.run_ms.size()) + " runs done");
   } else if (outcome.signal != 0) {
     record.error = with_stderr(
-        "CRASH signal " + std::to_string(outcome.signal) + " (" + strsignal(outcome.signal) +
-        ")" + (record.check.empty() ? "" : " after the check and " +
-                                              std::to_string(record.run_ms.size()) + " runs"));
+        "CRASH signal " + std::to_string(outcome.signal) + " (" + strsignal(outcome.signal) + ")" +
+        (record.check.empty()
+             ? ""
+             : " after the check and " + std::to_string(record.run_ms.size()) + " runs"));
   } else if (record.error.empty() && (outcome.exit_code != 0 || record.check.empty())) {
-    record.error = with_stderr("ERROR exit code " + std::to_string(outcome.exit_code) +
-                               " without a result");
+    record.error =
+        with_stderr("ERROR exit code " + std::to_string(outcome.exit_code) + " without a result");
   } else if (!record.error.empty()) {
     record.error = with_stderr(record.error);
   }
@@ -269,10 +270,10 @@ int RunParent(const Options& options) {
     if (!host && !std::filesystem::exists(job.driver.manifest)) {
       record.error = "ERROR manifest not found: " + job.driver.manifest;
     } else {
-      std::vector<std::string> arguments = {"--child", host ? kHostStreamChild : job.workload,
-                                            "--threads", std::to_string(job.threads),
-                                            "--inner", std::to_string(options.inner),
-                                            "--budget-ms", std::to_string(options.budget_ms),
+      std::vector<std::string> arguments = {"--child",      host ? kHostStreamChild : job.workload,
+                                            "--threads",    std::to_string(job.threads),
+                                            "--inner",      std::to_string(options.inner),
+                                            "--budget-ms",  std::to_string(options.budget_ms),
                                             "--shader-dir", options.shader_dir};
       if (options.quick) arguments.push_back("--quick");
       const std::string stats_file = stats_dir + "/stats-" + std::to_string(done) + ".txt";
@@ -319,8 +320,8 @@ int RunParent(const Options& options) {
               bullet, options.quick ? "quick" : "full", sizes.elements, sizes.matrix, sizes.image,
               sizes.max_iterations);
   std::printf("%s%s, %s, %u hardware threads; %d reps, up to %d submissions per child\n", bullet,
-              Now().c_str(), CpuModel().c_str(), std::thread::hardware_concurrency(),
-              options.reps, options.inner);
+              Now().c_str(), CpuModel().c_str(), std::thread::hardware_concurrency(), options.reps,
+              options.inner);
   for (const Driver& driver : drivers) {
     const auto name = device_names.find(driver.name);
     std::printf("%s%s: %s (%s)\n", bullet, driver.name.c_str(),
@@ -346,8 +347,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quick", options.quick, "small problem sizes (CI)");
   app.add_flag("--markdown", options.markdown, "print markdown tables (docs/performance.md)");
   app.add_flag("!--no-scaling", options.scaling, "skip the 1-thread runs");
-  app.add_option("--inner", options.inner,
-                 "submissions per child, the first a warm-up")->check(CLI::PositiveNumber);
+  app.add_option("--inner", options.inner, "submissions per child, the first a warm-up")
+      ->check(CLI::PositiveNumber);
   app.add_option("--budget-ms", options.budget_ms,
                  "stop a child's timed submissions after this many milliseconds");
   app.add_option("--timeout", options.timeout_s, "seconds before a child is killed");
@@ -356,8 +357,7 @@ int main(int argc, char** argv) {
                  "name=manifest: add or replace a driver; name= drops it");
   app.add_option("--baseline", options.baseline, "driver the ratio column divides by");
   app.add_flag("--list", options.list, "list the workloads and exit");
-  app.add_option("--child", options.child, "internal: run one workload in this process")
-      ->group("");
+  app.add_option("--child", options.child, "internal: run one workload in this process")->group("");
   CLI11_PARSE(app, argc, argv);
 
   if (!options.child.empty()) return bench::RunChildMode(options);

@@ -138,8 +138,8 @@ std::string FormatReport(const ReportSettings& settings, const std::map<CellKey,
       std::string check = "PASS";
       for (const Cell* judged : {cell, single}) {
         if (judged == nullptr || judged->verdict == Verdict::kPass) continue;
-        notes.push_back(workload + " / " + driver + (judged == single ? " (1 thread)" : "") +
-                        ": " + judged->message);
+        notes.push_back(workload + " / " + driver + (judged == single ? " (1 thread)" : "") + ": " +
+                        judged->message);
         check = judged->message.substr(0, judged->message.find(' ')) + " [" +
                 std::to_string(notes.size()) + "]";
         break;
@@ -177,7 +177,9 @@ std::string FormatReport(const ReportSettings& settings, const std::map<CellKey,
     }
     if (measured.empty()) return;
     targets.AddRow({label, measured, Format("<= %.1f", goal),
-                    missed > 0 ? "no" : met > 0 ? "yes" : "-"});
+                    missed > 0 ? "no"
+                    : met > 0  ? "yes"
+                               : "-"});
   };
   const std::string per = " " + subject + " / " + baseline;
   ratio_target("vector_add, saxpy" + per, {"vector_add", "saxpy"}, 1.5);
@@ -189,9 +191,9 @@ std::string FormatReport(const ReportSettings& settings, const std::map<CellKey,
 
   if (const auto ms = passing_ms("vector_add", subject, settings.threads)) {
     if (const auto loop = passing_ms("vector_add", settings.host_loop, settings.threads)) {
-      targets.AddRow({"vector_add " + subject + " / " + settings.host_loop + " (" + threads_text +
-                          " threads)",
-                      Format("%.2f", *ms / *loop), "<= 3.0", *ms / *loop <= 3.0 ? "yes" : "no"});
+      targets.AddRow(
+          {"vector_add " + subject + " / " + settings.host_loop + " (" + threads_text + " threads)",
+           Format("%.2f", *ms / *loop), "<= 3.0", *ms / *loop <= 3.0 ? "yes" : "no"});
     }
   }
   if (settings.scaling && settings.threads > 1) {
@@ -216,9 +218,8 @@ std::string FormatReport(const ReportSettings& settings, const std::map<CellKey,
   const Cell* subject_add = find("vector_add", subject, settings.threads);
   const Cell* baseline_add = find("vector_add", baseline, settings.threads);
   // Only a vector add that did its work counts: a shader that skips its stores touches less.
-  if (subject_add != nullptr && baseline_add != nullptr &&
-      subject_add->verdict == Verdict::kPass && subject_add->peak_rss_kib > 0 &&
-      baseline_add->peak_rss_kib > 0) {
+  if (subject_add != nullptr && baseline_add != nullptr && subject_add->verdict == Verdict::kPass &&
+      subject_add->peak_rss_kib > 0 && baseline_add->peak_rss_kib > 0) {
     const double ratio = static_cast<double>(subject_add->peak_rss_kib) /
                          static_cast<double>(baseline_add->peak_rss_kib);
     targets.AddRow({"vector_add peak RSS" + per, Format("%.2f", ratio), "<= 1.2",

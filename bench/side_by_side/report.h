@@ -37,12 +37,12 @@ enum class Verdict { kPass, kFail, kError };
 struct Cell {
   std::vector<double> child_ms;  // one TimedMedianMs per successful child
   Verdict verdict = Verdict::kPass;
-  std::string message;           // the first failure or error
-  long peak_rss_kib = 0;         // largest over the children
+  std::string message;    // the first failure or error
+  long peak_rss_kib = 0;  // largest over the children
   double lane_ops = 0;
   double warp_instructions = 0;  // summed over children that reported stats
   double lane_operations = 0;
-  double stats_ms = 0;           // total submission time of those children
+  double stats_ms = 0;  // total submission time of those children
   bool has_stats = false;
   uint64_t children = 0;
 

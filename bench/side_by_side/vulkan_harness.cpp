@@ -10,9 +10,36 @@
 
 namespace bench {
 
+namespace {
+
+// The results a benchmark run meets in practice, with what they usually mean here.
+std::string DescribeResult(VkResult result) {
+  switch (result) {
+    case VK_ERROR_INCOMPATIBLE_DRIVER:
+      return "VK_ERROR_INCOMPATIBLE_DRIVER (no driver loaded: does the manifest's library_path "
+             "exist?)";
+    case VK_ERROR_INITIALIZATION_FAILED:
+      return "VK_ERROR_INITIALIZATION_FAILED";
+    case VK_ERROR_OUT_OF_HOST_MEMORY:
+      return "VK_ERROR_OUT_OF_HOST_MEMORY";
+    case VK_ERROR_OUT_OF_DEVICE_MEMORY:
+      return "VK_ERROR_OUT_OF_DEVICE_MEMORY";
+    case VK_ERROR_DEVICE_LOST:
+      return "VK_ERROR_DEVICE_LOST";
+    case VK_ERROR_FEATURE_NOT_PRESENT:
+      return "VK_ERROR_FEATURE_NOT_PRESENT";
+    case VK_ERROR_INVALID_SHADER_NV:
+      return "VK_ERROR_INVALID_SHADER_NV";
+    default:
+      return "VkResult " + std::to_string(result);
+  }
+}
+
+}  // namespace
+
 void Check(VkResult result, const char* what) {
   if (result != VK_SUCCESS) {
-    throw BenchError(std::string(what) + " returned VkResult " + std::to_string(result));
+    throw BenchError(std::string(what) + " returned " + DescribeResult(result));
   }
 }
 
@@ -223,8 +250,7 @@ VkDescriptorSet Harness::CreateSet(const ComputeKernel& kernel,
     writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[i].pBufferInfo = &infos[i];
   }
-  vkUpdateDescriptorSets(device_, static_cast<uint32_t>(writes.size()), writes.data(), 0,
-                         nullptr);
+  vkUpdateDescriptorSets(device_, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
   return set;
 }
 

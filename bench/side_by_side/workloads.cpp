@@ -67,8 +67,9 @@ PreparedWorkload PrepareVectorAdd(Harness& harness, const Sizes& sizes) {
   ComputeKernel kernel = harness.CreateKernel(harness.LoadShader("vector_add"), 2, 4);
   VkDescriptorSet set = harness.CreateSet(kernel, {a, b});
   PreparedWorkload prepared;
-  prepared.commands = harness.Record(
-      [&](VkCommandBuffer commands) { Harness::Dispatch(commands, kernel, set, &n, GroupsFor(n, kGroupSize)); });
+  prepared.commands = harness.Record([&](VkCommandBuffer commands) {
+    Harness::Dispatch(commands, kernel, set, &n, GroupsFor(n, kGroupSize));
+  });
   // Checked after the first submission only: later ones keep adding b.
   prepared.check = [a, n] {
     return CompareAll(
@@ -210,8 +211,8 @@ PreparedWorkload PrepareMandelbrot(Harness& harness, const Sizes& sizes) {
   PreparedWorkload prepared;
   prepared.commands = harness.Record([&](VkCommandBuffer commands) {
     vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.pipeline);
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.layout, 0, 1, &set,
-                            0, nullptr);
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.layout, 0, 1, &set, 0,
+                            nullptr);
     vkCmdPushConstants(commands, kernel.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params),
                        &params);
     vkCmdDispatch(commands, (params.width + 15) / 16, (params.height + 15) / 16, 1);
@@ -366,8 +367,8 @@ PreparedWorkload Prepare(Harness& harness, const std::string& name, const Sizes&
     prepared.lane_ops = 40.0 * static_cast<double>(prepared.invocations);
   } else if (name == "matmul_tiled") {
     prepared = PrepareMatmul(harness, sizes);
-    prepared.lane_ops = (42.0 + 454.0 * sizes.matrix / 16.0) *
-                        static_cast<double>(prepared.invocations);
+    prepared.lane_ops =
+        (42.0 + 454.0 * sizes.matrix / 16.0) * static_cast<double>(prepared.invocations);
   } else if (name == "mandelbrot") {
     prepared = PrepareMandelbrot(harness, sizes);  // sets lane_ops from the iteration counts
   } else if (name == "reduce_shared") {

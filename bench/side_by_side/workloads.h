@@ -19,11 +19,11 @@ namespace bench {
 
 // Problem sizes: the ("full") or small ones for CI ("quick").
 struct Sizes {
-  uint32_t elements;         // vector_add, saxpy, reductions, prefix_sum
-  uint32_t matrix;           // matmul_tiled: n x n
-  uint32_t image;            // mandelbrot: image x image pixels
-  uint32_t max_iterations;   // mandelbrot
-  uint32_t first_matrix;     // first_result: an n x n matmul_tiled
+  uint32_t elements;        // vector_add, saxpy, reductions, prefix_sum
+  uint32_t matrix;          // matmul_tiled: n x n
+  uint32_t image;           // mandelbrot: image x image pixels
+  uint32_t max_iterations;  // mandelbrot
+  uint32_t first_matrix;    // first_result: an n x n matmul_tiled
 };
 Sizes FullSizes();
 Sizes QuickSizes();

@@ -74,6 +74,10 @@ target_include_directories(vksim_e2e_foreign_compute PRIVATE ${CMAKE_CURRENT_BIN
 target_link_libraries(vksim_e2e_foreign_compute PRIVATE PkgConfig::VULKAN_LOADER)
 vksim_set_default_options(vksim_e2e_foreign_compute)
 vksim_e2e_test(e2e.foreign_compute COMMAND $<TARGET_FILE:vksim_e2e_foreign_compute>)
+# Three instances one after another: the loader unloads the driver after each vkDestroyInstance
+# and loads it again, so worker threads or globals that outlive the library show up here.
+vksim_e2e_test(e2e.foreign_compute.reload
+               COMMAND $<TARGET_FILE:vksim_e2e_foreign_compute> --instances 3)
 # The same program under the validation layer, enabled from outside as a user would: the layer
 # logs to stdout when the application installs no messenger.
 vksim_e2e_test(e2e.foreign_compute.validation COMMAND $<TARGET_FILE:vksim_e2e_foreign_compute>

@@ -5,6 +5,11 @@
 // data in between. Its kernel (foreign_compute.comp) runs a 2-D grid that is not a multiple of
 // the workgroup size, with a uniform buffer, four storage buffers and push constants. Every
 // output element is checked, including the workgroup/lane tag that pins the 2-D mapping.
+//
+//   foreign_compute [--instances N]
+// runs the whole program (instance to vkDestroyInstance) N times in one process, as a test
+// harness or a device-probing application does: the loader unloads and reloads the driver in
+// between, which the driver must survive.
 #include <vulkan/vulkan.h>
 
 #include <cmath>
@@ -60,7 +65,8 @@ uint32_t ExpectedTag(uint32_t x, uint32_t y) {
 
 }  // namespace
 
-int main() {
+// One whole Vulkan lifetime; returns the process exit code.
+static int RunProgram() {
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "foreign_compute";
   app.apiVersion = VK_API_VERSION_1_0;
@@ -328,4 +334,17 @@ int main() {
 
   std::printf("result: %s\n", errors == 0 ? "correct" : "INCORRECT");
   return errors == 0 ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  int instances = 1;
+  if (argc == 3 && std::strcmp(argv[1], "--instances") == 0) instances = std::atoi(argv[2]);
+  if (argc != 1 && argc != 3) {
+    std::fprintf(stderr, "usage: %s [--instances N]\n", argv[0]);
+    return 2;
+  }
+  for (int i = 0; i < instances; ++i) {
+    if (RunProgram() != 0) return 1;
+  }
+  return 0;
 }

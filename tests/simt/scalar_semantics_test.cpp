@@ -261,7 +261,9 @@ static_assert(SDiv<int32_t>(1, 0) == -1);
 static_assert(SMod<int32_t>(7, -3) == -2);
 static_assert(ShiftRightLogical<uint32_t, uint32_t>(1, 32) == 0);
 static_assert(FloatToInt<int32_t>(-3e9) == std::numeric_limits<int32_t>::min());
-static_assert(FMax(-0.0f, 0.0f) == 0.0f);
+static_assert(FMax(1.0f, 2.0f) == 2.0f && FMin(kNanF, 1.0f) == 1.0f);
+// Not FMax(-0.0f, 0.0f): the signed-zero path calls std::signbit, which is constexpr only from
+// C++23 (GCC folds it anyway, clang 14 refuses).
 
 }  // namespace
 }  // namespace vksim::simt
