@@ -77,6 +77,8 @@ void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
     w.regs = regs;
     w.scratch = regs + p.register_bytes;
     w.roots = roots;
+    w.root_count = static_cast<uint32_t>(p.roots.size());
+    w.addresses = ctx.request->resources.addresses;
     w.width = width;
     w.observer = ctx.request->observer;
     w.fault = &ws.fault;

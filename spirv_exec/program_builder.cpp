@@ -699,6 +699,15 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
         value_types_[id] = type;
         if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpVariable) continue;  // placed by SelectMemory
         regs_[id] = AllocateRegister(type);
+        // A device address, wherever it came from (phi, select, call), is checked per lane.
+        const Type& t = types_.Get(type);
+        if (t.cls == TypeClass::kPointer && t.storage == static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer)) {
+          PointerInfo info;
+          info.pointee = t.element;
+          info.storage = t.storage;
+          info.space = simt::MemorySpace::kPhysical;
+          pointers_[id] = info;
+        }
       }
     }
   }
@@ -733,7 +742,7 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
       }
     }
   }
-  if (program_.roots.size() >= (1u << 16)) {
+  if (program_.roots.size() >= kPhysicalRoot) {
     error_ = "too many memory roots";
     return false;
   }

@@ -118,5 +118,7 @@ bool SelectSubgroup(ProgramBuilder& b, const Inst& inst, bool& handled);
 // A store of register `src` through pointer `ptr_id` for the active lanes (select_memory.cpp),
 // for instructions with a pointer output (GLSL.std.450 Modf, Frexp).
 bool EmitStoreThrough(ProgramBuilder& b, const Inst& inst, uint32_t ptr_id, uint32_t src);
+// OpBitcast between PhysicalStorageBuffer pointers and uint64 / uvec2 (select_memory.cpp).
+bool EmitPointerBitcast(ProgramBuilder& b, const Inst& inst);
 
 }  // namespace vksim::spirv_exec

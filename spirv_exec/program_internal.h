@@ -44,6 +44,9 @@ struct Instr {
 inline constexpr uint32_t kRootShift = 48;
 inline constexpr uint64_t kOffsetMask = (uint64_t{1} << kRootShift) - 1;
 inline constexpr uint64_t kOutOfRangeOffset = kOffsetMask;  // never inside any root
+// Pointers into PhysicalStorageBuffer memory (buffer device addresses) carry this root and the
+// host address as offset; they are checked against the dispatch's DeviceAddressMap.
+inline constexpr uint64_t kPhysicalRoot = 0xffff;
 
 enum class RootKind : uint8_t {
   kNull,           // root 0: nothing is inside it

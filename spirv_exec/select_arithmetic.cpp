@@ -549,7 +549,7 @@ bool SelectArithmetic(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const Type& from = types.Get(b.ValueType(inst.word(3)));
       const Type& to = types.Get(result_type);
       if (from.cls == TypeClass::kPointer || to.cls == TypeClass::kPointer) {
-        return b.Unsupported(inst, "of pointers (buffer device address is not supported yet)");
+        return EmitPointerBitcast(b, inst);
       }
       Instr* in = emit(BitcastOp, from.regs.lane_bytes());
       if (in == nullptr) return false;

@@ -73,16 +73,13 @@ bool AtomicHandler(const Instr& in, Warp& w) {
   const T* comparator = w.Reg<T>(in.c);
   LaneMask oob = 0;
   simt::ForEachLane(w.active, [&](uint32_t l) {
-    const uint64_t p = ptr[l];
-    const RootView& root = w.roots[p >> kRootShift];
-    const uint64_t offset = p & kOffsetMask;
-    const bool writes = kKind != AtomicKind::kLoad;
-    if (offset + sizeof(T) > root.size || (writes && !root.writable) || offset % sizeof(T) != 0) {
+    std::byte* target = LaneAddress(w, ptr[l], l, sizeof(T), kKind != AtomicKind::kLoad);
+    if (target == nullptr || reinterpret_cast<uintptr_t>(target) % sizeof(T) != 0) {
       oob |= LaneMask{1} << l;
       if constexpr (kKind != AtomicKind::kStore) result[l] = T{};
       return;
     }
-    T* address = reinterpret_cast<T*>(root.base + l * root.lane_stride + offset);
+    T* address = reinterpret_cast<T*>(target);
     const T old = Apply<T, kKind>(std::atomic_ref<T>(*address), value[l], comparator[l]);
     if constexpr (kKind != AtomicKind::kStore) result[l] = old;
   });

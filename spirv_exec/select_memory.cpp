@@ -154,15 +154,12 @@ bool LoadHandler(const Instr& in, Warp& w) {
   const uint32_t width = w.width;
   LaneMask oob = 0;
   simt::ForEachLane(w.active, [&](uint32_t l) {
-    const uint64_t p = ptr[l];
-    const RootView& root = w.roots[p >> kRootShift];
-    const uint64_t offset = p & kOffsetMask;
-    if (offset + layout.extent > root.size) {
+    const std::byte* src = LaneAddress(w, ptr[l], l, layout.extent, false);
+    if (src == nullptr) {
       oob |= LaneMask{1} << l;
       for (const MemLeaf& leaf : layout.leaves) std::memset(w.regs + in.r + leaf.reg_prefix * width + l * leaf.size, 0, leaf.size);
       return;
     }
-    const std::byte* src = root.base + l * root.lane_stride + offset;
     for (const MemLeaf& leaf : layout.leaves) {
       std::memcpy(w.regs + in.r + leaf.reg_prefix * width + l * leaf.size, src + leaf.mem_offset, leaf.size);
     }
@@ -178,15 +175,13 @@ bool LoadScalarHandler(const Instr& in, Warp& w) {
   T* dst = w.Reg<T>(in.r);
   LaneMask oob = 0;
   auto one = [&](uint32_t l) {
-    const uint64_t p = ptr[l];
-    const RootView& root = w.roots[p >> kRootShift];
-    const uint64_t offset = p & kOffsetMask;
-    if (offset + sizeof(T) > root.size) {
+    const std::byte* src = LaneAddress(w, ptr[l], l, sizeof(T), false);
+    if (src == nullptr) {
       oob |= LaneMask{1} << l;
       dst[l] = T{};
       return;
     }
-    std::memcpy(&dst[l], root.base + l * root.lane_stride + offset, sizeof(T));
+    std::memcpy(&dst[l], src, sizeof(T));
   };
   if (w.AllActive()) {
     for (uint32_t l = 0; l < w.lanes; ++l) one(l);
@@ -283,14 +278,11 @@ bool StoreHandler(const Instr& in, Warp& w) {
   const uint32_t width = w.width;
   LaneMask oob = 0;
   simt::ForEachLane(w.active, [&](uint32_t l) {
-    const uint64_t p = ptr[l];
-    const RootView& root = w.roots[p >> kRootShift];
-    const uint64_t offset = p & kOffsetMask;
-    if (!root.writable || offset + layout.extent > root.size) {
+    std::byte* dst = LaneAddress(w, ptr[l], l, layout.extent, true);
+    if (dst == nullptr) {
       oob |= LaneMask{1} << l;
       return;
     }
-    std::byte* dst = root.base + l * root.lane_stride + offset;
     for (const MemLeaf& leaf : layout.leaves) {
       std::memcpy(dst + leaf.mem_offset, w.regs + in.b + leaf.reg_prefix * width + l * leaf.size, leaf.size);
     }
@@ -305,14 +297,12 @@ bool StoreScalarHandler(const Instr& in, Warp& w) {
   const T* src = w.Reg<T>(in.b);
   LaneMask oob = 0;
   auto one = [&](uint32_t l) {
-    const uint64_t p = ptr[l];
-    const RootView& root = w.roots[p >> kRootShift];
-    const uint64_t offset = p & kOffsetMask;
-    if (!root.writable || offset + sizeof(T) > root.size) {
+    std::byte* dst = LaneAddress(w, ptr[l], l, sizeof(T), true);
+    if (dst == nullptr) {
       oob |= LaneMask{1} << l;
       return;
     }
-    std::memcpy(root.base + l * root.lane_stride + offset, &src[l], sizeof(T));
+    std::memcpy(dst, &src[l], sizeof(T));
   };
   if (w.AllActive()) {
     for (uint32_t l = 0; l < w.lanes; ++l) one(l);
@@ -336,7 +326,10 @@ bool ArrayLengthHandler(const Instr& in, Warp& w) {
     for (uint32_t l = 0; l < w.width; ++l) r[l] = value;
     return true;
   }
-  simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = length(w.roots[ptr[l] >> kRootShift].size); });
+  simt::ForEachLane(w.active, [&](uint32_t l) {
+    const uint64_t root = ptr[l] >> kRootShift;
+    r[l] = root < w.root_count ? length(w.roots[root].size) : 0u;
+  });
   return true;
 }
 
@@ -400,6 +393,46 @@ bool LoadUniformHandler(const Instr& in, Warp& w) {
   return true;
 }
 
+// ---- Buffer device addresses ----
+// A raw 64-bit device address becomes a pointer with the physical root (and back).
+inline uint64_t TagPhysical(uint64_t address) {
+  return (kPhysicalRoot << kRootShift) | (address >= kOutOfRangeOffset ? kOutOfRangeOffset : address);
+}
+// r <- tagged a (uint64 addresses, or uvec2 halves when n == 2).
+bool TagPhysicalHandler(const Instr& in, Warp& w) {
+  uint64_t* r = w.Reg<uint64_t>(in.r);
+  const uint32_t width = w.width;
+  if (in.n == 2) {
+    const uint32_t* a = w.Reg<uint32_t>(in.a);
+    simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = TagPhysical(a[l] | (uint64_t{a[width + l]} << 32)); });
+  } else {
+    const uint64_t* a = w.Reg<uint64_t>(in.a);
+    simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = TagPhysical(a[l]); });
+  }
+  return true;
+}
+// r <- the address of pointer a (0 for pointers that are not device addresses).
+bool UntagPhysicalHandler(const Instr& in, Warp& w) {
+  const uint64_t* a = w.Reg<uint64_t>(in.a);
+  const uint32_t width = w.width;
+  auto address = [](uint64_t p) {
+    const uint64_t offset = p & kOffsetMask;
+    return (p >> kRootShift) == kPhysicalRoot && offset != kOutOfRangeOffset ? offset : 0;
+  };
+  if (in.n == 2) {
+    uint32_t* r = w.Reg<uint32_t>(in.r);
+    simt::ForEachLane(w.active, [&](uint32_t l) {
+      const uint64_t v = address(a[l]);
+      r[l] = static_cast<uint32_t>(v);
+      r[width + l] = static_cast<uint32_t>(v >> 32);
+    });
+  } else {
+    uint64_t* r = w.Reg<uint64_t>(in.r);
+    simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = address(a[l]); });
+  }
+  return true;
+}
+
 Handler SelectLoad(const MemLayout& layout, bool static_root) {
   if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0 && static_root) {
     switch (layout.leaves[0].size) {
@@ -442,6 +475,29 @@ Handler SelectStore(const MemLayout& layout, bool static_root) {
     }
   }
   return StoreHandler;
+}
+
+bool ContainsPhysicalPointer(const TypeTable& types, uint32_t type) {
+  const Type& t = types.Get(type);
+  switch (t.cls) {
+    case TypeClass::kPointer: return t.storage == static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer);
+    case TypeClass::kArray: case TypeClass::kRuntimeArray: return ContainsPhysicalPointer(types, t.element);
+    case TypeClass::kStruct:
+      for (uint32_t m : t.members) {
+        if (ContainsPhysicalPointer(types, m)) return true;
+      }
+      return false;
+    default: return false;
+  }
+}
+
+PointerInfo PhysicalPointerInfo(const ProgramBuilder& b, uint32_t pointer_type) {
+  PointerInfo info;
+  info.pointee = b.types().Get(pointer_type).element;
+  info.storage = static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer);
+  info.space = simt::MemorySpace::kPhysical;
+  info.root = 0;  // per lane: checked against the device address map
+  return info;
 }
 
 bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
@@ -614,21 +670,43 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
         return true;
       }
       if (p->space == simt::MemorySpace::kInput) b.program().builtins_in_memory = true;
+      if (ContainsPhysicalPointer(b.types(), inst.word(1)) && b.types().Get(inst.word(1)).cls != TypeClass::kPointer) {
+        return b.Unsupported(inst, "of a composite holding buffer device addresses (load the pointer members one by one)");
+      }
       const uint32_t layout = b.MemLayoutIndex(inst.word(1), p->ctx);
       Instr& in = b.Emit(p->uniform ? LoadUniformHandler : SelectLoad(b.program().mem_layouts[layout], p->root != 0), inst);
       in.r = b.Reg(inst.word(2));
       in.a = b.Reg(inst.word(3));
       in.c = p->root;
       in.aux = layout;
+      if (b.types().Get(inst.word(1)).cls == TypeClass::kPointer) {
+        // A device address read from memory: tag it as a pointer, and remember what it points to.
+        Instr& tag = b.Emit(TagPhysicalHandler, inst);
+        tag.r = tag.a = b.Reg(inst.word(2));
+        tag.n = 1;
+        b.SetPointer(inst.word(2), PhysicalPointerInfo(b, inst.word(1)));
+      }
       return true;
     }
     case spv::Op::OpStore: {
       const PointerInfo* p = b.Pointer(inst.word(1));
       if (p == nullptr) return b.Fail(inst, "store through a pointer vksim cannot trace to a variable");
       const uint32_t layout = b.MemLayoutIndex(p->pointee, p->ctx);
+      uint32_t value = b.Reg(inst.word(2));
+      if (b.types().Get(p->pointee).cls == TypeClass::kPointer) {
+        // Memory holds the raw device address.
+        const uint32_t raw = b.AllocateRegister(p->pointee);
+        Instr& untag = b.Emit(UntagPhysicalHandler, inst);
+        untag.r = raw;
+        untag.a = value;
+        untag.n = 1;
+        value = raw;
+      } else if (ContainsPhysicalPointer(b.types(), p->pointee)) {
+        return b.Unsupported(inst, "of a composite holding buffer device addresses (store the pointer members one by one)");
+      }
       Instr& in = b.Emit(SelectStore(b.program().mem_layouts[layout], p->root != 0), inst);
       in.a = b.Reg(inst.word(1));
-      in.b = b.Reg(inst.word(2));
+      in.b = value;
       in.c = p->root;
       in.aux = layout;
       return true;
@@ -650,6 +728,20 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       store.a = b.Reg(inst.word(1));
       store.b = temp;
       store.aux = store_layout;
+      return true;
+    }
+    case spv::Op::OpConvertUToPtr:
+    case spv::Op::OpConvertPtrToU: {
+      const bool to_pointer = op == spv::Op::OpConvertUToPtr;
+      const uint32_t pointer_type = to_pointer ? inst.word(1) : b.ValueType(inst.word(3));
+      if (b.types().Get(pointer_type).storage != static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer)) {
+        return b.Unsupported(inst, "outside the PhysicalStorageBuffer storage class");
+      }
+      Instr& in = b.Emit(to_pointer ? TagPhysicalHandler : UntagPhysicalHandler, inst);
+      in.r = b.Reg(inst.word(2));
+      in.a = b.Reg(inst.word(3));
+      in.n = 1;
+      if (to_pointer) b.SetPointer(inst.word(2), PhysicalPointerInfo(b, pointer_type));
       return true;
     }
     case spv::Op::OpArrayLength: {
@@ -675,6 +767,33 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
 }  // namespace vksim::spirv_exec
 
 namespace vksim::spirv_exec {
+
+bool EmitPointerBitcast(ProgramBuilder& b, const Inst& inst) {
+  const TypeTable& types = b.types();
+  const uint32_t from = b.ValueType(inst.word(3)), to = inst.word(1);
+  const bool to_pointer = types.Get(to).cls == TypeClass::kPointer;
+  const uint32_t pointer_type = to_pointer ? to : from;
+  const uint32_t integer_type = to_pointer ? from : to;
+  if (types.Get(pointer_type).storage != static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer)) {
+    return b.Unsupported(inst, "of a pointer outside the PhysicalStorageBuffer storage class");
+  }
+  if (types.Get(from).cls == TypeClass::kPointer && types.Get(to).cls == TypeClass::kPointer) {
+    Instr& in = b.Emit(UntagPhysicalHandler, inst);  // pointer to pointer: same address
+    in.r = b.Reg(inst.word(2));
+    in.a = b.Reg(inst.word(3));
+    in.n = 1;
+    Instr& tag = b.Emit(TagPhysicalHandler, inst);
+    tag.r = tag.a = b.Reg(inst.word(2));
+    tag.n = 1;
+  } else {
+    Instr& in = b.Emit(to_pointer ? TagPhysicalHandler : UntagPhysicalHandler, inst);
+    in.r = b.Reg(inst.word(2));
+    in.a = b.Reg(inst.word(3));
+    in.n = types.Components(integer_type) == 2 ? 2 : 1;
+  }
+  if (to_pointer) b.SetPointer(inst.word(2), PhysicalPointerInfo(b, pointer_type));
+  return true;
+}
 
 // A store of register `src` through pointer `ptr_id`, for instructions with a pointer output
 // (GLSL.std.450 Modf and Frexp).

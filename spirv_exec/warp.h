@@ -18,6 +18,7 @@
 #include "simt/fault.h"
 #include "simt/lane_mask.h"
 #include "simt/observer.h"
+#include "simt/resources.h"
 #include "spirv_exec/program_internal.h"
 
 namespace vksim::spirv_exec {
@@ -54,6 +55,8 @@ struct Warp {
   std::byte* regs = nullptr;
   std::byte* scratch = nullptr;
   const RootView* roots = nullptr;
+  uint32_t root_count = 0;
+  const simt::DeviceAddressMap* addresses = nullptr;
   uint32_t width = 32;
   LaneMask launched = 0;
   uint32_t lanes = 0;  // launched lanes (always the lowest ones); memory is touched only by these
@@ -82,6 +85,26 @@ struct Warp {
 
 // Runs the warp until it finishes, reaches a workgroup barrier, or faults.
 void RunWarp(Warp& warp);
+
+// The host address lane `lane` reaches through pointer `p` for `bytes` bytes, or null when the
+// access is outside its binding (or not writable, for stores): the one bounds rule every
+// generic memory handler applies. (The static-root fast paths check whole warps instead.)
+inline std::byte* LaneAddress(const Warp& w, uint64_t p, uint32_t lane, uint64_t bytes, bool write) {
+  const uint64_t root = p >> kRootShift;
+  const uint64_t offset = p & kOffsetMask;
+  if (root < w.root_count) {
+    const RootView& view = w.roots[root];
+    if (offset + bytes > view.size || (write && !view.writable)) return nullptr;
+    return view.base + lane * view.lane_stride + offset;
+  }
+  if (root == kPhysicalRoot && w.addresses != nullptr && offset != kOutOfRangeOffset) {
+    const simt::BufferView view = w.addresses->Find(offset);
+    const auto begin = reinterpret_cast<uint64_t>(view.data);
+    if (view.data == nullptr || offset < begin || offset + bytes > begin + view.size) return nullptr;
+    return view.data + (offset - begin);
+  }
+  return nullptr;
+}
 
 // Bit l set where the bool (one byte, 0 or 1) of lane l is 1.
 LaneMask Ballot(const uint8_t* bools, uint32_t width);

@@ -2,6 +2,7 @@
 vksim_add_shaders(vksim_spirv_exec_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
   SOURCES
     shaders/builtins_3d.comp
+    shaders/device_address.comp
     shaders/divergent_loops.comp
     shaders/endless_loop.comp
     shaders/histogram.comp

@@ -243,6 +243,56 @@ TEST_P(Interpreter, FloatMathVectorsMatricesAndStructLoads) {
   }
 }
 
+// A device address map over a list of host allocations (what the ICD keeps per device).
+class TestAddressMap : public simt::DeviceAddressMap {
+ public:
+  void Add(void* data, size_t bytes) { views_.push_back({static_cast<std::byte*>(data), bytes}); }
+  simt::BufferView Find(uint64_t address) const override {
+    for (const simt::BufferView& v : views_) {
+      const auto begin = reinterpret_cast<uint64_t>(v.data);
+      if (address >= begin && address < begin + v.size) return v;
+    }
+    return {};
+  }
+
+ private:
+  std::vector<simt::BufferView> views_;
+};
+
+TEST_P(Interpreter, BufferDeviceAddressesAreFollowedAndBoundsChecked) {
+  struct Node {
+    uint64_t next;
+    uint32_t value, pad;
+  };
+  std::vector<Node> nodes(4);
+  for (uint32_t k = 0; k < 4; ++k) {
+    nodes[k].value = 10u << k;
+    nodes[k].next = k + 1 < 4 ? reinterpret_cast<uint64_t>(&nodes[k + 1]) : 0;
+  }
+  std::vector<uint32_t> values(32), guard_after(8, 0x5a5a5a5au), out(32, 7);
+  std::iota(values.begin(), values.end(), 0u);
+  TestAddressMap map;
+  map.Add(nodes.data(), nodes.size() * sizeof(Node));
+  map.Add(values.data(), values.size() * 4);
+  struct Push {
+    uint64_t head, values, past_end;
+  } push{reinterpret_cast<uint64_t>(nodes.data()), reinterpret_cast<uint64_t>(values.data()),
+         reinterpret_cast<uint64_t>(values.data() + values.size()) + 4096};
+  ShaderRun run = NewRun();
+  run.Bind(out);
+  run.Push(push);
+  run.addresses = &map;
+  ASSERT_TRUE(run.Run("device_address.comp")) << run.build_error;
+  ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
+  for (uint32_t i = 0; i < 32; ++i) {
+    uint32_t sum = 0;
+    for (uint32_t k = 0; k < i % 5 && k < 4; ++k) sum += 10u << k;
+    EXPECT_EQ(values[i], i + sum) << i;
+    EXPECT_EQ(out[i], 1u) << i;  // the store past the end was dropped, the load read zero
+  }
+  for (uint32_t g : guard_after) EXPECT_EQ(g, 0x5a5a5a5au);
+}
+
 INSTANTIATE_TEST_SUITE_P(WarpWidths, Interpreter,
                          ::testing::Values(Config{32, true}, Config{32, false}, Config{4, true}, Config{8, false},
                                            Config{16, true}, Config{64, true}, Config{64, false}),

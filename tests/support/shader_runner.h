@@ -31,6 +31,7 @@ struct ShaderRun {
   std::vector<spirv_exec::SpecializationConstant> specialization;
   std::vector<std::span<std::byte>> buffers;
   std::vector<std::byte> push_constants;
+  const simt::DeviceAddressMap* addresses = nullptr;
   simt::Dim3 groups{1, 1, 1};
   uint32_t threads = 2;
   uint64_t budget = uint64_t{1} << 32;
@@ -92,6 +93,7 @@ struct ShaderRun {
     request.program = program.get();
     request.resources.sets[0] = &set;
     request.resources.push_constants = push_constants;
+    request.resources.addresses = addresses;
     request.group_count = groups;
     request.machine = &machine;
     result = spirv_exec::RunCompute(request);
