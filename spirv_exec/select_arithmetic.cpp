@@ -13,26 +13,27 @@
 namespace vksim::spirv_exec {
 namespace {
 
-template <typename T, typename Op>
+template <typename T, typename Op, uint32_t kWidth>
 bool UnaryOp(const Instr& in, Warp& w) {
   using R = decltype(Op::template Eval<T>(T{}, T{}));
-  ApplyUnary<R, T>(w, in, [](T a) { return Op::template Eval<T>(a, a); });
+  ApplyUnary<R, T, kWidth>(w, in, [](T a) { return Op::template Eval<T>(a, a); });
   return true;
 }
 
-template <typename T, typename Op>
+template <typename T, typename Op, uint32_t kWidth>
 bool BinaryOp(const Instr& in, Warp& w) {
   using R = decltype(Op::template Eval<T>(T{}, T{}));
-  ApplyBinary<R, T, T>(w, in, [](T a, T b) { return Op::template Eval<T>(a, b); });
+  ApplyBinary<R, T, T, kWidth>(w, in, [](T a, T b) { return Op::template Eval<T>(a, b); });
   return true;
 }
 
+// Handlers for the default warp width of 32 lanes get fixed-trip-count loops.
 template <typename Op>
-Handler PickHandler(uint32_t width) {
+Handler PickHandler(uint32_t width, uint32_t warp_width) {
   constexpr ops::Domain d = Op::kDomain;
   auto pick = [&]<typename T>() -> Handler {
-    if constexpr (Op::kArity == 1) return UnaryOp<T, Op>;
-    else return BinaryOp<T, Op>;
+    if constexpr (Op::kArity == 1) return warp_width == 32 ? UnaryOp<T, Op, 32> : UnaryOp<T, Op, 0>;
+    else return warp_width == 32 ? BinaryOp<T, Op, 32> : BinaryOp<T, Op, 0>;
   };
   if constexpr (d == ops::Domain::kUint) {
     switch (width) {
@@ -507,7 +508,7 @@ bool SelectArithmetic(ProgramBuilder& b, const Inst& inst, bool& handled) {
     const uint32_t operand_type = b.ValueType(inst.word(3));                                        \
     const Type& scalar = types.Scalar(operand_type);                                                \
     const uint32_t width = scalar.cls == TypeClass::kBool ? 8 : scalar.width;                       \
-    return emit(PickHandler<ops::name>(width), types.Components(operand_type)) != nullptr;          \
+    return emit(PickHandler<ops::name>(width, b.width()), types.Components(operand_type)) != nullptr;          \
   }
     VKSIM_ELEMENTWISE_OPS(VKSIM_CASE)
 #undef VKSIM_CASE

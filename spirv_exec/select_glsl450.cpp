@@ -58,8 +58,7 @@ inline double RoundEvenExact(double x) {
   X(Log, std::log(a))                                                 \
   X(Exp2, std::exp2(a))                                               \
   X(Log2, std::log2(a))                                               \
-  X(Sqrt, std::sqrt(a))                                               \
-  X(InverseSqrt, 1.0 / std::sqrt(a))
+  X(Sqrt, std::sqrt(a))
 
 #define VKSIM_GLSL_FLOAT_BINARY(X)                                    \
   X(Atan2, std::atan2(a, b))                                          \
@@ -74,8 +73,7 @@ inline double RoundEvenExact(double x) {
   X(FClamp, simt::FClamp(a, b, c))                                    \
   X(NClamp, simt::FClamp(a, b, c))                                    \
   X(FMix, a * (1.0 - c) + b * c)                                      \
-  X(SmoothStep, SmoothStepOf(a, b, c))                                \
-  X(Fma, std::fma(a, b, c))
+  X(SmoothStep, SmoothStepOf(a, b, c))
 
 inline double SmoothStepOf(double e0, double e1, double x) {
   const double t = simt::FClamp((x - e0) / (e1 - e0), 0.0, 1.0);
@@ -135,6 +133,28 @@ bool FractOp<_Float16>(const Instr& in, Warp& w) {
 template <typename T>
 bool FMixOp(const Instr& in, Warp& w) {
   ApplyTernary<T, T, T, T>(w, in, [](T x, T y, T a) { return static_cast<T>(x * static_cast<T>(T(1) - a) + static_cast<T>(y * a)); });
+  return true;
+}
+// Fma must round once: a double fma rounded to float rounds twice (wrong in the last bit
+// for some inputs), so each width uses the fused operation of its own precision. Halves are
+// safe through double: 2 * 11 + 2 bits fit in double's 53.
+template <typename T>
+bool FmaOp(const Instr& in, Warp& w) {
+  ApplyTernary<T, T, T, T>(w, in, [](T a, T b, T c) {
+    if constexpr (std::is_same_v<T, float>) return std::fmaf(a, b, c);
+    else if constexpr (std::is_same_v<T, double>) return std::fma(a, b, c);
+    else return static_cast<T>(std::fma(static_cast<double>(a), static_cast<double>(b), static_cast<double>(c)));
+  });
+  return true;
+}
+// 1/sqrt(x): for fp64 the quotient of two double roundings can be 1.4 ULP off, so it is
+// computed in long double (64-bit significand) and rounded once more, within 1 ULP.
+template <typename T>
+bool InverseSqrtOp(const Instr& in, Warp& w) {
+  ApplyUnary<T, T>(w, in, [](T a) {
+    if constexpr (std::is_same_v<T, double>) return static_cast<double>(1.0L / std::sqrt(static_cast<long double>(a)));
+    else return static_cast<T>(1.0 / std::sqrt(static_cast<double>(a)));
+  });
   return true;
 }
 template <typename T>
@@ -521,6 +541,8 @@ Handler ByUnsigned(uint32_t width) {
 VKSIM_HANDLER_OF(FractOf, FractOp<T>)
 VKSIM_HANDLER_OF(FMixOf, FMixOp<T>)
 VKSIM_HANDLER_OF(LdexpOf, LdexpOp<T>)
+VKSIM_HANDLER_OF(FmaOf, FmaOp<T>)
+VKSIM_HANDLER_OF(InverseSqrtOf, InverseSqrtOp<T>)
 VKSIM_HANDLER_OF(SAbsOf, SAbsOp<T>)
 VKSIM_HANDLER_OF(SSignOf, SSignOp<T>)
 VKSIM_HANDLER_OF(MinOf, (IMinMax<T, 0>))
@@ -595,7 +617,8 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
     case GLSLstd450FClamp: return emit(ByFloat<FClampOf3>(width), n) != nullptr;
     case GLSLstd450NClamp: return emit(ByFloat<NClampOf3>(width), n) != nullptr;
     case GLSLstd450SmoothStep: return emit(ByFloat<SmoothStepOf3>(width), n) != nullptr;
-    case GLSLstd450Fma: return emit(ByFloat<FmaOf3>(width), n) != nullptr;
+    case GLSLstd450Fma: return emit(ByFloat<FmaOf>(width), n) != nullptr;
+    case GLSLstd450InverseSqrt: return emit(ByFloat<InverseSqrtOf>(width), n) != nullptr;
     case GLSLstd450FMix: return emit(ByFloat<FMixOf>(width), n) != nullptr;
     case GLSLstd450Fract: return emit(ByFloat<FractOf>(width), n) != nullptr;
     case GLSLstd450Ldexp: return emit(ByFloat<LdexpOf>(width), n) != nullptr;

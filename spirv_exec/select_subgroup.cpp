@@ -20,8 +20,13 @@ LaneMask BallotOf(const Warp& w, uint32_t reg) {
 }
 
 void WriteBool(Warp& w, uint32_t reg, LaneMask lanes_true) {
-  uint8_t* r = reinterpret_cast<uint8_t*>(w.regs + reg);
-  simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = simt::LaneIsSet(lanes_true, l) ? 1 : 0; });
+  uint8_t* __restrict r = reinterpret_cast<uint8_t*>(w.regs + reg);
+  const uint32_t width = w.width;
+  const LaneMask active = w.active;
+  for (uint32_t l = 0; l < width; ++l) {
+    const auto v = static_cast<uint8_t>((lanes_true >> l) & 1u);
+    r[l] = ((active >> l) & 1u) ? v : r[l];
+  }
 }
 
 bool Elect(const Instr& in, Warp& w) {
@@ -159,6 +164,18 @@ bool GroupArith(const Instr& in, Warp& w) {
   const T* a = w.Reg<T>(in.a);
   const uint32_t width = w.width;
   const uint32_t cluster = in.aux == kClustered ? in.b : width;
+  if (in.aux == kReduce && w.AllActive()) {
+    // Every lane: one pass in lane order (integer sums vectorize), the result to every lane.
+    const uint32_t lanes = w.lanes;
+    for (uint32_t c = 0; c < in.n; ++c) {
+      const T* __restrict src = a + c * width;
+      T* __restrict dst = r + c * width;
+      T acc = Op::template Identity<T>();
+      for (uint32_t l = 0; l < lanes; ++l) acc = Op::Combine(acc, src[l]);
+      for (uint32_t l = 0; l < width; ++l) dst[l] = acc;
+    }
+    return true;
+  }
   for (uint32_t c = 0; c < in.n; ++c) {
     const T* src = a + c * width;
     T* dst = r + c * width;

@@ -124,14 +124,17 @@ inline void ExpandMask(LaneMask mask, uint32_t width, uint8_t* sel) {
   for (uint32_t l = 0; l < width; ++l) sel[l] = static_cast<uint8_t>((mask >> l) & 1u);
 }
 
-template <typename R, typename A, typename F>
+// kWidth: the warp width when known at compile time (handlers are instantiated for the
+// default 32 lanes too, so their loops have fixed trip counts), 0 for any width.
+template <typename R, typename A, uint32_t kWidth = 0, typename F>
 inline void ApplyUnary(Warp& w, const Instr& in, F f) {
   R* __restrict r = w.Reg<R>(in.r);
   const A* __restrict a = w.Reg<A>(in.a);
-  const uint32_t width = w.width;
+  const uint32_t width = kWidth != 0 ? kWidth : w.width;
   if (w.AllActive()) {
-    const uint32_t total = in.n * width;
-    for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i]);
+    for (uint32_t c = 0; c < in.n; ++c) {
+      for (uint32_t l = 0; l < width; ++l) r[c * width + l] = f(a[c * width + l]);
+    }
     return;
   }
   uint8_t sel[simt::kMaxWarpWidth];
@@ -146,15 +149,16 @@ inline void ApplyUnary(Warp& w, const Instr& in, F f) {
   }
 }
 
-template <typename R, typename A, typename B, typename F>
+template <typename R, typename A, typename B, uint32_t kWidth = 0, typename F>
 inline void ApplyBinary(Warp& w, const Instr& in, F f) {
   R* __restrict r = w.Reg<R>(in.r);
   const A* __restrict a = w.Reg<A>(in.a);
   const B* __restrict b = w.Reg<B>(in.b);
-  const uint32_t width = w.width;
+  const uint32_t width = kWidth != 0 ? kWidth : w.width;
   if (w.AllActive()) {
-    const uint32_t total = in.n * width;
-    for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i], b[i]);
+    for (uint32_t c = 0; c < in.n; ++c) {
+      for (uint32_t l = 0; l < width; ++l) r[c * width + l] = f(a[c * width + l], b[c * width + l]);
+    }
     return;
   }
   uint8_t sel[simt::kMaxWarpWidth];
@@ -170,16 +174,17 @@ inline void ApplyBinary(Warp& w, const Instr& in, F f) {
   }
 }
 
-template <typename R, typename A, typename B, typename C, typename F>
+template <typename R, typename A, typename B, typename C, uint32_t kWidth = 0, typename F>
 inline void ApplyTernary(Warp& w, const Instr& in, F f) {
   R* __restrict r = w.Reg<R>(in.r);
   const A* __restrict a = w.Reg<A>(in.a);
   const B* __restrict b = w.Reg<B>(in.b);
   const C* __restrict c3 = w.Reg<C>(in.c);
-  const uint32_t width = w.width;
+  const uint32_t width = kWidth != 0 ? kWidth : w.width;
   if (w.AllActive()) {
-    const uint32_t total = in.n * width;
-    for (uint32_t i = 0; i < total; ++i) r[i] = f(a[i], b[i], c3[i]);
+    for (uint32_t c = 0; c < in.n; ++c) {
+      for (uint32_t l = 0; l < width; ++l) r[c * width + l] = f(a[c * width + l], b[c * width + l], c3[c * width + l]);
+    }
     return;
   }
   uint8_t sel[simt::kMaxWarpWidth];

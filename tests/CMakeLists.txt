@@ -9,7 +9,7 @@
 include(GoogleTest)
 
 add_subdirectory(simt)
-foreach(folder IN ITEMS spirv_exec vulkan cases)
+foreach(folder IN ITEMS spirv_exec vulkan cases robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

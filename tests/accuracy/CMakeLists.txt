@@ -37,11 +37,5 @@ add_custom_target(vksim_accuracy_markdown
   DEPENDS vksim-accuracy
   COMMENT "vksim-accuracy --markdown docs/accuracy.md" VERBATIM)
 
-# The Vulkan-side runner for a real GPU (run_on_nvidia.sh builds it standalone as well).
-if(TARGET PkgConfig::VULKAN_LOADER)
-  add_executable(vksim-accuracy-vulkan vulkan_runner.cpp)
-  target_link_libraries(vksim-accuracy-vulkan PRIVATE PkgConfig::VULKAN_LOADER)
-  vksim_set_default_options(vksim-accuracy-vulkan)
-endif()
 # The stability tests compare shaders with the same loops in host fp32, rounded as written.
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

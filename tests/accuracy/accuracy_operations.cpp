@@ -151,7 +151,6 @@ void AddUnaryOperations(std::vector<FloatOperation>& ops, const FloatFormat& f) 
     if (in[0] == 0) mpfr_set_d(e.value[0].get(), 1 / in[0], MPFR_RNDN);
     else mpfr_rec_sqrt(e.value[0].get(), x.get(), MPFR_RNDN);
   }, positive, SpecUlps(f, 2), Ulps(1));
-  if (f.width == 64) ops.back().claim.known_issue = "FINDINGS.md 1";
   for (int part = 0; part < 2; ++part) {
     // Modf and Frexp have two results; the suite compares both (r and r2 of the shader).
     AddUnary(ops, f, part == 0 ? "Modf" : "Frexp", 11 + part, [part](Inputs in, Exact& e) {
@@ -412,7 +411,6 @@ void AddTernaryOperations(std::vector<FloatOperation>& ops, const FloatFormat& f
   }, Bound{"derived: 1 ULP of |xy|+|z| (mul then add)", [&f](const Sample& s) {
     return s.abs_error <= UlpAt(f, std::fabs(s.in[0] * s.in[1]) + std::fabs(s.in[2]));
   }, SpecCovers(f)}, Ulps(0.5));
-  if (f.width == 32) ops.back().claim.known_issue = "FINDINGS.md 2";
   // mix(x, y, a) = x * (1 - a) + y * a: measured in ULP of |x (1 - a)| + |y a|.
   add("FMix", 1, [](Inputs in, Exact& e) {
     Real x(in[0]), y(in[1]), a(in[2]), one_minus(1.0), t;
@@ -631,7 +629,10 @@ void AddGeometryOperations(std::vector<FloatOperation>& ops, const FloatFormat& 
     mpfr_sqrt(k.get(), total_reflection ? d.get() : k.get(), MPFR_RNDN);
     mpfr_mul_d(coefficient.get(), d.get(), in[8], MPFR_RNDN);
     mpfr_add(coefficient.get(), coefficient.get(), k.get(), MPFR_RNDN);
-    const double c_abs = std::fabs(in[8] * mpfr_get_d(d.get(), MPFR_RNDN)) + std::fabs(mpfr_get_d(k.get(), MPFR_RNDN));
+    // sqrt(k) near grazing incidence (k -> 0) amplifies k's rounding (~1 ULP of 1) by
+    // 1 / (2 sqrt(k)); that conditioning belongs to the formula, so it joins the scale.
+    const double root = mpfr_get_d(k.get(), MPFR_RNDN);
+    const double c_abs = std::fabs(in[8] * mpfr_get_d(d.get(), MPFR_RNDN)) + root + 1 / (2 * std::max(root, 1e-300));
     for (int c = 0; c < 3; ++c) {
       if (total_reflection) {
         mpfr_set_ui(e.value[c].get(), 0, MPFR_RNDN);

@@ -589,22 +589,29 @@ Row RunExhaustiveFp32(const SuiteOptions& options, const std::string& operation,
   return row;
 }
 
+// Bounds such as "3 + 2|x| ULP" contain the table's separator.
+std::string Cell(const std::string& text) {
+  std::string escaped;
+  for (char c : text) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+  return escaped;
+}
+
 std::string MarkdownTable(const std::vector<Row>& rows) {
   std::string text =
       "| operation | type | mode | samples | max error | mean error | unit | spec bound | within spec | vksim bound | within vksim bound |\n"
       "|---|---|---|---:|---:|---:|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     if (!r.error.empty()) {
-      text += "| " + r.operation + " | " + r.type + " | " + r.mode + " | - | - | - | - | " + r.spec_bound +
-              " | **error** | " + r.claim_bound + " | **error: " + r.error.substr(0, 80) + "** |\n";
+      text += "| " + r.operation + " | " + r.type + " | " + r.mode + " | - | - | - | - | " + Cell(r.spec_bound) +
+              " | **error** | " + Cell(r.claim_bound) + " | **error: " + Cell(r.error.substr(0, 80)) + "** |\n";
       continue;
     }
     const std::string spec = r.spec_violations == 0 ? "yes" : "**no** (" + std::to_string(r.spec_violations) + ")";
     std::string claim = r.claim_violations == 0 ? "yes" : "**no** (" + std::to_string(r.claim_violations) + ")";
     if (r.claim_violations != 0 && !r.known_issue.empty()) claim += ", " + r.known_issue;
     text += "| " + r.operation + " | " + r.type + " | " + r.mode + " | " + std::to_string(r.samples) + " | " +
-            Number(r.max_error) + " | " + Number(r.mean_error) + " | " + r.unit + " | " + r.spec_bound + " | " +
-            spec + " | " + r.claim_bound + " | " + claim + " |\n";
+            Number(r.max_error) + " | " + Number(r.mean_error) + " | " + Cell(r.unit) + " | " + Cell(r.spec_bound) + " | " +
+            spec + " | " + Cell(r.claim_bound) + " | " + claim + " |\n";
   }
   return text;
 }
