@@ -3,17 +3,24 @@
 //   VKSIM_WARP_SIZE           lanes per warp (= subgroup size): 4..64, a power of two; default 32
 //   VKSIM_THREADS             host worker threads for workgroups; default: all cores
 //   VKSIM_INSTRUCTION_BUDGET  watchdog: warp instructions one dispatch may execute before the
-//                             device is lost; default 2^36 (tens of seconds of work)
+//                             device is lost; default 2^32 (seconds of work)
+//   VKSIM_PRECISION           "precise" (default): basic operations correctly rounded, no fused
+//                             multiply-adds the shader did not write, functions within 1 ULP;
+//                             "fast": the optimizer may fuse multiply-adds and fp32 functions are
+//                             evaluated in single precision (within the Vulkan spec's bounds)
 #pragma once
 
 #include <cstdint>
 
 namespace vksim::simt {
 
+enum class Precision : uint8_t { kPrecise, kFast };
+
 struct MachineConfig {
   uint32_t warp_width = 32;
   uint32_t worker_threads = 0;  // 0: all hardware threads
-  uint64_t instruction_budget = uint64_t{1} << 36;
+  uint64_t instruction_budget = uint64_t{1} << 32;
+  Precision precision = Precision::kPrecise;
 };
 
 // The process-wide configuration read from the environment (invalid values are reported on

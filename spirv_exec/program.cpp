@@ -60,7 +60,8 @@ void PreventContraction(std::vector<uint32_t>& words) {
 // Specialization constants are applied at the SPIR-V level, so the decoder only ever sees
 // plain constants; then (optionally) the performance passes turn function variables into SSA
 // values, inline calls and fold constants.
-std::string Specialize(std::vector<uint32_t>& words, std::span<const SpecializationConstant> spec, bool optimize) {
+std::string Specialize(std::vector<uint32_t>& words, std::span<const SpecializationConstant> spec, bool optimize,
+                       bool allow_contraction) {
   std::unordered_map<uint32_t, std::vector<uint32_t>> values;
   for (const SpecializationConstant& c : spec) {
     std::vector<uint32_t> v((c.bytes.size() + 3) / 4, 0);
@@ -88,7 +89,7 @@ std::string Specialize(std::vector<uint32_t>& words, std::span<const Specializat
   }
   words = std::move(out);
   if (optimize) {
-    PreventContraction(words);
+    if (!allow_contraction) PreventContraction(words);
     spvtools::Optimizer perf(SPV_ENV_VULKAN_1_3);
     perf.SetMessageConsumer(consumer);
     perf.RegisterPerformancePasses();
@@ -106,7 +107,9 @@ BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_vie
                                 const ProgramOptions& options) {
   BuildResult result;
   std::vector<uint32_t> code(words.begin(), words.end());
-  if (std::string error = Specialize(code, specialization, options.optimize); !error.empty()) {
+  if (std::string error = Specialize(code, specialization, options.optimize,
+                                     options.precision == simt::Precision::kFast);
+      !error.empty()) {
     result.error = error;
     return result;
   }
@@ -123,6 +126,20 @@ BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_vie
     result.error = "the module has no GLCompute entry point named '" + std::string(entry_point) + "'";
     return result;
   }
+  // Float controls (SPV_KHR_float_controls): vksim always preserves denormals, signed zeros,
+  // infinities and NaNs and rounds to nearest even, so those modes are honoured as they are;
+  // flushing denormals and round-toward-zero are not implemented and are refused.
+  if (auto modes = module.execution_modes.find(entry->function); modes != module.execution_modes.end()) {
+    for (const ExecutionMode& mode : modes->second) {
+      const auto m = static_cast<spv::ExecutionMode>(mode.mode);
+      if (m == spv::ExecutionMode::DenormFlushToZero || m == spv::ExecutionMode::RoundingModeRTZ) {
+        result.error = std::string("vksim does not support the execution mode ") +
+                       (m == spv::ExecutionMode::DenormFlushToZero ? "DenormFlushToZero" : "RoundingModeRTZ") +
+                       " yet (it preserves denormals and rounds to nearest even)";
+        return result;
+      }
+    }
+  }
   TypeTable types;
   if (std::string error = types.Build(module); !error.empty()) {
     result.error = error;
@@ -130,6 +147,7 @@ BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_vie
   }
   auto program = std::make_shared<Program>();
   program->width = options.warp_width;
+  program->precision = options.precision;
   program->name = options.name;
   ProgramBuilder builder(module, types, *program);
   if (!builder.Build(*entry)) {

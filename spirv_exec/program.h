@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "simt/dim3.h"
+#include "simt/machine_config.h"
 #include "simt/resources.h"
 
 namespace vksim::spirv_exec {
@@ -27,6 +28,9 @@ struct SpecializationConstant {
 struct ProgramOptions {
   uint32_t warp_width = 32;  // lanes per warp = subgroup size
   bool optimize = true;      // run SPIRV-Tools optimizer passes before decoding
+  // simt/machine_config.h: precise keeps every operation as written and rounded once; fast
+  // lets the optimizer fuse multiply-adds and evaluates fp32 functions in single precision.
+  simt::Precision precision = simt::DefaultMachineConfig().precision;
   std::string name;          // for reports: e.g. the shader module's debug name or hash
 };
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "simt/lane_mask.h"
+#include "simt/machine_config.h"
 #include "simt/observer.h"
 #include "simt/resources.h"
 #include "spirv_exec/program.h"
@@ -150,6 +151,7 @@ class Program {
   ProgramInfo info;
   std::string name;
   uint32_t width = 32;
+  simt::Precision precision = simt::Precision::kPrecise;
 
   std::vector<Instr> code;
   uint32_t entry_pc = 0;

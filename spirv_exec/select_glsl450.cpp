@@ -97,6 +97,26 @@ bool Float1(const Instr& in, Warp& w) {
   ApplyUnary<T, T>(w, in, [](T a) { return static_cast<T>(F::Apply(static_cast<double>(a))); });
   return true;
 }
+// Fast mode: fp32 functions in single precision (the C library's float functions, within a few
+// ULP, inside the Vulkan bounds), skipping the conversions to and from double.
+#define VKSIM_GLSL_FAST_FLOAT_UNARY(X) \
+  X(Sin, std::sin) X(Cos, std::cos) X(Tan, std::tan) X(Asin, std::asin) X(Acos, std::acos) \
+  X(Atan, std::atan) X(Sinh, std::sinh) X(Cosh, std::cosh) X(Tanh, std::tanh) X(Asinh, std::asinh) \
+  X(Acosh, std::acosh) X(Atanh, std::atanh) X(Exp, std::exp) X(Log, std::log) X(Exp2, std::exp2) \
+  X(Log2, std::log2)
+#define VKSIM_DEFINE_FAST(name, fn) \
+  bool Fast##name(const Instr& in, Warp& w) { ApplyUnary<float, float>(w, in, [](float a) { return fn(a); }); return true; }
+VKSIM_GLSL_FAST_FLOAT_UNARY(VKSIM_DEFINE_FAST)
+#undef VKSIM_DEFINE_FAST
+bool FastPow(const Instr& in, Warp& w) {
+  ApplyBinary<float, float, float>(w, in, [](float a, float b) { return std::pow(a, b); });
+  return true;
+}
+bool FastAtan2(const Instr& in, Warp& w) {
+  ApplyBinary<float, float, float>(w, in, [](float a, float b) { return std::atan2(a, b); });
+  return true;
+}
+
 template <typename T, typename F>
 bool Float2(const Instr& in, Warp& w) {
   ApplyBinary<T, T, T>(w, in, [](T a, T b) { return static_cast<T>(F::Apply(static_cast<double>(a), static_cast<double>(b))); });
@@ -607,6 +627,16 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
     return &in;
   };
   auto operand_components = [&](uint32_t i) { return types.Components(b.ValueType(inst.word(i))); };
+  if (b.program().precision == simt::Precision::kFast && width == 32) {
+    switch (opcode) {
+#define VKSIM_FAST_CASE(name, fn) case GLSLstd450##name: return emit(Fast##name, n) != nullptr;
+      VKSIM_GLSL_FAST_FLOAT_UNARY(VKSIM_FAST_CASE)
+#undef VKSIM_FAST_CASE
+      case GLSLstd450Pow: return emit(FastPow, n) != nullptr;
+      case GLSLstd450Atan2: return emit(FastAtan2, n) != nullptr;
+      default: break;
+    }
+  }
   switch (opcode) {
 #define VKSIM_CASE1(name, expr) case GLSLstd450##name: return emit(ByFloat<name##Of1>(width), n) != nullptr;
     VKSIM_GLSL_FLOAT_UNARY(VKSIM_CASE1)
