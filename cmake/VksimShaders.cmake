@@ -1,6 +1,8 @@
 # Compiles GLSL sources to SPIR-V with glslang at build time and checks each module with spirv-val.
 #   vksim_add_shaders(<target> OUTPUT_DIR <dir> [TARGET_ENV <env>] SOURCES <file.comp>...)
 # Each <name>.<stage> becomes <dir>/<name>.<stage>.spv; <target> depends on all of them.
+# Sources ending in .spvasm are SPIR-V assembly, assembled with spirv-as (<name>.spvasm.spv);
+# they are not validated, so tests can hold modules the validator rejects on purpose.
 # TARGET_ENV (default vulkan1.3, i.e. SPIR-V 1.6) is glslang's and spirv-val's --target-env.
 # Programs that ask for an older Vulkan version need an older one: SPIR-V 1.6 from glslang uses
 # LocalSizeId, which the validation layer rejects unless maintenance4 is enabled.
@@ -14,6 +16,17 @@ function(vksim_add_shaders target)
     get_filename_component(abs ${src} ABSOLUTE)
     get_filename_component(name ${src} NAME)
     set(out ${ARG_OUTPUT_DIR}/${name}.spv)
+    if(name MATCHES "\\.spvasm$")
+      add_custom_command(
+        OUTPUT ${out}
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_OUTPUT_DIR}
+        COMMAND ${SPIRV_AS} --target-env ${ARG_TARGET_ENV} -o ${out} ${abs}
+        DEPENDS ${abs}
+        COMMENT "spirv-as ${name}"
+        VERBATIM)
+      list(APPEND outputs ${out})
+      continue()
+    endif()
     add_custom_command(
       OUTPUT ${out}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_OUTPUT_DIR}

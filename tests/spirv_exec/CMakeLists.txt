@@ -6,8 +6,10 @@ vksim_add_shaders(vksim_spirv_exec_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINAR
     shaders/divergent_loops.comp
     shaders/endless_loop.comp
     shaders/histogram.comp
+    shaders/image_load.comp
     shaders/math_mix.comp
     shaders/out_of_bounds.comp
+    shaders/recursion.spvasm
     shaders/shared_reduction.comp
     shaders/subgroup_ops.comp)
 

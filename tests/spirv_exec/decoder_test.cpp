@@ -62,5 +62,49 @@ TEST(Decoder, ReportsWorkgroupSizeAndResources) {
   EXPECT_EQ(info.workgroup_memory_bytes, 64u * 4u);
 }
 
+TEST(Decoder, RecursionIsRejectedClearly) {
+  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "recursion.spvasm");
+  ASSERT_FALSE(words.empty());
+  spirv_exec::ProgramOptions options;
+  options.optimize = false;  // the optimizer would give up on it; the decoder must refuse it itself
+  auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
+  EXPECT_EQ(built.program, nullptr);
+  EXPECT_NE(built.error.find("recursive"), std::string::npos) << built.error;
+}
+
+TEST(Decoder, UnimplementedInstructionFailsAtBuildNamingIt) {
+  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "image_load.comp");
+  ASSERT_FALSE(words.empty());
+  spirv_exec::ProgramOptions options;
+  auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
+  EXPECT_EQ(built.program, nullptr);
+  EXPECT_NE(built.error.find("vksim does not support"), std::string::npos) << built.error;
+  EXPECT_NE(built.error.find("Op"), std::string::npos) << built.error;
+}
+
+TEST(Decoder, FlushToZeroExecutionModeIsRefusedByName) {
+  // The float-controls modes vksim cannot honour fail at build time, named.
+  std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "histogram.comp");
+  ASSERT_GT(words.size(), 5u);
+  // After the entry point's LocalSize(Id), add OpExecutionMode %main DenormFlushToZero 32.
+  for (size_t pos = 5; pos < words.size();) {
+    const uint32_t count = words[pos] >> 16;
+    const uint32_t op = words[pos] & 0xffffu;
+    if (op == static_cast<uint32_t>(spv::Op::OpExecutionMode) || op == static_cast<uint32_t>(spv::Op::OpExecutionModeId)) {
+      const uint32_t fn = words[pos + 1];
+      const uint32_t mode[] = {(4u << 16) | static_cast<uint32_t>(spv::Op::OpExecutionMode), fn,
+                               static_cast<uint32_t>(spv::ExecutionMode::DenormFlushToZero), 32};
+      words.insert(words.begin() + static_cast<long>(pos + count), std::begin(mode), std::end(mode));
+      break;
+    }
+    pos += count;
+  }
+  spirv_exec::ProgramOptions options;
+  options.optimize = false;
+  auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
+  EXPECT_EQ(built.program, nullptr);
+  EXPECT_NE(built.error.find("DenormFlushToZero"), std::string::npos) << built.error;
+}
+
 }  // namespace
 }  // namespace vksim::testing
