@@ -4,7 +4,25 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <map>
+#include <memory>
+#include <mutex>
+
 namespace vksim::simt {
+namespace {
+
+// One arena per thread count, kept for the life of the process: creating an arena per
+// dispatch costs more than a small dispatch itself.
+tbb::task_arena& ArenaFor(uint32_t threads) {
+  static std::mutex mutex;
+  static std::map<uint32_t, std::unique_ptr<tbb::task_arena>> arenas;
+  std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<tbb::task_arena>& arena = arenas[threads];
+  if (!arena) arena = std::make_unique<tbb::task_arena>(static_cast<int>(threads));
+  return *arena;
+}
+
+}  // namespace
 
 bool RunWorkgroups(const Dim3& base, const Dim3& count, uint32_t threads,
                    const std::function<bool(const Dim3& id, uint32_t worker)>& run) {
@@ -30,8 +48,7 @@ bool RunWorkgroups(const Dim3& base, const Dim3& count, uint32_t threads,
     run_range(0, total, 0);
     return !stopped.load();
   }
-  tbb::task_arena arena(static_cast<int>(threads));
-  arena.execute([&] {
+  ArenaFor(threads).execute([&] {
     // Chunks of several workgroups keep scheduling overhead small for tiny workgroups.
     const uint64_t grain = std::max<uint64_t>(1, total / (uint64_t{threads} * 64));
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, total, grain),
