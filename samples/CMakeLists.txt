@@ -10,7 +10,8 @@ vksim_set_default_options(vksim_sample_common)
 
 # One list, so that a new sample is built, run by scripts/run-samples.sh and tested by tests/e2e
 # by adding it here. run-samples.sh reads the list from samples/samples.txt in the build tree.
-set(VKSIM_SAMPLES vecadd saxpy CACHE INTERNAL "Sample executables")
+set(VKSIM_SAMPLES vecadd saxpy matmul mandelbrot reduction subgroup_reduction prefix_sum large_grid
+    CACHE INTERNAL "Sample executables")
 list(JOIN VKSIM_SAMPLES "\n" samples_lines)
 file(WRITE ${CMAKE_BINARY_DIR}/samples/samples.txt "${samples_lines}\n")
 
@@ -22,3 +23,7 @@ foreach(sample IN LISTS VKSIM_SAMPLES)
   add_dependencies(${sample} vksim_sample_shaders)
 endforeach()
 
+
+# mandelbrot checks its counts exactly against the CPU, so the CPU must round every multiply
+# and add separately, as the shader's `precise` operations do (whatever the default options).
+set_source_files_properties(mandelbrot.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

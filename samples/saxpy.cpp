@@ -50,16 +50,10 @@ samples::Outcome RunSaxpy(samples::Context& context, const samples::Options& opt
   samples::Outcome outcome;
   outcome.setup_ms = context.SinceStartMs();
   outcome.dispatch_ms = context.SubmitAndWait([&](VkCommandBuffer commands) {
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline);
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout, 0, 1,
-                            &pipeline.set, 0, nullptr);
-    vkCmdPushConstants(commands, pipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
-                       &push);
-    vkCmdDispatch(commands, (kElements + kWorkgroupSize - 1) / kWorkgroupSize, 1, 1);
-    VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
-                            VK_ACCESS_HOST_READ_BIT};
-    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT,
-                         0, 1, &to_host, 0, nullptr, 0, nullptr);
+    samples::CmdDispatch(commands, pipeline, &push,
+                         (kElements + kWorkgroupSize - 1) / kWorkgroupSize);
+    // Make the shader's writes visible to the host's reads after the fence.
+    samples::CmdComputeToHost(commands);
   });
   context.InvalidateFromDevice(y);
 

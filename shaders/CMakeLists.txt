@@ -7,4 +7,5 @@ set(VKSIM_SHADER_DIR ${CMAKE_BINARY_DIR}/shaders CACHE INTERNAL "Where compiled 
 vksim_add_shaders(vksim_sample_shaders
   OUTPUT_DIR ${VKSIM_SHADER_DIR}
   TARGET_ENV vulkan1.1
-  SOURCES vecadd.comp saxpy.comp)
+  SOURCES vecadd.comp saxpy.comp matmul.comp mandelbrot.comp reduction.comp
+          subgroup_reduction.comp scan_blocks.comp add_offsets.comp large_grid.comp)

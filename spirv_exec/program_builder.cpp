@@ -702,11 +702,11 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
         // A device address, wherever it came from (phi, select, call), is checked per lane.
         const Type& t = types_.Get(type);
         if (t.cls == TypeClass::kPointer && t.storage == static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer)) {
-          PointerInfo info;
-          info.pointee = t.element;
-          info.storage = t.storage;
-          info.space = simt::MemorySpace::kPhysical;
-          pointers_[id] = info;
+          PointerInfo physical;
+          physical.pointee = t.element;
+          physical.storage = t.storage;
+          physical.space = simt::MemorySpace::kPhysical;
+          pointers_[id] = physical;
         }
       }
     }

@@ -8,6 +8,7 @@
 
 #include "spirv_exec/op_table.h"
 #include "spirv_exec/program_builder.h"
+#include "spirv_exec/type_dispatch.h"
 #include "spirv_exec/warp.h"
 
 namespace vksim::spirv_exec {
@@ -435,28 +436,9 @@ bool ExtendedOp(const Instr& in, Warp& w) {
   return true;
 }
 
-template <template <typename> class Fn>
-Handler ByLeafSize(uint32_t size) {
-  switch (size) {
-    case 1: return Fn<uint8_t>::value;
-    case 2: return Fn<uint16_t>::value;
-    case 4: return Fn<uint32_t>::value;
-    case 8: return Fn<uint64_t>::value;
-    default: return nullptr;
-  }
-}
 template <typename T> struct SelectComponentwiseOf { static constexpr Handler value = SelectComponentwise<T>; };
 template <typename T> struct TransposeOf { static constexpr Handler value = Transpose<T>; };
 
-template <template <typename> class H>
-Handler ByFloatWidth(uint32_t width) {
-  switch (width) {
-    case 16: return H<_Float16>::value;
-    case 32: return H<float>::value;
-    case 64: return H<double>::value;
-    default: return nullptr;
-  }
-}
 template <typename T> struct VectorTimesScalarOf { static constexpr Handler value = VectorTimesScalar<T>; };
 template <typename T> struct DotOf { static constexpr Handler value = Dot<T>; };
 template <typename T> struct MatrixTimesVectorOf { static constexpr Handler value = MatrixTimesVector<T>; };
@@ -464,16 +446,6 @@ template <typename T> struct VectorTimesMatrixOf { static constexpr Handler valu
 template <typename T> struct MatrixTimesMatrixOf { static constexpr Handler value = MatrixTimesMatrix<T>; };
 template <typename T> struct OuterProductOf { static constexpr Handler value = OuterProduct<T>; };
 
-template <template <typename> class H>
-Handler ByUintWidth(uint32_t width) {
-  switch (width) {
-    case 8: return H<uint8_t>::value;
-    case 16: return H<uint16_t>::value;
-    case 32: return H<uint32_t>::value;
-    case 64: return H<uint64_t>::value;
-    default: return nullptr;
-  }
-}
 template <typename T> struct BitFieldInsertOf { static constexpr Handler value = BitFieldInsert<T>; };
 template <typename T> struct UExtractOf { static constexpr Handler value = BitFieldExtract<T, false>; };
 template <typename T> struct SExtractOf { static constexpr Handler value = BitFieldExtract<T, true>; };

@@ -16,6 +16,7 @@
 
 #include "simt/scalar_semantics.h"
 #include "spirv_exec/program_builder.h"
+#include "spirv_exec/type_dispatch.h"
 #include "spirv_exec/warp.h"
 
 namespace vksim::spirv_exec {
@@ -526,36 +527,6 @@ bool UnpackDouble2x32Op(const Instr& in, Warp& w) {
   return true;
 }
 
-template <template <typename> class H>
-Handler ByFloat(uint32_t width) {
-  switch (width) {
-    case 16: return H<_Float16>::value;
-    case 32: return H<float>::value;
-    case 64: return H<double>::value;
-    default: return nullptr;
-  }
-}
-template <template <typename> class H>
-Handler BySigned(uint32_t width) {
-  switch (width) {
-    case 8: return H<int8_t>::value;
-    case 16: return H<int16_t>::value;
-    case 32: return H<int32_t>::value;
-    case 64: return H<int64_t>::value;
-    default: return nullptr;
-  }
-}
-template <template <typename> class H>
-Handler ByUnsigned(uint32_t width) {
-  switch (width) {
-    case 8: return H<uint8_t>::value;
-    case 16: return H<uint16_t>::value;
-    case 32: return H<uint32_t>::value;
-    case 64: return H<uint64_t>::value;
-    default: return nullptr;
-  }
-}
-
 #define VKSIM_HANDLER_OF(name, fn) \
   template <typename T> struct name { static constexpr Handler value = fn; };
 VKSIM_HANDLER_OF(FractOf, FractOp<T>)
@@ -638,41 +609,41 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
     }
   }
   switch (opcode) {
-#define VKSIM_CASE1(name, expr) case GLSLstd450##name: return emit(ByFloat<name##Of1>(width), n) != nullptr;
+#define VKSIM_CASE1(name, expr) case GLSLstd450##name: return emit(ByFloatWidth<name##Of1>(width), n) != nullptr;
     VKSIM_GLSL_FLOAT_UNARY(VKSIM_CASE1)
 #undef VKSIM_CASE1
-#define VKSIM_CASE2(name, expr) case GLSLstd450##name: return emit(ByFloat<name##Of2>(width), n) != nullptr;
+#define VKSIM_CASE2(name, expr) case GLSLstd450##name: return emit(ByFloatWidth<name##Of2>(width), n) != nullptr;
     VKSIM_GLSL_FLOAT_BINARY(VKSIM_CASE2)
 #undef VKSIM_CASE2
-    case GLSLstd450FClamp: return emit(ByFloat<FClampOf3>(width), n) != nullptr;
-    case GLSLstd450NClamp: return emit(ByFloat<NClampOf3>(width), n) != nullptr;
-    case GLSLstd450SmoothStep: return emit(ByFloat<SmoothStepOf3>(width), n) != nullptr;
-    case GLSLstd450Fma: return emit(ByFloat<FmaOf>(width), n) != nullptr;
-    case GLSLstd450InverseSqrt: return emit(ByFloat<InverseSqrtOf>(width), n) != nullptr;
-    case GLSLstd450FMix: return emit(ByFloat<FMixOf>(width), n) != nullptr;
-    case GLSLstd450Fract: return emit(ByFloat<FractOf>(width), n) != nullptr;
-    case GLSLstd450Ldexp: return emit(ByFloat<LdexpOf>(width), n) != nullptr;
-    case GLSLstd450SAbs: return emit(BySigned<SAbsOf>(width), n) != nullptr;
-    case GLSLstd450SSign: return emit(BySigned<SSignOf>(width), n) != nullptr;
-    case GLSLstd450UMin: return emit(ByUnsigned<MinOf>(width), n) != nullptr;
-    case GLSLstd450SMin: return emit(BySigned<MinOf>(width), n) != nullptr;
-    case GLSLstd450UMax: return emit(ByUnsigned<MaxOf>(width), n) != nullptr;
-    case GLSLstd450SMax: return emit(BySigned<MaxOf>(width), n) != nullptr;
-    case GLSLstd450UClamp: return emit(ByUnsigned<ClampOf>(width), n) != nullptr;
-    case GLSLstd450SClamp: return emit(BySigned<ClampOf>(width), n) != nullptr;
-    case GLSLstd450FindILsb: return emit(BySigned<FindILsbOf>(width), n) != nullptr;
-    case GLSLstd450FindUMsb: return emit(ByUnsigned<FindUMsbOf>(width), n) != nullptr;
-    case GLSLstd450FindSMsb: return emit(BySigned<FindSMsbOf>(width), n) != nullptr;
-    case GLSLstd450Length: return emit(ByFloat<LengthOf>(width), operand_components(5)) != nullptr;
-    case GLSLstd450Distance: return emit(ByFloat<DistanceOf>(width), operand_components(5)) != nullptr;
-    case GLSLstd450Normalize: return emit(ByFloat<NormalizeOf>(width), n) != nullptr;
-    case GLSLstd450Cross: return emit(ByFloat<CrossOf>(width), 3) != nullptr;
-    case GLSLstd450FaceForward: return emit(ByFloat<FaceForwardOf>(width), n) != nullptr;
-    case GLSLstd450Reflect: return emit(ByFloat<ReflectOf>(width), n) != nullptr;
-    case GLSLstd450Refract: return emit(ByFloat<RefractOf>(width), n) != nullptr;
+    case GLSLstd450FClamp: return emit(ByFloatWidth<FClampOf3>(width), n) != nullptr;
+    case GLSLstd450NClamp: return emit(ByFloatWidth<NClampOf3>(width), n) != nullptr;
+    case GLSLstd450SmoothStep: return emit(ByFloatWidth<SmoothStepOf3>(width), n) != nullptr;
+    case GLSLstd450Fma: return emit(ByFloatWidth<FmaOf>(width), n) != nullptr;
+    case GLSLstd450InverseSqrt: return emit(ByFloatWidth<InverseSqrtOf>(width), n) != nullptr;
+    case GLSLstd450FMix: return emit(ByFloatWidth<FMixOf>(width), n) != nullptr;
+    case GLSLstd450Fract: return emit(ByFloatWidth<FractOf>(width), n) != nullptr;
+    case GLSLstd450Ldexp: return emit(ByFloatWidth<LdexpOf>(width), n) != nullptr;
+    case GLSLstd450SAbs: return emit(BySintWidth<SAbsOf>(width), n) != nullptr;
+    case GLSLstd450SSign: return emit(BySintWidth<SSignOf>(width), n) != nullptr;
+    case GLSLstd450UMin: return emit(ByUintWidth<MinOf>(width), n) != nullptr;
+    case GLSLstd450SMin: return emit(BySintWidth<MinOf>(width), n) != nullptr;
+    case GLSLstd450UMax: return emit(ByUintWidth<MaxOf>(width), n) != nullptr;
+    case GLSLstd450SMax: return emit(BySintWidth<MaxOf>(width), n) != nullptr;
+    case GLSLstd450UClamp: return emit(ByUintWidth<ClampOf>(width), n) != nullptr;
+    case GLSLstd450SClamp: return emit(BySintWidth<ClampOf>(width), n) != nullptr;
+    case GLSLstd450FindILsb: return emit(BySintWidth<FindILsbOf>(width), n) != nullptr;
+    case GLSLstd450FindUMsb: return emit(ByUintWidth<FindUMsbOf>(width), n) != nullptr;
+    case GLSLstd450FindSMsb: return emit(BySintWidth<FindSMsbOf>(width), n) != nullptr;
+    case GLSLstd450Length: return emit(ByFloatWidth<LengthOf>(width), operand_components(5)) != nullptr;
+    case GLSLstd450Distance: return emit(ByFloatWidth<DistanceOf>(width), operand_components(5)) != nullptr;
+    case GLSLstd450Normalize: return emit(ByFloatWidth<NormalizeOf>(width), n) != nullptr;
+    case GLSLstd450Cross: return emit(ByFloatWidth<CrossOf>(width), 3) != nullptr;
+    case GLSLstd450FaceForward: return emit(ByFloatWidth<FaceForwardOf>(width), n) != nullptr;
+    case GLSLstd450Reflect: return emit(ByFloatWidth<ReflectOf>(width), n) != nullptr;
+    case GLSLstd450Refract: return emit(ByFloatWidth<RefractOf>(width), n) != nullptr;
     case GLSLstd450Determinant:
-      return emit(ByFloat<DeterminantOf>(width), types.Get(b.ValueType(inst.word(5))).count) != nullptr;
-    case GLSLstd450MatrixInverse: return emit(ByFloat<InverseOf>(width), types.Get(result_type).count) != nullptr;
+      return emit(ByFloatWidth<DeterminantOf>(width), types.Get(b.ValueType(inst.word(5))).count) != nullptr;
+    case GLSLstd450MatrixInverse: return emit(ByFloatWidth<InverseOf>(width), types.Get(result_type).count) != nullptr;
     case GLSLstd450Modf:
     case GLSLstd450Frexp: {
       // The second result goes through a pointer: compute it into a temporary, then store.
@@ -680,7 +651,7 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const PointerInfo* p = b.Pointer(ptr_id);
       if (p == nullptr) return b.Fail(inst, "output pointer cannot be traced to a variable");
       const uint32_t temp = b.AllocateRegister(p->pointee);
-      Instr* in = emit(opcode == GLSLstd450Modf ? ByFloat<ModfOf>(width) : ByFloat<FrexpOf>(width), n);
+      Instr* in = emit(opcode == GLSLstd450Modf ? ByFloatWidth<ModfOf>(width) : ByFloatWidth<FrexpOf>(width), n);
       if (in == nullptr) return false;
       in->b = temp;
       return EmitStoreThrough(b, inst, ptr_id, temp);
@@ -690,7 +661,7 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const Type& st = types.Get(result_type);
       const Type& first = types.Get(st.members[0]);
       const uint32_t w = types.Scalar(st.members[0]).width;
-      Instr* in = emit(opcode == GLSLstd450ModfStruct ? ByFloat<ModfOf>(w) : ByFloat<FrexpOf>(w), types.Components(st.members[0]));
+      Instr* in = emit(opcode == GLSLstd450ModfStruct ? ByFloatWidth<ModfOf>(w) : ByFloatWidth<FrexpOf>(w), types.Components(st.members[0]));
       if (in == nullptr) return false;
       in->b = in->r + first.regs.lane_bytes() * b.width();
       return true;

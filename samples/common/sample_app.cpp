@@ -34,6 +34,15 @@ bool HasLayer(const char* name) {
   return false;
 }
 
+// A positive decimal that fits in 32 bits (the samples index their buffers with uint).
+bool ParseSize(const char* text, uint32_t* size) {
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(text, &end, 10);
+  if (end == text || *end != '\0' || value == 0 || value > UINT32_MAX) return false;
+  *size = static_cast<uint32_t>(value);
+  return true;
+}
+
 }  // namespace
 
 const char* ResultName(VkResult result) {
@@ -84,12 +93,16 @@ Options ParseOptions(int argc, char** argv, const char* sample_name) {
       options.shader_dir = argv[++i];
     } else if (arg == "--validate") {
       options.validate = true;
+    } else if (arg == "--size" && i + 1 < argc && ParseSize(argv[i + 1], &options.size)) {
+      ++i;
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--shader-dir DIR] [--validate]\n"
+                   "usage: %s [--shader-dir DIR] [--validate] [--size N]\n"
                    "  --shader-dir DIR  where the compiled .spv files are (env SAMPLE_SHADER_DIR)\n"
                    "  --validate        run under VK_LAYER_KHRONOS_validation and fail on any\n"
-                   "                    warning or error it reports (env SAMPLE_VALIDATE=1)\n",
+                   "                    warning or error it reports (env SAMPLE_VALIDATE=1)\n"
+                   "  --size N          problem size (elements, matrix order...; see the\n"
+                   "                    sample's source), default: the sample's full size\n",
                    sample_name);
       std::exit(2);
     }
@@ -193,6 +206,11 @@ Context::Context(const Options& options, const char* app_name, uint32_t* validat
   if (physical_device_ == VK_NULL_HANDLE)
     throw SampleError("no Vulkan device with a compute queue");
   vkGetPhysicalDeviceProperties(physical_device_, &properties_);
+  subgroup_properties_.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES;
+  VkPhysicalDeviceProperties2 properties2{};
+  properties2.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
+  properties2.pNext = &subgroup_properties_;
+  vkGetPhysicalDeviceProperties2(physical_device_, &properties2);
   vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
 
   const float priority = 1.0f;
@@ -213,12 +231,12 @@ Context::Context(const Options& options, const char* app_name, uint32_t* validat
   pool_info.queueFamilyIndex = queue_family_;
   SAMPLE_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_));
 
-  // Enough for the samples' single set; sized generously rather than per sample.
-  const VkDescriptorPoolSize pool_sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16},
+  // One set per pipeline, a few pipelines per sample; sized generously rather than per sample.
+  const VkDescriptorPoolSize pool_sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 64},
                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 16}};
   VkDescriptorPoolCreateInfo descriptor_pool_info{};
   descriptor_pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-  descriptor_pool_info.maxSets = 4;
+  descriptor_pool_info.maxSets = 16;
   descriptor_pool_info.poolSizeCount = 2;
   descriptor_pool_info.pPoolSizes = pool_sizes;
   SAMPLE_CHECK(vkCreateDescriptorPool(device_, &descriptor_pool_info, nullptr, &descriptor_pool_));
@@ -309,7 +327,8 @@ void Context::InvalidateFromDevice(const HostBuffer& buffer) {
 
 ComputePipeline Context::CreateComputePipeline(const std::vector<uint32_t>& spirv,
                                                const std::vector<VkDescriptorType>& binding_types,
-                                               uint32_t push_constant_size) {
+                                               uint32_t push_constant_size,
+                                               const std::vector<uint32_t>& specialization) {
   ComputePipeline result;
   result.push_constant_size = push_constant_size;
 
@@ -354,6 +373,14 @@ ComputePipeline Context::CreateComputePipeline(const std::vector<uint32_t>& spir
   pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   pipeline_info.stage.module = module;
   pipeline_info.stage.pName = "main";
+  std::vector<VkSpecializationMapEntry> entries(specialization.size());
+  for (uint32_t i = 0; i < entries.size(); ++i) {
+    entries[i] = {i, i * static_cast<uint32_t>(sizeof(uint32_t)), sizeof(uint32_t)};
+  }
+  const VkSpecializationInfo specialization_info{
+      static_cast<uint32_t>(entries.size()), entries.data(),
+      specialization.size() * sizeof(uint32_t), specialization.data()};
+  if (!specialization.empty()) pipeline_info.stage.pSpecializationInfo = &specialization_info;
   pipeline_info.layout = result.layout;
   const VkResult pipeline_result = vkCreateComputePipelines(
       device_, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &result.pipeline);
@@ -372,6 +399,21 @@ ComputePipeline Context::CreateComputePipeline(const std::vector<uint32_t>& spir
   set_info.pSetLayouts = &result.set_layout;
   SAMPLE_CHECK(vkAllocateDescriptorSets(device_, &set_info, &result.set));
   return result;
+}
+
+ComputePipeline Context::CreateStoragePipeline(const Options& options, const std::string& name,
+                                               uint32_t binding_count, uint32_t push_constant_size,
+                                               const std::vector<uint32_t>& specialization) {
+  const std::vector<VkDescriptorType> types(binding_count, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  return CreateComputePipeline(ReadSpirv(options.shader_dir + "/" + name + ".comp.spv"), types,
+                               push_constant_size, specialization);
+}
+
+void Context::BindStorageBuffers(const ComputePipeline& pipeline,
+                                 const std::vector<const HostBuffer*>& buffers) {
+  BindBuffers(pipeline,
+              std::vector<VkDescriptorType>(buffers.size(), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+              buffers);
 }
 
 void Context::BindBuffers(const ComputePipeline& pipeline,
@@ -424,6 +466,54 @@ double Context::SubmitAndWait(const std::function<void(VkCommandBuffer)>& record
   vkFreeCommandBuffers(device_, command_pool_, 1, &commands);
   SAMPLE_CHECK(result);
   return elapsed_ms;
+}
+
+void CmdDispatch(VkCommandBuffer commands, const ComputePipeline& pipeline, const void* push,
+                 uint32_t groups_x, uint32_t groups_y, uint32_t groups_z) {
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout, 0, 1,
+                          &pipeline.set, 0, nullptr);
+  if (pipeline.push_constant_size > 0) {
+    vkCmdPushConstants(commands, pipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0,
+                       pipeline.push_constant_size, push);
+  }
+  vkCmdDispatch(commands, groups_x, groups_y, groups_z);
+}
+
+void CmdComputeToCompute(VkCommandBuffer commands) {
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
+                          VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &barrier, 0, nullptr, 0,
+                       nullptr);
+}
+
+void CmdComputeToHost(VkCommandBuffer commands) {
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
+                          VK_ACCESS_HOST_READ_BIT};
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                       0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+void FillHashed(uint32_t* out, uint64_t count, uint32_t seed, uint32_t mask) {
+  for (uint64_t i = 0; i < count; ++i) out[i] = Hash32(static_cast<uint32_t>(i) ^ seed) & mask;
+}
+
+bool MismatchReport::Fail(uint64_t index, const std::string& detail) {
+  if (count_ < kPrinted) {
+    std::printf("mismatch in %s at %llu: %s\n", what_, static_cast<unsigned long long>(index),
+                detail.c_str());
+  }
+  ++count_;
+  return false;
+}
+
+bool MismatchReport::Summarize(uint64_t checked) const {
+  if (count_ != 0) {
+    std::printf("%llu of %llu %s wrong\n", static_cast<unsigned long long>(count_),
+                static_cast<unsigned long long>(checked), what_);
+  }
+  return count_ == 0;
 }
 
 int RunSample(int argc, char** argv, const char* sample_name,

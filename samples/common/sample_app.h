@@ -8,12 +8,17 @@
 // raised while destroying objects count too. Errors are thrown as SampleError and become exit
 // code 1. Context destroys objects in reverse order of creation, so the samples also exercise
 // every vkDestroy*/vkFree* entry point they need.
+//
+// The rest is what more than one sample needs: a --size option, subgroup properties,
+// specialization constants, dispatch recording with the barriers between passes, deterministic
+// inputs and a mismatch report, so that no sample copies another.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -35,9 +40,13 @@ const char* ResultName(VkResult result);
 struct Options {
   std::string shader_dir;  // where <name>.comp.spv live
   bool validate = false;   // enable VK_LAYER_KHRONOS_validation; any message fails the run
+  // --size N: the problem size (elements, matrix order, image side... as the sample documents);
+  // 0 means the sample's default. Lets tests run the full program at a size a slow driver
+  // finishes quickly.
+  uint32_t size = 0;
 };
 
-// --shader-dir DIR (or SAMPLE_SHADER_DIR) and --validate (or SAMPLE_VALIDATE=1). The default
+// --shader-dir DIR (or SAMPLE_SHADER_DIR), --validate (or SAMPLE_VALIDATE=1), --size N. The default
 // shader directory is the build tree's, compiled in as SAMPLE_DEFAULT_SHADER_DIR.
 Options ParseOptions(int argc, char** argv, const char* sample_name);
 
@@ -80,6 +89,10 @@ class Context {
 
   VkDevice device() const { return device_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  // Vulkan 1.1 subgroup properties (subgroupSize is what a compute shader's gl_SubgroupSize is).
+  const VkPhysicalDeviceSubgroupProperties& subgroup_properties() const {
+    return subgroup_properties_;
+  }
 
   HostBuffer CreateHostBuffer(VkDeviceSize size, VkBufferUsageFlags usage);
   // Makes host writes visible to the device / device writes visible to the host when the
@@ -87,9 +100,20 @@ class Context {
   void FlushToDevice(const HostBuffer& buffer);
   void InvalidateFromDevice(const HostBuffer& buffer);
 
+  // `specialization[i]` is the value of the shader's constant_id = i (32-bit constants only),
+  // e.g. local_size_x_id: one module serves several workgroup shapes.
   ComputePipeline CreateComputePipeline(const std::vector<uint32_t>& spirv,
                                         const std::vector<VkDescriptorType>& binding_types,
-                                        uint32_t push_constant_size);
+                                        uint32_t push_constant_size,
+                                        const std::vector<uint32_t>& specialization = {});
+  // The same for a module in the shader directory: ReadSpirv(shader_dir/name.comp.spv) with
+  // binding_count storage buffers.
+  ComputePipeline CreateStoragePipeline(const Options& options, const std::string& name,
+                                        uint32_t binding_count, uint32_t push_constant_size,
+                                        const std::vector<uint32_t>& specialization = {});
+  // Binds buffers[i] to binding i as storage buffers.
+  void BindStorageBuffers(const ComputePipeline& pipeline,
+                          const std::vector<const HostBuffer*>& buffers);
   // Points binding i of the pipeline's set at buffers[i] (whole range).
   void BindBuffers(const ComputePipeline& pipeline, const std::vector<VkDescriptorType>& types,
                    const std::vector<const HostBuffer*>& buffers);
@@ -115,6 +139,7 @@ class Context {
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceSubgroupProperties subgroup_properties_{};
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   uint32_t queue_family_ = 0;
   VkDevice device_ = VK_NULL_HANDLE;
@@ -123,6 +148,55 @@ class Context {
   VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
   std::vector<std::function<void()>> cleanups_;  // device objects, destroyed last-first
 };
+
+// Recording helpers. CmdDispatch binds the pipeline and its set, pushes `push` (when the pipeline
+// has push constants) and dispatches; the barriers order one pass's storage writes before the
+// next pass's reads, and the last pass's writes before the host reads them after the fence.
+void CmdDispatch(VkCommandBuffer commands, const ComputePipeline& pipeline, const void* push,
+                 uint32_t groups_x, uint32_t groups_y = 1, uint32_t groups_z = 1);
+void CmdComputeToCompute(VkCommandBuffer commands);
+void CmdComputeToHost(VkCommandBuffer commands);
+
+// Deterministic, well-mixed 32-bit inputs (a finalizer of MurmurHash3): the same on every run
+// and driver, with no pattern a wrong index could accidentally reproduce.
+inline uint32_t Hash32(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x85ebca6bu;
+  x ^= x >> 13;
+  x *= 0xc2b2ae35u;
+  x ^= x >> 16;
+  return x;
+}
+
+// out[i] = Hash32(i ^ seed) & mask for i < count: inputs whose sums a test can bound by the mask.
+void FillHashed(uint32_t* out, uint64_t count, uint32_t seed, uint32_t mask);
+
+// Counts wrong results and prints the first few, so that a failing run says where it went
+// wrong without flooding the log.
+class MismatchReport {
+ public:
+  explicit MismatchReport(const char* what) : what_(what) {}
+  // Records index as wrong (printing `detail` for the first few); returns false.
+  bool Fail(uint64_t index, const std::string& detail);
+  template <typename T>
+  bool Expect(uint64_t index, T got, T expected) {
+    if (got == expected) return true;
+    return Fail(index, "got " + std::to_string(got) + ", expected " + std::to_string(expected));
+  }
+  uint64_t count() const { return count_; }
+  // Prints "N of M <what> wrong" when any were; returns whether none were.
+  bool Summarize(uint64_t checked) const;
+
+ private:
+  static constexpr uint64_t kPrinted = 5;
+  const char* what_;
+  uint64_t count_ = 0;
+};
+
+// The --size value, or `fallback` when it was not given.
+inline uint32_t SizeOr(const Options& options, uint32_t fallback) {
+  return options.size != 0 ? options.size : fallback;
+}
 
 struct Outcome {
   bool correct = false;

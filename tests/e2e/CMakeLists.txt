@@ -27,12 +27,26 @@ endfunction()
 
 # The samples as a user runs them, then under the validation layer (any warning or error fails
 # the run), then on machine shapes other than the default (VKSIM_* is ignored by other drivers).
+# e2e_args_<sample> is what the plain run passes: nothing (the full size of README command (a))
+# unless that takes vksim well over ten seconds. e2e_small_args_<sample> is the size for the
+# other runs: small enough for the validation layer, 4-lane warps and one host thread, yet not a
+# multiple of the workgroup or tile size, and (prefix_sum) still three levels deep.
+set(e2e_args_matmul --size 512)  # 1024 takes ~15 s on vksim
+set(e2e_small_args_matmul --size 100)
+set(e2e_small_args_mandelbrot --size 200)
+set(e2e_small_args_reduction --size 300001)
+set(e2e_small_args_subgroup_reduction --size 300001)
+set(e2e_small_args_prefix_sum --size 1100001)
+set(e2e_small_args_large_grid --size 16)  # still 65,535 workgroups along each axis
 foreach(sample IN LISTS VKSIM_SAMPLES)
-  vksim_e2e_test(e2e.sample.${sample} COMMAND $<TARGET_FILE:${sample}>)
-  vksim_e2e_test(e2e.sample.${sample}.validation COMMAND $<TARGET_FILE:${sample}> --validate)
-  vksim_e2e_test(e2e.sample.${sample}.warp4 COMMAND $<TARGET_FILE:${sample}>
+  set(args ${e2e_args_${sample}})
+  set(small ${e2e_small_args_${sample}})
+  vksim_e2e_test(e2e.sample.${sample} COMMAND $<TARGET_FILE:${sample}> ${args})
+  vksim_e2e_test(e2e.sample.${sample}.validation COMMAND $<TARGET_FILE:${sample}> --validate
+                                                         ${small})
+  vksim_e2e_test(e2e.sample.${sample}.warp4 COMMAND $<TARGET_FILE:${sample}> ${small}
                  ENVIRONMENT VKSIM_WARP_SIZE=4)
-  vksim_e2e_test(e2e.sample.${sample}.warp64_one_thread COMMAND $<TARGET_FILE:${sample}>
+  vksim_e2e_test(e2e.sample.${sample}.warp64_one_thread COMMAND $<TARGET_FILE:${sample}> ${small}
                  ENVIRONMENT VKSIM_WARP_SIZE=64 VKSIM_THREADS=1)
 endforeach()
 
