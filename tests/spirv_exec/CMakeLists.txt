@@ -13,7 +13,7 @@ vksim_add_shaders(vksim_spirv_exec_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINAR
     shaders/shared_reduction.comp
     shaders/subgroup_ops.comp)
 
-add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp)
+add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp observer_test.cpp)
 target_link_libraries(vksim_spirv_exec_tests PRIVATE vksim_spirv_exec GTest::gtest_main)
 target_compile_definitions(vksim_spirv_exec_tests PRIVATE VKSIM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 add_dependencies(vksim_spirv_exec_tests vksim_spirv_exec_test_shaders)

@@ -28,10 +28,13 @@ inline std::vector<uint32_t> LoadSpirv(const std::string& directory, const std::
 struct ShaderRun {
   uint32_t warp_width = 32;
   bool optimize = true;
+  // Passed to ProgramOptions; the default is the process's (VKSIM_PRECISION).
+  simt::Precision precision = simt::DefaultMachineConfig().precision;
   std::vector<spirv_exec::SpecializationConstant> specialization;
   std::vector<std::span<std::byte>> buffers;
   std::vector<std::byte> push_constants;
   const simt::DeviceAddressMap* addresses = nullptr;
+  simt::Observer* observer = nullptr;
   simt::Dim3 groups{1, 1, 1};
   uint32_t threads = 2;
   uint64_t budget = uint64_t{1} << 32;
@@ -70,6 +73,7 @@ struct ShaderRun {
     spirv_exec::ProgramOptions options;
     options.warp_width = warp_width;
     options.optimize = optimize;
+    options.precision = precision;
     options.name = shader;
     spirv_exec::BuildResult built = spirv_exec::BuildComputeProgram(words, "main", specialization, options);
     if (!built.program) {
@@ -94,6 +98,7 @@ struct ShaderRun {
     request.resources.sets[0] = &set;
     request.resources.push_constants = push_constants;
     request.resources.addresses = addresses;
+    request.observer = observer;
     request.group_count = groups;
     request.machine = &machine;
     result = spirv_exec::RunCompute(request);
