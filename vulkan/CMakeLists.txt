@@ -7,6 +7,7 @@ add_library(vksim_vulkan OBJECT
   buffer.cpp
   command_buffer.cpp
   commands.cpp
+  debug.cpp
   descriptor.cpp
   device.cpp
   entry_points.cpp
@@ -18,6 +19,7 @@ add_library(vksim_vulkan OBJECT
   query.cpp
   queue.cpp
   shader_module.cpp
+  stats.cpp
   sync.cpp)
 target_include_directories(vksim_vulkan PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
 target_compile_definitions(vksim_vulkan PUBLIC VK_NO_PROTOTYPES)

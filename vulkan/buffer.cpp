@@ -5,8 +5,9 @@
 #include "vulkan/buffer.h"
 
 #include <algorithm>
-#include <cstdio>
 
+#include "vulkan/debug.h"
+#include "vulkan/device.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/memory.h"
 #include "vulkan/physical_device.h"
@@ -42,10 +43,11 @@ void FillRequirements2(VkDeviceSize size, VkMemoryRequirements2* out) {
 
 }  // namespace
 
-VkResult vkCreateBuffer(VkDevice, const VkBufferCreateInfo* pCreateInfo,
+VkResult vkCreateBuffer(VkDevice device, const VkBufferCreateInfo* pCreateInfo,
                         const VkAllocationCallbacks* pAllocator, VkBuffer* pBuffer) {
   if (pCreateInfo->flags & (VK_BUFFER_CREATE_SPARSE_BINDING_BIT | VK_BUFFER_CREATE_PROTECTED_BIT)) {
-    std::fprintf(stderr, "vksim: sparse and protected buffers are not supported\n");
+    Report(FromHandle<Device>(device), MessageKind::kUnsupported,
+           "sparse and protected buffers are not supported");
     return VK_ERROR_FEATURE_NOT_PRESENT;
   }
   return CreateObject<Buffer>(pAllocator, pBuffer, pCreateInfo->size, pCreateInfo->usage);
@@ -86,14 +88,19 @@ VkResult vkBindBufferMemory2(VkDevice, uint32_t bindInfoCount,
 }
 
 VkDeviceAddress vkGetBufferDeviceAddress(VkDevice, const VkBufferDeviceAddressInfo* pInfo) {
-  // The host address is the device address. The bufferDeviceAddress feature stays off until
-  // the interpreter reads PhysicalStorageBuffer pointers (issue 4).
+  // The host address is the device address (device.h, AllocationMap): shaders dereference it
+  // after finding the allocation that holds it.
   return reinterpret_cast<VkDeviceAddress>(FromHandle<Buffer>(pInfo->buffer)->data());
 }
 
-VkResult vkCreateBufferView(VkDevice, const VkBufferViewCreateInfo*, const VkAllocationCallbacks*,
-                            VkBufferView* pView) {
-  std::fprintf(stderr, "vksim: texel buffer views are not supported yet (images issue)\n");
+uint64_t vkGetBufferOpaqueCaptureAddress(VkDevice, const VkBufferDeviceAddressInfo*) {
+  return 0;  // bufferDeviceAddressCaptureReplay is not supported: no address can be replayed
+}
+
+VkResult vkCreateBufferView(VkDevice device, const VkBufferViewCreateInfo*,
+                            const VkAllocationCallbacks*, VkBufferView* pView) {
+  Report(FromHandle<Device>(device), MessageKind::kUnsupported,
+         "texel buffer views are not supported yet (images issue)");
   *pView = VK_NULL_HANDLE;
   return VK_ERROR_FEATURE_NOT_PRESENT;
 }
@@ -102,9 +109,10 @@ void vkDestroyBufferView(VkDevice, VkBufferView, const VkAllocationCallbacks*) {
   // Creation always fails, so the only valid handle here is VK_NULL_HANDLE.
 }
 
-VkResult vkCreateImage(VkDevice, const VkImageCreateInfo*, const VkAllocationCallbacks*,
+VkResult vkCreateImage(VkDevice device, const VkImageCreateInfo*, const VkAllocationCallbacks*,
                        VkImage* pImage) {
-  std::fprintf(stderr, "vksim: images are not supported yet (images issue)\n");
+  Report(FromHandle<Device>(device), MessageKind::kUnsupported,
+         "images are not supported yet (images issue)");
   *pImage = VK_NULL_HANDLE;
   return VK_ERROR_FEATURE_NOT_PRESENT;
 }

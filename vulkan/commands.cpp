@@ -1,7 +1,9 @@
 // Execution and description of every recorded command (see commands.h). Transfers clamp to
 // the buffers' extents so that an invalid region can never write outside the application's
 // memory; dispatches resolve dynamic offsets into a per-execution copy of the set contents and
-// turn an executor fault into device loss with the fault's report.
+// turn an executor fault into device loss with the fault's report. Every dispatch also gets the
+// device's allocation map (buffer device addresses) and adds its counts to the process totals
+// that VKSIM_STATS_FILE reports (stats.h).
 #include "vulkan/commands.h"
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include "vulkan/descriptor.h"
 #include "vulkan/device.h"
 #include "vulkan/query.h"
+#include "vulkan/stats.h"
 #include "vulkan/sync.h"
 
 namespace vksim::icd {
@@ -55,9 +58,11 @@ void DispatchCommand::Run(ExecutionContext& context, const ComputeBinding& bindi
     }
   }
   request.resources.push_constants = binding.push_constants;
+  request.resources.addresses = &context.device->allocations();
   request.base_group = base;
   request.group_count = count;
   spirv_exec::DispatchResult result = spirv_exec::RunCompute(request);
+  AddDispatchStats(result.stats);
   for (ActiveQuery& query : context.active_queries) {
     query.compute_invocations += result.stats.invocations;
   }

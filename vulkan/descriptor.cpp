@@ -7,9 +7,11 @@
 #include "vulkan/descriptor.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <string>
 
 #include "vulkan/buffer.h"
+#include "vulkan/debug.h"
+#include "vulkan/device.h"
 #include "vulkan/entry_points.h"
 
 namespace vksim::icd {
@@ -60,13 +62,15 @@ const DescriptorBinding* DescriptorSetLayoutInfo::Find(uint32_t binding) const {
   return it != bindings.end() && it->binding == binding ? &*it : nullptr;
 }
 
-DescriptorStore::DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> layout)
+DescriptorStore::DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> layout,
+                                 uint32_t variable_count)
     : layout_(std::move(layout)) {
   contents_.bindings.resize(layout_->binding_slots);
   room_.resize(layout_->binding_slots);
   for (const DescriptorBinding& b : layout_->bindings) {
-    contents_.bindings[b.binding].resize(b.count);
-    room_[b.binding].resize(b.count, 0);
+    uint32_t count = &b == layout_->variable_binding ? std::min(b.count, variable_count) : b.count;
+    contents_.bindings[b.binding].resize(count);
+    room_[b.binding].resize(count, 0);
   }
 }
 
@@ -82,7 +86,7 @@ bool DescriptorStore::Advance(uint32_t* binding, uint32_t* element) const {
 void DescriptorStore::WriteOne(uint32_t binding, uint32_t element,
                                const VkDescriptorBufferInfo& info) {
   const DescriptorBinding* b = layout_->Find(binding);
-  if (b == nullptr || element >= b->count) return;
+  if (b == nullptr || element >= contents_.bindings[binding].size()) return;
   simt::Descriptor& d = contents_.bindings[binding][element];
   const Buffer* buffer = FromHandle<Buffer>(info.buffer);
   if (buffer == nullptr) {  // a null descriptor (robustness2)
@@ -117,7 +121,7 @@ void DescriptorStore::Resolve(std::span<const uint32_t> dynamic_offsets,
   *out = contents_;
   for (const DescriptorBinding& b : layout_->bindings) {
     if (!IsDynamic(b.type)) continue;
-    for (uint32_t e = 0; e < b.count; ++e) {
+    for (uint32_t e = 0; e < out->bindings[b.binding].size(); ++e) {
       uint32_t index = b.first_dynamic + e;
       if (index >= dynamic_offsets.size()) return;
       simt::BufferView& view = out->bindings[b.binding][e].buffer;
@@ -148,9 +152,9 @@ void DescriptorUpdateTemplate::Apply(DescriptorStore& store, const void* data) c
 }
 
 VkResult DescriptorPool::Allocate(std::shared_ptr<const DescriptorSetLayoutInfo> layout,
-                                  DescriptorSet** out) {
+                                  uint32_t variable_count, DescriptorSet** out) {
   if (sets_.size() >= max_sets_) return VK_ERROR_OUT_OF_POOL_MEMORY;
-  auto* set = new DescriptorSet(this, std::move(layout));
+  auto* set = new DescriptorSet(this, std::move(layout), variable_count);
   sets_.insert(set);
   *out = set;
   return VK_SUCCESS;
@@ -169,24 +173,36 @@ void DescriptorPool::Reset() {
 
 namespace {
 
-std::shared_ptr<DescriptorSetLayoutInfo> MakeLayoutInfo(
-    const VkDescriptorSetLayoutCreateInfo& info, bool report) {
+// The layout info; `report_to`: the device whose instance hears about unsupported types (null:
+// nobody, for vkGetDescriptorSetLayoutSupport).
+std::shared_ptr<DescriptorSetLayoutInfo> MakeLayoutInfo(const VkDescriptorSetLayoutCreateInfo& info,
+                                                        const Device* report_to) {
   auto layout = std::make_shared<DescriptorSetLayoutInfo>();
   layout->push_descriptor =
       (info.flags & VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR) != 0;
+  const auto* flags = FindInChain<VkDescriptorSetLayoutBindingFlagsCreateInfo>(
+      info.pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_BINDING_FLAGS_CREATE_INFO);
+  if (flags != nullptr && flags->bindingCount != info.bindingCount) flags = nullptr;  // invalid
+  int64_t variable_binding = -1;
   for (uint32_t i = 0; i < info.bindingCount; ++i) {
     const auto& b = info.pBindings[i];
-    if (b.descriptorCount > 0 && !IsBufferDescriptor(b.descriptorType) && report) {
-      std::fprintf(stderr,
-                   "vksim: descriptor type '%s' (binding %u) is not supported yet; it stays "
-                   "unbound\n",
-                   DescriptorTypeName(b.descriptorType), b.binding);
+    if (b.descriptorCount > 0 && !IsBufferDescriptor(b.descriptorType) && report_to != nullptr) {
+      Report(report_to, MessageKind::kUnsupportedNote,
+             std::string("descriptor type '") + DescriptorTypeName(b.descriptorType) +
+                 "' (binding " + std::to_string(b.binding) +
+                 ") is not supported yet; it stays unbound");
+    }
+    if (flags != nullptr &&
+        (flags->pBindingFlags[i] & VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT)) {
+      variable_binding = b.binding;
     }
     layout->bindings.push_back({b.binding, b.descriptorType, b.descriptorCount, b.stageFlags, 0});
     layout->binding_slots = std::max(layout->binding_slots, b.binding + 1);
   }
   std::sort(layout->bindings.begin(), layout->bindings.end(),
             [](const DescriptorBinding& a, const DescriptorBinding& b) { return a.binding < b.binding; });
+  // After the sort: the pointer is into the final vector.
+  if (variable_binding >= 0) layout->variable_binding = layout->Find(uint32_t(variable_binding));
   for (DescriptorBinding& b : layout->bindings) {
     if (!IsDynamic(b.type)) continue;
     b.first_dynamic = layout->dynamic_count;
@@ -197,11 +213,12 @@ std::shared_ptr<DescriptorSetLayoutInfo> MakeLayoutInfo(
 
 }  // namespace
 
-VkResult vkCreateDescriptorSetLayout(VkDevice, const VkDescriptorSetLayoutCreateInfo* pCreateInfo,
+VkResult vkCreateDescriptorSetLayout(VkDevice device,
+                                     const VkDescriptorSetLayoutCreateInfo* pCreateInfo,
                                      const VkAllocationCallbacks* pAllocator,
                                      VkDescriptorSetLayout* pSetLayout) {
   return CreateObject<DescriptorSetLayout>(pAllocator, pSetLayout,
-                                           MakeLayoutInfo(*pCreateInfo, true));
+                                           MakeLayoutInfo(*pCreateInfo, FromHandle<Device>(device)));
 }
 
 void vkDestroyDescriptorSetLayout(VkDevice, VkDescriptorSetLayout descriptorSetLayout,
@@ -217,10 +234,12 @@ void vkGetDescriptorSetLayoutSupport(VkDevice, const VkDescriptorSetLayoutCreate
     supported = supported && (b.descriptorCount == 0 || IsBufferDescriptor(b.descriptorType));
   }
   pSupport->supported = supported ? VK_TRUE : VK_FALSE;
+  const bool variable = MakeLayoutInfo(*pCreateInfo, nullptr)->variable_binding != nullptr;
   for (auto* s = static_cast<VkBaseOutStructure*>(pSupport->pNext); s; s = s->pNext) {
     if (s->sType == VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_LAYOUT_SUPPORT) {
+      // A set's descriptors are one vector per binding: any count up to the per-set limit.
       reinterpret_cast<VkDescriptorSetVariableDescriptorCountLayoutSupport*>(s)
-          ->maxVariableDescriptorCount = 0;
+          ->maxVariableDescriptorCount = variable && supported ? kMaxVariableDescriptorCount : 0;
     }
   }
 }
@@ -245,10 +264,18 @@ VkResult vkResetDescriptorPool(VkDevice, VkDescriptorPool descriptorPool,
 VkResult vkAllocateDescriptorSets(VkDevice device, const VkDescriptorSetAllocateInfo* pAllocateInfo,
                                   VkDescriptorSet* pDescriptorSets) {
   auto* pool = FromHandle<DescriptorPool>(pAllocateInfo->descriptorPool);
+  const auto* variable = FindInChain<VkDescriptorSetVariableDescriptorCountAllocateInfo>(
+      pAllocateInfo->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_ALLOCATE_INFO);
+  // descriptorSetCount 0 there means "no variable counts": every such binding gets 0.
+  if (variable != nullptr && variable->descriptorSetCount != pAllocateInfo->descriptorSetCount) {
+    variable = nullptr;
+  }
   for (uint32_t i = 0; i < pAllocateInfo->descriptorSetCount; ++i) {
     DescriptorSet* set = nullptr;
+    const uint32_t variable_count = variable != nullptr ? variable->pDescriptorCounts[i] : 0;
     VkResult result =
-        pool->Allocate(FromHandle<DescriptorSetLayout>(pAllocateInfo->pSetLayouts[i])->info(), &set);
+        pool->Allocate(FromHandle<DescriptorSetLayout>(pAllocateInfo->pSetLayouts[i])->info(),
+                       variable_count, &set);
     if (result != VK_SUCCESS) {
       // All or nothing: free what this call allocated, and null every handle.
       vkFreeDescriptorSets(device, pAllocateInfo->descriptorPool, i, pDescriptorSets);

@@ -16,6 +16,10 @@ namespace vksim::icd {
 
 class DescriptorPool;
 
+// The most descriptors a variable-count binding may have: maxDescriptorSetStorageBuffers and
+// maxDescriptorSetUniformBuffers (physical_device.cpp).
+inline constexpr uint32_t kMaxVariableDescriptorCount = 1u << 16;
+
 struct DescriptorBinding {
   uint32_t binding = 0;
   VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -35,6 +39,9 @@ struct DescriptorSetLayoutInfo {
   uint32_t dynamic_count = 0;               // dynamic descriptors, in binding/element order
   uint32_t binding_slots = 0;               // highest binding + 1
   bool push_descriptor = false;
+  // The binding with VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT (always the highest),
+  // or null: its sets hold as many descriptors as their allocation asks for.
+  const DescriptorBinding* variable_binding = nullptr;
 
   const DescriptorBinding* Find(uint32_t binding) const;
 };
@@ -53,7 +60,10 @@ class DescriptorSetLayout {
 // The contents of one set (or of one push-descriptor snapshot).
 class DescriptorStore {
  public:
-  explicit DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> layout);
+  // `variable_count`: descriptors of the layout's variable-count binding, if it has one (at
+  // most the binding's layout count).
+  explicit DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> layout,
+                           uint32_t variable_count = UINT32_MAX);
 
   const DescriptorSetLayoutInfo& layout() const { return *layout_; }
   const simt::DescriptorSetContents& contents() const { return contents_; }
@@ -83,8 +93,9 @@ class DescriptorStore {
 class DescriptorSet {
  public:
   using VkHandle = VkDescriptorSet;
-  DescriptorSet(DescriptorPool* pool, std::shared_ptr<const DescriptorSetLayoutInfo> layout)
-      : pool_(pool), store_(std::move(layout)) {}
+  DescriptorSet(DescriptorPool* pool, std::shared_ptr<const DescriptorSetLayoutInfo> layout,
+                uint32_t variable_count)
+      : pool_(pool), store_(std::move(layout), variable_count) {}
   DescriptorPool* pool() const { return pool_; }
   DescriptorStore& store() { return store_; }
   const DescriptorStore& store() const { return store_; }
@@ -102,7 +113,8 @@ class DescriptorPool {
   DescriptorPool(const DescriptorPool&) = delete;
   DescriptorPool& operator=(const DescriptorPool&) = delete;
 
-  VkResult Allocate(std::shared_ptr<const DescriptorSetLayoutInfo> layout, DescriptorSet** out);
+  VkResult Allocate(std::shared_ptr<const DescriptorSetLayoutInfo> layout, uint32_t variable_count,
+                    DescriptorSet** out);
   void Free(DescriptorSet* set);
   void Reset();
 

@@ -7,11 +7,32 @@
 #include <cstdio>
 #include <cstring>
 
+#include "vulkan/debug.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/physical_device.h"
 #include "vulkan/queue.h"
+#include "vulkan/stats.h"
 
 namespace vksim::icd {
+
+void AllocationMap::Add(std::byte* base, uint64_t size) {
+  std::unique_lock lock(mutex_);
+  allocations_[reinterpret_cast<uint64_t>(base)] = size;
+}
+
+void AllocationMap::Remove(std::byte* base) {
+  std::unique_lock lock(mutex_);
+  allocations_.erase(reinterpret_cast<uint64_t>(base));
+}
+
+simt::BufferView AllocationMap::Find(uint64_t address) const {
+  std::shared_lock lock(mutex_);
+  auto it = allocations_.upper_bound(address);  // the first allocation above the address
+  if (it == allocations_.begin()) return {};
+  --it;
+  if (address - it->first >= it->second) return {};
+  return {reinterpret_cast<std::byte*>(it->first), it->second};
+}
 
 Device::Device(PhysicalDevice* physical_device, const VkDeviceCreateInfo& info,
                const VkAllocationCallbacks*)
@@ -48,7 +69,8 @@ VkResult Device::WaitIdle() {
 
 void Device::Lose(const std::string& report) {
   bool was_lost = lost_.exchange(true, std::memory_order_acq_rel);
-  if (!was_lost) std::fprintf(stderr, "vksim: device lost: %s\n", report.c_str());
+  if (!was_lost) Report(this, MessageKind::kDeviceLost, "device lost: " + report,
+                        ObjectOf(VK_OBJECT_TYPE_DEVICE, ToHandle(this)));
   ChangeSyncState([] {});
 }
 
@@ -96,14 +118,15 @@ VkResult vkCreateDevice(VkPhysicalDevice physicalDevice, const VkDeviceCreateInf
     bool known = false;
     for (const auto& e : extensions) known = known || std::strcmp(e.extensionName, name) == 0;
     if (!known) {
-      std::fprintf(stderr, "vksim: device extension %s is not supported\n", name);
+      Report(physical->instance(), MessageKind::kUnsupported,
+             std::string("device extension ") + name + " is not supported");
       return VK_ERROR_EXTENSION_NOT_PRESENT;
     }
   }
   std::string missing;
   if (!physical->SupportsRequestedFeatures(*pCreateInfo, &missing)) {
-    std::fprintf(stderr, "vksim: a requested device feature is not supported: %s\n",
-                 missing.c_str());
+    Report(physical->instance(), MessageKind::kUnsupported,
+           "a requested device feature is not supported: " + missing);
     return VK_ERROR_FEATURE_NOT_PRESENT;
   }
   for (uint32_t i = 0; i < pCreateInfo->queueCreateInfoCount; ++i) {
@@ -121,7 +144,8 @@ VkResult vkCreateDevice(VkPhysicalDevice physicalDevice, const VkDeviceCreateInf
 }
 
 void vkDestroyDevice(VkDevice device, const VkAllocationCallbacks* pAllocator) {
-  DeleteObject(pAllocator, FromHandle<Device>(device));
+  DeleteObject(pAllocator, FromHandle<Device>(device));  // joins the queue threads first
+  WriteStatsFile();  // so every dispatch of the device is counted
 }
 
 void vkGetDeviceQueue(VkDevice device, uint32_t queueFamilyIndex, uint32_t queueIndex,

@@ -1,5 +1,6 @@
 // VkDevice: the queues, the device-wide synchronization state that fences, semaphores, events
-// and queries wait on, memory accounting, private data, and the device-lost state.
+// and queries wait on, memory accounting, the map of live allocations that buffer device
+// addresses resolve through, private data, and the device-lost state.
 #pragma once
 
 #include <algorithm>
@@ -9,16 +10,36 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <shared_mutex>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "simt/resources.h"
 #include "vulkan/object.h"
 
 namespace vksim::icd {
 
 class PhysicalDevice;
 class Queue;
+
+// Buffer device addresses (simt::DeviceAddressMap): a device address is the host address of
+// the byte, since device memory is host memory, so the map only has to say which live
+// allocation holds an address. Find returns the whole allocation, {first byte, size}: a
+// PhysicalStorageBuffer pointer may point anywhere in the memory its buffer is bound to.
+// Allocations register themselves for their lifetime (DeviceMemory), whether or not they were
+// allocated with VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT. Find runs on the executor's worker
+// threads during dispatches; a reader lock and one tree search keep it short.
+class AllocationMap final : public simt::DeviceAddressMap {
+ public:
+  void Add(std::byte* base, uint64_t size);
+  void Remove(std::byte* base);
+  simt::BufferView Find(uint64_t address) const override;
+
+ private:
+  mutable std::shared_mutex mutex_;
+  std::map<uint64_t, uint64_t> allocations_;  // host base address -> size
+};
 
 class Device : public Dispatchable {
  public:
@@ -61,6 +82,8 @@ class Device : public Dispatchable {
   // Memory accounting against maxMemoryAllocationCount and the heap size.
   bool ReserveMemory(VkDeviceSize size);
   void ReleaseMemory(VkDeviceSize size);
+  AllocationMap& allocations() { return allocations_; }
+  const AllocationMap& allocations() const { return allocations_; }
 
   // VK_EXT_private_data / Vulkan 1.3 private data slots, keyed by (slot, object handle).
   void SetPrivateData(uint64_t slot, uint64_t object, uint64_t data);
@@ -77,6 +100,7 @@ class Device : public Dispatchable {
   std::mutex memory_mutex_;
   uint32_t allocation_count_ = 0;
   VkDeviceSize allocated_bytes_ = 0;
+  AllocationMap allocations_;
   std::mutex private_data_mutex_;
   std::map<std::pair<uint64_t, uint64_t>, uint64_t> private_data_;
 

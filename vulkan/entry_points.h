@@ -24,7 +24,13 @@
   X(vkDestroyInstance)             \
   X(vkEnumeratePhysicalDevices)    \
   X(vkEnumeratePhysicalDeviceGroups) \
-  X(vkGetInstanceProcAddr)
+  X(vkGetInstanceProcAddr)         \
+  X(vkCreateDebugUtilsMessengerEXT) \
+  X(vkDestroyDebugUtilsMessengerEXT) \
+  X(vkSubmitDebugUtilsMessageEXT)  \
+  X(vkCreateDebugReportCallbackEXT) \
+  X(vkDestroyDebugReportCallbackEXT) \
+  X(vkDebugReportMessageEXT)
 
 // Instance-level commands whose first parameter is a VkPhysicalDevice (also reachable through
 // vk_icdGetPhysicalDeviceProcAddr).
@@ -76,6 +82,8 @@
   X(vkBindBufferMemory)                      \
   X(vkBindBufferMemory2)                     \
   X(vkGetBufferDeviceAddress)                \
+  X(vkGetBufferOpaqueCaptureAddress)         \
+  X(vkGetDeviceMemoryOpaqueCaptureAddress)   \
   X(vkCreateBufferView)                      \
   X(vkDestroyBufferView)                     \
   X(vkCreateImage)                           \
@@ -160,7 +168,15 @@
   X(vkCmdBeginQuery)                         \
   X(vkCmdEndQuery)                           \
   X(vkCmdCopyQueryPoolResults)               \
-  X(vkCmdExecuteCommands)
+  X(vkCmdExecuteCommands)                    \
+  X(vkSetDebugUtilsObjectNameEXT)            \
+  X(vkSetDebugUtilsObjectTagEXT)             \
+  X(vkQueueBeginDebugUtilsLabelEXT)          \
+  X(vkQueueEndDebugUtilsLabelEXT)            \
+  X(vkQueueInsertDebugUtilsLabelEXT)         \
+  X(vkCmdBeginDebugUtilsLabelEXT)            \
+  X(vkCmdEndDebugUtilsLabelEXT)              \
+  X(vkCmdInsertDebugUtilsLabelEXT)
 
 // Extension and pre-promotion names that resolve to the same implementation: A(alias, command).
 #define VKSIM_ALIASES(A)                                                                   \
@@ -184,6 +200,8 @@
   A(vkBindBufferMemory2KHR, vkBindBufferMemory2)                                           \
   A(vkGetBufferDeviceAddressKHR, vkGetBufferDeviceAddress)                                 \
   A(vkGetBufferDeviceAddressEXT, vkGetBufferDeviceAddress)                                 \
+  A(vkGetBufferOpaqueCaptureAddressKHR, vkGetBufferOpaqueCaptureAddress)                   \
+  A(vkGetDeviceMemoryOpaqueCaptureAddressKHR, vkGetDeviceMemoryOpaqueCaptureAddress)       \
   A(vkGetSemaphoreCounterValueKHR, vkGetSemaphoreCounterValue)                             \
   A(vkWaitSemaphoresKHR, vkWaitSemaphores)                                                 \
   A(vkSignalSemaphoreKHR, vkSignalSemaphore)                                               \

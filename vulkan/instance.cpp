@@ -1,7 +1,9 @@
 // Instance creation and the global queries (Vulkan spec, "Initialization"). vksim has exactly
 // one physical device; it is part of the instance and lives as long as it does. Instance
 // extensions are only those whose commands vksim implements itself; WSI and
-// VK_KHR_portability_enumeration are the loader's business. VK_KHR_device_group_creation is not
+// VK_KHR_portability_enumeration are the loader's business. VK_EXT_debug_utils and
+// VK_EXT_debug_report are implemented by the loader for layers, but the driver's own messages
+// reach the application only if vksim exposes them too (debug.h). VK_KHR_device_group_creation is not
 // offered: device groups are core since 1.1 (vkEnumeratePhysicalDeviceGroups works), and
 // offering the extension makes vulkaninfo probe VK_KHR_device_group + VK_KHR_swapchain, which
 // vksim does not have, and the loader print an error line for it.
@@ -11,6 +13,7 @@
 
 #include "vulkan/entry_points.h"
 #include "vulkan/enumerate.h"
+#include "vulkan/stats.h"
 
 namespace vksim::icd {
 
@@ -25,6 +28,8 @@ constexpr VkExtensionProperties kInstanceExtensions[] = {
      VK_KHR_EXTERNAL_FENCE_CAPABILITIES_SPEC_VERSION},
     {VK_KHR_EXTERNAL_SEMAPHORE_CAPABILITIES_EXTENSION_NAME,
      VK_KHR_EXTERNAL_SEMAPHORE_CAPABILITIES_SPEC_VERSION},
+    {VK_EXT_DEBUG_REPORT_EXTENSION_NAME, VK_EXT_DEBUG_REPORT_SPEC_VERSION},
+    {VK_EXT_DEBUG_UTILS_EXTENSION_NAME, VK_EXT_DEBUG_UTILS_SPEC_VERSION},
 };
 
 bool IsInstanceExtension(const char* name) {
@@ -36,7 +41,23 @@ bool IsInstanceExtension(const char* name) {
 
 }  // namespace
 
-Instance::Instance(uint32_t api_version) : api_version_(api_version), physical_device_(this) {}
+Instance::Instance(uint32_t api_version, const VkInstanceCreateInfo* info)
+    : api_version_(api_version), physical_device_(this) {
+  if (info == nullptr) return;
+  // The spec promises chained callbacks only for vkCreateInstance and vkDestroyInstance; like
+  // the loader and the validation layer, vksim keeps them for the instance's whole life (they
+  // are the only callbacks of applications that create no messenger). They have no handle, so
+  // their key is null, which no vkDestroy*EXT call can name.
+  for (auto* s = static_cast<const VkBaseInStructure*>(info->pNext); s != nullptr; s = s->pNext) {
+    if (s->sType == VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT) {
+      messengers_.Add(*reinterpret_cast<const VkDebugUtilsMessengerCreateInfoEXT*>(s), nullptr);
+    } else if (s->sType == VK_STRUCTURE_TYPE_DEBUG_REPORT_CALLBACK_CREATE_INFO_EXT) {
+      messengers_.Add(*reinterpret_cast<const VkDebugReportCallbackCreateInfoEXT*>(s), nullptr);
+    }
+  }
+}
+
+Instance::~Instance() { WriteStatsFile(); }
 
 VkResult vkEnumerateInstanceVersion(uint32_t* pApiVersion) {
   *pApiVersion = kVksimApiVersion;
@@ -65,7 +86,7 @@ VkResult vkCreateInstance(const VkInstanceCreateInfo* pCreateInfo,
   if (pCreateInfo->pApplicationInfo != nullptr && pCreateInfo->pApplicationInfo->apiVersion != 0) {
     api_version = pCreateInfo->pApplicationInfo->apiVersion;
   }
-  return CreateObject<Instance>(pAllocator, pInstance, api_version);
+  return CreateObject<Instance>(pAllocator, pInstance, api_version, pCreateInfo);
 }
 
 void vkDestroyInstance(VkInstance instance, const VkAllocationCallbacks* pAllocator) {

@@ -2,7 +2,8 @@
 // mmap: page aligned (far above minMemoryMapAlignment), zero filled lazily by the OS, and
 // returned to it on free. Both memory types are host coherent, so flush and invalidate have
 // nothing to do. Limits are honoured: past maxMemoryAllocationCount or the heap size an
-// allocation fails with VK_ERROR_OUT_OF_DEVICE_MEMORY.
+// allocation fails with VK_ERROR_OUT_OF_DEVICE_MEMORY. Every live allocation is in its device's
+// AllocationMap, which buffer device addresses resolve through.
 #include "vulkan/memory.h"
 
 #include <sys/mman.h>
@@ -25,10 +26,12 @@ DeviceMemory::DeviceMemory(Device* device, VkDeviceSize size, uint32_t type_inde
     return;
   }
   data_ = static_cast<std::byte*>(block);
+  device_->allocations().Add(data_, size_);
 }
 
 DeviceMemory::~DeviceMemory() {
   if (data_ == nullptr) return;
+  device_->allocations().Remove(data_);  // before the pages go back to the OS
   munmap(data_, mapped_size_);
   device_->ReleaseMemory(size_);
 }
@@ -71,6 +74,11 @@ VkResult vkFlushMappedMemoryRanges(VkDevice, uint32_t, const VkMappedMemoryRange
 
 VkResult vkInvalidateMappedMemoryRanges(VkDevice, uint32_t, const VkMappedMemoryRange*) {
   return VK_SUCCESS;  // every memory type is host coherent
+}
+
+uint64_t vkGetDeviceMemoryOpaqueCaptureAddress(VkDevice,
+                                               const VkDeviceMemoryOpaqueCaptureAddressInfo*) {
+  return 0;  // bufferDeviceAddressCaptureReplay is not supported: no address can be replayed
 }
 
 void vkGetDeviceMemoryCommitment(VkDevice, VkDeviceMemory memory,

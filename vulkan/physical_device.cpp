@@ -39,6 +39,7 @@ constexpr VkExtensionProperties kDeviceExtensions[] = {
     {VK_KHR_16BIT_STORAGE_EXTENSION_NAME, VK_KHR_16BIT_STORAGE_SPEC_VERSION},
     {VK_KHR_8BIT_STORAGE_EXTENSION_NAME, VK_KHR_8BIT_STORAGE_SPEC_VERSION},
     {VK_KHR_BIND_MEMORY_2_EXTENSION_NAME, VK_KHR_BIND_MEMORY_2_SPEC_VERSION},
+    {VK_KHR_BUFFER_DEVICE_ADDRESS_EXTENSION_NAME, VK_KHR_BUFFER_DEVICE_ADDRESS_SPEC_VERSION},
     {VK_KHR_DEDICATED_ALLOCATION_EXTENSION_NAME, VK_KHR_DEDICATED_ALLOCATION_SPEC_VERSION},
     {VK_KHR_DESCRIPTOR_UPDATE_TEMPLATE_EXTENSION_NAME, VK_KHR_DESCRIPTOR_UPDATE_TEMPLATE_SPEC_VERSION},
     {VK_KHR_DRIVER_PROPERTIES_EXTENSION_NAME, VK_KHR_DRIVER_PROPERTIES_SPEC_VERSION},
@@ -56,6 +57,7 @@ constexpr VkExtensionProperties kDeviceExtensions[] = {
      VK_KHR_UNIFORM_BUFFER_STANDARD_LAYOUT_SPEC_VERSION},
     {VK_KHR_VULKAN_MEMORY_MODEL_EXTENSION_NAME, VK_KHR_VULKAN_MEMORY_MODEL_SPEC_VERSION},
     {VK_EXT_HOST_QUERY_RESET_EXTENSION_NAME, VK_EXT_HOST_QUERY_RESET_SPEC_VERSION},
+    {VK_EXT_PIPELINE_CREATION_FEEDBACK_EXTENSION_NAME, VK_EXT_PIPELINE_CREATION_FEEDBACK_SPEC_VERSION},
     {VK_EXT_PRIVATE_DATA_EXTENSION_NAME, VK_EXT_PRIVATE_DATA_SPEC_VERSION},
     {VK_EXT_SCALAR_BLOCK_LAYOUT_EXTENSION_NAME, VK_EXT_SCALAR_BLOCK_LAYOUT_SPEC_VERSION},
     {VK_EXT_SUBGROUP_SIZE_CONTROL_EXTENSION_NAME, VK_EXT_SUBGROUP_SIZE_CONTROL_SPEC_VERSION},
@@ -164,6 +166,20 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan12_features_.timelineSemaphore = VK_TRUE;
   vulkan12_features_.vulkanMemoryModel = VK_TRUE;
   vulkan12_features_.vulkanMemoryModelDeviceScope = VK_TRUE;
+  // Buffer device address: the address is the host address; dispatches resolve it through the
+  // device's AllocationMap (device.h). Capture/replay would need fixed addresses: not offered.
+  vulkan12_features_.bufferDeviceAddress = VK_TRUE;
+  // Descriptor indexing, only the parts that work (tests/vulkan/descriptor_indexing_test.cpp):
+  // set contents are read when a dispatch executes, so updates after binding are seen; unwritten
+  // descriptors are unbound, harmless while unused; variable-count bindings get their count.
+  // Not offered: runtimeDescriptorArray (the interpreter rejects runtime-sized descriptor
+  // arrays), non-uniform indexing (untested), updateUnusedWhilePending (a dispatch reads every
+  // descriptor its program declares when it starts, so a host update of one it does not use
+  // would race with that read), and the aggregate descriptorIndexing, which needs all of them.
+  vulkan12_features_.descriptorBindingUniformBufferUpdateAfterBind = VK_TRUE;
+  vulkan12_features_.descriptorBindingStorageBufferUpdateAfterBind = VK_TRUE;
+  vulkan12_features_.descriptorBindingPartiallyBound = VK_TRUE;
+  vulkan12_features_.descriptorBindingVariableDescriptorCount = VK_TRUE;
 
   vulkan13_features_.privateData = VK_TRUE;
   vulkan13_features_.subgroupSizeControl = VK_TRUE;
@@ -207,6 +223,8 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   p12.maxDescriptorSetUpdateAfterBindUniformBuffersDynamic = l.maxDescriptorSetUniformBuffersDynamic;
   p12.maxDescriptorSetUpdateAfterBindStorageBuffers = l.maxDescriptorSetStorageBuffers;
   p12.maxDescriptorSetUpdateAfterBindStorageBuffersDynamic = l.maxDescriptorSetStorageBuffersDynamic;
+  // Bounds checks use the view a dispatch reads when it starts, whenever the set was updated.
+  p12.robustBufferAccessUpdateAfterBind = VK_TRUE;
 
   auto& p13 = vulkan13_properties_;
   p13.minSubgroupSize = 4;
@@ -323,10 +341,26 @@ size_t PhysicalDevice::FillFeatureStruct(VkBaseOutStructure* s) const {
     }
     case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DESCRIPTOR_INDEXING_FEATURES: {
       auto* d = reinterpret_cast<VkPhysicalDeviceDescriptorIndexingFeatures*>(s);
-      void* next = d->pNext;
-      *d = {};  // descriptor indexing: not advertised yet (issue 4)
-      d->sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DESCRIPTOR_INDEXING_FEATURES;
-      d->pNext = next;
+      VKSIM_COPY(d, f12, shaderInputAttachmentArrayDynamicIndexing);
+      VKSIM_COPY(d, f12, shaderUniformTexelBufferArrayDynamicIndexing);
+      VKSIM_COPY(d, f12, shaderStorageTexelBufferArrayDynamicIndexing);
+      VKSIM_COPY(d, f12, shaderUniformBufferArrayNonUniformIndexing);
+      VKSIM_COPY(d, f12, shaderSampledImageArrayNonUniformIndexing);
+      VKSIM_COPY(d, f12, shaderStorageBufferArrayNonUniformIndexing);
+      VKSIM_COPY(d, f12, shaderStorageImageArrayNonUniformIndexing);
+      VKSIM_COPY(d, f12, shaderInputAttachmentArrayNonUniformIndexing);
+      VKSIM_COPY(d, f12, shaderUniformTexelBufferArrayNonUniformIndexing);
+      VKSIM_COPY(d, f12, shaderStorageTexelBufferArrayNonUniformIndexing);
+      VKSIM_COPY(d, f12, descriptorBindingUniformBufferUpdateAfterBind);
+      VKSIM_COPY(d, f12, descriptorBindingSampledImageUpdateAfterBind);
+      VKSIM_COPY(d, f12, descriptorBindingStorageImageUpdateAfterBind);
+      VKSIM_COPY(d, f12, descriptorBindingStorageBufferUpdateAfterBind);
+      VKSIM_COPY(d, f12, descriptorBindingUniformTexelBufferUpdateAfterBind);
+      VKSIM_COPY(d, f12, descriptorBindingStorageTexelBufferUpdateAfterBind);
+      VKSIM_COPY(d, f12, descriptorBindingUpdateUnusedWhilePending);
+      VKSIM_COPY(d, f12, descriptorBindingPartiallyBound);
+      VKSIM_COPY(d, f12, descriptorBindingVariableDescriptorCount);
+      VKSIM_COPY(d, f12, runtimeDescriptorArray);
       return VKSIM_MEMBERS_END(d, runtimeDescriptorArray);
     }
     case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SCALAR_BLOCK_LAYOUT_FEATURES: {
@@ -591,7 +625,8 @@ void PhysicalDevice::FillProperties2(VkPhysicalDeviceProperties2* properties) co
         VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindUniformBuffersDynamic);
         VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindStorageBuffers);
         VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindStorageBuffersDynamic);
-        break;  // the indexing features themselves are not advertised yet
+        VKSIM_COPY(d, p12, robustBufferAccessUpdateAfterBind);
+        break;
       }
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_STENCIL_RESOLVE_PROPERTIES:
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SAMPLER_FILTER_MINMAX_PROPERTIES:

@@ -2,7 +2,10 @@
 // "Pipeline Cache"). vkCreateComputePipelines applies specialization constants and the required
 // subgroup size, decodes the module once into an immutable spirv_exec::Program, and checks what
 // the Program uses against the pipeline layout and the device limits. Any failure prints a
-// "vksim: " message naming the module, entry point and reason, and returns VK_ERROR_UNKNOWN.
+// "vksim: " message (stderr and the debug messengers) naming the module, entry point and reason,
+// and returns VK_ERROR_UNKNOWN. VkPipelineCreationFeedbackCreateInfo, when chained, gets the
+// build's wall time for the pipeline and its one stage; the cache is never a hit (programs are
+// always rebuilt), so no cache-hit bit is set.
 //
 // Pipeline cache data: VkPipelineCacheHeaderVersionOne (32 bytes; vendorID, deviceID and
 // pipelineCacheUUID of this vksim build) followed by a uint64 count and that many uint64
@@ -10,11 +13,13 @@
 // the cache starts empty.
 #include "vulkan/pipeline.h"
 
+#include <chrono>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
 
 #include "simt/machine_config.h"
+#include "vulkan/debug.h"
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/physical_device.h"
@@ -217,11 +222,12 @@ VkResult CreateComputePipeline(Device* device, PipelineCache* cache,
                                const VkComputePipelineCreateInfo& info,
                                const VkAllocationCallbacks* allocator, VkPipeline* out) {
   *out = VK_NULL_HANDLE;
+  const auto started = std::chrono::steady_clock::now();
   const VkPipelineShaderStageCreateInfo& stage = info.stage;
   const ShaderModule* module = FromHandle<ShaderModule>(stage.module);
   const char* entry = stage.pName;
   if (module == nullptr) {
-    std::fprintf(stderr, "vksim: vkCreateComputePipelines: no shader module given\n");
+    Report(device, MessageKind::kPipelineBuild, "vkCreateComputePipelines: no shader module given");
     return VK_ERROR_UNKNOWN;
   }
   std::vector<spirv_exec::SpecializationConstant> constants;
@@ -244,16 +250,18 @@ VkResult CreateComputePipeline(Device* device, PipelineCache* cache,
   spirv_exec::BuildResult built =
       spirv_exec::BuildComputeProgram(module->words(), entry, constants, options);
   if (built.program == nullptr) {
-    std::fprintf(stderr, "vksim: vkCreateComputePipelines: cannot build %s: %s\n", name.c_str(),
-                 built.error.c_str());
+    Report(device, MessageKind::kPipelineBuild,
+           "vkCreateComputePipelines: cannot build " + name + ": " + built.error,
+           ObjectOf(VK_OBJECT_TYPE_SHADER_MODULE, stage.module));
     return VK_ERROR_UNKNOWN;
   }
   const auto* layout = FromHandle<PipelineLayout>(info.layout);
   std::string mismatch = CheckAgainstLayout(spirv_exec::GetProgramInfo(*built.program), *layout,
                                             device->physical_device()->properties().limits);
   if (!mismatch.empty()) {
-    std::fprintf(stderr, "vksim: vkCreateComputePipelines: %s does not fit its layout: %s\n",
-                 name.c_str(), mismatch.c_str());
+    Report(device, MessageKind::kLayoutMismatch,
+           "vkCreateComputePipelines: " + name + " does not fit its layout: " + mismatch,
+           ObjectOf(VK_OBJECT_TYPE_PIPELINE_LAYOUT, info.layout));
     return VK_ERROR_UNKNOWN;
   }
   if (cache != nullptr) {
@@ -266,7 +274,23 @@ VkResult CreateComputePipeline(Device* device, PipelineCache* cache,
     }
     cache->Remember(key);
   }
-  return CreateObject<Pipeline>(allocator, out, std::move(built.program), name);
+  VkResult result = CreateObject<Pipeline>(allocator, out, std::move(built.program), name);
+  if (result == VK_SUCCESS) {
+    const auto* feedback = FindInChain<VkPipelineCreationFeedbackCreateInfo>(
+        info.pNext, VK_STRUCTURE_TYPE_PIPELINE_CREATION_FEEDBACK_CREATE_INFO);
+    if (feedback != nullptr) {
+      const uint64_t ns = static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                    std::chrono::steady_clock::now() - started)
+                                                    .count());
+      // The one stage is the whole build: it gets the same duration as the pipeline.
+      const VkPipelineCreationFeedback done{VK_PIPELINE_CREATION_FEEDBACK_VALID_BIT, ns};
+      *feedback->pPipelineCreationFeedback = done;
+      for (uint32_t i = 0; i < feedback->pipelineStageCreationFeedbackCount; ++i) {
+        feedback->pPipelineStageCreationFeedbacks[i] = done;
+      }
+    }
+  }
+  return result;
 }
 
 }  // namespace

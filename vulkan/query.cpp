@@ -6,7 +6,9 @@
 #include <bit>
 #include <chrono>
 #include <cstring>
+#include <string>
 
+#include "vulkan/debug.h"
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
 
@@ -72,11 +74,12 @@ bool QueryPool::WriteResult(uint32_t query, VkQueryResultFlags flags, std::byte*
   return is_available;
 }
 
-VkResult vkCreateQueryPool(VkDevice, const VkQueryPoolCreateInfo* pCreateInfo,
+VkResult vkCreateQueryPool(VkDevice device, const VkQueryPoolCreateInfo* pCreateInfo,
                            const VkAllocationCallbacks* pAllocator, VkQueryPool* pQueryPool) {
   if (pCreateInfo->queryType != VK_QUERY_TYPE_TIMESTAMP &&
       pCreateInfo->queryType != VK_QUERY_TYPE_PIPELINE_STATISTICS) {
-    std::fprintf(stderr, "vksim: query type %d is not supported\n", pCreateInfo->queryType);
+    Report(FromHandle<Device>(device), MessageKind::kUnsupported,
+           "query type " + std::to_string(pCreateInfo->queryType) + " is not supported");
     return VK_ERROR_FEATURE_NOT_PRESENT;
   }
   return CreateObject<QueryPool>(pAllocator, pQueryPool, pCreateInfo->queryType,

@@ -1,13 +1,16 @@
 // Shader modules (Vulkan spec, "Shader Modules"). The words are validated once here with
 // SPIRV-Tools for Vulkan 1.3 (spirv_exec::ValidateModule); an invalid module fails with the
-// validator's message on stderr, prefixed "vksim: ", and VK_ERROR_UNKNOWN (the only core error
-// that fits; VK_ERROR_INVALID_SHADER_NV belongs to an NVIDIA extension).
+// validator's message (on stderr, prefixed "vksim: ", and to the application's debug messengers)
+// and VK_ERROR_UNKNOWN (the only core error that fits; VK_ERROR_INVALID_SHADER_NV belongs to an
+// NVIDIA extension).
 #include "vulkan/shader_module.h"
 
 #include <cinttypes>
 #include <cstdio>
 
 #include "spirv_exec/module_validation.h"
+#include "vulkan/debug.h"
+#include "vulkan/device.h"
 #include "vulkan/entry_points.h"
 
 namespace vksim::icd {
@@ -27,13 +30,14 @@ ShaderModule::ShaderModule(std::vector<uint32_t> words)
   name_ = name;
 }
 
-VkResult vkCreateShaderModule(VkDevice, const VkShaderModuleCreateInfo* pCreateInfo,
+VkResult vkCreateShaderModule(VkDevice device, const VkShaderModuleCreateInfo* pCreateInfo,
                               const VkAllocationCallbacks* pAllocator,
                               VkShaderModule* pShaderModule) {
   std::vector<uint32_t> words(pCreateInfo->pCode, pCreateInfo->pCode + pCreateInfo->codeSize / 4);
   std::string error = spirv_exec::ValidateModule(words);
   if (!error.empty()) {
-    std::fprintf(stderr, "vksim: vkCreateShaderModule: invalid SPIR-V module:\n%s\n", error.c_str());
+    Report(FromHandle<Device>(device), MessageKind::kInvalidShader,
+           "vkCreateShaderModule: invalid SPIR-V module:\n" + error);
     *pShaderModule = VK_NULL_HANDLE;
     return VK_ERROR_UNKNOWN;
   }

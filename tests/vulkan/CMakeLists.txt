@@ -1,7 +1,8 @@
 # Tests of the ICD (vulkan/). Three executables:
 #   vksim_vulkan_unit_test     internals: handles, proc tables, descriptors, caches, queries
 #   vksim_vulkan_loader_test   through the real loader, no shader execution needed
-#   vksim_vulkan_compute_test  through the loader, dispatching shaders (needs spirv_exec)
+#   vksim_vulkan_compute_test  through the loader, dispatching shaders (needs spirv_exec);
+#                              compute_features_test.cpp: device addresses, descriptor indexing
 # The loader tests also run with VK_LAYER_KHRONOS_validation, which must stay silent.
 include(GoogleTest)
 
@@ -11,11 +12,15 @@ vksim_set_default_options(vksim_vulkan_unit_test)
 gtest_discover_tests(vksim_vulkan_unit_test TEST_PREFIX "vulkan_unit.")
 
 vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
-                  SOURCES shaders/add.comp shaders/scale.comp shaders/spin.comp)
+                  SOURCES shaders/add.comp shaders/scale.comp shaders/spin.comp shaders/bda.comp
+                          shaders/indexed.comp)
 
 foreach(name loader compute)
   set(target vksim_vulkan_${name}_test)
   add_executable(${target} ${name}_test.cpp)
+  if(name STREQUAL "compute")
+    target_sources(${target} PRIVATE compute_features_test.cpp)
+  endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE PkgConfig::VULKAN_LOADER GTest::gtest_main
                                           ${CMAKE_DL_LIBS} Threads::Threads)

@@ -1,10 +1,13 @@
 // Unit tests of the ICD's plumbing: the loader's magic word at the start of dispatchable
-// handles, handle <-> object casts, the proc-address tables, allocation callbacks.
+// handles, handle <-> object casts, the proc-address tables, allocation callbacks, and the
+// allocation map that buffer device addresses resolve through.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "vulkan/command_buffer.h"
+#include "vulkan/device.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/instance.h"
 #include "vulkan/object.h"
@@ -68,6 +71,47 @@ TEST(EntryPoints, AliasesResolveToTheSameFunction) {
             LookUpCommand("vkCmdPipelineBarrier2", CommandLevel::kInstance));
   EXPECT_EQ(LookUpCommand("vkGetPhysicalDeviceProperties2KHR", CommandLevel::kInstance),
             LookUpCommand("vkGetPhysicalDeviceProperties2", CommandLevel::kInstance));
+  for (const char* alias : {"vkGetBufferDeviceAddressKHR", "vkGetBufferDeviceAddressEXT"}) {
+    EXPECT_EQ(LookUpCommand(alias, CommandLevel::kDevice),
+              LookUpCommand("vkGetBufferDeviceAddress", CommandLevel::kDevice))
+        << alias;
+  }
+  EXPECT_NE(LookUpCommand("vkGetBufferOpaqueCaptureAddressKHR", CommandLevel::kDevice), nullptr);
+  EXPECT_NE(LookUpCommand("vkGetDeviceMemoryOpaqueCaptureAddressKHR", CommandLevel::kDevice),
+            nullptr);
+}
+
+TEST(EntryPoints, DebugCommandsAreAtTheirLevels) {
+  // The loader calls the messenger commands on the ICD's instance, the label and name
+  // commands through the device's dispatch table.
+  EXPECT_NE(LookUpCommand("vkCreateDebugUtilsMessengerEXT", CommandLevel::kInstance), nullptr);
+  EXPECT_NE(LookUpCommand("vkCreateDebugReportCallbackEXT", CommandLevel::kInstance), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCreateDebugUtilsMessengerEXT", CommandLevel::kDevice), nullptr);
+  EXPECT_NE(LookUpCommand("vkCmdBeginDebugUtilsLabelEXT", CommandLevel::kDevice), nullptr);
+  EXPECT_NE(LookUpCommand("vkSetDebugUtilsObjectNameEXT", CommandLevel::kDevice), nullptr);
+}
+
+TEST(AllocationMap, FindsTheAllocationHoldingAnAddressAndNothingElse) {
+  alignas(64) static std::byte a[256], b[64];
+  AllocationMap map;
+  map.Add(a, sizeof(a));
+  map.Add(b, sizeof(b));
+  auto at = [](const std::byte* p) { return reinterpret_cast<uint64_t>(p); };
+  EXPECT_EQ(map.Find(at(a)).data, a);
+  EXPECT_EQ(map.Find(at(a)).size, sizeof(a));
+  EXPECT_EQ(map.Find(at(a) + 255).data, a);  // the last byte
+  EXPECT_EQ(map.Find(at(b) + 10).data, b);
+  EXPECT_EQ(map.Find(at(b) + 10).size, sizeof(b));
+  // One past the end belongs to nobody (unless another allocation starts there).
+  if (at(a) + 256 != at(b)) {
+    EXPECT_EQ(map.Find(at(a) + 256).data, nullptr);
+  }
+  EXPECT_NE(map.Find(at(b) + 64).data, b);
+  EXPECT_EQ(map.Find(0).data, nullptr);
+  EXPECT_EQ(map.Find(std::min(at(a), at(b)) - 1).data, nullptr);
+  map.Remove(a);
+  EXPECT_EQ(map.Find(at(a) + 1).data, nullptr);  // freed memory has no address any more
+  EXPECT_EQ(map.Find(at(b)).data, b);
 }
 
 TEST(EntryPoints, UnimplementedCommandsAreNull) {

@@ -1,7 +1,10 @@
 // A gtest fixture that reaches vksim the way an application does: through the system Vulkan
 // loader, with VK_DRIVER_FILES naming the build tree's manifest (VKSIM_ICD_MANIFEST, a compile
-// definition). With VKSIM_TEST_VALIDATION=1 in the environment it also enables
-// VK_LAYER_KHRONOS_validation and fails any test during which the layer says anything.
+// definition). The instance always enables VK_EXT_debug_utils and VK_EXT_debug_report and has
+// two messengers, one chained into VkInstanceCreateInfo and one created afterwards, so tests can
+// check what the driver itself reports (messages whose pMessageIdName starts with "vksim").
+// With VKSIM_TEST_VALIDATION=1 in the environment it also enables VK_LAYER_KHRONOS_validation;
+// any test during which anything but vksim says something at warning level or above fails.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -47,29 +50,29 @@ class LoaderTest : public ::testing::Test {
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     info.pApplicationInfo = &app;
     const char* layer = "VK_LAYER_KHRONOS_validation";
-    const char* extension = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
-    VkDebugUtilsMessengerCreateInfoEXT messenger_info{
-        VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME,
+                                VK_EXT_DEBUG_REPORT_EXTENSION_NAME};
+    info.enabledExtensionCount = 2;
+    info.ppEnabledExtensionNames = extensions;
     if (ValidationRequested()) {
       info.enabledLayerCount = 1;
       info.ppEnabledLayerNames = &layer;
-      info.enabledExtensionCount = 1;
-      info.ppEnabledExtensionNames = &extension;
-      messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                       VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-      messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                                   VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT;
-      messenger_info.pfnUserCallback = &OnMessage;
-      messenger_info.pUserData = this;
-      info.pNext = &messenger_info;
     }
+    VkDebugUtilsMessengerCreateInfoEXT messenger_info{
+        VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                     VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                                 VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT;
+    messenger_info.pfnUserCallback = &OnMessage;
+    messenger_info.pUserData = &chained_;
+    info.pNext = &messenger_info;
     ASSERT_EQ(vkCreateInstance(&info, nullptr, &instance_), VK_SUCCESS);
-    if (ValidationRequested()) {
-      auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-          vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-      ASSERT_NE(create, nullptr);
-      ASSERT_EQ(create(instance_, &messenger_info, nullptr, &messenger_), VK_SUCCESS);
-    }
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    ASSERT_NE(create, nullptr);
+    messenger_info.pUserData = &created_;
+    ASSERT_EQ(create(instance_, &messenger_info, nullptr, &messenger_), VK_SUCCESS);
     uint32_t count = 1;
     ASSERT_EQ(vkEnumeratePhysicalDevices(instance_, &count, &physical_), VK_SUCCESS);
     ASSERT_EQ(count, 1u);
@@ -98,9 +101,50 @@ class LoaderTest : public ::testing::Test {
       destroy(instance_, messenger_, nullptr);
     }
     if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
-    std::lock_guard lock(messages_mutex_);
-    EXPECT_TRUE(messages_.empty()) << "validation layer said: " << messages_.front();
+    for (Messages* m : {&chained_, &created_}) {
+      std::lock_guard lock(m->mutex);
+      EXPECT_TRUE(m->others.empty()) << "a layer or the loader said: " << m->others.front();
+    }
   }
+
+  // What the messengers heard. `driver`: vksim's own messages, as "<id>: <message>".
+  struct Messages {
+    std::mutex mutex;
+    std::vector<std::string> driver;
+    std::vector<std::string> others;
+  };
+  // The driver's messages so far, from the chained (`chained`) or the created messenger.
+  std::vector<std::string> DriverMessages(bool chained = false) {
+    Messages& m = chained ? chained_ : created_;
+    std::lock_guard lock(m.mutex);
+    return m.driver;
+  }
+  // True when one of the driver's messages has `id` and contains `text`.
+  bool DriverSaid(const std::string& id, const std::string& text, bool chained = false) {
+    for (const std::string& m : DriverMessages(chained)) {
+      if (m.rfind(id + ": ", 0) == 0 && m.find(text) != std::string::npos) return true;
+    }
+    return false;
+  }
+  // Checks that the loader (or a layer) said something containing `text` to one of the
+  // messengers, and forgets all such messages, so that TearDown does not count expected ones.
+  void ExpectOthersSaid(const std::string& text) {
+    size_t forgotten = 0;
+    for (Messages* m : {&chained_, &created_}) {
+      std::lock_guard lock(m->mutex);
+      forgotten += std::erase_if(
+          m->others, [&](const std::string& s) { return s.find(text) != std::string::npos; });
+    }
+    EXPECT_GT(forgotten, 0u) << "nobody said " << text;
+  }
+  static std::string Joined(const std::vector<std::string>& lines) {
+    std::string all;
+    for (const std::string& line : lines) all += line + "\n";
+    return all;
+  }
+
+  // Features a test fixture adds to those CreateDevice always enables.
+  virtual void RequestFeatures(VkPhysicalDeviceFeatures&, VkPhysicalDeviceVulkan12Features&) {}
 
   // Device with every queue of both families, timeline semaphores and synchronization2 on.
   void CreateDevice() {
@@ -124,6 +168,7 @@ class LoaderTest : public ::testing::Test {
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &f12;
     features.features.pipelineStatisticsQuery = VK_TRUE;
+    RequestFeatures(features.features, f12);
     const char* push_descriptor = VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME;
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &features;
@@ -149,9 +194,11 @@ class LoaderTest : public ::testing::Test {
   }
 
   // A host-visible buffer, mapped for its whole life; freed in TearDown.
+  // `memory_flags`: VkMemoryAllocateFlagsInfo flags (VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT).
   Buffer MakeBuffer(VkDeviceSize size, VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                                                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                                                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT) {
+                                                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                    VkMemoryAllocateFlags memory_flags = 0) {
     Buffer b;
     b.size = size;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -160,7 +207,10 @@ class LoaderTest : public ::testing::Test {
     EXPECT_EQ(vkCreateBuffer(device_, &info, nullptr, &b.buffer), VK_SUCCESS);
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(device_, b.buffer, &req);
+    VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+    flags.flags = memory_flags;
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.pNext = memory_flags != 0 ? &flags : nullptr;
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = MemoryType(VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
                                        VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
@@ -214,9 +264,11 @@ class LoaderTest : public ::testing::Test {
                                                   VkDebugUtilsMessageTypeFlagsEXT,
                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
                                                   void* user) {
-    auto* self = static_cast<LoaderTest*>(user);
-    std::lock_guard lock(self->messages_mutex_);
-    self->messages_.emplace_back(data->pMessage != nullptr ? data->pMessage : "?");
+    auto* m = static_cast<Messages*>(user);
+    const std::string id = data->pMessageIdName != nullptr ? data->pMessageIdName : "";
+    const std::string text = data->pMessage != nullptr ? data->pMessage : "?";
+    std::lock_guard lock(m->mutex);
+    (id.rfind("vksim", 0) == 0 ? m->driver : m->others).push_back(id + ": " + text);
     return VK_FALSE;
   }
 
@@ -229,8 +281,8 @@ class LoaderTest : public ::testing::Test {
   VkCommandPool pool_ = VK_NULL_HANDLE;          // queue family 0
   VkCommandPool compute_pool_ = VK_NULL_HANDLE;  // queue family 1
   std::vector<Buffer> buffers_;
-  std::mutex messages_mutex_;
-  std::vector<std::string> messages_;
+  Messages chained_;  // heard by the messenger chained into VkInstanceCreateInfo
+  Messages created_;  // heard by the one from vkCreateDebugUtilsMessengerEXT
 };
 
 }  // namespace vksim::test

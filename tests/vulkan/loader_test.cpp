@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <mutex>
 #include <thread>
 
 #include "loader_fixture.h"
@@ -91,6 +92,12 @@ TEST_F(Vulkan, DeviceCreationRejectsUnsupportedFeaturesAndExtensions) {
   EXPECT_EQ(vkCreateDevice(physical_, &info, nullptr, &device), VK_ERROR_FEATURE_NOT_PRESENT);
   std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("vksim: "), std::string::npos);
+  // The same findings reach the application's messengers, the chained one included.
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "feature is not supported")) << Joined(DriverMessages());
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "feature is not supported", true));
+  EXPECT_EQ(DriverMessages().size(), 2u) << Joined(DriverMessages());
+  // The loader's own lines about the failure ("terminator_CreateDevice: Failed in ICD ...").
+  ExpectOthersSaid("CreateDevice");
 }
 
 TEST_F(Vulkan, MappedPointerIsTheAllocationItself) {
@@ -129,9 +136,36 @@ TEST_F(Vulkan, ImagesAreRefusedOutLoud) {
   info.usage = VK_IMAGE_USAGE_STORAGE_BIT;
   VkImage image = VK_NULL_HANDLE;
   if (ValidationRequested()) GTEST_SKIP() << "invalid usage by design (no format supports it)";
+  // VK_EXT_debug_report callbacks hear the driver too (the loader forwards their creation).
+  auto create = reinterpret_cast<PFN_vkCreateDebugReportCallbackEXT>(
+      vkGetInstanceProcAddr(instance_, "vkCreateDebugReportCallbackEXT"));
+  auto destroy = reinterpret_cast<PFN_vkDestroyDebugReportCallbackEXT>(
+      vkGetInstanceProcAddr(instance_, "vkDestroyDebugReportCallbackEXT"));
+  ASSERT_NE(create, nullptr);
+  struct Heard {
+    std::mutex mutex;
+    std::vector<std::string> messages;
+  } heard;
+  VkDebugReportCallbackCreateInfoEXT report{VK_STRUCTURE_TYPE_DEBUG_REPORT_CALLBACK_CREATE_INFO_EXT};
+  report.flags = VK_DEBUG_REPORT_ERROR_BIT_EXT;
+  report.pfnCallback = [](VkDebugReportFlagsEXT, VkDebugReportObjectTypeEXT, uint64_t, size_t,
+                          int32_t, const char* prefix, const char* message, void* user) -> VkBool32 {
+    auto* h = static_cast<Heard*>(user);
+    std::lock_guard lock(h->mutex);
+    h->messages.push_back(std::string(prefix) + ": " + message);
+    return VK_FALSE;
+  };
+  report.pUserData = &heard;
+  VkDebugReportCallbackEXT callback = VK_NULL_HANDLE;
+  ASSERT_EQ(create(instance_, &report, nullptr, &callback), VK_SUCCESS);
   testing::internal::CaptureStderr();
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
   EXPECT_NE(testing::internal::GetCapturedStderr().find("vksim: images"), std::string::npos);
+  destroy(instance_, callback, nullptr);
+  EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
+  ASSERT_EQ(heard.messages.size(), 1u);  // none after the callback was destroyed
+  EXPECT_EQ(heard.messages[0], "vksim: vksim: images are not supported yet (images issue)");
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "vksim: images are not supported"));
 }
 
 TEST_F(Vulkan, FillUpdateCopyRecordedOnceSubmittedTwice) {
@@ -454,6 +488,10 @@ TEST_F(Vulkan, InvalidSpirvIsRejectedWithAVksimMessage) {
   std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("vksim: vkCreateShaderModule: invalid SPIR-V"), std::string::npos) << err;
   EXPECT_EQ(module, VK_NULL_HANDLE);
+  // The application's messengers hear it as a validation error with vksim's message id.
+  const std::string said = "vksim: vkCreateShaderModule: invalid SPIR-V module:";
+  EXPECT_TRUE(DriverSaid("vksim-invalid-shader", said)) << Joined(DriverMessages());
+  EXPECT_TRUE(DriverSaid("vksim-invalid-shader", said, true)) << Joined(DriverMessages(true));
 }
 
 TEST_F(Vulkan, PipelineCacheDataHasTheStandardHeaderAndRoundTrips) {
