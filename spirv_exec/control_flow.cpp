@@ -137,6 +137,14 @@ bool Split(Warp& w, const Instr& in, const Edge& taken, const Edge& other, LaneM
 
 }  // namespace
 
+// dst[l] = src[l] where sel[l], for `width` elements of T.
+template <typename T>
+void BlendLanes(std::byte* dst_bytes, const std::byte* src_bytes, const uint8_t* sel, uint32_t width) {
+  T* __restrict d = reinterpret_cast<T*>(dst_bytes);
+  const T* __restrict s = reinterpret_cast<const T*>(src_bytes);
+  for (uint32_t l = 0; l < width; ++l) d[l] = Blend<T>(sel[l], s[l], d[l]);
+}
+
 bool RaiseFault(Warp& w, const Instr& in, simt::FaultKind kind, uint32_t lane, std::string detail) {
   w.state = WarpState::kFaulted;
   if (w.fault != nullptr && !*w.fault) {
@@ -163,20 +171,27 @@ void CopyValue(Warp& w, uint32_t dst, uint32_t src, const RegLayout& layout, Lan
     const size_t bytes = size_t{layout.lane_bytes()} * width;
     std::byte* __restrict d = w.regs + dst;
     const std::byte* __restrict s = w.regs + src;
-    if (bytes % 16 == 0 && bytes <= 1024) {
+    if (bytes % 64 == 0 && bytes <= 4096) {
+      for (size_t i = 0; i < bytes; i += 64) std::memcpy(d + i, s + i, 64);
+    } else if (bytes % 16 == 0 && bytes <= 1024) {
       for (size_t i = 0; i < bytes; i += 16) std::memcpy(d + i, s + i, 16);
     } else {
       std::memcpy(d, s, bytes);
     }
     return;
   }
+  // Some lanes: a per-lane select over each leaf, typed by its size so it vectorizes.
+  uint8_t sel[simt::kMaxWarpWidth];
+  ExpandMask(mask, width, sel);
   const size_t leaves = layout.leaf_sizes.size();
   for (size_t k = 0; k < leaves; ++k) {
-    const uint32_t size = layout.leaf_sizes[k];
     const uint32_t base = layout.prefix[k] * width;
-    simt::ForEachLane(mask, [&](uint32_t l) {
-      std::memcpy(w.regs + dst + base + l * size, w.regs + src + base + l * size, size);
-    });
+    switch (layout.leaf_sizes[k]) {
+      case 1: BlendLanes<uint8_t>(w.regs + dst + base, w.regs + src + base, sel, width); break;
+      case 2: BlendLanes<uint16_t>(w.regs + dst + base, w.regs + src + base, sel, width); break;
+      case 4: BlendLanes<uint32_t>(w.regs + dst + base, w.regs + src + base, sel, width); break;
+      default: BlendLanes<uint64_t>(w.regs + dst + base, w.regs + src + base, sel, width); break;
+    }
   }
 }
 

@@ -337,8 +337,21 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         root.writable = false;
         info.root = AddRoot(root);
         place_pointer(id, type, info.root);
-        program_.info.push_constant_bytes = std::max<uint32_t>(
-            program_.info.push_constant_bytes, static_cast<uint32_t>(types_.MemSize(ptr.element)));
+        {
+          // The bytes the block occupies: the end of its last member, without the padding a
+          // struct's size rounds up to (the layout's ranges need not cover that).
+          uint64_t extent = types_.MemSize(ptr.element);
+          const Type& block = types_.Get(ptr.element);
+          if (block.cls == TypeClass::kStruct) {
+            extent = 0;
+            for (uint32_t m = 0; m < block.members.size(); ++m) {
+              extent = std::max(extent, types_.MemberOffset(ptr.element, m) +
+                                            types_.MemSize(block.members[m], types_.MemberContext(ptr.element, m)));
+            }
+          }
+          program_.info.push_constant_bytes =
+              std::max<uint32_t>(program_.info.push_constant_bytes, static_cast<uint32_t>(extent));
+        }
         break;
       case spv::StorageClass::Workgroup: {
         const uint64_t align = std::max<uint32_t>(types_.MemAlign(ptr.element), 16);
@@ -402,6 +415,32 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
                                       info.space == simt::MemorySpace::kWorkgroup);
     pointers_[id] = info;
   }
+  return true;
+}
+
+// An extracted part used only in its own block can be read in place: the source is not
+// written again before the block ends (SSA values change only when their own instruction
+// runs, and phi copies happen at the block's end), so the result aliases the source's leaves.
+bool ProgramBuilder::AliasExtract(const Inst& inst) {
+  uint32_t type = ValueType(inst.word(3));
+  uint32_t prefix = 0;
+  for (uint32_t i = 4; i < inst.in.count; ++i) {
+    const Type& t = types_.Get(type);
+    const uint32_t index = inst.word(i);
+    if (t.cls == TypeClass::kStruct) {
+      if (index >= t.members.size()) return false;
+      for (uint32_t m = 0; m < index; ++m) prefix += types_.Get(t.members[m]).regs.lane_bytes();
+      type = t.members[index];
+    } else if (t.cls == TypeClass::kVector || t.cls == TypeClass::kMatrix || t.cls == TypeClass::kArray) {
+      if (index >= t.count) return false;
+      prefix += index * types_.Get(t.element).regs.lane_bytes();
+      type = t.element;
+    } else {
+      return false;
+    }
+  }
+  regs_[inst.word(2)] = regs_[inst.word(3)] + prefix * width();
+  aliases_.insert(inst.word(2));
   return true;
 }
 
@@ -674,6 +713,35 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
   return Unsupported(inst);
 }
 
+// Values every use of which is in the block that defines them, and never in a phi. Any word of
+// an instruction that equals an id counts as a use, so literals can only make the answer more
+// cautious.
+void ProgramBuilder::FindLocalValues(const Function& fn, std::unordered_set<uint32_t>& local) const {
+  std::unordered_map<uint32_t, uint32_t> def_block;
+  std::unordered_set<uint32_t> escapes;
+  for (uint32_t bi = 0; bi < fn.blocks.size(); ++bi) {
+    for (const Inst& inst : fn.blocks[bi].body) {
+      const grammar::InstructionInfo* info = grammar::FindInstruction(inst.opcode());
+      if (info != nullptr && info->has_result && info->has_result_type) def_block[inst.word(2)] = bi;
+    }
+  }
+  for (uint32_t bi = 0; bi < fn.blocks.size(); ++bi) {
+    for (const Inst& inst : fn.blocks[bi].body) {
+      const bool phi = static_cast<spv::Op>(inst.opcode()) == spv::Op::OpPhi;
+      const grammar::InstructionInfo* info = grammar::FindInstruction(inst.opcode());
+      const uint32_t first = (info != nullptr && info->has_result && info->has_result_type) ? 3 : 1;
+      for (uint32_t i = first; i < inst.in.count; ++i) {
+        const uint32_t id = inst.word(i);
+        auto def = def_block.find(id);
+        if (def != def_block.end() && (phi || def->second != bi)) escapes.insert(id);
+      }
+    }
+  }
+  for (const auto& [id, block] : def_block) {
+    if (!escapes.count(id)) local.insert(id);
+  }
+}
+
 bool ProgramBuilder::Build(const EntryPoint& entry) {
   program_.info.entry_point = entry.name;
   program_.info.warp_width = width();
@@ -686,6 +754,8 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
   // Registers for every SSA value and parameter of every reachable function.
   for (uint32_t fid : reachable_functions_) {
     const Function& fn = *module_.FindFunction(fid);
+    std::unordered_set<uint32_t> local;
+    FindLocalValues(fn, local);
     for (size_t i = 0; i < fn.params.size(); ++i) {
       value_types_[fn.params[i]] = fn.param_types[i];
       regs_[fn.params[i]] = AllocateRegister(fn.param_types[i]);
@@ -698,6 +768,10 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
         if (id >= module_.bound || !types_.IsType(type)) continue;
         value_types_[id] = type;
         if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpVariable) continue;  // placed by SelectMemory
+        if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpCompositeExtract && local.count(id) &&
+            HasReg(inst.word(3)) && AliasExtract(inst)) {
+          continue;  // shares the source's register: nothing to copy
+        }
         regs_[id] = AllocateRegister(type);
         // A device address, wherever it came from (phi, select, call), is checked per lane.
         const Type& t = types_.Get(type);

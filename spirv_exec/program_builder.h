@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "spirv_exec/module.h"
@@ -47,6 +48,8 @@ class ProgramBuilder {
   // Register offset of a value (constant, variable address or SSA result).
   uint32_t Reg(uint32_t id);
   bool HasReg(uint32_t id) const { return id < regs_.size() && regs_[id] != kNoReg; }
+  // The value shares its register with part of another value and needs no instruction.
+  bool IsAlias(uint32_t id) const { return aliases_.count(id) != 0; }
   uint32_t ValueType(uint32_t id) const { return id < value_types_.size() ? value_types_[id] : 0; }
   // A plain scalar integer constant's value (false when `id` is not one).
   bool ConstantValue(uint32_t id, uint64_t& value) const;
@@ -99,6 +102,9 @@ class ProgramBuilder {
   std::vector<uint32_t> reachable_functions_;  // in call order
   std::unordered_map<uint32_t, uint32_t> function_index_;
   std::unordered_map<uint32_t, const Inst*> phi_defs_;  // phi result -> instruction
+  std::unordered_set<uint32_t> aliases_;
+  void FindLocalValues(const Function& fn, std::unordered_set<uint32_t>& local) const;
+  bool AliasExtract(const Inst& inst);
   struct PendingEdge { uint32_t edge; uint32_t function; uint32_t block; };
   std::vector<PendingEdge> edge_fixups_;
   std::vector<std::vector<uint32_t>> block_pcs_;  // per function index, per block index

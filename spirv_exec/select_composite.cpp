@@ -120,6 +120,7 @@ bool SelectComposite(ProgramBuilder& b, const Inst& inst, bool& handled) {
     case spv::Op::OpUndef:
       return true;  // its register holds whatever it holds: any value is a valid undef
     case spv::Op::OpCompositeExtract: {
+      if (b.IsAlias(inst.word(2))) return true;  // reads the source's register in place
       uint32_t prefix = 0, sub = 0;
       if (!SubObject(types, b.ValueType(inst.word(3)), inst.in.from(4), prefix, sub)) {
         return b.Fail(inst, "bad composite index");

@@ -11,8 +11,10 @@
 // run until every lane has left them.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "simt/fault.h"
@@ -120,8 +122,18 @@ bool RaiseFault(Warp& warp, const Instr& instr, simt::FaultKind kind, uint32_t l
 // the compiler turns into masked vector stores; inactive lanes keep their values.
 
 // sel[l] = 1 for active lanes.
-inline void ExpandMask(LaneMask mask, uint32_t width, uint8_t* sel) {
+inline void ExpandMask(LaneMask mask, uint32_t width, uint8_t* __restrict sel) {
   for (uint32_t l = 0; l < width; ++l) sel[l] = static_cast<uint8_t>((mask >> l) & 1u);
+}
+
+// `fresh` where sel is 1, else `old`: written as bit operations on the value's bits, which the
+// compiler vectorizes reliably (a conditional assignment it often leaves scalar).
+template <typename T>
+inline T Blend(uint8_t sel, T fresh, T old) {
+  using Bits = std::conditional_t<sizeof(T) == 1, uint8_t,
+               std::conditional_t<sizeof(T) == 2, uint16_t, std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
+  const Bits m = static_cast<Bits>(Bits{0} - static_cast<Bits>(sel));
+  return std::bit_cast<T>(static_cast<Bits>((std::bit_cast<Bits>(fresh) & m) | (std::bit_cast<Bits>(old) & static_cast<Bits>(~m))));
 }
 
 // kWidth: the warp width when known at compile time (handlers are instantiated for the
@@ -142,10 +154,9 @@ inline void ApplyUnary(Warp& w, const Instr& in, F f) {
   for (uint32_t c = 0; c < in.n; ++c) {
     R* __restrict rc = r + c * width;
     const A* __restrict ac = a + c * width;
-    for (uint32_t l = 0; l < width; ++l) {
-      const R v = f(ac[l]);
-      rc[l] = sel[l] ? v : rc[l];
-    }
+    R fresh[simt::kMaxWarpWidth];
+    for (uint32_t l = 0; l < width; ++l) fresh[l] = f(ac[l]);
+    for (uint32_t l = 0; l < width; ++l) rc[l] = Blend<R>(sel[l], fresh[l], rc[l]);
   }
 }
 
@@ -167,10 +178,9 @@ inline void ApplyBinary(Warp& w, const Instr& in, F f) {
     R* __restrict rc = r + c * width;
     const A* __restrict ac = a + c * width;
     const B* __restrict bc = b + c * width;
-    for (uint32_t l = 0; l < width; ++l) {
-      const R v = f(ac[l], bc[l]);
-      rc[l] = sel[l] ? v : rc[l];
-    }
+    R fresh[simt::kMaxWarpWidth];
+    for (uint32_t l = 0; l < width; ++l) fresh[l] = f(ac[l], bc[l]);
+    for (uint32_t l = 0; l < width; ++l) rc[l] = Blend<R>(sel[l], fresh[l], rc[l]);
   }
 }
 
@@ -194,10 +204,9 @@ inline void ApplyTernary(Warp& w, const Instr& in, F f) {
     const A* __restrict ac = a + c * width;
     const B* __restrict bc = b + c * width;
     const C* __restrict cc = c3 + c * width;
-    for (uint32_t l = 0; l < width; ++l) {
-      const R v = f(ac[l], bc[l], cc[l]);
-      rc[l] = sel[l] ? v : rc[l];
-    }
+    R fresh[simt::kMaxWarpWidth];
+    for (uint32_t l = 0; l < width; ++l) fresh[l] = f(ac[l], bc[l], cc[l]);
+    for (uint32_t l = 0; l < width; ++l) rc[l] = Blend<R>(sel[l], fresh[l], rc[l]);
   }
 }
 

@@ -24,6 +24,7 @@ vksim_set_default_options(vksim_accuracy_suite)
 
 add_executable(vksim-accuracy accuracy_main.cpp)
 target_link_libraries(vksim-accuracy PRIVATE vksim_accuracy_suite)
+target_compile_definitions(vksim-accuracy PRIVATE VKSIM_ACCURACY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 vksim_set_default_options(vksim-accuracy)
 
 add_executable(vksim_accuracy_tests accuracy_test.cpp stability_test.cpp)

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -126,19 +128,55 @@ Row ToRow(const Stats& s, const std::string& operation, const std::string& type,
   return row;
 }
 
-// Programs are built once per shader and warp width.
+uint64_t Fnv1a(std::span<const std::byte> bytes) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (std::byte b : bytes) h = (h ^ static_cast<uint8_t>(b)) * 0x100000001b3ull;
+  return h;
+}
+
+bool AllZero(std::span<const std::byte> bytes) {
+  return std::all_of(bytes.begin(), bytes.end(), [](std::byte b) { return b == std::byte{0}; });
+}
+
+// Runs dispatches through the executor (Programs built once per shader, warp width and
+// precision), or, for the hardware comparison, writes them to a dump or reads a device's
+// results for them. A dump is manifest.txt (one line per dispatch: shader, op, count, then each
+// buffer's size with "in" and its FNV-1a hash, or "out" for a buffer that starts zeroed),
+// inputs.bin (the "in" buffers, in order) and shaders/*.spv; a device's results.bin holds
+// every "out" buffer after its dispatch, in the same order. Zeroed buffers count as outputs so
+// that neither side needs to know which bindings a shader writes.
 class Executor {
  public:
-  explicit Executor(const SuiteOptions& options) : options_(options) {}
+  explicit Executor(const SuiteOptions& options) : options_(options) {
+    if (!options_.dump_dir.empty()) {
+      std::filesystem::create_directories(options_.dump_dir + "/shaders");
+      manifest_.open(options_.dump_dir + "/manifest.txt");
+      manifest_ << "vksim-accuracy-dump 1 samples " << options_.random_samples << " seed " << options_.seed << "\n";
+      data_.open(options_.dump_dir + "/inputs.bin", std::ios::binary);
+    }
+    if (!options_.replay_dir.empty()) {
+      std::ifstream manifest(options_.replay_dir + "/manifest.txt");
+      for (std::string line; std::getline(manifest, line);) {
+        if (line.rfind("dispatch ", 0) == 0) replay_lines_.push_back(line);
+      }
+      data_in_.open(options_.replay_dir + "/results.bin", std::ios::binary);
+      if (replay_lines_.empty() || !data_in_) replay_error_ = "no dump or no results.bin in " + options_.replay_dir;
+    }
+  }
+
+  void SetPrecision(simt::Precision precision) { precision_ = precision; }
 
   // Runs `shader` row `op` over `count` invocations. Buffers are bound in order.
   bool Run(const std::string& shader, uint32_t op, uint64_t count, std::vector<std::span<std::byte>> buffers,
            std::string& error) {
+    if (!options_.dump_dir.empty()) return Dump(shader, op, count, buffers, error);
+    if (!options_.replay_dir.empty()) return Replay(shader, op, count, buffers, error);
     testing::ShaderRun run;
     run.shader_dir = options_.shader_dir;
     run.warp_width = options_.warp_width;
     run.threads = options_.threads;
-    auto& program = programs_[shader];
+    run.precision = precision_;
+    auto& program = programs_[{shader, precision_}];
     if (program == nullptr) {
       if (!run.Build(shader)) {
         error = "build failed: " + run.build_error;
@@ -159,8 +197,62 @@ class Executor {
   }
 
  private:
+  std::string Describe(const std::string& shader, uint32_t op, uint64_t count,
+                       const std::vector<std::span<std::byte>>& buffers) {
+    std::string line = "dispatch " + shader + " " + std::to_string(op) + " " + std::to_string(count) + " " +
+                       std::to_string(buffers.size());
+    for (std::span<std::byte> b : buffers) {
+      line += " " + std::to_string(b.size()) +
+              (AllZero(b) ? std::string(" out") : " in " + std::to_string(Fnv1a(b)));
+    }
+    return line;
+  }
+
+  bool Dump(const std::string& shader, uint32_t op, uint64_t count, const std::vector<std::span<std::byte>>& buffers,
+            std::string& error) {
+    const std::string spv = shader + ".spv";
+    if (!std::filesystem::exists(options_.dump_dir + "/shaders/" + spv)) {
+      std::filesystem::copy_file(options_.shader_dir + "/" + spv, options_.dump_dir + "/shaders/" + spv);
+    }
+    manifest_ << Describe(shader, op, count, buffers) << "\n";
+    for (std::span<std::byte> b : buffers) {
+      if (!AllZero(b)) data_.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+    }
+    error = "dumped";
+    return false;
+  }
+
+  bool Replay(const std::string& shader, uint32_t op, uint64_t count, std::vector<std::span<std::byte>>& buffers,
+              std::string& error) {
+    if (!replay_error_.empty()) {
+      error = replay_error_;
+      return false;
+    }
+    const std::string expected = Describe(shader, op, count, buffers);
+    if (next_ >= replay_lines_.size() || replay_lines_[next_] != expected) {
+      error = "the dump does not match this run (other options?) at dispatch " + std::to_string(next_);
+      replay_error_ = error;
+      return false;
+    }
+    ++next_;
+    for (std::span<std::byte> b : buffers) {
+      if (!AllZero(b)) continue;
+      if (!data_in_.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()))) {
+        error = replay_error_ = "results.bin is short";
+        return false;
+      }
+    }
+    return true;
+  }
+
   const SuiteOptions& options_;
-  std::map<std::string, std::shared_ptr<const spirv_exec::Program>> programs_;
+  simt::Precision precision_ = simt::Precision::kPrecise;
+  std::map<std::pair<std::string, simt::Precision>, std::shared_ptr<const spirv_exec::Program>> programs_;
+  std::ofstream manifest_, data_;
+  std::ifstream data_in_;
+  std::vector<std::string> replay_lines_;
+  size_t next_ = 0;
+  std::string replay_error_;
 };
 
 template <typename T>
@@ -226,8 +318,11 @@ bool Execute(Executor& executor, const FloatOperation& op, const std::vector<dou
   }
 }
 
-Stats Measure(const FloatOperation& op, const std::vector<double>& inputs, const std::vector<double>& outputs,
-              uint64_t count, uint32_t threads) {
+// The claim of a pass that checks only the spec bound (fast mode, hardware).
+Bound SpecOnly() { return {"- (spec bound only)", [](const Sample&) { return true; }, nullptr}; }
+
+Stats Measure(const FloatOperation& op, const Bound& claim, const std::vector<double>& inputs,
+              const std::vector<double>& outputs, uint64_t count, uint32_t threads) {
   const int outs = OutputsPerInvocation(op.family);
   return ParallelStats(count, threads, [&](uint64_t begin, uint64_t end, Stats& stats) {
     auto exact = std::make_unique<Exact>();
@@ -245,7 +340,7 @@ Stats Measure(const FloatOperation& op, const std::vector<double>& inputs, const
         s.ulps = UlpError(s.got, exact->value[k].get(), *op.format, exact->scale[k]);
         s.abs_error = (std::isfinite(s.got) && std::isfinite(s.exact)) ? std::fabs(s.got - s.exact)
                       : (s.got == s.exact || (std::isnan(s.got) && std::isnan(s.exact))) ? 0 : kInfinity;
-        Record(stats, s, op.spec, op.claim, op.name);
+        Record(stats, s, op.spec, claim, op.name);
       }
     }
   });
@@ -264,9 +359,13 @@ std::vector<double> InputsFor(const FloatOperation& op, const SuiteOptions& opti
         for (double b : op.specials) inputs.insert(inputs.end(), {a, b});
       }
     } else if (op.arity == 3) {
-      for (double a : op.specials) {
-        for (double b : op.specials) {
-          for (double c : op.specials) inputs.insert(inputs.end(), {a, b, c});
+      std::vector<double> thinned;
+      for (size_t k = 0; k < op.specials.size(); k += std::max<uint32_t>(options.ternary_special_stride, 1)) {
+        thinned.push_back(op.specials[k]);
+      }
+      for (double a : thinned) {
+        for (double b : thinned) {
+          for (double c : thinned) inputs.insert(inputs.end(), {a, b, c});
         }
       }
     }
@@ -281,18 +380,19 @@ std::vector<double> InputsFor(const FloatOperation& op, const SuiteOptions& opti
   return inputs;
 }
 
-Row RunFloatOperation(Executor& executor, const FloatOperation& op, const SuiteOptions& options) {
+Row RunFloatOperation(Executor& executor, const FloatOperation& op, const SuiteOptions& options, bool check_claim) {
+  const Bound claim = check_claim ? op.claim : SpecOnly();
   uint64_t count = 0;
   const std::vector<double> inputs = InputsFor(op, options, count);
   std::vector<double> outputs;
   std::string error;
   if (!Execute(executor, op, inputs, count, outputs, error)) {
-    Row row = ToRow(Stats{}, op.name, op.format->name, op.unit, op.spec, op.claim);
+    Row row = ToRow(Stats{}, op.name, op.format->name, op.unit, op.spec, claim);
     row.error = error;
     return row;
   }
-  return ToRow(Measure(op, inputs, outputs, count, options.threads), op.name, op.format->name, op.unit, op.spec,
-               op.claim);
+  return ToRow(Measure(op, claim, inputs, outputs, count, options.threads), op.name, op.format->name, op.unit,
+               op.spec, claim);
 }
 
 // ---- Conversions ----
@@ -381,7 +481,7 @@ std::vector<uint64_t> ConversionInputs(Kind from, Kind to, const SuiteOptions& o
   return raw;
 }
 
-Row RunConversion(Executor& executor, const Conversion& c, const SuiteOptions& options) {
+Row RunConversion(Executor& executor, const Conversion& c, const SuiteOptions& options, bool check_claim) {
   std::vector<uint64_t> raw = ConversionInputs(c.from, c.to, options);
   std::vector<uint64_t> results(raw.size());
   const std::string type = std::string(KindName(c.from)) + "->" + KindName(c.to);
@@ -390,6 +490,7 @@ Row RunConversion(Executor& executor, const Conversion& c, const SuiteOptions& o
                          : Bound{"exact; saturating, NaN -> 0", [](const Sample& s) { return s.ulps == 0; }, nullptr};
   Bound spec = claim;
   spec.text = to_float ? "correctly rounded" : "exact (in range)";
+  if (!check_claim) claim = SpecOnly();
   std::string error;
   if (!executor.Run("convert.comp", c.index, raw.size(), {Bytes(raw), Bytes(results)}, error)) {
     Row row = ToRow(Stats{}, c.name, type, "", spec, claim);
@@ -450,7 +551,8 @@ Row RunConversion(Executor& executor, const Conversion& c, const SuiteOptions& o
 }
 
 // ---- Packing (rows of shaders/ops_pack.def) ----
-Row RunPack(Executor& executor, uint32_t index, const std::string& name, const SuiteOptions& options) {
+Row RunPack(Executor& executor, uint32_t index, const std::string& name, const SuiteOptions& options,
+            bool check_claim) {
   std::mt19937_64 rng(options.seed + index);
   const uint64_t n = options.random_samples + 64;
   std::vector<float> floats(n * 4);
@@ -468,6 +570,7 @@ Row RunPack(Executor& executor, uint32_t index, const std::string& name, const S
   Bound claim{"correctly rounded", [](const Sample& s) { return s.ulps <= 0.5; }, nullptr};
   Bound spec{index == 4 || index == 9 ? "correctly rounded" : is_pack ? "round(clamp(c) * scale)" : "derived: 2.5 ULP (division)",
              [index](const Sample& s) { return s.ulps <= ((index >= 5 && index <= 8) ? 2.5 : 0.5); }, nullptr};
+  if (!check_claim) claim = SpecOnly();
   if (!executor.Run("pack.comp", index, n, {Bytes(floats), Bytes(words), Bytes(packed), Bytes(unpacked)}, error)) {
     Row row = ToRow(Stats{}, name, "fp32", "", spec, claim);
     row.error = error;
@@ -540,17 +643,49 @@ std::string Number(double x) {
 
 }  // namespace
 
+const char* ModeName(simt::Precision precision) {
+  return precision == simt::Precision::kFast ? "fast" : "precise";
+}
+
+// Each operation runs in every mode before the next, so the table shows a row's modes together.
 std::vector<Row> RunSuite(const SuiteOptions& options) {
   Executor executor(options);
+  struct Pass {
+    simt::Precision precision;
+    std::string label;
+    bool check_claim;
+  };
+  std::vector<Pass> passes;
+  if (!options.replay_dir.empty() || !options.dump_dir.empty()) {
+    passes.push_back({simt::Precision::kPrecise, options.replay_label, false});
+  } else {
+    for (simt::Precision p : options.modes) passes.push_back({p, ModeName(p), p == simt::Precision::kPrecise});
+  }
   std::vector<Row> rows;
+  auto add = [&](const Pass& pass, Row row) {
+    row.mode = pass.label;
+    rows.push_back(std::move(row));
+  };
   for (const FloatOperation& op : FloatOperations()) {
-    if (Selected(options, op.name)) rows.push_back(RunFloatOperation(executor, op, options));
+    if (!Selected(options, op.name)) continue;
+    for (const Pass& pass : passes) {
+      executor.SetPrecision(pass.precision);
+      add(pass, RunFloatOperation(executor, op, options, pass.check_claim));
+    }
   }
   for (const Conversion& c : kConversions) {
-    if (Selected(options, c.name)) rows.push_back(RunConversion(executor, c, options));
+    if (!Selected(options, c.name)) continue;
+    for (const Pass& pass : passes) {
+      executor.SetPrecision(pass.precision);
+      add(pass, RunConversion(executor, c, options, pass.check_claim));
+    }
   }
   for (uint32_t i = 0; i < std::size(kPackNames); ++i) {
-    if (Selected(options, kPackNames[i])) rows.push_back(RunPack(executor, i, kPackNames[i], options));
+    if (!Selected(options, kPackNames[i])) continue;
+    for (const Pass& pass : passes) {
+      executor.SetPrecision(pass.precision);
+      add(pass, RunPack(executor, i, kPackNames[i], options, pass.check_claim));
+    }
   }
   return rows;
 }
@@ -560,10 +695,14 @@ std::vector<std::string> ExhaustiveFp32Operations() {
           "Sinh", "Cosh", "Tanh", "Asinh", "Acosh", "Atanh", "Fract", "Radians", "Degrees"};
 }
 
+// Runs in the first of options.modes; the claim is checked in precise mode only.
 Row RunExhaustiveFp32(const SuiteOptions& options, const std::string& operation, uint64_t stride) {
   Executor executor(options);
+  const simt::Precision mode = options.modes.empty() ? simt::Precision::kPrecise : options.modes.front();
+  executor.SetPrecision(mode);
   for (const FloatOperation& op : FloatOperations()) {
     if (op.name != operation || op.format != &kSingle || op.family != Family::kUnary) continue;
+    const Bound claim = mode == simt::Precision::kPrecise ? op.claim : SpecOnly();
     Stats total;
     stride = std::max<uint64_t>(stride, 1);
     const uint64_t chunk = uint64_t{1} << 22;
@@ -575,13 +714,15 @@ Row RunExhaustiveFp32(const SuiteOptions& options, const std::string& operation,
       std::vector<double> outputs;
       std::string error;
       if (!Execute(executor, op, inputs, inputs.size(), outputs, error)) {
-        Row row = ToRow(total, op.name, "fp32", op.unit, op.spec, op.claim);
+        Row row = ToRow(total, op.name, "fp32", op.unit, op.spec, claim);
         row.error = error;
         return row;
       }
-      total.Merge(Measure(op, inputs, outputs, inputs.size(), options.threads));
+      total.Merge(Measure(op, claim, inputs, outputs, inputs.size(), options.threads));
     }
-    return ToRow(total, op.name, "fp32", op.unit, op.spec, op.claim);
+    Row row = ToRow(total, op.name, "fp32", op.unit, op.spec, claim);
+    row.mode = ModeName(mode);
+    return row;
   }
   Row row;
   row.operation = operation;

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "simt/machine_config.h"
+
 namespace vksim::accuracy {
 
 struct SuiteOptions {
@@ -21,6 +23,20 @@ struct SuiteOptions {
   uint32_t warp_width = 32;
   uint64_t seed = 0x5eed;
   std::string only;             // run only operations whose name contains this ("" = all)
+  // Every row runs once per mode. The precise mode is checked against the spec bound and
+  // vksim's claim, the fast mode against the spec bound only (fast promises no more).
+  std::vector<simt::Precision> modes = {simt::Precision::kPrecise};
+  // Ternary rows take the cross product of every stride-th special value (1: all of them,
+  // ~10^6 triples; the hardware run thins it to keep its files small).
+  uint32_t ternary_special_stride = 1;
+  // Hardware comparison (run_on_nvidia.sh). dump_dir: write every dispatch's shader, push
+  // constants and input buffers there instead of running it (rows come back with error
+  // "dumped"). replay_dir: take every dispatch's output buffers from the results a Vulkan
+  // device wrote for such a dump; rows are labelled replay_label and checked against the spec
+  // bound only. Both need the same options (samples, seed, only) as the dump.
+  std::string dump_dir;
+  std::string replay_dir;
+  std::string replay_label = "device";
 };
 
 struct Row {
@@ -53,5 +69,7 @@ Row RunExhaustiveFp32(const SuiteOptions& options, const std::string& operation,
 std::vector<std::string> ExhaustiveFp32Operations();
 
 std::string MarkdownTable(const std::vector<Row>& rows);
+
+const char* ModeName(simt::Precision precision);
 
 }  // namespace vksim::accuracy
