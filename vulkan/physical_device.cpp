@@ -209,8 +209,20 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   std::snprintf(p12.driverInfo, sizeof(p12.driverInfo),
                 "vksim 0.1.0: SIMT simulator, SPIR-V interpreter on the host CPU");
   p12.conformanceVersion = {0, 0, 0, 0};
-  p12.denormBehaviorIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_NONE;
-  p12.roundingModeIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_NONE;
+  // Float controls: the interpreter always preserves denormals, signed zeros, infinities and
+  // NaNs and rounds to nearest even, for every width, so those modes are guaranteed; flushing
+  // denormals and round-toward-zero are not implemented (pipelines asking for them fail).
+  p12.denormBehaviorIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
+  p12.roundingModeIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
+  p12.shaderSignedZeroInfNanPreserveFloat16 = VK_TRUE;
+  p12.shaderSignedZeroInfNanPreserveFloat32 = VK_TRUE;
+  p12.shaderSignedZeroInfNanPreserveFloat64 = VK_TRUE;
+  p12.shaderDenormPreserveFloat16 = VK_TRUE;
+  p12.shaderDenormPreserveFloat32 = VK_TRUE;
+  p12.shaderDenormPreserveFloat64 = VK_TRUE;
+  p12.shaderRoundingModeRTEFloat16 = VK_TRUE;
+  p12.shaderRoundingModeRTEFloat32 = VK_TRUE;
+  p12.shaderRoundingModeRTEFloat64 = VK_TRUE;
   p12.maxTimelineSemaphoreValueDifference = UINT64_MAX;
   // These limits count descriptors of sets with or without UPDATE_AFTER_BIND (the validation
   // layer applies them to every pipeline layout), so they equal the plain ones.
@@ -613,7 +625,16 @@ void PhysicalDevice::FillProperties2(VkPhysicalDeviceProperties2* properties) co
         auto* d = reinterpret_cast<VkPhysicalDeviceFloatControlsProperties*>(s);
         VKSIM_COPY(d, p12, denormBehaviorIndependence);
         VKSIM_COPY(d, p12, roundingModeIndependence);
-        break;  // every float-controls guarantee stays false: none is promised yet
+        VKSIM_COPY(d, p12, shaderSignedZeroInfNanPreserveFloat16);
+        VKSIM_COPY(d, p12, shaderSignedZeroInfNanPreserveFloat32);
+        VKSIM_COPY(d, p12, shaderSignedZeroInfNanPreserveFloat64);
+        VKSIM_COPY(d, p12, shaderDenormPreserveFloat16);
+        VKSIM_COPY(d, p12, shaderDenormPreserveFloat32);
+        VKSIM_COPY(d, p12, shaderDenormPreserveFloat64);
+        VKSIM_COPY(d, p12, shaderRoundingModeRTEFloat16);
+        VKSIM_COPY(d, p12, shaderRoundingModeRTEFloat32);
+        VKSIM_COPY(d, p12, shaderRoundingModeRTEFloat64);
+        break;  // flush-to-zero and round-toward-zero stay false
       }
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DESCRIPTOR_INDEXING_PROPERTIES: {
         auto* d = reinterpret_cast<VkPhysicalDeviceDescriptorIndexingProperties*>(s);
