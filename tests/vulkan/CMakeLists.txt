@@ -13,9 +13,11 @@ gtest_discover_tests(vksim_vulkan_unit_test TEST_PREFIX "vulkan_unit.")
 
 vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
                   SOURCES shaders/add.comp shaders/scale.comp shaders/spin.comp shaders/bda.comp
-                          shaders/indexed.comp)
+                          shaders/indexed.comp shaders/stress.comp)
 
-foreach(name loader compute)
+# combined_program: the issue-4 "done when" program; stress: threads submitting thousands of
+# small dispatches.
+foreach(name loader compute combined_program stress)
   set(target vksim_vulkan_${name}_test)
   add_executable(${target} ${name}_test.cpp)
   if(name STREQUAL "compute")
