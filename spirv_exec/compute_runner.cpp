@@ -30,9 +30,14 @@ struct DispatchContext {
 
 namespace {
 
+// Register files are 64-byte aligned (vector loads); the aligned new needs the aligned delete.
+struct AlignedDelete {
+  void operator()(std::byte* p) const { operator delete[](p, std::align_val_t{64}); }
+};
+
 struct WorkerState {
   bool ready = false;
-  std::unique_ptr<std::byte[]> registers;  // all warps' register files (+ scratch)
+  std::unique_ptr<std::byte[], AlignedDelete> registers;  // all warps' register files (+ scratch)
   std::unique_ptr<std::byte[]> invocation_arena;
   std::unique_ptr<std::byte[]> workgroup_arena;
   std::vector<Warp> warps;
@@ -137,21 +142,48 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const simt::Dim3& group
     if (p.builtins_in_memory) FillBuiltins(ctx, w, arena);
   }
   bool faulted = false;
+  // The watchdog counts the whole workgroup: each warp may run only what the others left.
+  uint64_t remaining = limit;
   for (;;) {
-    bool any_at_barrier = false;
+    bool any_at_barrier = false, any_done = false;
     for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {
       Warp& w = ws.warps[k];
-      if (w.state == WarpState::kDone) continue;
+      if (w.state == WarpState::kDone) {
+        any_done = true;
+        continue;
+      }
+      const uint64_t before = w.instructions;
+      w.instruction_limit = before + remaining;
       RunWarp(w);
+      remaining -= std::min(remaining, w.instructions - before);
       if (w.state == WarpState::kFaulted) {
         faulted = true;
         break;
       }
       if (w.state == WarpState::kAtBarrier) any_at_barrier = true;
+      if (w.state == WarpState::kDone) any_done = true;
     }
     if (faulted || !any_at_barrier) break;
-    // Every warp still running is waiting at the barrier: release them all. (Warps that have
-    // finished count as arrived, as on hardware that retires exited threads from barriers.)
+    // Every warp still running waits at a barrier. All invocations must reach it (Vulkan
+    // requires workgroup barriers in uniform control flow); invocations that returned or
+    // that wait elsewhere never will, which on hardware is a hang: report it as a deadlock.
+    for (uint32_t k = 0; k < p.warps_per_workgroup && !faulted; ++k) {
+      Warp& w = ws.warps[k];
+      if (w.state != WarpState::kAtBarrier) continue;
+      const LaneMask missing = w.launched & ~w.active;
+      if (any_done || missing != 0) {
+        const uint32_t lane = static_cast<uint32_t>(std::countr_zero(w.active | (LaneMask{1} << 63)));
+        const Instr& at = p.code[w.pc - 1];
+        RaiseFault(w, at, simt::FaultKind::kBarrierDeadlock, lane,
+                   any_done ? "a workgroup barrier is waited for while other invocations of the workgroup "
+                              "have finished and can never arrive (barrier in non-uniform control flow?)"
+                            : "a workgroup barrier is reached by only some lanes of a warp; the others "
+                              "returned or wait elsewhere and can never arrive (barrier in non-uniform "
+                              "control flow?)");
+        faulted = true;
+      }
+    }
+    if (faulted) break;
   }
   uint64_t total = 0;
   for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {

@@ -312,6 +312,14 @@ bool WorkgroupBarrier(const Instr& in, Warp& w) {
   return false;
 }
 
+bool SingleWarpBarrier(const Instr& in, Warp& w) {
+  if (w.observer != nullptr) w.observer->OnBarrier(w.id, static_cast<uint32_t>(&in - w.program->code.data()));
+  if (w.active == w.launched) return true;
+  return RaiseFault(w, in, simt::FaultKind::kBarrierDeadlock, static_cast<uint32_t>(std::countr_zero(w.active | 1)),
+                    "a workgroup barrier is reached by only some invocations; the others returned or "
+                    "wait elsewhere and can never arrive (barrier in non-uniform control flow?)");
+}
+
 bool Nop(const Instr&, Warp&) { return true; }
 
 }  // namespace handlers

@@ -15,6 +15,7 @@ bool Terminate(const Instr& in, Warp& w);          // OpKill, OpTerminateInvocat
 bool Unreachable(const Instr& in, Warp& w);
 bool FunctionCall(const Instr& in, Warp& w);       // aux: call site
 bool WorkgroupBarrier(const Instr& in, Warp& w);
+bool SingleWarpBarrier(const Instr& in, Warp& w);  // a workgroup of one warp
 bool Nop(const Instr& in, Warp& w);
 
 }  // namespace vksim::spirv_exec::handlers

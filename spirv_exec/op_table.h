@@ -37,17 +37,26 @@ inline T FModOf(T a, T b) {
   return static_cast<T>(r);
 }
 
+// Narrow unsigned operands promote to (signed) int in C++, where a 16-bit product can overflow:
+// wrapping arithmetic is done in unsigned int at least.
+template <typename T>
+using Unsigned = std::conditional_t<(sizeof(T) < sizeof(unsigned)), unsigned, T>;
+template <typename T>
+constexpr Unsigned<T> U(T v) {
+  return static_cast<Unsigned<T>>(v);
+}
+
 // X(opcode name without "Op", domain, arity, result is bool, expression of a, b)
 #define VKSIM_ELEMENTWISE_OPS(X)                                                   \
-  X(IAdd, kUint, 2, false, a + b)                                                  \
-  X(ISub, kUint, 2, false, a - b)                                                  \
-  X(IMul, kUint, 2, false, a * b)                                                  \
+  X(IAdd, kUint, 2, false, U(a) + U(b))                                            \
+  X(ISub, kUint, 2, false, U(a) - U(b))                                            \
+  X(IMul, kUint, 2, false, U(a) * U(b))                                            \
   X(UDiv, kUint, 2, false, simt::UDiv(a, b))                                       \
   X(SDiv, kSint, 2, false, simt::SDiv(a, b))                                       \
   X(UMod, kUint, 2, false, simt::UMod(a, b))                                       \
   X(SRem, kSint, 2, false, simt::SRem(a, b))                                       \
   X(SMod, kSint, 2, false, simt::SMod(a, b))                                       \
-  X(SNegate, kUint, 1, false, T{0} - a)                                            \
+  X(SNegate, kUint, 1, false, U(T{0}) - U(a))                                      \
   X(Not, kUint, 1, false, ~a)                                                      \
   X(BitwiseOr, kUint, 2, false, a | b)                                             \
   X(BitwiseXor, kUint, 2, false, a ^ b)                                            \

@@ -57,6 +57,74 @@ void PreventContraction(std::vector<uint32_t>& words) {
   words.insert(words.begin() + static_cast<std::ptrdiff_t>(insert_at), decorations.begin(), decorations.end());
 }
 
+// OpSpecConstantOp CompositeExtract/CompositeInsert with an index past the composite passes
+// the validator but crashes SPIRV-Tools' folding pass (2023.1); such modules are refused here.
+std::string CheckSpecConstantOps(const std::vector<uint32_t>& words) {
+  std::unordered_map<uint32_t, std::vector<uint32_t>> defs;  // result id -> instruction words
+  auto result_of = [](const std::vector<uint32_t>& inst) -> uint32_t {
+    const auto op = static_cast<spv::Op>(inst[0] & 0xffffu);
+    if (op >= spv::Op::OpTypeVoid && op <= spv::Op::OpTypeForwardPointer) return inst.size() > 1 ? inst[1] : 0;
+    return inst.size() > 2 ? inst[2] : 0;
+  };
+  std::vector<std::vector<uint32_t>> spec_ops;
+  for (size_t pos = 5; pos < words.size();) {
+    const uint32_t count = words[pos] >> 16;
+    if (count == 0 || pos + count > words.size()) return {};  // the parser reports it
+    std::vector<uint32_t> inst(words.begin() + static_cast<std::ptrdiff_t>(pos),
+                               words.begin() + static_cast<std::ptrdiff_t>(pos + count));
+    const auto op = static_cast<spv::Op>(inst[0] & 0xffffu);
+    if (op == spv::Op::OpFunction) break;  // constants and types come before any function
+    if (op == spv::Op::OpSpecConstantOp) spec_ops.push_back(inst);
+    defs[result_of(inst)] = std::move(inst);
+    pos += count;
+  }
+  auto members = [&](uint32_t type) -> uint64_t {
+    auto it = defs.find(type);
+    if (it == defs.end()) return 0;
+    const std::vector<uint32_t>& t = it->second;
+    switch (static_cast<spv::Op>(t[0] & 0xffffu)) {
+      case spv::Op::OpTypeVector: case spv::Op::OpTypeMatrix: return t.size() > 3 ? t[3] : 0;
+      case spv::Op::OpTypeStruct: return t.size() - 2;
+      case spv::Op::OpTypeArray: {
+        auto length = defs.find(t.size() > 3 ? t[3] : 0);
+        return length != defs.end() && length->second.size() > 3 ? length->second[3] : ~uint64_t{0};
+      }
+      default: return 0;
+    }
+  };
+  auto element = [&](uint32_t type, uint32_t index) -> uint32_t {
+    const std::vector<uint32_t>& t = defs[type];
+    if (static_cast<spv::Op>(t[0] & 0xffffu) == spv::Op::OpTypeStruct) return t[2 + index];
+    return t.size() > 2 ? t[2] : 0;
+  };
+  for (const std::vector<uint32_t>& inst : spec_ops) {
+    if (inst.size() < 5) continue;
+    const auto inner = static_cast<spv::Op>(inst[3]);
+    size_t composite_word = 0, first_index = 0;
+    if (inner == spv::Op::OpCompositeExtract) {
+      composite_word = 4;
+      first_index = 5;
+    } else if (inner == spv::Op::OpCompositeInsert) {
+      composite_word = 5;
+      first_index = 6;
+    } else {
+      continue;
+    }
+    if (composite_word >= inst.size()) continue;
+    auto composite = defs.find(inst[composite_word]);
+    if (composite == defs.end() || composite->second.size() < 2) continue;
+    uint32_t type = composite->second[1];
+    for (size_t i = first_index; i < inst.size(); ++i) {
+      if (inst[i] >= members(type)) {
+        return "OpSpecConstantOp " + std::string(inner == spv::Op::OpCompositeExtract ? "CompositeExtract" : "CompositeInsert") +
+               " indexes past the end of its composite (index " + std::to_string(inst[i]) + ")";
+      }
+      type = element(type, inst[i]);
+    }
+  }
+  return {};
+}
+
 // Specialization constants are applied at the SPIR-V level, so the decoder only ever sees
 // plain constants; then (optionally) the performance passes turn function variables into SSA
 // values, inline calls and fold constants.
@@ -107,6 +175,10 @@ BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_vie
                                 const ProgramOptions& options) {
   BuildResult result;
   std::vector<uint32_t> code(words.begin(), words.end());
+  if (std::string error = CheckSpecConstantOps(code); !error.empty()) {
+    result.error = error;
+    return result;
+  }
   if (std::string error = Specialize(code, specialization, options.optimize,
                                      options.precision == simt::Precision::kFast);
       !error.empty()) {

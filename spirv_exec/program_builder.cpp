@@ -695,8 +695,11 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
       if (workgroup && program_.warps_per_workgroup > 1) {
         program_.info.uses_barriers = true;
         Emit(handlers::WorkgroupBarrier, inst);
+      } else if (workgroup) {
+        // One warp is the whole workgroup and runs in lockstep already; only check that every
+        // invocation is there.
+        Emit(handlers::SingleWarpBarrier, inst);
       }
-      // One warp, or subgroup scope: the warp runs in lockstep on one thread already.
       return true;
     }
     case spv::Op::OpMemoryBarrier:
@@ -816,6 +819,9 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
       }
     }
   }
+  // Each lane's slice of the arena starts 16-byte aligned, so 8-byte and vector accesses into
+  // function and private variables are aligned in every lane.
+  program_.invocation_bytes = (program_.invocation_bytes + 15) / 16 * 16;
   if (program_.roots.size() >= kPhysicalRoot) {
     error_ = "too many memory roots";
     return false;

@@ -216,8 +216,12 @@ constexpr T Highest() {
   else return std::numeric_limits<T>::max();
 }
 
-struct AddOp { template <typename T> static T Identity() { return T(0); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(a + b); } };
-struct MulOp { template <typename T> static T Identity() { return T(1); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(a * b); } };
+// Integer sums and products wrap: narrow types are combined in unsigned int (no signed
+// overflow after promotion); floats as themselves.
+template <typename T>
+using Wrapping = std::conditional_t<std::is_integral_v<T> && (sizeof(T) < sizeof(unsigned)), unsigned, T>;
+struct AddOp { template <typename T> static T Identity() { return T(0); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(static_cast<Wrapping<T>>(a) + static_cast<Wrapping<T>>(b)); } };
+struct MulOp { template <typename T> static T Identity() { return T(1); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(static_cast<Wrapping<T>>(a) * static_cast<Wrapping<T>>(b)); } };
 struct MinOp { template <typename T> static T Identity() { return Highest<T>(); } template <typename T> static T Combine(T a, T b) { return b < a ? b : a; } };
 struct MaxOp { template <typename T> static T Identity() { return Lowest<T>(); } template <typename T> static T Combine(T a, T b) { return a < b ? b : a; } };
 struct FMinOp { template <typename T> static T Identity() { return Highest<T>(); } template <typename T> static T Combine(T a, T b) { return simt::FMin(a, b); } };

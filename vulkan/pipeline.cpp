@@ -33,13 +33,18 @@ PipelineCache::PipelineCache(const VkPhysicalDeviceProperties& properties, const
                              size_t size)
     : vendor_id_(properties.vendorID), device_id_(properties.deviceID) {
   std::memcpy(uuid_, properties.pipelineCacheUUID, VK_UUID_SIZE);
-  VkPipelineCacheHeaderVersionOne header;
+  // The header is read word by word: application bytes are not a valid enum value in general.
+  struct RawHeader {
+    uint32_t header_size, header_version, vendor_id, device_id;
+    uint8_t uuid[VK_UUID_SIZE];
+  } header;
+  static_assert(sizeof(RawHeader) == sizeof(VkPipelineCacheHeaderVersionOne));
   if (data == nullptr || size < sizeof(header) + sizeof(uint64_t)) return;
   std::memcpy(&header, data, sizeof(header));
-  if (header.headerSize != sizeof(header) ||
-      header.headerVersion != VK_PIPELINE_CACHE_HEADER_VERSION_ONE ||
-      header.vendorID != vendor_id_ || header.deviceID != device_id_ ||
-      std::memcmp(header.pipelineCacheUUID, uuid_, VK_UUID_SIZE) != 0) {
+  if (header.header_size != sizeof(header) ||
+      header.header_version != static_cast<uint32_t>(VK_PIPELINE_CACHE_HEADER_VERSION_ONE) ||
+      header.vendor_id != vendor_id_ || header.device_id != device_id_ ||
+      std::memcmp(header.uuid, uuid_, VK_UUID_SIZE) != 0) {
     return;  // foreign or stale data
   }
   const auto* bytes = static_cast<const std::byte*>(data);
