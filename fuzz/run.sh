@@ -56,7 +56,8 @@ for target in "${targets[@]}"; do
     # Seeds: every compiled shader of the repository's build folders, and the regression inputs.
     # shellcheck disable=SC2086 # VKSIM_FUZZ_SEEDS is a list of folders
     find ${VKSIM_FUZZ_SEEDS:-"$root"/build*/} -name '*.spv' -size -64k 2>/dev/null |
-      while read -r spv; do cp -n "$spv" "$corpus/seed_$(cksum <"$spv" | cut -d' ' -f1).spv"; done
+      while read -r spv; do cp -n "$spv" "$corpus/seed_$(cksum <"$spv" | cut -d' ' -f1).spv"; done ||
+      true
   else
     seed_env=(VKSIM_FUZZ_SEED_DIR="$corpus")
   fi

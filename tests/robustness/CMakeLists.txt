@@ -39,12 +39,15 @@ foreach(name icd soak)
   add_dependencies(${target} vksim_icd vksim_robustness_shaders)
   vksim_set_default_options(${target})
 endforeach()
-# A small watchdog budget keeps the device-loss tests short.
+# A small watchdog budget keeps the device-loss tests short (smaller still under TSan, which
+# runs the interpreter ~20x slower: run-sanitizers.sh tsan sets it).
+set(VKSIM_ROBUSTNESS_BUDGET 50000000 CACHE STRING
+    "VKSIM_INSTRUCTION_BUDGET of the device-loss tests")
 gtest_discover_tests(vksim_robustness_icd_test TEST_PREFIX "robustness."
                      PROPERTIES LABELS robustness TIMEOUT 120
-                                ENVIRONMENT "VKSIM_INSTRUCTION_BUDGET=50000000")
+                                ENVIRONMENT "VKSIM_INSTRUCTION_BUDGET=${VKSIM_ROBUSTNESS_BUDGET}")
 gtest_discover_tests(vksim_robustness_icd_test TEST_PREFIX "robustness_validation."
                      PROPERTIES LABELS robustness TIMEOUT 120
-                                ENVIRONMENT "VKSIM_INSTRUCTION_BUDGET=50000000;VKSIM_TEST_VALIDATION=1")
+                                ENVIRONMENT "VKSIM_INSTRUCTION_BUDGET=${VKSIM_ROBUSTNESS_BUDGET};VKSIM_TEST_VALIDATION=1")
 add_test(NAME robustness.soak COMMAND vksim_robustness_soak_test)
 set_tests_properties(robustness.soak PROPERTIES LABELS "robustness;soak" TIMEOUT 600)

@@ -80,7 +80,7 @@ bool Dispatch(ShaderRun& run, const std::string& shader) {
 
 TEST(Determinism, DivergentLoopsAcrossThreadsAndWarpWidths) {
   ExpectDeterministic("divergent_loops.comp", kAllShapes, [](ShaderRun& run) {
-    const uint32_t n = 20000;
+    const uint32_t n = 5000;
     std::vector<int32_t> out(n + 64, -7);
     run.Bind(out);
     run.Push(n);

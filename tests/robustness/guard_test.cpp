@@ -87,7 +87,12 @@ TEST_F(Guard, OutOfBoundsShaderChangesNothingOutsideItsDescriptorRanges) {
   Free(a);
 }
 
-class DeviceLoss : public RobustnessTest {};
+class DeviceLoss : public RobustnessTest {
+ protected:
+  // With `destroy_right_after_the_wait` the fence is destroyed as soon as vkWaitForFences has
+  // returned VK_ERROR_DEVICE_LOST, which the application may do.
+  void RunMaximumGrid(bool destroy_right_after_the_wait);
+};
 
 TEST_F(DeviceLoss, EveryWaitReturnsAndMappedMemoryKeepsEarlierResults) {
   if (ValidationRequested()) GTEST_SKIP() << "the validation layer does not model device loss";
@@ -187,6 +192,17 @@ TEST_F(DeviceLoss, EveryWaitReturnsAndMappedMemoryKeepsEarlierResults) {
 
 TEST_F(DeviceLoss, MaximumGridIsStoppedByTheWatchdog) {
   if (ValidationRequested()) GTEST_SKIP() << "device loss by design";
+  RunMaximumGrid(false);
+}
+
+// FINDINGS.md F9: after a wait returns VK_ERROR_DEVICE_LOST the queue thread still signals the
+// submission's fence (queue.cpp Queue::Execute), so destroying the fence then is a
+// heap-use-after-free in the driver (ASan). Enable once fixed.
+TEST_F(DeviceLoss, DISABLED_FenceDestroyedRightAfterALostWaitIsNotTouched) {
+  RunMaximumGrid(true);
+}
+
+void DeviceLoss::RunMaximumGrid(bool destroy_right_after_the_wait) {
   // 65535^3 workgroups of a few instructions: ~10^15 instructions, stopped by the budget
   // (VKSIM_INSTRUCTION_BUDGET in this test's environment) in well under a minute.
   Buffer d = MakeBuffer(64);
@@ -208,6 +224,9 @@ TEST_F(DeviceLoss, MaximumGridIsStoppedByTheWatchdog) {
   EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 60'000'000'000ull), VK_ERROR_DEVICE_LOST);
   const std::string report = testing::internal::GetCapturedStderr();
   EXPECT_NE(report.find("instruction budget"), std::string::npos) << report;
+  // The wait returned; the fence may be destroyed now. Waiting for the queue first keeps this
+  // test clear of FINDINGS.md F9 (see the DISABLED_ test below).
+  if (!destroy_right_after_the_wait) vkQueueWaitIdle(queue_);
   vkDestroyFence(device_, fence, nullptr);
 }
 

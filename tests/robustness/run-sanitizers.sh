@@ -5,7 +5,7 @@
 #       recovery: any report fails): unit, interpreter and ICD tests, robustness tests, a few
 #       case families and samples through the loader, in build-asan/
 #   tests/robustness/run-sanitizers.sh tsan   ThreadSanitizer over the multi-threaded tests
-#       (queues, semaphores, the soak, determinism at 8 threads), in build-tsan/
+#       (queues, semaphores, device loss, the soak) with one worker per dispatch, in build-tsan/
 # VKSIM_JOBS sets build and ctest jobs (default: nproc).
 #
 # The ICD is dlopen'ed by the system loader. Our test and sample executables are linked with
@@ -16,6 +16,7 @@ set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 config=${1:?usage: run-sanitizers.sh asan|tsan}
+extra=()
 jobs=${VKSIM_JOBS:-$(nproc)}
 # -O1: a third less compile time than -O2 for the same findings; -g1 keeps line numbers.
 flags="-O1 -g1 -fno-sanitize-recover=all"
@@ -33,15 +34,21 @@ case $config in
     # new_delete_type_mismatch=0: until FINDINGS.md F3 (aligned new[], plain delete[]) is fixed.
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:new_delete_type_mismatch=0
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    export VKSIM_SOAK_SCALE=0.15
+    export VKSIM_SOAK_SCALE=0.05
     ;;
   tsan)
     build=$root/build-tsan
     sanitize=thread
     targets=(vksim_vulkan_loader_test vksim_vulkan_compute_test vksim_robustness_exec_test
              vksim_robustness_icd_test vksim_robustness_soak_test)
-    include='^(vulkan_loader\.|vulkan_compute\.|robustness\.(Determinism|DeviceLoss|soak))'
-    # oneTBB is not instrumented: its internal synchronization is invisible to TSan.
+    include='^(vulkan_loader\.|vulkan_compute\.|robustness\.(DeviceLoss|soak))'
+    # oneTBB is not instrumented: TSan cannot see its synchronization and reports races inside
+    # parallel_for (its task pool) and on everything its workers touch. One worker thread per
+    # dispatch runs workgroups inline without TBB (simt/grid_scheduler.cpp), which leaves what
+    # TSan can judge: queue threads, fences, semaphores, events, pipeline and object creation
+    # from several application threads at once.
+    export VKSIM_THREADS=1
+    extra=(-DVKSIM_ROBUSTNESS_BUDGET=2000000)
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/robustness/tsan.supp"
     export VKSIM_SOAK_SCALE=0.05
     ;;
@@ -53,7 +60,7 @@ esac
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVKSIM_BUILD_BENCH=OFF \
   -DVKSIM_SANITIZE=$sanitize -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" >/dev/null
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" "${extra[@]}" >/dev/null
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 # Only tests whose executables were built: the rest of the suite is not configured to be here.
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -R "$include" -E '_validation\.|\.validation$'

@@ -1,6 +1,6 @@
 // Load (issue 7, item 9): several host threads at once through the loader. Three threads each
-// own a queue and submit one command buffer of many tiny dispatches over and over (about a
-// million dispatches in all); a fourth creates and destroys thousands of pipelines through a
+// own a queue and submit one command buffer of many tiny dispatches over and over (4.5 million
+// dispatches in all, ~20 s); a fourth creates and destroys thousands of pipelines through a
 // pipeline cache meanwhile. The results must be exact, resident memory flat between the end of
 // the first round and the end (sampled from /proc/self/statm), and, in the ASan build,
 // LeakSanitizer finds nothing at exit. VKSIM_SOAK_SCALE (default 1) scales the work.
@@ -40,10 +40,10 @@ int64_t ResidentBytes() {
 
 class Soak : public RobustnessTest {};
 
-TEST_F(Soak, ThreadsPipelinesSubmissionsAndAMillionDispatches) {
+TEST_F(Soak, ThreadsPipelinesSubmissionsAndMillionsOfDispatches) {
   const double scale = Scale();
   const uint32_t kDispatchesPerBuffer = 500;
-  const uint32_t kSubmissions = std::max(2u, static_cast<uint32_t>(700 * scale));
+  const uint32_t kSubmissions = std::max(2u, static_cast<uint32_t>(3000 * scale));
   const uint32_t kPipelines = std::max(10u, static_cast<uint32_t>(2000 * scale));
   constexpr uint32_t kSlots = 16;  // each dispatch adds its pipeline's constant to one slot
 
