@@ -36,10 +36,9 @@ if [[ -z $cxx ]]; then
   fi
 fi
 cc=${cxx/clang++/clang}
-# Checks of findings not fixed yet (tests/robustness/FINDINGS.md), off so that the run looks
-# for new ones; remove each with its fix. F4: enum load of VkPipelineCacheHeaderVersion;
-# F5: 16-bit OpIMul overflows int; F6: misaligned 8-byte stores to invocation memory.
-known="-fno-sanitize=enum,signed-integer-overflow,alignment"
+# Checks switched off for findings not fixed yet (tests/robustness/FINDINGS.md); empty now that
+# F4-F6 are fixed. Add one back only with its finding.
+known=""
 
 CC=$cc CXX=$cxx cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DVKSIM_BUILD_FUZZERS=ON -DVKSIM_SANITIZE=address,undefined -DVKSIM_BUILD_TESTS=OFF \

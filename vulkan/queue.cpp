@@ -1,8 +1,8 @@
 // Queue submission and the queue thread (Vulkan spec, "Queue Submission", "Semaphore Waiting",
 // "Semaphore Signaling"). Batches of one queue run strictly in submission order; batches of
 // different queues order themselves only through semaphores, which the thread waits on under
-// the device's sync lock. Once the device is lost, submitted work no longer executes, but its
-// semaphores and fences are still signaled, so nothing on the host waits forever.
+// the device's sync lock. Once the device is lost, submitted work no longer executes and its
+// fences and semaphores are no longer touched; every wait returns VK_ERROR_DEVICE_LOST instead.
 #include "vulkan/queue.h"
 
 #include "vulkan/command_buffer.h"
@@ -70,12 +70,18 @@ void Queue::Execute(const Submission& submission) {
       if (device_->lost() || device_->stopping()) break;
       command_buffer->Execute(context);
     }
+    // After a loss every wait returns VK_ERROR_DEVICE_LOST and the application may already have
+    // destroyed these objects: they are signaled only while the device lives (checked under
+    // the lock that Device::Lose takes).
     device_->ChangeSyncState([&] {
+      if (device_->lost()) return;
       for (const SemaphoreOperation& signal : batch.signals) signal.semaphore->Signal(signal.value);
     });
   }
   if (submission.fence != nullptr) {
-    device_->ChangeSyncState([&] { submission.fence->signaled_ = true; });
+    device_->ChangeSyncState([&] {
+      if (!device_->lost()) submission.fence->signaled_ = true;
+    });
   }
 }
 

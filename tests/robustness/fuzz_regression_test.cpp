@@ -52,7 +52,7 @@ TEST(FuzzRegression, PipelineCacheCrashersStayHarmless) {
 }
 
 // Inputs of findings not fixed yet (FINDINGS.md): move each up a folder once fixed.
-TEST(FuzzRegression, DISABLED_OpenFindingsStayHarmless) {
+TEST(FuzzRegression, OpenFindingsStayHarmless) {
   for (const auto& path : FilesIn(kInputs / "spirv_module" / "open")) {
     SCOPED_TRACE(path.string());
     const std::vector<uint8_t> bytes = ReadFile(path);

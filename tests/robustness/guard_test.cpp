@@ -198,7 +198,7 @@ TEST_F(DeviceLoss, MaximumGridIsStoppedByTheWatchdog) {
 // FINDINGS.md F9: after a wait returns VK_ERROR_DEVICE_LOST the queue thread still signals the
 // submission's fence (queue.cpp Queue::Execute), so destroying the fence then is a
 // heap-use-after-free in the driver (ASan). Enable once fixed.
-TEST_F(DeviceLoss, DISABLED_FenceDestroyedRightAfterALostWaitIsNotTouched) {
+TEST_F(DeviceLoss, FenceDestroyedRightAfterALostWaitIsNotTouched) {
   RunMaximumGrid(true);
 }
 

@@ -31,8 +31,7 @@ case $config in
     # Everything of those executables but the validation-layer variants (the layer is slow
     # under ASan and is not what is being checked), plus samples and a few case families.
     include='^(LaneMaskTest\.|ScalarSemanticsTest\.|WarpWidths/Interpreter\.|Decoder\.|Grammar\.|Validation\.|vulkan_unit\.|vulkan_loader\.|vulkan_compute\.|robustness\.|e2e\.sample\.(vecadd|reduction)$|cases\.(smoke|control_flow|memory|atomics)\.warp32)'
-    # new_delete_type_mismatch=0: until FINDINGS.md F3 (aligned new[], plain delete[]) is fixed.
-    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:new_delete_type_mismatch=0
+    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     export VKSIM_SOAK_SCALE=0.05
     ;;

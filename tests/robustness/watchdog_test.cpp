@@ -22,7 +22,7 @@ ShaderRun NewRun(uint32_t warp_width, uint32_t threads, uint64_t budget) {
 // FINDINGS.md F1: every warp of a workgroup gets the whole remaining budget as its own limit,
 // and only one warp exceeding it faults, so a loop with a barrier in it runs warps x budget
 // instructions (256 warps at warp width 4: 256x the budget, hours at the default 2^36).
-TEST(Watchdog, DISABLED_BarrierLoopStopsNearTheBudgetWhateverTheWarpCount) {
+TEST(Watchdog, BarrierLoopStopsNearTheBudgetWhateverTheWarpCount) {
   constexpr uint64_t kBudget = 200000;
   std::vector<uint32_t> data(1 + 1024, 0);
   ShaderRun run = NewRun(4, 1, kBudget);
@@ -60,7 +60,7 @@ TEST(Watchdog, ManyWorkgroupsOnManyThreadsStopNearTheBudget) {
 // FINDINGS.md F2: a barrier that only part of the workgroup reaches is released when the rest
 // finishes; the issue asks for a kBarrierDeadlock fault naming the shader and a waiting
 // invocation (FaultKind::kBarrierDeadlock exists but nothing raises it).
-TEST(Watchdog, DISABLED_BarrierInDivergentControlFlowIsReportedAsDeadlock) {
+TEST(Watchdog, BarrierInDivergentControlFlowIsReportedAsDeadlock) {
   for (uint32_t warp : {8u, 32u, 64u}) {
     std::vector<uint32_t> data(64, 0);
     ShaderRun run = NewRun(warp, 1, 1000000);
