@@ -71,10 +71,11 @@ void Device::Lose(const std::string& report) {
   // Set under the sync lock: queue threads check it under the same lock before they touch a
   // fence or semaphore, so once a wait has returned VK_ERROR_DEVICE_LOST (and the application
   // may destroy those objects) no queue thread touches them again.
-  bool was_lost = false;
-  ChangeSyncState([&] { was_lost = lost_.exchange(true, std::memory_order_acq_rel); });
-  if (!was_lost) Report(this, MessageKind::kDeviceLost, "device lost: " + report,
-                        ObjectOf(VK_OBJECT_TYPE_DEVICE, ToHandle(this)));
+  // The report goes out before any wait can return, so the application sees why.
+  if (!loss_reported_.exchange(true, std::memory_order_acq_rel)) {
+    Report(this, MessageKind::kDeviceLost, "device lost: " + report, ObjectOf(VK_OBJECT_TYPE_DEVICE, ToHandle(this)));
+  }
+  ChangeSyncState([&] { lost_.store(true, std::memory_order_release); });
 }
 
 bool Device::ReserveMemory(VkDeviceSize size) {

@@ -94,6 +94,7 @@ class Device : public Dispatchable {
   PhysicalDevice* physical_device_;
   std::vector<std::unique_ptr<Queue>> queues_;
   std::atomic<bool> lost_{false};
+  std::atomic<bool> loss_reported_{false};
   std::atomic<bool> stopping_{false};
   std::mutex sync_mutex_;
   std::condition_variable sync_cv_;
