@@ -8,6 +8,7 @@
 
 #include "spirv_exec/builtins.h"
 #include "spirv_exec/program_builder.h"
+#include "spirv_exec/type_dispatch.h"
 #include "spirv_exec/warp.h"
 
 namespace vksim::spirv_exec {
@@ -433,48 +434,26 @@ bool UntagPhysicalHandler(const Instr& in, Warp& w) {
   return true;
 }
 
+template <typename T> struct LoadScalarOf { static constexpr Handler value = LoadScalarHandler<T>; };
+template <typename T> struct LoadScalarStaticOf { static constexpr Handler value = LoadScalarStaticHandler<T>; };
+template <typename T> struct StoreScalarOf { static constexpr Handler value = StoreScalarHandler<T>; };
+template <typename T> struct StoreScalarStaticOf { static constexpr Handler value = StoreScalarStaticHandler<T>; };
+
+// One scalar at the pointer itself gets a handler for its size (with a warp-wide bounds check
+// when the root is known at decode); anything else the general leaf-by-leaf one.
+template <template <typename> class Static, template <typename> class Dynamic>
+Handler PickAccess(const MemLayout& layout, bool static_root, Handler general) {
+  if (layout.leaves.size() != 1 || layout.leaves[0].mem_offset != 0) return general;
+  const Handler scalar = static_root ? ByLeafSize<Static>(layout.leaves[0].size) : ByLeafSize<Dynamic>(layout.leaves[0].size);
+  return scalar != nullptr ? scalar : general;
+}
+
 Handler SelectLoad(const MemLayout& layout, bool static_root) {
-  if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0 && static_root) {
-    switch (layout.leaves[0].size) {
-      case 1: return LoadScalarStaticHandler<uint8_t>;
-      case 2: return LoadScalarStaticHandler<uint16_t>;
-      case 4: return LoadScalarStaticHandler<uint32_t>;
-      case 8: return LoadScalarStaticHandler<uint64_t>;
-      default: break;
-    }
-  }
-  if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0) {
-    switch (layout.leaves[0].size) {
-      case 1: return LoadScalarHandler<uint8_t>;
-      case 2: return LoadScalarHandler<uint16_t>;
-      case 4: return LoadScalarHandler<uint32_t>;
-      case 8: return LoadScalarHandler<uint64_t>;
-      default: break;
-    }
-  }
-  return LoadHandler;
+  return PickAccess<LoadScalarStaticOf, LoadScalarOf>(layout, static_root, LoadHandler);
 }
 
 Handler SelectStore(const MemLayout& layout, bool static_root) {
-  if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0 && static_root) {
-    switch (layout.leaves[0].size) {
-      case 1: return StoreScalarStaticHandler<uint8_t>;
-      case 2: return StoreScalarStaticHandler<uint16_t>;
-      case 4: return StoreScalarStaticHandler<uint32_t>;
-      case 8: return StoreScalarStaticHandler<uint64_t>;
-      default: break;
-    }
-  }
-  if (layout.leaves.size() == 1 && layout.leaves[0].mem_offset == 0) {
-    switch (layout.leaves[0].size) {
-      case 1: return StoreScalarHandler<uint8_t>;
-      case 2: return StoreScalarHandler<uint16_t>;
-      case 4: return StoreScalarHandler<uint32_t>;
-      case 8: return StoreScalarHandler<uint64_t>;
-      default: break;
-    }
-  }
-  return StoreHandler;
+  return PickAccess<StoreScalarStaticOf, StoreScalarOf>(layout, static_root, StoreHandler);
 }
 
 bool ContainsPhysicalPointer(const TypeTable& types, uint32_t type) {
