@@ -38,6 +38,14 @@ const MachineConfig& DefaultMachineConfig() {
     if (c.worker_threads == 0) c.worker_threads = std::max(1u, std::thread::hardware_concurrency());
     c.instruction_budget =
         ReadEnv("VKSIM_INSTRUCTION_BUDGET", c.instruction_budget, [](uint64_t v) { return v > 0; });
+    if (const char* robust = std::getenv("VKSIM_ROBUST_ACCESS"); robust != nullptr && *robust != '\0') {
+      const std::string value = robust;
+      if (value == "fault") {
+        c.fault_on_out_of_bounds = true;
+      } else if (value != "contain") {
+        std::fprintf(stderr, "vksim: ignoring VKSIM_ROBUST_ACCESS=%s (use contain or fault)\n", robust);
+      }
+    }
     if (const char* precision = std::getenv("VKSIM_PRECISION"); precision != nullptr && *precision != '\0') {
       const std::string value = precision;
       if (value == "fast") {

@@ -4,6 +4,8 @@
 //   VKSIM_THREADS             host worker threads for workgroups; default: all cores
 //   VKSIM_INSTRUCTION_BUDGET  watchdog: warp instructions one dispatch may execute before the
 //                             device is lost; default 2^32 (seconds of work)
+//   VKSIM_ROBUST_ACCESS       "contain" (default): out-of-bounds loads read zero, stores are
+//                             dropped; "fault": the first one loses the device with a report
 //   VKSIM_PRECISION           "precise" (default): basic operations correctly rounded, no fused
 //                             multiply-adds the shader did not write, functions within 1 ULP;
 //                             "fast": the optimizer may fuse multiply-adds and fp32 functions are
@@ -21,6 +23,7 @@ struct MachineConfig {
   uint32_t worker_threads = 0;  // 0: all hardware threads
   uint64_t instruction_budget = uint64_t{1} << 32;
   Precision precision = Precision::kPrecise;
+  bool fault_on_out_of_bounds = false;
 };
 
 // The process-wide configuration read from the environment (invalid values are reported on

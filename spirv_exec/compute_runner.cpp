@@ -26,6 +26,7 @@ struct DispatchContext {
   std::vector<RootView> descriptor_roots;  // resolved once; per-thread roots are added later
   std::atomic<uint64_t> instructions{0};
   uint64_t budget = 0;
+  bool fault_on_out_of_bounds = false;
 };
 
 namespace {
@@ -86,6 +87,7 @@ void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
     w.addresses = ctx.request->resources.addresses;
     w.width = width;
     w.observer = ctx.request->observer;
+    w.fault_on_out_of_bounds = ctx.fault_on_out_of_bounds;
     w.fault = &ws.fault;
     w.pending.reserve(16);
     w.frames.reserve(8);
@@ -220,6 +222,7 @@ DispatchResult RunCompute(const DispatchRequest& request) {
   ctx.request = &request;
   ctx.total_groups = request.group_count;
   ctx.budget = machine.instruction_budget;
+  ctx.fault_on_out_of_bounds = machine.fault_on_out_of_bounds;
   ctx.descriptor_roots.assign(p.roots.size(), RootView{});
   for (size_t r = 0; r < p.roots.size(); ++r) {
     const RootInfo& info = p.roots[r];

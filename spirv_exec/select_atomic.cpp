@@ -90,6 +90,11 @@ bool AtomicHandler(const Instr& in, Warp& w) {
                               w.active, oob, std::span<const uint64_t>(offsets, w.width)};
     w.observer->OnMemoryAccess(w.id, static_cast<uint32_t>(&in - w.program->code.data()), access);
   }
+  if (oob != 0 && w.fault_on_out_of_bounds) {
+    const auto lane = static_cast<uint32_t>(std::countr_zero(oob));
+    return RaiseFault(w, in, simt::FaultKind::kOutOfBoundsAccess, lane,
+                      "lane " + std::to_string(lane) + " made an atomic access outside its binding");
+  }
   return true;
 }
 

@@ -148,6 +148,16 @@ void ReportAccess(Warp& w, const Instr& in, simt::MemoryAccessKind kind, uint32_
   w.observer->OnMemoryAccess(w.id, static_cast<uint32_t>(&in - w.program->code.data()), access);
 }
 
+// VKSIM_ROBUST_ACCESS=fault: the first out-of-bounds access loses the device with a report
+// naming the instruction, the lane and its offset (by default it is contained silently).
+bool OutOfBoundsFault(Warp& w, const Instr& in, LaneMask oob) {
+  const auto lane = static_cast<uint32_t>(std::countr_zero(oob));
+  const uint64_t p = w.Reg<uint64_t>(in.a)[lane];
+  return RaiseFault(w, in, simt::FaultKind::kOutOfBoundsAccess, lane,
+                    "lane " + std::to_string(lane) + " accessed offset " + std::to_string(p & kOffsetMask) +
+                        " of memory root " + std::to_string(p >> kRootShift) + ", outside its binding");
+}
+
 // r: destination register, a: pointer register, aux: MemLayout.
 bool LoadHandler(const Instr& in, Warp& w) {
   const MemLayout& layout = w.program->mem_layouts[in.aux];
@@ -166,7 +176,7 @@ bool LoadHandler(const Instr& in, Warp& w) {
     }
   });
   if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, layout.extent, oob);
-  return true;
+  return oob == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, oob);
 }
 
 // A scalar of sizeof(T) bytes: the load of almost every buffer element.
@@ -190,7 +200,7 @@ bool LoadScalarHandler(const Instr& in, Warp& w) {
     simt::ForEachLane(w.active, one);
   }
   if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, sizeof(T), oob);
-  return true;
+  return oob == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, oob);
 }
 
 // Scalar loads through a pointer whose root is known at decode (c: root): one bounds check
@@ -289,7 +299,7 @@ bool StoreHandler(const Instr& in, Warp& w) {
     }
   });
   if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, layout.extent, oob);
-  return true;
+  return oob == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, oob);
 }
 
 template <typename T>
@@ -311,7 +321,7 @@ bool StoreScalarHandler(const Instr& in, Warp& w) {
     simt::ForEachLane(w.active, one);
   }
   if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, sizeof(T), oob);
-  return true;
+  return oob == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, oob);
 }
 
 // r: uint32 result, a: struct pointer, b: offset of the runtime array, c: its stride,
@@ -391,7 +401,7 @@ bool LoadUniformHandler(const Instr& in, Warp& w) {
     }
   }
   if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, layout.extent, inside ? 0 : w.active);
-  return true;
+  return inside || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, w.active);
 }
 
 // ---- Buffer device addresses ----

@@ -74,6 +74,7 @@ struct Warp {
   uint64_t lane_instructions = 0;
   uint64_t instruction_limit = 0;  // the watchdog: past this the warp faults
   simt::Observer* observer = nullptr;
+  bool fault_on_out_of_bounds = false;  // MachineConfig::fault_on_out_of_bounds
   simt::WarpId id{};
   simt::Dim3 dispatch_groups{};  // NumWorkgroups
   simt::Fault* fault = nullptr;  // where a fault is written (first one wins)

@@ -202,6 +202,21 @@ TEST_P(Interpreter, OutOfBoundsLoadsReadZeroAndStoresAreDropped) {
   for (uint32_t i = 48; i < 64; ++i) EXPECT_EQ(data[i], 0xdeadbeefu) << i;        // stored
 }
 
+TEST_P(Interpreter, OutOfBoundsFaultsWhenAskedTo) {
+  std::vector<uint32_t> data(64, 0);
+  ShaderRun run = NewRun();
+  run.Bind(data);
+  run.Push(uint32_t{48});
+  run.fault_on_out_of_bounds = true;
+  ASSERT_TRUE(run.Run("out_of_bounds.comp")) << run.build_error;
+  ASSERT_EQ(run.result.fault.kind, simt::FaultKind::kOutOfBoundsAccess);
+  const std::string report = run.result.fault.Describe();
+  EXPECT_NE(report.find("out_of_bounds.comp"), std::string::npos) << report;
+  EXPECT_NE(report.find("outside its binding"), std::string::npos) << report;
+  // The first invocation outside is number 16, whatever the warp width.
+  EXPECT_EQ(run.result.fault.warp * run.warp_width + run.result.fault.lane, 16u) << report;
+}
+
 TEST_P(Interpreter, EndlessLoopHitsTheInstructionBudget) {
   std::vector<uint32_t> data(64, 0);
   ShaderRun run = NewRun();

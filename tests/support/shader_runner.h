@@ -38,6 +38,7 @@ struct ShaderRun {
   simt::Dim3 groups{1, 1, 1};
   uint32_t threads = 2;
   uint64_t budget = uint64_t{1} << 32;
+  bool fault_on_out_of_bounds = false;
 
   std::string build_error;
   spirv_exec::DispatchResult result;
@@ -93,6 +94,7 @@ struct ShaderRun {
     machine.warp_width = warp_width;
     machine.worker_threads = threads;
     machine.instruction_budget = budget;
+    machine.fault_on_out_of_bounds = fault_on_out_of_bounds;
     spirv_exec::DispatchRequest request;
     request.program = program.get();
     request.resources.sets[0] = &set;
