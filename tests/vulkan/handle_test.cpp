@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+
+#include <algorithm>
 #include <cstring>
 
 #include "vulkan/command_buffer.h"
@@ -129,12 +132,16 @@ struct CountingAllocator {
   static void* VKAPI_PTR Allocate(void* user, size_t size, size_t alignment,
                                   VkSystemAllocationScope) {
     ++static_cast<CountingAllocator*>(user)->allocations;
-    return ::operator new(size, std::align_val_t{alignment});
+    // posix_memalign/free: the free callback is not told the alignment, so the pair must not
+    // depend on it (an aligned operator new would need the same alignment at delete).
+    void* memory = nullptr;
+    if (posix_memalign(&memory, std::max(alignment, sizeof(void*)), size) != 0) return nullptr;
+    return memory;
   }
   static void VKAPI_PTR Free(void* user, void* memory) {
     if (memory == nullptr) return;
     ++static_cast<CountingAllocator*>(user)->frees;
-    ::operator delete(memory, std::align_val_t{alignof(std::max_align_t)});
+    std::free(memory);
   }
   VkAllocationCallbacks Callbacks() {
     VkAllocationCallbacks callbacks{};
