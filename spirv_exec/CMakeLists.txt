@@ -17,7 +17,6 @@ add_custom_command(
 add_library(vksim_spirv_exec STATIC
   ${VKSIM_GRAMMAR_OUT}/grammar_tables.cpp
   compute_runner.cpp
-  control_flow.cpp
   module.cpp
   module_validation.cpp
   program.cpp

@@ -15,21 +15,6 @@
 namespace vksim::spirv_exec {
 namespace {
 
-bool IsSupportedComputeBuiltin(uint32_t builtin) {
-  switch (static_cast<spv::BuiltIn>(builtin)) {
-    case spv::BuiltIn::GlobalInvocationId: case spv::BuiltIn::LocalInvocationId:
-    case spv::BuiltIn::WorkgroupId: case spv::BuiltIn::NumWorkgroups:
-    case spv::BuiltIn::LocalInvocationIndex: case spv::BuiltIn::SubgroupSize:
-    case spv::BuiltIn::SubgroupLocalInvocationId: case spv::BuiltIn::SubgroupId:
-    case spv::BuiltIn::NumSubgroups: case spv::BuiltIn::SubgroupEqMask:
-    case spv::BuiltIn::SubgroupGeMask: case spv::BuiltIn::SubgroupGtMask:
-    case spv::BuiltIn::SubgroupLeMask: case spv::BuiltIn::SubgroupLtMask:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // The optimizer's folding rules fuse a multiply feeding an add into Fma, which SPIR-V allows
 // unless the multiply is NoContraction. vksim's precise mode keeps every operation rounded as
 // the module wrote it, so each float multiply, add and subtract is marked NoContraction before
@@ -226,12 +211,8 @@ BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_vie
     result.error = builder.error();
     return result;
   }
-  for (const BuiltinInput& b : program->builtins) {
-    if (!IsSupportedComputeBuiltin(b.builtin)) {
-      result.error = "vksim does not support the compute builtin " + std::to_string(b.builtin) + " yet";
-      return result;
-    }
-  }
+  program->entry_point = program->info.entry_point;
+  program->workgroup_size = program->info.workgroup_size;
   result.program = std::move(program);
   return result;
 }

@@ -15,7 +15,8 @@
 
 #include <spirv/unified1/spirv.hpp11>
 
-#include "spirv_exec/handlers.h"
+#include "simt/control_flow.h"
+#include "spirv_exec/builtins.h"
 
 namespace vksim::spirv_exec {
 namespace {
@@ -381,8 +382,13 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
             error_ = "compute input " + module_.NameOf(id) + " is not a builtin";
             return false;
           }
-          program_.builtins.push_back(BuiltinInput{builtin->args[0], root.offset});
-          info.builtin = builtin->args[0];
+          const std::optional<simt::Builtin> machine_builtin = MachineBuiltin(builtin->args[0]);
+          if (!machine_builtin) {
+            error_ = "vksim does not support the compute builtin " + std::to_string(builtin->args[0]) + " yet";
+            return false;
+          }
+          program_.builtins.push_back(simt::BuiltinInput{*machine_builtin, root.offset});
+          info.builtin = static_cast<uint32_t>(*machine_builtin);
         } else if (g.in.count > 4) {
           // Initializer: a constant, written into each lane's copy at warp start.
           const uint32_t init = g.word(4);
@@ -519,7 +525,7 @@ bool ProgramBuilder::EmitTerminator(const Function& fn, const Block& block, cons
   switch (op) {
     case spv::Op::OpBranch: {
       const uint32_t edge = MakeEdge(fn, block.label, t.word(1), block_index, order);
-      Instr& in = Emit(handlers::Branch, t);
+      Instr& in = Emit(simt::handlers::Branch, t);
       in.a = edge;
       in.n = block_length;
       return true;
@@ -528,7 +534,7 @@ bool ProgramBuilder::EmitTerminator(const Function& fn, const Block& block, cons
       const uint32_t cond = Reg(t.word(1));
       const uint32_t on_true = MakeEdge(fn, block.label, t.word(2), block_index, order);
       const uint32_t on_false = MakeEdge(fn, block.label, t.word(3), block_index, order);
-      Instr& in = Emit(handlers::BranchConditional, t);
+      Instr& in = Emit(simt::handlers::BranchConditional, t);
       in.r = cond;
       in.a = on_true;
       in.b = on_false;
@@ -550,23 +556,23 @@ bool ProgramBuilder::EmitTerminator(const Function& fn, const Block& block, cons
         table.edges.push_back(MakeEdge(fn, block.label, t.word(i + literal_words), block_index, order));
       }
       program_.switches.push_back(std::move(table));
-      Instr& in = Emit(handlers::Switch, t);
+      Instr& in = Emit(simt::handlers::Switch, t);
       in.r = Reg(t.word(1));
       in.aux = static_cast<uint32_t>(program_.switches.size() - 1);
       in.n = block_length;
       return true;
     }
-    case spv::Op::OpReturn: Emit(handlers::Return, t).n = block_length; return true;
+    case spv::Op::OpReturn: Emit(simt::handlers::Return, t).n = block_length; return true;
     case spv::Op::OpReturnValue: {
-      Instr& in = Emit(handlers::ReturnValue, t);
+      Instr& in = Emit(simt::handlers::ReturnValue, t);
       in.a = Reg(t.word(1));
       in.n = block_length;
       return true;
     }
     case spv::Op::OpKill: case spv::Op::OpTerminateInvocation:
-      Emit(handlers::Terminate, t).n = block_length;
+      Emit(simt::handlers::Terminate, t).n = block_length;
       return true;
-    case spv::Op::OpUnreachable: Emit(handlers::Unreachable, t).n = block_length; return true;
+    case spv::Op::OpUnreachable: Emit(simt::handlers::Unreachable, t).n = block_length; return true;
     default: return Unsupported(t, "as a terminator");
   }
 }
@@ -682,7 +688,7 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
         }
       }
       program_.calls.push_back(std::move(call));
-      Instr& in = Emit(handlers::FunctionCall, inst);
+      Instr& in = Emit(simt::handlers::FunctionCall, inst);
       in.aux = static_cast<uint32_t>(program_.calls.size() - 1);
       in.n = 1;
       return true;
@@ -694,11 +700,11 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
                              scope == static_cast<uint64_t>(spv::Scope::Device);
       if (workgroup && program_.warps_per_workgroup > 1) {
         program_.info.uses_barriers = true;
-        Emit(handlers::WorkgroupBarrier, inst);
+        Emit(simt::handlers::WorkgroupBarrier, inst);
       } else if (workgroup) {
         // One warp is the whole workgroup and runs in lockstep already; only check that every
         // invocation is there.
-        Emit(handlers::SingleWarpBarrier, inst);
+        Emit(simt::handlers::SingleWarpBarrier, inst);
       }
       return true;
     }

@@ -1,15 +1,7 @@
-// The decoded Program and the instruction encoding the interpreter runs (private to
-// spirv_exec). A Program is immutable after BuildComputeProgram and shared by every warp.
-//
-// Registers: every SSA value has a fixed slot in a per-warp register file, laid out
-// lane-contiguous (structure of arrays). A value is a list of scalar "leaves" (a vec3 has 3,
-// a struct flattens recursively); leaf k of a value at byte `slot` lives at
-// slot + width * prefix(k), its lanes contiguous, so an elementwise operation on a vector is
-// one loop over components*width elements. Constants and variable addresses live at the start
-// of the file, broadcast over lanes, copied once into each pooled warp.
-//
-// Pointers are 64-bit per lane: (root << 48) | byte offset. A root is one binding, one
-// workgroup variable or one per-invocation variable; its bounds are checked on every access.
+// The decoded SPIR-V Program (private to spirv_exec): the machine's Kernel (simt/kernel.h)
+// plus what only the SPIR-V handlers read (memory layouts of SPIR-V types, access chains,
+// the entry point's ProgramInfo). A Program is immutable after BuildComputeProgram and shared
+// by every warp.
 #pragma once
 
 #include <cstddef>
@@ -18,53 +10,42 @@
 #include <string>
 #include <vector>
 
-#include "simt/lane_mask.h"
+#include "simt/kernel.h"
 #include "simt/machine_config.h"
-#include "simt/observer.h"
-#include "simt/resources.h"
+#include "simt/warp.h"
 #include "spirv_exec/program.h"
 
 namespace vksim::spirv_exec {
 
-struct Warp;
-struct Instr;
-
-// A handler runs one instruction on a warp. It returns false when the warp must stop
-// (barrier, exit, fault); control-flow handlers set warp.pc themselves.
-using Handler = bool (*)(const Instr&, Warp&);
-
-struct Instr {
-  Handler run = nullptr;
-  uint32_t r = 0;  // result register offset (bytes)
-  uint32_t a = 0, b = 0, c = 0;  // operand register offsets, or handler-specific
-  uint32_t n = 1;  // components (elementwise ops) or leaf count
-  uint32_t aux = 0;  // index into a Program side table, handler-specific
-  uint32_t source = 0;  // index into Program::sources, for traces and reports
-};
-
-inline constexpr uint32_t kRootShift = 48;
-inline constexpr uint64_t kOffsetMask = (uint64_t{1} << kRootShift) - 1;
-inline constexpr uint64_t kOutOfRangeOffset = kOffsetMask;  // never inside any root
-// Pointers into PhysicalStorageBuffer memory (buffer device addresses) carry this root and the
-// host address as offset; they are checked against the dispatch's DeviceAddressMap.
-inline constexpr uint64_t kPhysicalRoot = 0xffff;
-
-enum class RootKind : uint8_t {
-  kNull,           // root 0: nothing is inside it
-  kDescriptor,     // a buffer descriptor: set, binding, element
-  kPushConstant,
-  kWorkgroup,      // per workgroup, offset into the workgroup arena
-  kInvocation,     // per lane: Function, Private and Input variables, in the warp arena
-};
-
-struct RootInfo {
-  RootKind kind = RootKind::kNull;
-  simt::MemorySpace space = simt::MemorySpace::kStorageBuffer;
-  uint32_t set = 0, binding = 0, element = 0;
-  uint64_t offset = 0;  // workgroup/invocation: offset in the arena (per lane for invocation)
-  uint64_t size = 0;    // workgroup/invocation: bytes
-  bool writable = true;
-};
+// The machine's vocabulary, used unqualified by the decoder and the handlers.
+using simt::ApplyBinary;
+using simt::ApplyTernary;
+using simt::ApplyUnary;
+using simt::Ballot;
+using simt::Blend;
+using simt::CallSite;
+using simt::CopyValue;
+using simt::ExpandMask;
+using simt::LaneAddress;
+using simt::RaiseFault;
+using simt::Edge;
+using simt::FunctionInfo;
+using simt::Handler;
+using simt::Instr;
+using simt::kOffsetMask;
+using simt::kOutOfRangeOffset;
+using simt::kPhysicalRoot;
+using simt::kRootShift;
+using simt::LaneMask;
+using simt::PhiCopy;
+using simt::RegLayout;
+using simt::RootInfo;
+using simt::RootKind;
+using simt::RootView;
+using simt::SourceRef;
+using simt::SwitchTable;
+using simt::Warp;
+using simt::WarpState;
 
 // One scalar of a value in memory, in register leaf order.
 struct MemLeaf {
@@ -77,13 +58,6 @@ struct MemLayout {
   uint32_t extent = 0;  // bytes from the pointer to the end of the last leaf
   std::vector<MemLeaf> leaves;
   bool contiguous = false;  // a single leaf, or leaves packed exactly like registers
-};
-
-// A type's register leaves (sizes in order).
-struct RegLayout {
-  std::vector<uint8_t> leaf_sizes;
-  std::vector<uint32_t> prefix;  // prefix[k] = bytes per lane before leaf k; size leaves+1
-  uint32_t lane_bytes() const { return prefix.empty() ? 0 : prefix.back(); }
 };
 
 struct AccessStep {
@@ -102,83 +76,16 @@ struct AccessChain {
   uint32_t root_count = 0;
 };
 
-struct PhiCopy {
-  uint32_t dst, src;
-  uint32_t layout;  // RegLayout index
-};
-
-struct Edge {
-  uint32_t target_pc = 0;
-  uint32_t target_order = 0;  // scheduling priority: lower runs first
-  uint32_t first_copy = 0, copy_count = 0;
-  bool copies_overlap = false;  // a phi reads another phi of the same block: copy via scratch
-};
-
-struct SwitchTable {
-  uint32_t selector_bytes = 4;
-  uint32_t default_edge = 0;
-  std::vector<uint64_t> values;
-  std::vector<uint32_t> edges;
-};
-
-struct FunctionInfo {
-  uint32_t entry_pc = 0;
-  uint32_t result_reg = 0;
-  uint32_t result_layout = 0;
-};
-
-struct CallSite {
-  uint32_t function = 0;  // FunctionInfo index
-  std::vector<PhiCopy> args;  // argument -> parameter copies
-  uint32_t result_reg = 0;
-  uint32_t result_layout = 0;
-  bool has_result = false;
-};
-
-struct BuiltinInput {
-  uint32_t builtin = 0;  // spv::BuiltIn
-  uint64_t offset = 0;   // in the per-lane invocation arena
-};
-
-struct SourceRef {
-  uint32_t word_offset = 0;  // the SPIR-V instruction
-  uint32_t opcode = 0;
-  std::string text;  // disassembled
-};
-
-class Program {
+class Program : public simt::Kernel {
  public:
   ProgramInfo info;
-  std::string name;
-  uint32_t width = 32;
   simt::Precision precision = simt::Precision::kPrecise;
 
-  std::vector<Instr> code;
-  uint32_t entry_pc = 0;
-  uint32_t register_bytes = 0;   // per warp
-  std::vector<std::byte> constant_image;  // registers [0, constant_image.size())
-  uint32_t scratch_bytes = 0;    // per warp, for overlapping phi copies and temporaries
-
-  std::vector<RootInfo> roots;  // roots[0] is the null root
-  uint64_t invocation_bytes = 0;  // per lane arena
-  uint64_t workgroup_bytes = 0;
-  std::vector<std::pair<uint32_t, std::vector<std::byte>>> invocation_initializers;  // offset, bytes
-  std::vector<BuiltinInput> builtins;
-  // Builtins are read through memory (a dynamic index, a pointer passed to a function): the
-  // runner then writes each lane's builtin values into its arena. Otherwise loads compute them.
-  bool builtins_in_memory = false;
-  uint32_t warps_per_workgroup = 1;
-
   std::vector<MemLayout> mem_layouts;
-  std::vector<RegLayout> reg_layouts;
   std::vector<AccessChain> access_chains;
-  std::vector<Edge> edges;
-  std::vector<PhiCopy> phi_copies;
-  std::vector<SwitchTable> switches;
-  std::vector<FunctionInfo> functions;
-  std::vector<CallSite> calls;
-  std::vector<uint32_t> extra;  // handler-specific operand lists
-  std::vector<SourceRef> sources;
 };
+
+// The SPIR-V Program a warp runs (warps of spirv_exec run only Programs).
+inline const Program& ProgramOf(const Warp& w) { return static_cast<const Program&>(*w.program); }
 
 }  // namespace vksim::spirv_exec

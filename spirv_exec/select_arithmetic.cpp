@@ -9,7 +9,7 @@
 #include "spirv_exec/op_table.h"
 #include "spirv_exec/program_builder.h"
 #include "spirv_exec/type_dispatch.h"
-#include "spirv_exec/warp.h"
+#include "spirv_exec/program_internal.h"
 
 namespace vksim::spirv_exec {
 namespace {

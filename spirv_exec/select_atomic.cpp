@@ -10,7 +10,7 @@
 
 #include "simt/scalar_semantics.h"
 #include "spirv_exec/program_builder.h"
-#include "spirv_exec/warp.h"
+#include "spirv_exec/program_internal.h"
 
 namespace vksim::spirv_exec {
 namespace {

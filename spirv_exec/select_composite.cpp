@@ -6,7 +6,7 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "spirv_exec/program_builder.h"
-#include "spirv_exec/warp.h"
+#include "spirv_exec/program_internal.h"
 
 namespace vksim::spirv_exec {
 namespace {

@@ -17,7 +17,7 @@
 #include "simt/scalar_semantics.h"
 #include "spirv_exec/program_builder.h"
 #include "spirv_exec/type_dispatch.h"
-#include "spirv_exec/warp.h"
+#include "spirv_exec/program_internal.h"
 
 namespace vksim::spirv_exec {
 namespace {

@@ -9,7 +9,7 @@
 #include "spirv_exec/builtins.h"
 #include "spirv_exec/program_builder.h"
 #include "spirv_exec/type_dispatch.h"
-#include "spirv_exec/warp.h"
+#include "spirv_exec/program_internal.h"
 
 namespace vksim::spirv_exec {
 namespace {
@@ -44,7 +44,7 @@ inline uint64_t Advance(const Warp& w, const AccessChain& ac, uint64_t pointer, 
 }
 
 bool AccessChainHandler(const Instr& in, Warp& w) {
-  const AccessChain& ac = w.program->access_chains[in.aux];
+  const AccessChain& ac = ProgramOf(w).access_chains[in.aux];
   const uint64_t* base = w.Reg<uint64_t>(in.a);
   uint64_t* r = w.Reg<uint64_t>(in.r);
   if (w.AllActive() && ac.steps.size() == 1 && !ac.selects_root) {
@@ -87,7 +87,7 @@ bool AccessChainOneIndexHandler(const Instr& in, Warp& w) {
 // structs of arrays): aux: AccessChain. Sums cannot overflow: each product is below 2^48.
 template <uint32_t kSteps>
 bool AccessChainFewIndicesHandler(const Instr& in, Warp& w) {
-  const AccessChain& ac = w.program->access_chains[in.aux];
+  const AccessChain& ac = ProgramOf(w).access_chains[in.aux];
   const uint64_t* __restrict base = w.Reg<uint64_t>(in.a);
   uint64_t* __restrict r = w.Reg<uint64_t>(in.r);
   const uint32_t* index[kSteps];
@@ -160,7 +160,7 @@ bool OutOfBoundsFault(Warp& w, const Instr& in, LaneMask oob) {
 
 // r: destination register, a: pointer register, aux: MemLayout.
 bool LoadHandler(const Instr& in, Warp& w) {
-  const MemLayout& layout = w.program->mem_layouts[in.aux];
+  const MemLayout& layout = ProgramOf(w).mem_layouts[in.aux];
   const uint64_t* ptr = w.Reg<uint64_t>(in.a);
   const uint32_t width = w.width;
   LaneMask oob = 0;
@@ -284,7 +284,7 @@ bool StoreScalarStaticHandler(const Instr& in, Warp& w) {
 
 // a: pointer register, b: value register, aux: MemLayout.
 bool StoreHandler(const Instr& in, Warp& w) {
-  const MemLayout& layout = w.program->mem_layouts[in.aux];
+  const MemLayout& layout = ProgramOf(w).mem_layouts[in.aux];
   const uint64_t* ptr = w.Reg<uint64_t>(in.a);
   const uint32_t width = w.width;
   LaneMask oob = 0;
@@ -345,25 +345,25 @@ bool ArrayLengthHandler(const Instr& in, Warp& w) {
 }
 
 // Loads of builtin inputs compute the values (the same every time for a lane, so every lane
-// may be written, active or not). aux: spv::BuiltIn, b: first component, n: components.
+// may be written, active or not). aux: simt::Builtin, b: first component, n: components.
 bool BuiltinLoadHandler(const Instr& in, Warp& w) {
-  const Program& p = *w.program;
-  const BuiltinContext ctx{p.info.workgroup_size, w.id.workgroup, w.dispatch_groups, w.id.warp,
+  const Program& p = ProgramOf(w);
+  const simt::BuiltinContext ctx{p.info.workgroup_size, w.id.workgroup, w.dispatch_groups, w.id.warp,
                            p.warps_per_workgroup, w.width};
-  const auto builtin = static_cast<spv::BuiltIn>(in.aux);
+  const auto builtin = static_cast<simt::Builtin>(in.aux);
   const uint32_t width = w.width;
   uint32_t* r = w.Reg<uint32_t>(in.r);
   for (uint32_t k = 0; k < in.n; ++k) {
     const uint32_t c = in.b + k;
     uint32_t* out = r + k * width;
     const bool linear_x = c == 0 && ctx.workgroup_size.y == 1 && ctx.workgroup_size.z == 1;
-    if (linear_x && (builtin == spv::BuiltIn::GlobalInvocationId || builtin == spv::BuiltIn::LocalInvocationId)) {
+    if (linear_x && (builtin == simt::Builtin::kGlobalInvocationId || builtin == simt::Builtin::kLocalInvocationId)) {
       // 1-D workgroups: consecutive ids, the case worth a loop the compiler vectorizes.
-      const uint32_t base = BuiltinValue(builtin, 0, ctx, 0);
+      const uint32_t base = simt::BuiltinValue(builtin, 0, ctx, 0);
       for (uint32_t l = 0; l < width; ++l) out[l] = base + l;
       continue;
     }
-    for (uint32_t l = 0; l < width; ++l) out[l] = BuiltinValue(builtin, c, ctx, l);
+    for (uint32_t l = 0; l < width; ++l) out[l] = simt::BuiltinValue(builtin, c, ctx, l);
   }
   return true;
 }
@@ -371,7 +371,7 @@ bool BuiltinLoadHandler(const Instr& in, Warp& w) {
 // A load every lane makes from the same address (uniform pointer, c: its root): one bounds
 // check and one read, then the value is given to each active lane.
 bool LoadUniformHandler(const Instr& in, Warp& w) {
-  const MemLayout& layout = w.program->mem_layouts[in.aux];
+  const MemLayout& layout = ProgramOf(w).mem_layouts[in.aux];
   const RootView& root = w.roots[in.c];
   const uint32_t first = static_cast<uint32_t>(std::countr_zero(w.active));
   const uint64_t offset = w.Reg<uint64_t>(in.a)[first] & kOffsetMask;

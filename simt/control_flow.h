@@ -1,10 +1,11 @@
-// Handlers the builder refers to by name (control flow and barriers); the arithmetic,
-// memory and other families keep their handlers private to their select_*.cpp files.
+// The machine's control-flow handlers (branches over Kernel edges, switches, calls, returns,
+// termination and barriers), which every executor's decoder emits by name; an executor's own
+// arithmetic, memory and other handlers stay private to it.
 #pragma once
 
-#include "spirv_exec/program_internal.h"
+#include "simt/kernel.h"
 
-namespace vksim::spirv_exec::handlers {
+namespace vksim::simt::handlers {
 
 bool Branch(const Instr& in, Warp& w);             // a: edge
 bool BranchConditional(const Instr& in, Warp& w);  // r: condition, a/b: edges
@@ -18,4 +19,4 @@ bool WorkgroupBarrier(const Instr& in, Warp& w);
 bool SingleWarpBarrier(const Instr& in, Warp& w);  // a workgroup of one warp
 bool Nop(const Instr& in, Warp& w);
 
-}  // namespace vksim::spirv_exec::handlers
+}  // namespace vksim::simt::handlers

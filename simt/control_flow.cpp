@@ -1,17 +1,18 @@
-// Control flow on a warp: branches, switches, calls, returns, termination and barriers, and
-// the interpreter loop that runs a warp. The rules for lane masks are in warp.h; the block
-// order they rely on (a topological order of each function's structured CFG, back edges
-// removed, each loop's continue construct before its merge) is built in program_builder.cpp.
+// Control flow on a warp: the scheduler of waiting lane groups, branches, switches, calls,
+// returns, termination and barriers, and the handler loop that runs a warp. The rules for
+// lane masks are in warp.h; the block order they rely on comes from the executor (SPIR-V: a
+// topological order of each function's structured CFG, back edges removed, each loop's
+// continue construct before its merge, built in spirv_exec/program_builder.cpp).
 #include <algorithm>
 #include <cstring>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
-#include "spirv_exec/handlers.h"
-#include "spirv_exec/warp.h"
+#include "simt/control_flow.h"
+#include "simt/warp.h"
 
-namespace vksim::spirv_exec {
+namespace vksim::simt {
 namespace {
 
 // Lanes `mask` will run block (order, pc) next; merges with lanes already waiting there.
@@ -56,7 +57,7 @@ bool Resume(Warp& w) {
 
 void CopyPhis(Warp& w, const Edge& e, LaneMask mask) {
   if (e.copy_count == 0) return;
-  const Program& p = *w.program;
+  const Kernel& p = *w.program;
   const PhiCopy* copies = &p.phi_copies[e.first_copy];
   if (!e.copies_overlap) {
     for (uint32_t i = 0; i < e.copy_count; ++i) {
@@ -101,12 +102,12 @@ namespace {
 
 bool CountBlock(Warp& w, const Instr& in) {
   w.instructions += in.n;
-  w.lane_instructions += uint64_t{in.n} * simt::LaneCount(w.active);
+  w.lane_instructions += uint64_t{in.n} * LaneCount(w.active);
   return w.instructions <= w.instruction_limit;
 }
 
 bool BudgetExceeded(Warp& w, const Instr& in) {
-  return RaiseFault(w, in, simt::FaultKind::kInstructionBudgetExceeded,
+  return RaiseFault(w, in, FaultKind::kInstructionBudgetExceeded,
                     static_cast<uint32_t>(std::countr_zero(w.active | 1)),
                     "the dispatch ran past its instruction budget (" +
                         std::to_string(w.instruction_limit) +
@@ -145,14 +146,14 @@ void BlendLanes(std::byte* dst_bytes, const std::byte* src_bytes, const uint8_t*
   for (uint32_t l = 0; l < width; ++l) d[l] = Blend<T>(sel[l], s[l], d[l]);
 }
 
-bool RaiseFault(Warp& w, const Instr& in, simt::FaultKind kind, uint32_t lane, std::string detail) {
+bool RaiseFault(Warp& w, const Instr& in, FaultKind kind, uint32_t lane, std::string detail) {
   w.state = WarpState::kFaulted;
   if (w.fault != nullptr && !*w.fault) {
-    const Program& p = *w.program;
-    simt::Fault& f = *w.fault;
+    const Kernel& p = *w.program;
+    Fault& f = *w.fault;
     f.kind = kind;
     f.shader = p.name;
-    f.entry_point = p.info.entry_point;
+    f.entry_point = p.entry_point;
     f.instruction_index = static_cast<uint32_t>(&in - p.code.data());
     if (in.source < p.sources.size()) f.instruction = p.sources[in.source].text;
     f.workgroup = w.id.workgroup;
@@ -181,7 +182,7 @@ void CopyValue(Warp& w, uint32_t dst, uint32_t src, const RegLayout& layout, Lan
     return;
   }
   // Some lanes: a per-lane select over each leaf, typed by its size so it vectorizes.
-  uint8_t sel[simt::kMaxWarpWidth];
+  uint8_t sel[kMaxWarpWidth];
   ExpandMask(mask, width, sel);
   const size_t leaves = layout.leaf_sizes.size();
   for (size_t k = 0; k < leaves; ++k) {
@@ -231,7 +232,7 @@ bool BranchConditional(const Instr& in, Warp& w) {
 
 bool Switch(const Instr& in, Warp& w) {
   if (!CountBlock(w, in)) return BudgetExceeded(w, in);
-  const Program& p = *w.program;
+  const Kernel& p = *w.program;
   const SwitchTable& table = p.switches[in.aux];
   auto edge_of = [&](uint32_t lane) -> uint32_t {
     uint64_t v = 0;
@@ -243,9 +244,9 @@ bool Switch(const Instr& in, Warp& w) {
   };
   // Group the active lanes by target.
   struct Group { uint32_t edge; LaneMask mask; };
-  Group groups[simt::kMaxWarpWidth];
+  Group groups[kMaxWarpWidth];
   uint32_t group_count = 0;
-  simt::ForEachLane(w.active, [&](uint32_t l) {
+  ForEachLane(w.active, [&](uint32_t l) {
     const uint32_t e = edge_of(l);
     for (uint32_t g = 0; g < group_count; ++g) {
       if (groups[g].edge == e) {
@@ -290,14 +291,14 @@ bool Terminate(const Instr& in, Warp& w) {
 }
 
 bool Unreachable(const Instr& in, Warp& w) {
-  return RaiseFault(w, in, simt::FaultKind::kUnreachableExecuted,
+  return RaiseFault(w, in, FaultKind::kUnreachableExecuted,
                     static_cast<uint32_t>(std::countr_zero(w.active | 1)),
                     "control reached OpUnreachable");
 }
 
 bool FunctionCall(const Instr& in, Warp& w) {
   if (!CountBlock(w, in)) return BudgetExceeded(w, in);
-  const Program& p = *w.program;
+  const Kernel& p = *w.program;
   const CallSite& call = p.calls[in.aux];
   for (const PhiCopy& arg : call.args) CopyValue(w, arg.dst, arg.src, p.reg_layouts[arg.layout], w.active);
   w.frames.push_back(Frame{w.pc, w.pending_base, 0, in.aux});
@@ -315,7 +316,7 @@ bool WorkgroupBarrier(const Instr& in, Warp& w) {
 bool SingleWarpBarrier(const Instr& in, Warp& w) {
   if (w.observer != nullptr) w.observer->OnBarrier(w.id, static_cast<uint32_t>(&in - w.program->code.data()));
   if (w.active == w.launched) return true;
-  return RaiseFault(w, in, simt::FaultKind::kBarrierDeadlock, static_cast<uint32_t>(std::countr_zero(w.active | 1)),
+  return RaiseFault(w, in, FaultKind::kBarrierDeadlock, static_cast<uint32_t>(std::countr_zero(w.active | 1)),
                     "a workgroup barrier is reached by only some invocations; the others returned or "
                     "wait elsewhere and can never arrive (barrier in non-uniform control flow?)");
 }
@@ -323,4 +324,4 @@ bool SingleWarpBarrier(const Instr& in, Warp& w) {
 bool Nop(const Instr&, Warp&) { return true; }
 
 }  // namespace handlers
-}  // namespace vksim::spirv_exec
+}  // namespace vksim::simt

@@ -1,14 +1,15 @@
-// A warp: plain mutable data stepped by the interpreter (registers, masks, pc, call stack,
-// the lanes waiting at other blocks). The Program it runs is read through a const pointer.
+// A warp: plain mutable data stepped by the machine (registers, masks, pc, call stack, the
+// lanes waiting at other blocks). The Kernel it runs is read through a const pointer.
 //
 // Lane masks (docs/architecture.md, "Control flow on a warp"):
 //   launched  lanes that exist (the last warp of a workgroup may be partial)
 //   active    lanes executing the current block
 //   exited    lanes that returned from the entry point or were terminated
 // Lanes that are neither active nor exited wait in `pending` at the block they go to next.
-// A warp runs the waiting group whose block comes first in the function's structured order,
-// so lanes that split at a branch meet again at its merge block (reconvergence), and loops
-// run until every lane has left them.
+// A warp runs the waiting group whose block comes first in the block order the executor gave
+// each edge (Edge::target_order; SPIR-V: the function's structured order, PTX: immediate
+// post-dominator order), so lanes that split at a branch meet again at its merge block
+// (reconvergence), and loops run until every lane has left them.
 #pragma once
 
 #include <bit>
@@ -18,14 +19,12 @@
 #include <vector>
 
 #include "simt/fault.h"
+#include "simt/kernel.h"
 #include "simt/lane_mask.h"
 #include "simt/observer.h"
 #include "simt/resources.h"
-#include "spirv_exec/program_internal.h"
 
-namespace vksim::spirv_exec {
-
-using simt::LaneMask;
+namespace vksim::simt {
 
 struct RootView {
   std::byte* base = nullptr;
@@ -49,16 +48,13 @@ struct Frame {
 
 enum class WarpState : uint8_t { kRunning, kAtBarrier, kDone, kFaulted };
 
-struct DispatchContext;  // compute_runner.cpp
-
 struct Warp {
-  const Program* program = nullptr;
-  const DispatchContext* dispatch = nullptr;
+  const Kernel* program = nullptr;
   std::byte* regs = nullptr;
   std::byte* scratch = nullptr;
   const RootView* roots = nullptr;
   uint32_t root_count = 0;
-  const simt::DeviceAddressMap* addresses = nullptr;
+  const DeviceAddressMap* addresses = nullptr;
   uint32_t width = 32;
   LaneMask launched = 0;
   uint32_t lanes = 0;  // launched lanes (always the lowest ones); memory is touched only by these
@@ -73,11 +69,11 @@ struct Warp {
   uint64_t instructions = 0;       // warp instructions issued (watchdog and statistics)
   uint64_t lane_instructions = 0;
   uint64_t instruction_limit = 0;  // the watchdog: past this the warp faults
-  simt::Observer* observer = nullptr;
+  Observer* observer = nullptr;
   bool fault_on_out_of_bounds = false;  // MachineConfig::fault_on_out_of_bounds
-  simt::WarpId id{};
-  simt::Dim3 dispatch_groups{};  // NumWorkgroups
-  simt::Fault* fault = nullptr;  // where a fault is written (first one wins)
+  WarpId id{};
+  Dim3 dispatch_groups{};  // NumWorkgroups
+  Fault* fault = nullptr;  // where a fault is written (first one wins)
 
   template <typename T>
   T* Reg(uint32_t offset) {
@@ -101,7 +97,7 @@ inline std::byte* LaneAddress(const Warp& w, uint64_t p, uint32_t lane, uint64_t
     return view.base + lane * view.lane_stride + offset;
   }
   if (root == kPhysicalRoot && w.addresses != nullptr && offset != kOutOfRangeOffset) {
-    const simt::BufferView view = w.addresses->Find(offset);
+    const BufferView view = w.addresses->Find(offset);
     const auto begin = reinterpret_cast<uint64_t>(view.data);
     if (view.data == nullptr || offset < begin || offset + bytes > begin + view.size) return nullptr;
     return view.data + (offset - begin);
@@ -113,7 +109,7 @@ inline std::byte* LaneAddress(const Warp& w, uint64_t p, uint32_t lane, uint64_t
 LaneMask Ballot(const uint8_t* bools, uint32_t width);
 
 // Records a fault for the warp's current instruction and stops the warp.
-bool RaiseFault(Warp& warp, const Instr& instr, simt::FaultKind kind, uint32_t lane,
+bool RaiseFault(Warp& warp, const Instr& instr, FaultKind kind, uint32_t lane,
                 std::string detail);
 
 // ---- Elementwise helpers: loop over components x lanes once, here. ----
@@ -150,12 +146,12 @@ inline void ApplyUnary(Warp& w, const Instr& in, F f) {
     }
     return;
   }
-  uint8_t sel[simt::kMaxWarpWidth];
+  uint8_t sel[kMaxWarpWidth];
   ExpandMask(w.active, width, sel);
   for (uint32_t c = 0; c < in.n; ++c) {
     R* __restrict rc = r + c * width;
     const A* __restrict ac = a + c * width;
-    R fresh[simt::kMaxWarpWidth];
+    R fresh[kMaxWarpWidth];
     for (uint32_t l = 0; l < width; ++l) fresh[l] = f(ac[l]);
     for (uint32_t l = 0; l < width; ++l) rc[l] = Blend<R>(sel[l], fresh[l], rc[l]);
   }
@@ -173,13 +169,13 @@ inline void ApplyBinary(Warp& w, const Instr& in, F f) {
     }
     return;
   }
-  uint8_t sel[simt::kMaxWarpWidth];
+  uint8_t sel[kMaxWarpWidth];
   ExpandMask(w.active, width, sel);
   for (uint32_t c = 0; c < in.n; ++c) {
     R* __restrict rc = r + c * width;
     const A* __restrict ac = a + c * width;
     const B* __restrict bc = b + c * width;
-    R fresh[simt::kMaxWarpWidth];
+    R fresh[kMaxWarpWidth];
     for (uint32_t l = 0; l < width; ++l) fresh[l] = f(ac[l], bc[l]);
     for (uint32_t l = 0; l < width; ++l) rc[l] = Blend<R>(sel[l], fresh[l], rc[l]);
   }
@@ -198,22 +194,20 @@ inline void ApplyTernary(Warp& w, const Instr& in, F f) {
     }
     return;
   }
-  uint8_t sel[simt::kMaxWarpWidth];
+  uint8_t sel[kMaxWarpWidth];
   ExpandMask(w.active, width, sel);
   for (uint32_t c = 0; c < in.n; ++c) {
     R* __restrict rc = r + c * width;
     const A* __restrict ac = a + c * width;
     const B* __restrict bc = b + c * width;
     const C* __restrict cc = c3 + c * width;
-    R fresh[simt::kMaxWarpWidth];
+    R fresh[kMaxWarpWidth];
     for (uint32_t l = 0; l < width; ++l) fresh[l] = f(ac[l], bc[l], cc[l]);
     for (uint32_t l = 0; l < width; ++l) rc[l] = Blend<R>(sel[l], fresh[l], rc[l]);
   }
 }
 
-// Copies a value's leaves [first, first+count) of `layout` between register offsets, for the
-// active lanes only (or all of `mask`).
-void CopyLeaves(Warp& w, uint32_t dst, uint32_t src, const RegLayout& layout, LaneMask mask);
+// Copies a value of `layout` between register offsets, for the lanes of `mask`.
 void CopyValue(Warp& w, uint32_t dst, uint32_t src, const RegLayout& layout, LaneMask mask);
 
-}  // namespace vksim::spirv_exec
+}  // namespace vksim::simt

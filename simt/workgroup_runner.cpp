@@ -1,0 +1,240 @@
+// Runs a grid of workgroups on the machine: workgroups spread over worker threads
+// (simt/grid_scheduler.h); inside a workgroup, its warps are stepped on one thread. A warp stops only at a workgroup
+// barrier, at its end, or on a fault, so a shader without barriers runs each warp to the end
+// in one go and pays nothing for barriers. Per-thread state (register files, arenas, root
+// tables) is created once per dispatch and reused for every workgroup the thread runs.
+#include "simt/workgroup_runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <memory>
+#include <mutex>
+
+#include "simt/builtins.h"
+#include "simt/grid_scheduler.h"
+#include "simt/warp.h"
+
+namespace vksim::simt {
+namespace {
+
+struct DispatchContext {
+  const Kernel* program = nullptr;
+  const GridLaunch* request = nullptr;
+  Dim3 total_groups;  // NumWorkgroups
+  std::vector<RootView> descriptor_roots;  // resolved once; per-thread roots are added later
+  std::atomic<uint64_t> instructions{0};
+  uint64_t budget = 0;
+  bool fault_on_out_of_bounds = false;
+};
+
+// Register files are 64-byte aligned (vector loads); the aligned new needs the aligned delete.
+struct AlignedDelete {
+  void operator()(std::byte* p) const { operator delete[](p, std::align_val_t{64}); }
+};
+
+struct WorkerState {
+  bool ready = false;
+  std::unique_ptr<std::byte[], AlignedDelete> registers;  // all warps' register files (+ scratch)
+  std::unique_ptr<std::byte[]> invocation_arena;
+  std::unique_ptr<std::byte[]> workgroup_arena;
+  std::vector<Warp> warps;
+  std::vector<RootView> roots;  // warps x program roots
+  Fault fault;
+  uint64_t instructions = 0;
+  uint64_t lane_instructions = 0;
+};
+
+void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
+  const Kernel& p = *ctx.program;
+  const uint32_t warps = p.warps_per_workgroup, width = p.width;
+  const size_t file_bytes = size_t{p.register_bytes} + p.scratch_bytes;
+  ws.registers.reset(new (std::align_val_t{64}) std::byte[file_bytes * warps]);
+  const size_t arena_per_warp = std::max<size_t>(8, p.invocation_bytes * width);
+  ws.invocation_arena.reset(new std::byte[arena_per_warp * warps]());
+  ws.workgroup_arena.reset(new std::byte[std::max<uint64_t>(16, p.workgroup_bytes)]());
+  ws.warps.assign(warps, Warp{});
+  ws.roots.assign(size_t{warps} * p.roots.size(), RootView{});
+  for (uint32_t k = 0; k < warps; ++k) {
+    std::byte* regs = ws.registers.get() + file_bytes * k;
+    std::memcpy(regs, p.constant_image.data(), p.constant_image.size());
+    std::byte* arena = ws.invocation_arena.get() + arena_per_warp * k;
+    RootView* roots = &ws.roots[size_t{k} * p.roots.size()];
+    for (size_t r = 0; r < p.roots.size(); ++r) {
+      const RootInfo& info = p.roots[r];
+      switch (info.kind) {
+        case RootKind::kNull: break;
+        case RootKind::kDescriptor:
+        case RootKind::kPushConstant: roots[r] = ctx.descriptor_roots[r]; break;
+        case RootKind::kWorkgroup:
+          roots[r] = RootView{ws.workgroup_arena.get() + info.offset, info.size, 0, true};
+          break;
+        case RootKind::kInvocation:
+          roots[r] = RootView{arena + info.offset, info.size, p.invocation_bytes, info.writable};
+          break;
+      }
+    }
+    Warp& w = ws.warps[k];
+    w.program = &p;
+    w.regs = regs;
+    w.scratch = regs + p.register_bytes;
+    w.roots = roots;
+    w.root_count = static_cast<uint32_t>(p.roots.size());
+    w.addresses = ctx.request->addresses;
+    w.width = width;
+    w.observer = ctx.request->observer;
+    w.fault_on_out_of_bounds = ctx.fault_on_out_of_bounds;
+    w.fault = &ws.fault;
+    w.pending.reserve(16);
+    w.frames.reserve(8);
+  }
+  ws.ready = true;
+}
+
+// Each lane's builtin values in its input memory, for shaders that index builtins dynamically.
+void FillBuiltins(const DispatchContext& ctx, const Warp& w, std::byte* arena) {
+  const Kernel& p = *ctx.program;
+  const BuiltinContext bctx{p.workgroup_size, w.id.workgroup, ctx.total_groups, w.id.warp,
+                            p.warps_per_workgroup, p.width};
+  for (const BuiltinInput& b : p.builtins) {
+    const Builtin builtin = b.builtin;
+    for (uint32_t l = 0; l < p.width && LaneIsSet(w.launched, l); ++l) {
+      uint32_t v[4] = {0, 0, 0, 0};
+      const uint32_t n = BuiltinComponents(builtin);
+      for (uint32_t c = 0; c < n; ++c) v[c] = BuiltinValue(builtin, c, bctx, l);
+      std::memcpy(arena + size_t{l} * p.invocation_bytes + b.offset, v, n * sizeof(uint32_t));
+    }
+  }
+}
+
+bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
+  const Kernel& p = *ctx.program;
+  const uint32_t width = p.width;
+  const uint64_t invocations = p.workgroup_size.Volume();
+  if (p.workgroup_bytes > 0) std::memset(ws.workgroup_arena.get(), 0, p.workgroup_bytes);
+  const uint64_t used = ctx.instructions.load(std::memory_order_relaxed);
+  const uint64_t limit = used >= ctx.budget ? 0 : ctx.budget - used;
+  const size_t arena_per_warp = std::max<size_t>(8, p.invocation_bytes * width);
+  for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {
+    Warp& w = ws.warps[k];
+    const uint64_t first = uint64_t{k} * width;
+    const uint32_t lanes = static_cast<uint32_t>(std::min<uint64_t>(width, invocations - first));
+    w.launched = FullMask(lanes);
+    w.lanes = lanes;
+    w.active = w.launched;
+    w.exited = 0;
+    w.pc = p.entry_pc;
+    w.state = WarpState::kRunning;
+    w.pending.clear();
+    w.frames.clear();
+    w.pending_base = 0;
+    w.instructions = 0;
+    w.lane_instructions = 0;
+    w.instruction_limit = limit;
+    w.id = WarpId{group, k};
+    std::byte* arena = ws.invocation_arena.get() + arena_per_warp * k;
+    for (const auto& [offset, bytes] : p.invocation_initializers) {
+      for (uint32_t l = 0; l < lanes; ++l) std::memcpy(arena + size_t{l} * p.invocation_bytes + offset, bytes.data(), bytes.size());
+    }
+    w.dispatch_groups = ctx.total_groups;
+    if (p.builtins_in_memory) FillBuiltins(ctx, w, arena);
+  }
+  bool faulted = false;
+  // The watchdog counts the whole workgroup: each warp may run only what the others left.
+  uint64_t remaining = limit;
+  for (;;) {
+    bool any_at_barrier = false, any_done = false;
+    for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {
+      Warp& w = ws.warps[k];
+      if (w.state == WarpState::kDone) {
+        any_done = true;
+        continue;
+      }
+      const uint64_t before = w.instructions;
+      w.instruction_limit = before + remaining;
+      RunWarp(w);
+      remaining -= std::min(remaining, w.instructions - before);
+      if (w.state == WarpState::kFaulted) {
+        faulted = true;
+        break;
+      }
+      if (w.state == WarpState::kAtBarrier) any_at_barrier = true;
+      if (w.state == WarpState::kDone) any_done = true;
+    }
+    if (faulted || !any_at_barrier) break;
+    // Every warp still running waits at a barrier. All invocations must reach it (Vulkan
+    // requires workgroup barriers in uniform control flow); invocations that returned or
+    // that wait elsewhere never will, which on hardware is a hang: report it as a deadlock.
+    for (uint32_t k = 0; k < p.warps_per_workgroup && !faulted; ++k) {
+      Warp& w = ws.warps[k];
+      if (w.state != WarpState::kAtBarrier) continue;
+      const LaneMask missing = w.launched & ~w.active;
+      if (any_done || missing != 0) {
+        const uint32_t lane = static_cast<uint32_t>(std::countr_zero(w.active | (LaneMask{1} << 63)));
+        const Instr& at = p.code[w.pc - 1];
+        RaiseFault(w, at, FaultKind::kBarrierDeadlock, lane,
+                   any_done ? "a workgroup barrier is waited for while other invocations of the workgroup "
+                              "have finished and can never arrive (barrier in non-uniform control flow?)"
+                            : "a workgroup barrier is reached by only some lanes of a warp; the others "
+                              "returned or wait elsewhere and can never arrive (barrier in non-uniform "
+                              "control flow?)");
+        faulted = true;
+      }
+    }
+    if (faulted) break;
+  }
+  uint64_t total = 0;
+  for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {
+    total += ws.warps[k].instructions;
+    ws.lane_instructions += ws.warps[k].lane_instructions;
+  }
+  ws.instructions += total;
+  const uint64_t after = ctx.instructions.fetch_add(total, std::memory_order_relaxed) + total;
+  if (!faulted && after > ctx.budget) {
+    ws.fault.kind = FaultKind::kInstructionBudgetExceeded;
+    ws.fault.shader = p.name;
+    ws.fault.entry_point = p.entry_point;
+    ws.fault.workgroup = group;
+    ws.fault.detail = "the dispatch ran past its instruction budget of " + std::to_string(ctx.budget) +
+                      " warp instructions (set VKSIM_INSTRUCTION_BUDGET to raise it)";
+    faulted = true;
+  }
+  return !faulted;
+}
+
+}  // namespace
+
+GridResult RunGrid(const GridLaunch& request) {
+  GridResult result;
+  if (request.kernel == nullptr) {
+    result.fault.kind = FaultKind::kInternal;
+    result.fault.detail = "no program";
+    return result;
+  }
+  const Kernel& p = *request.kernel;
+  const MachineConfig& machine = request.machine ? *request.machine : DefaultMachineConfig();
+  DispatchContext ctx;
+  ctx.program = &p;
+  ctx.request = &request;
+  ctx.total_groups = request.group_count;
+  ctx.budget = machine.instruction_budget;
+  ctx.fault_on_out_of_bounds = machine.fault_on_out_of_bounds;
+  ctx.descriptor_roots = request.bound_roots;
+  ctx.descriptor_roots.resize(p.roots.size());
+  const uint32_t threads = std::max(1u, machine.worker_threads);
+  std::vector<WorkerState> workers(threads);
+  RunWorkgroups(request.base_group, request.group_count, threads,
+                [&](const Dim3& group, uint32_t worker) {
+                  WorkerState& ws = workers[std::min(worker, threads - 1)];
+                  if (!ws.ready) PrepareWorker(ctx, ws);
+                  return RunWorkgroup(ctx, ws, group);
+                });
+  for (WorkerState& ws : workers) {
+    result.warp_instructions += ws.instructions;
+    result.lane_instructions += ws.lane_instructions;
+    if (ws.fault && !result.fault) result.fault = ws.fault;
+  }
+  return result;
+}
+
+}  // namespace vksim::simt
