@@ -23,6 +23,7 @@ include(GNUInstallDirs)
 # Layers, lowest first: each folder is one library and depends only on those above it here.
 add_subdirectory(simt)
 add_subdirectory(spirv_exec)
+add_subdirectory(ptx_exec)
 add_subdirectory(vulkan)
 add_subdirectory(shaders)
 add_subdirectory(samples)

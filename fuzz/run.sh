@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/CMakeLists.txt) with ASan+UBSan and runs each for a while.
 #   fuzz/run.sh [SECONDS_PER_TARGET [TARGET...]]     default: 60 s, every target
+# Targets: spirv_module, pipeline_cache, ptx_module (PTX text through ptx_exec's parser).
 # CI runs the bounded default; run longer on demand, e.g. `fuzz/run.sh 3600`. Environment:
 #   VKSIM_FUZZ_BUILD  build folder (default: build-fuzz)   VKSIM_JOBS  build jobs (default: nproc)
 #   VKSIM_FUZZ_SEEDS  extra folders whose *.spv seed the SPIR-V corpus (default: build-*/)
@@ -14,7 +15,7 @@ seconds=${1:-60}
 shift || true
 [[ $seconds -gt 0 ]] || exit 0  # 0: skip (libFuzzer would take it as "forever")
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(spirv_module pipeline_cache)
+[[ ${#targets[@]} -gt 0 ]] || targets=(spirv_module pipeline_cache ptx_module)
 build=${VKSIM_FUZZ_BUILD:-$root/build-fuzz}
 jobs=${VKSIM_JOBS:-$(nproc)}
 
@@ -57,6 +58,9 @@ for target in "${targets[@]}"; do
     find ${VKSIM_FUZZ_SEEDS:-"$root"/build*/} -name '*.spv' -size -64k 2>/dev/null |
       while read -r spv; do cp -n "$spv" "$corpus/seed_$(cksum <"$spv" | cut -d' ' -f1).spv"; done ||
       true
+  elif [[ $target == ptx_module ]]; then
+    # Seeds: the committed nvcc and clang PTX of the CUDA kernels.
+    cp -n "$root"/shaders/cuda/ptx/*.ptx "$corpus/" 2>/dev/null || true
   else
     seed_env=(VKSIM_FUZZ_SEED_DIR="$corpus")
   fi

@@ -1,6 +1,7 @@
 # The test suite. Folders mirror the sources; each is one set of ctest tests:
 #   simt/        unit tests of the simt machine's contracts (lane masks, scalar semantics)
 #   spirv_exec/  decoder and instruction semantics            (when that folder exists)
+#   ptx_exec/    PTX parser, decoder and semantics; ptxas on the CUDA kernels' PTX
 #   vulkan/      the ICD's handle plumbing                    (when that folder exists)
 #   cases/       data-driven shader cases                     (when that folder exists)
 #   e2e/         whole programs through the system Vulkan loader
@@ -9,7 +10,7 @@
 include(GoogleTest)
 
 add_subdirectory(simt)
-foreach(folder IN ITEMS spirv_exec vulkan cases robustness)
+foreach(folder IN ITEMS spirv_exec ptx_exec vulkan cases robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -1,0 +1,10 @@
+# ptx_exec: PTX text -> syntax tree -> Program; PTX instruction semantics on the simt machine.
+# Depends only on simt/ (docs/architecture.md).
+add_library(vksim_ptx_exec STATIC
+  lexer.cpp
+  parser.cpp)
+target_include_directories(vksim_ptx_exec PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vksim_ptx_exec PUBLIC vksim_simt)
+vksim_set_default_options(vksim_ptx_exec)
+# Results must not depend on the compiler fusing multiplies and adds.
+target_compile_options(vksim_ptx_exec PRIVATE -ffp-contract=off)

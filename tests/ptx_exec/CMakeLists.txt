@@ -1,0 +1,26 @@
+# Tests of the PTX executor (ptx_exec/), run directly (no Vulkan), and of the CUDA kernels'
+# PTX in shaders/cuda (committed copies always; the build's own when nvcc or clang made them).
+add_executable(vksim_ptx_exec_tests parser_test.cpp)
+target_link_libraries(vksim_ptx_exec_tests PRIVATE vksim_ptx_exec GTest::gtest_main)
+target_compile_definitions(vksim_ptx_exec_tests PRIVATE
+  VKSIM_COMMITTED_PTX_DIR="${VKSIM_COMMITTED_PTX_DIR}" VKSIM_BUILT_PTX_DIR="${VKSIM_PTX_DIR}")
+add_dependencies(vksim_ptx_exec_tests vksim_cuda_ptx)
+vksim_set_default_options(vksim_ptx_exec_tests)
+gtest_discover_tests(vksim_ptx_exec_tests DISCOVERY_TIMEOUT 60)
+
+# ptxas must accept every PTX file we run: the committed ones and those the build made.
+if(VKSIM_PTXAS)
+  file(GLOB committed_ptx ${VKSIM_COMMITTED_PTX_DIR}/*.ptx)
+  foreach(ptx IN LISTS committed_ptx VKSIM_BUILT_PTX)
+    get_filename_component(name ${ptx} NAME)
+    string(FIND "${ptx}" "${VKSIM_COMMITTED_PTX_DIR}" is_committed)
+    if(is_committed EQUAL 0)
+      set(test_name ptx_ptxas_accepts_committed_${name})
+    else()
+      set(test_name ptx_ptxas_accepts_built_${name})
+    endif()
+    add_test(NAME ${test_name} COMMAND ${VKSIM_PTXAS} --gpu-name sm_90 ${ptx} -o /dev/null)
+  endforeach()
+else()
+  message(STATUS "ptxas not found: the PTX files are not assembled in the tests")
+endif()
