@@ -1,6 +1,8 @@
 # ptx_exec: PTX text -> syntax tree -> Program; PTX instruction semantics on the simt machine.
 # Depends only on simt/ (docs/architecture.md).
 add_library(vksim_ptx_exec STATIC
+  decode.cpp
+  instruction.cpp
   lexer.cpp
   parser.cpp)
 target_include_directories(vksim_ptx_exec PUBLIC ${PROJECT_SOURCE_DIR})

@@ -47,7 +47,7 @@ foreach(kernel IN LISTS VKSIM_CUDA_KERNELS)
       COMMAND ${CMAKE_COMMAND} -E make_directory ${VKSIM_PTX_DIR}
       COMMAND ${VKSIM_CLANG_CUDA} -x cuda --cuda-device-only -nocudainc -nocudalib -S -O2
               --cuda-gpu-arch=sm_80 -Xclang -target-feature -Xclang +ptx70
-              -DVKSIM_CLANG_NO_CUDA_HEADERS -Wno-unknown-cuda-version ${source} -o ${out}
+              -DVKSIM_CLANG_NO_CUDA_HEADERS -ffp-contract=off -Wno-unknown-cuda-version ${source} -o ${out}
       DEPENDS ${source} ${CMAKE_CURRENT_SOURCE_DIR}/cuda_compat.h
       COMMENT "clang NVPTX ${kernel}.cu"
       VERBATIM)

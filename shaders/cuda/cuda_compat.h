@@ -3,7 +3,7 @@
 // shaders/cuda/CMakeLists.txt does; it defines VKSIM_CLANG_NO_CUDA_HEADERS). Under nvcc the
 // CUDA runtime header that nvcc includes by itself provides everything used here. Under clang
 // the few names the kernels use are spelled with clang's own NVPTX builtins: threadIdx & co.
-// from clang's __clang_cuda_builtin_vars.h, __syncthreads, __fadd_rn, shuffles and atomics.
+// from clang's __clang_cuda_builtin_vars.h, __syncthreads, __fadd_rn, __fmul_rn, shuffles and atomics.
 // Without CUDA headers clang assumes an old PTX ISA; the build asks for +ptx70 (shfl.sync).
 #pragma once
 
@@ -17,6 +17,7 @@
 
 // __syncthreads is a clang builtin for NVPTX.
 __device__ __forceinline__ float __fadd_rn(float a, float b) { return __nvvm_add_rn_f(a, b); }
+__device__ __forceinline__ float __fmul_rn(float a, float b) { return __nvvm_mul_rn_f(a, b); }
 __device__ __forceinline__ unsigned __shfl_down_sync(unsigned mask, unsigned value,
                                                      unsigned delta) {
   // c = ((32 - width) << 8) | 0x1f with width 32: the clamp of shfl.sync.down.

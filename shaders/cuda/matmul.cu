@@ -22,9 +22,9 @@ extern "C" __global__ void matmul(const float* a, const float* b, float* c, unsi
     tile_b[ty][tx] = (t + ty < k && col < n) ? b[(t + ty) * n + col] : 0.0f;
     __syncthreads();
     for (unsigned i = 0; i < TILE; ++i) {
-      // Written as a separate multiply and add, like the GLSL twin, so both round the same.
-      float product = tile_a[ty][i] * tile_b[i][tx];
-      sum = __fadd_rn(sum, product);
+      // A separate multiply and add, each rounded, like the GLSL twin in vksim's precise mode:
+      // the _rn intrinsics keep both compilers from fusing them into an fma.
+      sum = __fadd_rn(sum, __fmul_rn(tile_a[ty][i], tile_b[i][tx]));
     }
     __syncthreads();
   }

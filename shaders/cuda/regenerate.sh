@@ -4,7 +4,7 @@
 #   nvcc  (CUDA 13):  nvcc -ptx -arch=sm_90 KERNEL.cu -o ptx/KERNEL.nvcc.ptx
 #   clang (NVPTX):    clang -x cuda --cuda-device-only -nocudainc -nocudalib -S -O2
 #                       --cuda-gpu-arch=sm_80 -Xclang -target-feature -Xclang +ptx70
-#                       -DVKSIM_CLANG_NO_CUDA_HEADERS KERNEL.cu -o ptx/KERNEL.clang.ptx
+#                       -DVKSIM_CLANG_NO_CUDA_HEADERS -ffp-contract=off KERNEL.cu -o ptx/KERNEL.clang.ptx
 # Each file gets a first line naming the command. The committed copies let machines without
 # either compiler run the kernels (tests/ptx_exec, samples/ptx_vecadd.cpp).
 #   shaders/cuda/regenerate.sh            NVCC=... CLANG=... override the compilers
@@ -22,7 +22,7 @@ for source in *.cu; do
     "ptx/$kernel.nvcc.ptx"
   clang_args=(-x cuda --cuda-device-only -nocudainc -nocudalib -S -O2 --cuda-gpu-arch=sm_80
               -Xclang -target-feature -Xclang +ptx70 -DVKSIM_CLANG_NO_CUDA_HEADERS
-              -Wno-unknown-cuda-version "$source" -o "ptx/$kernel.clang.ptx")
+              -ffp-contract=off -Wno-unknown-cuda-version "$source" -o "ptx/$kernel.clang.ptx")
   "$clang" "${clang_args[@]}"
   sed -i "1i // Made by shaders/cuda/regenerate.sh: clang ${clang_args[*]} ($("$clang" --version | head -1))" \
     "ptx/$kernel.clang.ptx"
