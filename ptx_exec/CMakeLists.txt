@@ -2,9 +2,11 @@
 # Depends only on simt/ (docs/architecture.md).
 add_library(vksim_ptx_exec STATIC
   decode.cpp
+  handlers.cpp
   instruction.cpp
   lexer.cpp
-  parser.cpp)
+  parser.cpp
+  program.cpp)
 target_include_directories(vksim_ptx_exec PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vksim_ptx_exec PUBLIC vksim_simt)
 vksim_set_default_options(vksim_ptx_exec)

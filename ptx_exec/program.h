@@ -1,0 +1,104 @@
+// The public face of the PTX executor: BuildPtxProgram parses and decodes PTX text (parser.h,
+// decode.h) and builds, for one .entry kernel and one CTA shape, an immutable Program that runs
+// on the SIMT machine of simt/ (simt/kernel.h, simt/workgroup_runner.h); RunPtxKernel launches
+// it over a grid with its parameters bound.
+//
+// How a kernel meets the machine:
+//   - every PTX register has a lane-contiguous slot; immediates are constant registers;
+//     predicates are one byte per lane, so branches reuse the machine's BranchConditional
+//   - blocks are scheduled in reverse postorder of the kernel's CFG (back edges ignored), which
+//     makes lanes that diverge at a branch wait for each other at its immediate post-dominator
+//     (decode.h computes those; a test checks the two agree on the kernels of shaders/cuda)
+//   - parameters live in one read-only root (the .param space), filled by the launch; a pointer
+//     parameter i holds (root_i << 48): root i is the i-th buffer argument, so address arithmetic
+//     in the kernel stays inside its buffer and every access is bounds-checked (robust access:
+//     loads out of range read 0, stores are dropped)
+//   - .shared variables sit in the workgroup arena; their addresses (mov %r, var) are offsets in
+//     the shared window; .local variables sit in the per-lane arena; cvta maps the windows to
+//     generic addresses (root << 48 | offset) and back
+//   - special registers are computed from the machine's builtin context (simt/builtins.h)
+// What the executor does not run yet is refused when the program is built, naming the
+// instruction and its line: no silent wrong answer.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "simt/dim3.h"
+#include "simt/fault.h"
+#include "simt/machine_config.h"
+#include "simt/observer.h"
+#include "simt/resources.h"
+
+namespace vksim::ptx_exec {
+
+class Program;
+
+struct PtxProgramOptions {
+  uint32_t warp_width = 32;       // lanes per warp (PTX's warp size is 32)
+  simt::Dim3 block_size{1, 1, 1};  // the CTA shape (%ntid)
+  std::string name;                // for reports
+};
+
+struct PtxParameterInfo {
+  std::string name;
+  uint32_t offset = 0;  // in the parameter space
+  uint32_t bytes = 0;
+  bool is_pointer_sized = false;  // .u64/.b64/.s64 in a 64-bit module: may carry a buffer
+};
+
+struct PtxProgramInfo {
+  std::string entry_point;
+  simt::Dim3 block_size;
+  std::vector<PtxParameterInfo> parameters;
+  uint32_t parameter_bytes = 0;
+  uint32_t shared_bytes = 0;
+  bool uses_barriers = false;
+  uint32_t instruction_count = 0;
+};
+
+struct PtxBuildResult {
+  std::shared_ptr<const Program> program;  // null on failure
+  std::string error;                       // "line:column: why" or why
+};
+
+PtxBuildResult BuildPtxProgram(std::string_view ptx_text, std::string_view entry_point,
+                               const PtxProgramOptions& options);
+
+const PtxProgramInfo& GetPtxProgramInfo(const Program& program);
+
+// One kernel argument, in parameter order: a buffer (for a pointer parameter) or the bytes of a
+// value parameter.
+struct PtxArgument {
+  simt::BufferView buffer;         // used when is_buffer
+  std::vector<std::byte> value;    // used otherwise (little-endian, the parameter's size)
+  bool is_buffer = false;
+
+  static PtxArgument Buffer(void* data, uint64_t size);
+  static PtxArgument U32(uint32_t value);
+  static PtxArgument U64(uint64_t value);
+};
+
+struct PtxLaunch {
+  const Program* program = nullptr;
+  simt::Dim3 grid{1, 1, 1};
+  simt::Dim3 base_block{0, 0, 0};
+  std::vector<PtxArgument> arguments;
+  simt::Observer* observer = nullptr;
+  const simt::MachineConfig* machine = nullptr;  // null: simt::DefaultMachineConfig()
+};
+
+struct PtxLaunchResult {
+  simt::Fault fault;   // kind == kNone on success
+  std::string error;   // arguments that do not fit the kernel's parameters
+  uint64_t warp_instructions = 0;
+};
+
+PtxLaunchResult RunPtxKernel(const PtxLaunch& launch);
+
+}  // namespace vksim::ptx_exec
