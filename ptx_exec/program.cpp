@@ -753,8 +753,16 @@ PtxBuildResult BuildPtxProgram(std::string_view ptx_text, std::string_view entry
     result.error = "the warp width must be a power of two from 4 to 64";
     return result;
   }
+  PtxProgramOptions resolved = options;
+  if (resolved.block_size.Volume() == 0) {
+    // The kernel's .reqntid, else one thread per CTA.
+    const std::vector<uint32_t>& required = function->directives.reqntid;
+    resolved.block_size = simt::Dim3{required.size() > 0 ? required[0] : 1,
+                                     required.size() > 1 ? required[1] : 1,
+                                     required.size() > 2 ? required[2] : 1};
+  }
   try {
-    result.program = ProgramBuilder(*decoded.module, *parsed.module, *function, options).Build();
+    result.program = ProgramBuilder(*decoded.module, *parsed.module, *function, resolved).Build();
   } catch (const BuildFailure& failure) {
     result.error = "PTX kernel " + std::string(entry_point) + ": " + failure.message;
   }

@@ -41,7 +41,7 @@ class Program;
 
 struct PtxProgramOptions {
   uint32_t warp_width = 32;       // lanes per warp (PTX's warp size is 32)
-  simt::Dim3 block_size{1, 1, 1};  // the CTA shape (%ntid)
+  simt::Dim3 block_size{1, 1, 1};  // the CTA shape (%ntid); 0x0x0: .reqntid, else 1x1x1
   std::string name;                // for reports
 };
 

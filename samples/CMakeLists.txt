@@ -27,3 +27,11 @@ endforeach()
 # mandelbrot checks its counts exactly against the CPU, so the CPU must round every multiply
 # and add separately, as the shader's `precise` operations do (whatever the default options).
 set_source_files_properties(mandelbrot.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+
+# The thesis's mode, PTX text as shader code: vksim only, so not in VKSIM_SAMPLES (which also
+# run on other drivers and under the validation layer); tests/ptx_exec runs it.
+add_executable(ptx_vecadd ptx_vecadd.cpp)
+target_link_libraries(ptx_vecadd PRIVATE vksim_sample_common)
+vksim_set_default_options(ptx_vecadd)
+set_target_properties(ptx_vecadd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/samples)
+add_dependencies(ptx_vecadd vksim_cuda_ptx)

@@ -16,6 +16,7 @@ add_library(vksim_vulkan OBJECT
   object.cpp
   physical_device.cpp
   pipeline.cpp
+  ptx_pipeline.cpp
   query.cpp
   queue.cpp
   shader_module.cpp
@@ -23,7 +24,7 @@ add_library(vksim_vulkan OBJECT
   sync.cpp)
 target_include_directories(vksim_vulkan PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
 target_compile_definitions(vksim_vulkan PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(vksim_vulkan PUBLIC vksim_spirv_exec vksim_simt Threads::Threads)
+target_link_libraries(vksim_vulkan PUBLIC vksim_spirv_exec vksim_ptx_exec vksim_simt Threads::Threads)
 vksim_set_default_options(vksim_vulkan)
 
 add_library(vksim_icd SHARED)

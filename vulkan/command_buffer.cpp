@@ -128,6 +128,7 @@ void vkCmdBindPipeline(VkCommandBuffer commandBuffer, VkPipelineBindPoint pipeli
   ComputeBinding& compute = FromHandle<CommandBuffer>(commandBuffer)->compute();
   const Pipeline* p = FromHandle<Pipeline>(pipeline);
   compute.program = p->program();
+  compute.ptx = p->ptx();
   compute.pipeline_name = p->name();
 }
 

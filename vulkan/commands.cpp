@@ -13,6 +13,7 @@
 #include "vulkan/buffer.h"
 #include "vulkan/command_buffer.h"
 #include "vulkan/descriptor.h"
+#include "vulkan/ptx_pipeline.h"
 #include "vulkan/device.h"
 #include "vulkan/query.h"
 #include "vulkan/stats.h"
@@ -43,6 +44,7 @@ const DescriptorStore* BoundSet::store() const {
 void DispatchCommand::Run(ExecutionContext& context, const ComputeBinding& binding,
                           simt::Dim3 base, simt::Dim3 count) {
   if (count.Volume() == 0) return;
+  if (binding.ptx != nullptr) return RunPtxDispatch(context, binding, base, count);
   spirv_exec::DispatchRequest request;
   request.program = binding.program.get();
   std::array<simt::DescriptorSetContents, simt::kMaxBoundDescriptorSets> resolved;

@@ -55,8 +55,11 @@ struct BoundSet {
 };
 
 // The compute state a dispatch captures.
+struct PtxPipelineProgram;  // vulkan/ptx_pipeline.h
+
 struct ComputeBinding {
   std::shared_ptr<const spirv_exec::Program> program;
+  std::shared_ptr<const PtxPipelineProgram> ptx;  // a PTX pipeline instead (program is null)
   std::string pipeline_name;
   std::array<BoundSet, simt::kMaxBoundDescriptorSets> sets;
   std::vector<std::byte> push_constants;

@@ -23,6 +23,7 @@
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/physical_device.h"
+#include "vulkan/ptx_pipeline.h"
 #include "vulkan/shader_module.h"
 
 namespace vksim::icd {
@@ -235,6 +236,7 @@ VkResult CreateComputePipeline(Device* device, PipelineCache* cache,
     Report(device, MessageKind::kPipelineBuild, "vkCreateComputePipelines: no shader module given");
     return VK_ERROR_UNKNOWN;
   }
+  if (module->is_ptx()) return CreatePtxComputePipeline(device, *module, info, allocator, out);
   std::vector<spirv_exec::SpecializationConstant> constants;
   if (const VkSpecializationInfo* spec = stage.pSpecializationInfo) {
     const auto* data = static_cast<const std::byte*>(spec->pData);

@@ -12,6 +12,8 @@
 
 namespace vksim::icd {
 
+struct PtxPipelineProgram;  // vulkan/ptx_pipeline.h
+
 class PipelineLayout {
  public:
   using VkHandle = VkPipelineLayout;
@@ -35,12 +37,18 @@ class Pipeline {
   Pipeline(std::shared_ptr<const spirv_exec::Program> program, std::string name)
       : program_(std::move(program)), name_(std::move(name)) {}
 
+  // A PTX pipeline (vulkan/ptx_pipeline.h): program() is null, ptx() is set.
+  Pipeline(std::shared_ptr<const PtxPipelineProgram> ptx, std::string name)
+      : ptx_(std::move(ptx)), name_(std::move(name)) {}
+
   const std::shared_ptr<const spirv_exec::Program>& program() const { return program_; }
+  const std::shared_ptr<const PtxPipelineProgram>& ptx() const { return ptx_; }
   const spirv_exec::ProgramInfo& info() const { return spirv_exec::GetProgramInfo(*program_); }
   const std::string& name() const { return name_; }  // "module 0x...:main" for reports
 
  private:
   std::shared_ptr<const spirv_exec::Program> program_;
+  std::shared_ptr<const PtxPipelineProgram> ptx_;
   std::string name_;
 };
 

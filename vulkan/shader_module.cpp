@@ -12,6 +12,7 @@
 #include "vulkan/debug.h"
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
+#include "vulkan/ptx_pipeline.h"
 
 namespace vksim::icd {
 
@@ -30,11 +31,15 @@ ShaderModule::ShaderModule(std::vector<uint32_t> words)
   name_ = name;
 }
 
+bool ShaderModule::is_ptx() const { return IsPtxText(words_.data(), words_.size() * 4); }
+
 VkResult vkCreateShaderModule(VkDevice device, const VkShaderModuleCreateInfo* pCreateInfo,
                               const VkAllocationCallbacks* pAllocator,
                               VkShaderModule* pShaderModule) {
   std::vector<uint32_t> words(pCreateInfo->pCode, pCreateInfo->pCode + pCreateInfo->codeSize / 4);
-  std::string error = spirv_exec::ValidateModule(words);
+  // PTX text (vulkan/ptx_pipeline.h) is parsed when a pipeline is built from it.
+  std::string error = IsPtxText(words.data(), words.size() * 4) ? std::string()
+                                                                : spirv_exec::ValidateModule(words);
   if (!error.empty()) {
     Report(FromHandle<Device>(device), MessageKind::kInvalidShader,
            "vkCreateShaderModule: invalid SPIR-V module:\n" + error);

@@ -18,6 +18,8 @@ class ShaderModule {
   uint64_t hash() const { return hash_; }
   // For reports: "module 0x<hash>".
   const std::string& name() const { return name_; }
+  // PTX text rather than SPIR-V: the thesis's mode (vulkan/ptx_pipeline.h).
+  bool is_ptx() const;
 
  private:
   std::vector<uint32_t> words_;

@@ -328,7 +328,8 @@ void Context::InvalidateFromDevice(const HostBuffer& buffer) {
 ComputePipeline Context::CreateComputePipeline(const std::vector<uint32_t>& spirv,
                                                const std::vector<VkDescriptorType>& binding_types,
                                                uint32_t push_constant_size,
-                                               const std::vector<uint32_t>& specialization) {
+                                               const std::vector<uint32_t>& specialization,
+                                               const char* entry_point) {
   ComputePipeline result;
   result.push_constant_size = push_constant_size;
 
@@ -372,7 +373,7 @@ ComputePipeline Context::CreateComputePipeline(const std::vector<uint32_t>& spir
   pipeline_info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   pipeline_info.stage.module = module;
-  pipeline_info.stage.pName = "main";
+  pipeline_info.stage.pName = entry_point;
   std::vector<VkSpecializationMapEntry> entries(specialization.size());
   for (uint32_t i = 0; i < entries.size(); ++i) {
     entries[i] = {i, i * static_cast<uint32_t>(sizeof(uint32_t)), sizeof(uint32_t)};

@@ -105,7 +105,8 @@ class Context {
   ComputePipeline CreateComputePipeline(const std::vector<uint32_t>& spirv,
                                         const std::vector<VkDescriptorType>& binding_types,
                                         uint32_t push_constant_size,
-                                        const std::vector<uint32_t>& specialization = {});
+                                        const std::vector<uint32_t>& specialization = {},
+                                        const char* entry_point = "main");
   // The same for a module in the shader directory: ReadSpirv(shader_dir/name.comp.spv) with
   // binding_count storage buffers.
   ComputePipeline CreateStoragePipeline(const Options& options, const std::string& name,

@@ -56,3 +56,10 @@ foreach(kernel IN LISTS VKSIM_CUDA_KERNELS)
 endforeach()
 set(VKSIM_BUILT_PTX "${built}" CACHE INTERNAL "PTX files the build makes")
 add_custom_target(vksim_cuda_ptx ALL DEPENDS ${built})
+
+# The committed PTX next to the samples' SPIR-V (<shader dir>/ptx/), for samples/ptx_vecadd.cpp.
+file(GLOB committed_ptx_files ${VKSIM_COMMITTED_PTX_DIR}/*.ptx)
+foreach(ptx IN LISTS committed_ptx_files)
+  get_filename_component(name ${ptx} NAME)
+  configure_file(${ptx} ${VKSIM_SHADER_DIR}/ptx/${name} COPYONLY)
+endforeach()

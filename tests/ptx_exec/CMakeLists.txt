@@ -25,3 +25,12 @@ if(VKSIM_PTXAS)
 else()
   message(STATUS "ptxas not found: the PTX files are not assembled in the tests")
 endif()
+
+# The thesis's vector add as PTX text in a shader module, through the loader on vksim (only
+# vksim runs PTX modules, so only when the e2e driver is vksim's own).
+set(vksim_manifest "${CMAKE_BINARY_DIR}/vksim_icd.json")
+if(NOT VKSIM_E2E_DRIVER OR VKSIM_E2E_DRIVER STREQUAL vksim_manifest)
+  add_test(NAME e2e.ptx_vecadd COMMAND $<TARGET_FILE:ptx_vecadd>)
+  set_tests_properties(e2e.ptx_vecadd PROPERTIES
+    ENVIRONMENT "VK_DRIVER_FILES=${vksim_manifest}" TIMEOUT 300 LABELS e2e)
+endif()

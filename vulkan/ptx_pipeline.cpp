@@ -1,0 +1,169 @@
+// PTX shader modules in the ICD (ptx_pipeline.h): pipeline creation maps the Vulkan interface
+// onto the kernel's parameters once; a dispatch fills the parameters from the bound set 0 and
+// the push constants and runs the kernel on the PTX executor.
+#include "vulkan/ptx_pipeline.h"
+
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "vulkan/commands.h"
+#include "vulkan/debug.h"
+#include "vulkan/descriptor.h"
+#include "vulkan/device.h"
+#include "vulkan/physical_device.h"
+#include "vulkan/pipeline.h"
+#include "vulkan/shader_module.h"
+
+namespace vksim::icd {
+
+bool IsPtxText(const void* code, size_t bytes) {
+  constexpr uint32_t kSpirvMagic = 0x07230203u;
+  if (code == nullptr || bytes < 8) return false;
+  uint32_t first = 0;
+  std::memcpy(&first, code, 4);
+  if (first == kSpirvMagic) return false;
+  const auto* text = static_cast<const unsigned char*>(code);
+  size_t length = bytes;
+  while (length > 0 && text[length - 1] == 0) --length;  // padding to a multiple of 4
+  for (size_t i = 0; i < length; ++i) {
+    const unsigned char c = text[i];
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t') return false;
+    if (c >= 0x7f) return false;
+  }
+  return std::string_view(reinterpret_cast<const char*>(text), length).find(".entry") !=
+         std::string_view::npos;
+}
+
+VkResult CreatePtxComputePipeline(Device* device, const ShaderModule& module,
+                                  const VkComputePipelineCreateInfo& info,
+                                  const VkAllocationCallbacks* allocator, VkPipeline* out) {
+  *out = VK_NULL_HANDLE;
+  const VkPipelineShaderStageCreateInfo& stage = info.stage;
+  const std::string entry = stage.pName;
+  const std::string name = module.name() + ":" + entry;
+  const auto fail = [&](MessageKind kind, const std::string& why) {
+    Report(device, kind, "vkCreateComputePipelines: cannot build PTX kernel " + name + ": " + why,
+           ObjectOf(VK_OBJECT_TYPE_SHADER_MODULE, stage.module));
+    return VK_ERROR_UNKNOWN;
+  };
+  const auto* bytes = reinterpret_cast<const char*>(module.words().data());
+  size_t length = module.words().size() * 4;
+  while (length > 0 && bytes[length - 1] == 0) --length;
+  const std::string_view text(bytes, length);
+
+  ptx_exec::PtxProgramOptions options;
+  options.warp_width = simt::DefaultMachineConfig().warp_width;
+  options.name = module.name();
+  // The CTA shape: specialization constants 0..2, else .reqntid (BuildPtxProgram reads it when
+  // block_size is left at 0), else 1x1x1.
+  uint32_t shape[3] = {0, 0, 0};
+  bool specialized = false;
+  if (const VkSpecializationInfo* spec = stage.pSpecializationInfo) {
+    for (uint32_t i = 0; i < spec->mapEntryCount; ++i) {
+      const VkSpecializationMapEntry& e = spec->pMapEntries[i];
+      if (e.constantID > 2) {
+        return fail(MessageKind::kPipelineBuild,
+                    "specialization constant " + std::to_string(e.constantID) +
+                        ": a PTX kernel takes only 0, 1, 2 (its CTA shape)");
+      }
+      if (e.size != 4) return fail(MessageKind::kPipelineBuild, "CTA-shape constants are 32-bit");
+      std::memcpy(&shape[e.constantID], static_cast<const std::byte*>(spec->pData) + e.offset, 4);
+      specialized = true;
+    }
+  }
+  if (specialized) {
+    options.block_size = simt::Dim3{shape[0] == 0 ? 1 : shape[0], shape[1] == 0 ? 1 : shape[1],
+                                    shape[2] == 0 ? 1 : shape[2]};
+  } else {
+    options.block_size = simt::Dim3{0, 0, 0};  // from .reqntid, else 1x1x1
+  }
+  ptx_exec::PtxBuildResult built = ptx_exec::BuildPtxProgram(text, entry, options);
+  if (built.program == nullptr) return fail(MessageKind::kPipelineBuild, built.error);
+  const ptx_exec::PtxProgramInfo& program = ptx_exec::GetPtxProgramInfo(*built.program);
+  const VkPhysicalDeviceLimits& limits = device->physical_device()->properties().limits;
+  const simt::Dim3& size = program.block_size;
+  if (size.x > limits.maxComputeWorkGroupSize[0] || size.y > limits.maxComputeWorkGroupSize[1] ||
+      size.z > limits.maxComputeWorkGroupSize[2] ||
+      size.Volume() > limits.maxComputeWorkGroupInvocations ||
+      program.shared_bytes > limits.maxComputeSharedMemorySize) {
+    return fail(MessageKind::kLayoutMismatch, "its CTA shape or shared memory exceeds the device limits");
+  }
+
+  auto ptx = std::make_shared<PtxPipelineProgram>();
+  ptx->program = built.program;
+  const auto* layout = FromHandle<PipelineLayout>(info.layout);
+  const DescriptorSetLayoutInfo* set0 =
+      layout != nullptr && !layout->sets().empty() ? layout->sets()[0].get() : nullptr;
+  uint32_t push_offset = 0;
+  for (size_t i = 0; i < program.parameters.size(); ++i) {
+    const ptx_exec::PtxParameterInfo& parameter = program.parameters[i];
+    PtxPipelineProgram::Parameter mapped;
+    mapped.bytes = parameter.bytes;
+    const DescriptorBinding* binding =
+        set0 != nullptr ? set0->Find(static_cast<uint32_t>(i)) : nullptr;
+    if (parameter.is_pointer_sized && binding != nullptr &&
+        KindOf(binding->type) != simt::DescriptorKind::kNone) {
+      mapped.is_buffer = true;
+      mapped.binding = static_cast<uint32_t>(i);
+    } else {
+      const uint32_t alignment = parameter.bytes >= 8 ? 8 : parameter.bytes >= 4 ? 4 : parameter.bytes;
+      push_offset = alignment <= 1 ? push_offset : (push_offset + alignment - 1) / alignment * alignment;
+      mapped.push_offset = push_offset;
+      push_offset += parameter.bytes;
+      if (layout == nullptr || push_offset > layout->push_constant_bytes()) {
+        return fail(MessageKind::kLayoutMismatch,
+                    "parameter " + parameter.name + " is read from push-constant bytes " +
+                        std::to_string(mapped.push_offset) + ".." + std::to_string(push_offset) +
+                        " (set 0 has no buffer binding " + std::to_string(i) +
+                        "), but the layout's compute push-constant ranges cover " +
+                        std::to_string(layout != nullptr ? layout->push_constant_bytes() : 0));
+      }
+    }
+    ptx->parameters.push_back(mapped);
+  }
+  return CreateObject<Pipeline>(allocator, out, std::move(ptx), name);
+}
+
+void RunPtxDispatch(ExecutionContext& context, const ComputeBinding& binding, simt::Dim3 base,
+                    simt::Dim3 count) {
+  const PtxPipelineProgram& ptx = *binding.ptx;
+  const DescriptorStore* store = binding.sets[0].store();
+  simt::DescriptorSetContents resolved;
+  const simt::DescriptorSetContents* set0 = nullptr;
+  if (store != nullptr) {
+    if (binding.sets[0].dynamic_offsets.empty()) {
+      set0 = &store->contents();
+    } else {
+      store->Resolve(binding.sets[0].dynamic_offsets, &resolved);
+      set0 = &resolved;
+    }
+  }
+  ptx_exec::PtxLaunch launch;
+  launch.program = ptx.program.get();
+  launch.grid = count;
+  launch.base_block = base;
+  for (const PtxPipelineProgram::Parameter& parameter : ptx.parameters) {
+    if (parameter.is_buffer) {
+      const simt::Descriptor* d = set0 != nullptr ? set0->Find(parameter.binding, 0) : nullptr;
+      // An unbound or null descriptor is an empty buffer: every access is out of range.
+      launch.arguments.push_back(d != nullptr ? ptx_exec::PtxArgument::Buffer(d->buffer.data, d->buffer.size)
+                                              : ptx_exec::PtxArgument::Buffer(nullptr, 0));
+    } else {
+      ptx_exec::PtxArgument value;
+      value.value.assign(parameter.bytes, std::byte{0});
+      if (parameter.push_offset + parameter.bytes <= binding.push_constants.size()) {
+        std::memcpy(value.value.data(), binding.push_constants.data() + parameter.push_offset, parameter.bytes);
+      }
+      launch.arguments.push_back(std::move(value));
+    }
+  }
+  const ptx_exec::PtxLaunchResult result = ptx_exec::RunPtxKernel(launch);
+  if (!result.error.empty()) {
+    context.device->Lose("vkCmdDispatch of " + binding.pipeline_name + ": " + result.error);
+  } else if (result.fault) {
+    context.device->Lose("vkCmdDispatch of " + binding.pipeline_name + ": " + result.fault.Describe());
+  }
+}
+
+}  // namespace vksim::icd
