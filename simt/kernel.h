@@ -53,6 +53,12 @@ inline constexpr uint64_t kOutOfRangeOffset = kOffsetMask;  // never inside any 
 // host address as offset; they are checked against the dispatch's DeviceAddressMap.
 inline constexpr uint64_t kPhysicalRoot = 0xffff;
 
+// Workgroup memory without an initializer is undefined at the start of a workgroup (Vulkan
+// spec, "Shader Interfaces"). vksim fills it with this byte in every workgroup, so a result is
+// deterministic but a shader that relies on zeroed shared memory without asking for it (with
+// an OpConstantNull initializer) shows the mistake instead of passing by luck.
+inline constexpr std::byte kUninitializedWorkgroupByte{0xa5};
+
 enum class RootKind : uint8_t {
   kNull,           // root 0: nothing is inside it
   kDescriptor,     // a buffer descriptor: set, binding, element
@@ -137,6 +143,10 @@ class Kernel {
   std::vector<RootInfo> roots;  // roots[0] is the null root
   uint64_t invocation_bytes = 0;  // per lane arena
   uint64_t workgroup_bytes = 0;
+  // The workgroup arena as each workgroup starts (workgroup_bytes long): variables with an
+  // initializer (OpConstantNull for VK_KHR_zero_initialize_workgroup_memory, or any constant)
+  // hold it; every other byte holds kUninitializedWorkgroupByte.
+  std::vector<std::byte> workgroup_image;
   std::vector<std::pair<uint32_t, std::vector<std::byte>>> invocation_initializers;  // offset, bytes
   std::vector<BuiltinInput> builtins;
   // Builtins are read through memory (a dynamic index, a pointer passed to a function): the

@@ -7,6 +7,8 @@
 //     fill (PTX's clamping rule)
 //   - float to int: NaN gives 0, out-of-range values saturate to the type's limits
 //   - min/max with one NaN operand return the other operand; -0 orders below +0
+//   - integer dot products (OpSDot ... OpSUDotAccSat): products and the sum that overflow the
+//     result width (undefined in SPIR-V) wrap; only the final accumulation saturates
 // Everything here is constexpr-friendly and branch-light so handlers vectorize.
 #pragma once
 
@@ -101,6 +103,56 @@ constexpr F FMax(F a, F b) {
 template <typename F>
 constexpr F FClamp(F x, F lo, F hi) {
   return FMin(FMax(x, lo), hi);
+}
+
+// ---- Integer dot products (SPV_KHR_integer_dot_product) ----
+// The SPIR-V rule: every component is sign-extended (signed operand) or zero-extended to the
+// result's width, the extended vectors are multiplied componentwise and summed, and the
+// AccSat forms add the accumulator with saturation (signed for SDot/SUDot, unsigned for UDot).
+// Overflow before the accumulation is undefined; here it wraps. Values are carried as the
+// unsigned type of the result width (the registers hold bits; signedness is the opcode's).
+
+// Component k (0..3) of a 32-bit integer read as PackedVectorFormat4x8Bit: bits 8k..8k+7.
+constexpr uint8_t PackedComponent(uint32_t packed, unsigned k) {
+  return static_cast<uint8_t>(packed >> (8 * k));
+}
+
+// A component of width sizeof(A) extended to the unsigned result type R.
+template <std::unsigned_integral R, bool kSigned, std::unsigned_integral A>
+constexpr R ExtendComponent(A a) {
+  static_assert(sizeof(R) >= sizeof(A));
+  if constexpr (kSigned) {
+    return static_cast<R>(static_cast<std::make_signed_t<R>>(static_cast<std::make_signed_t<A>>(a)));
+  } else {
+    return static_cast<R>(a);
+  }
+}
+
+// sum + extend(a) * extend(b), wrapping in R's width.
+template <std::unsigned_integral R, bool kSignedA, bool kSignedB, std::unsigned_integral A>
+constexpr R DotProductStep(R sum, A a, A b) {
+  using Wide = std::conditional_t<(sizeof(R) < sizeof(unsigned)), unsigned, R>;  // no int promotion
+  const Wide product = static_cast<Wide>(ExtendComponent<R, kSignedA>(a)) * static_cast<Wide>(ExtendComponent<R, kSignedB>(b));
+  return static_cast<R>(static_cast<Wide>(sum) + product);
+}
+
+// a + b saturated to the range of R read as unsigned.
+template <std::unsigned_integral R>
+constexpr R SaturatingAddUnsigned(R a, R b) {
+  const R sum = static_cast<R>(a + b);
+  return sum < a ? std::numeric_limits<R>::max() : sum;
+}
+
+// a + b with both read as two's-complement signed values of R's width, saturated to that range.
+template <std::unsigned_integral R>
+constexpr R SaturatingAddSigned(R a, R b) {
+  using S = std::make_signed_t<R>;
+  const R sum = static_cast<R>(a + b);
+  const bool a_negative = static_cast<S>(a) < 0, b_negative = static_cast<S>(b) < 0;
+  if (a_negative == b_negative && (static_cast<S>(sum) < 0) != a_negative) {
+    return a_negative ? static_cast<R>(std::numeric_limits<S>::min()) : static_cast<R>(std::numeric_limits<S>::max());
+  }
+  return sum;
 }
 
 }  // namespace vksim::simt

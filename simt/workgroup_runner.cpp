@@ -111,7 +111,12 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
   const Kernel& p = *ctx.program;
   const uint32_t width = p.width;
   const uint64_t invocations = p.workgroup_size.Volume();
-  if (p.workgroup_bytes > 0) std::memset(ws.workgroup_arena.get(), 0, p.workgroup_bytes);
+  // Initializers and the fill of uninitialized workgroup memory (kernel.h).
+  if (p.workgroup_bytes > 0 && p.workgroup_image.size() == p.workgroup_bytes) {
+    std::memcpy(ws.workgroup_arena.get(), p.workgroup_image.data(), p.workgroup_bytes);
+  } else if (p.workgroup_bytes > 0) {
+    std::memset(ws.workgroup_arena.get(), static_cast<int>(kUninitializedWorkgroupByte), p.workgroup_bytes);
+  }
   const uint64_t used = ctx.instructions.load(std::memory_order_relaxed);
   const uint64_t limit = used >= ctx.budget ? 0 : ctx.budget - used;
   const size_t arena_per_warp = std::max<size_t>(8, p.invocation_bytes * width);

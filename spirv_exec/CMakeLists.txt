@@ -25,6 +25,7 @@ add_library(vksim_spirv_exec STATIC
   select_atomic.cpp
   select_composite.cpp
   select_glsl450.cpp
+  select_integer_dot.cpp
   select_memory.cpp
   select_subgroup.cpp
   types.cpp)

@@ -14,6 +14,7 @@ std::string ValidateModule(std::span<const uint32_t> words) {
   });
   spvtools::ValidatorOptions options;
   options.SetScalarBlockLayout(true);  // advertised via VK_EXT_scalar_block_layout / 1.2 core
+  options.SetWorkgroupScalarBlockLayout(true);  // workgroupMemoryExplicitLayoutScalarBlockLayout
   if (words.empty()) return "the module is empty";
   if (!tools.Validate(words.data(), words.size(), options)) {
     return messages.empty() ? std::string("the module is not valid SPIR-V") : messages;

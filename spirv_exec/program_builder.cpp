@@ -12,6 +12,7 @@
 #include <cstring>
 #include <functional>
 #include <set>
+#include <span>
 
 #include <spirv/unified1/spirv.hpp11>
 
@@ -89,6 +90,39 @@ bool ProgramBuilder::ConstantValue(uint32_t id, uint64_t& value) const {
     case spv::Op::OpConstantFalse: case spv::Op::OpConstantNull: value = 0; return true;
     default: return false;
   }
+}
+
+PointerInfo ProgramBuilder::DynamicPointer(uint32_t pointer_type) const {
+  const Type& t = types_.Get(pointer_type);
+  PointerInfo info;
+  info.pointee = t.element;
+  info.storage = t.storage;
+  info.space = SpaceOf(t.storage);
+  return info;
+}
+
+bool ProgramBuilder::MergePointers(const Inst& inst, uint32_t result, std::span<const uint32_t> operands) {
+  PointerInfo merged = DynamicPointer(inst.word(1));
+  bool first = true;
+  for (uint32_t id : operands) {
+    const PointerInfo* p = Pointer(id);
+    if (p == nullptr) continue;
+    if (p->builtin != PointerInfo::kNotBuiltin || p->space == simt::MemorySpace::kInput) {
+      program_.builtins_in_memory = true;  // the builtin is read through a per-lane pointer
+    }
+    if (first) {
+      merged.ctx = p->ctx;
+      merged.arrayed = p->arrayed;
+      merged.root_count = p->root_count;
+      first = false;
+    } else if (p->ctx.matrix_stride != merged.ctx.matrix_stride || p->ctx.row_major != merged.ctx.row_major ||
+               p->ctx.component_stride != merged.ctx.component_stride || p->arrayed != merged.arrayed ||
+               p->root_count != merged.root_count) {
+      return Unsupported(inst, "choosing between pointers of different matrix layouts or descriptor array sizes");
+    }
+  }
+  pointers_[result] = merged;
+  return true;
 }
 
 uint32_t ProgramBuilder::RegLayoutIndex(uint32_t type_id) {
@@ -252,6 +286,8 @@ bool ProgramBuilder::AllocateConstants() {
     leaves[id] = values;
     regs_[id] = AllocateRegister(type);
     placed.emplace_back(id, type);
+    // A null (or undefined) pointer is 0: root 0, the null root, inside which nothing lies.
+    if (types_.Get(type).cls == TypeClass::kPointer) pointers_[id] = DynamicPointer(type);
   }
   program_.constant_image.assign(next_reg_, std::byte{0});
   for (auto [id, type] : placed) {
@@ -266,9 +302,45 @@ bool ProgramBuilder::AllocateConstants() {
   return true;
 }
 
+bool ProgramBuilder::IsWorkgroupBlock(uint32_t pointee) const {
+  const Type& t = types_.Get(pointee);
+  return t.cls == TypeClass::kStruct && t.is_block;
+}
+
+bool ProgramBuilder::InitializerBytes(uint32_t pointee, uint32_t init, std::vector<std::byte>& bytes) {
+  bytes.assign(types_.MemSize(pointee), std::byte{0});
+  const Inst* def = init < module_.bound ? module_.global_defs[init] : nullptr;
+  if (def != nullptr && static_cast<spv::Op>(def->opcode()) == spv::Op::OpConstantNull) return true;
+  if (!HasReg(init)) {
+    error_ = "the initializer of a variable of type " + types_.Describe(pointee) + " is not a constant vksim holds";
+    return false;
+  }
+  std::vector<MemLeaf> leaves;
+  types_.AppendMemLeaves(pointee, {}, 0, 0, leaves);
+  const uint32_t src = Reg(init);
+  for (const MemLeaf& leaf : leaves) {
+    std::memcpy(bytes.data() + leaf.mem_offset, program_.constant_image.data() + src + leaf.reg_prefix * width(),
+                leaf.size);
+  }
+  return true;
+}
+
 bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
   (void)entry;
   program_.roots.assign(1, RootInfo{});  // root 0: null
+  // Block-decorated Workgroup variables (SPV_KHR_workgroup_memory_explicit_layout) all alias
+  // one region at the start of the arena, as large as the largest of them; the Vulkan spec
+  // counts their size against maxComputeSharedMemorySize that way too. Other workgroup
+  // variables follow it, each in its own place.
+  for (const Inst& g : module_.globals) {
+    if (static_cast<spv::Op>(g.opcode()) != spv::Op::OpVariable ||
+        static_cast<spv::StorageClass>(g.word(3)) != spv::StorageClass::Workgroup) {
+      continue;
+    }
+    const uint32_t pointee = types_.Get(g.word(1)).element;
+    if (IsWorkgroupBlock(pointee)) program_.workgroup_bytes = std::max(program_.workgroup_bytes, types_.MemSize(pointee));
+  }
+  std::vector<std::pair<uint64_t, std::vector<std::byte>>> workgroup_initializers;
   auto place_pointer = [&](uint32_t id, uint32_t type, uint32_t root) {
     value_types_[id] = type;
     regs_[id] = AllocateRegister(type);
@@ -355,14 +427,23 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         }
         break;
       case spv::StorageClass::Workgroup: {
-        const uint64_t align = std::max<uint32_t>(types_.MemAlign(ptr.element), 16);
-        program_.workgroup_bytes = (program_.workgroup_bytes + align - 1) / align * align;
         root.kind = RootKind::kWorkgroup;
-        root.offset = program_.workgroup_bytes;
         root.size = types_.MemSize(ptr.element);
-        program_.workgroup_bytes += root.size;
+        if (IsWorkgroupBlock(ptr.element)) {
+          root.offset = 0;  // the aliased region at the arena's start (see above)
+        } else {
+          const uint64_t align = std::max<uint32_t>(types_.MemAlign(ptr.element), 16);
+          program_.workgroup_bytes = (program_.workgroup_bytes + align - 1) / align * align;
+          root.offset = program_.workgroup_bytes;
+          program_.workgroup_bytes += root.size;
+        }
         info.root = AddRoot(root);
         place_pointer(id, type, info.root);
+        if (g.in.count > 4) {
+          std::vector<std::byte> bytes;
+          if (!InitializerBytes(ptr.element, g.word(4), bytes)) return false;
+          workgroup_initializers.emplace_back(root.offset, std::move(bytes));
+        }
         break;
       }
       case spv::StorageClass::Private:
@@ -391,15 +472,8 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
           info.builtin = static_cast<uint32_t>(*machine_builtin);
         } else if (g.in.count > 4) {
           // Initializer: a constant, written into each lane's copy at warp start.
-          const uint32_t init = g.word(4);
-          std::vector<MemLeaf> leaves;
-          types_.AppendMemLeaves(ptr.element, {}, 0, 0, leaves);
-          std::vector<std::byte> bytes(root.size);
-          const uint32_t src = Reg(init);
-          for (const MemLeaf& leaf : leaves) {
-            std::memcpy(bytes.data() + leaf.mem_offset,
-                        program_.constant_image.data() + src + leaf.reg_prefix * width(), leaf.size);
-          }
+          std::vector<std::byte> bytes;
+          if (!InitializerBytes(ptr.element, g.word(4), bytes)) return false;
           program_.invocation_initializers.emplace_back(static_cast<uint32_t>(root.offset), std::move(bytes));
         }
         break;
@@ -420,6 +494,10 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
                                       info.space == simt::MemorySpace::kPushConstant ||
                                       info.space == simt::MemorySpace::kWorkgroup);
     pointers_[id] = info;
+  }
+  program_.workgroup_image.assign(program_.workgroup_bytes, simt::kUninitializedWorkgroupByte);
+  for (const auto& [offset, bytes] : workgroup_initializers) {
+    std::memcpy(program_.workgroup_image.data() + offset, bytes.data(), bytes.size());
   }
   return true;
 }
@@ -652,7 +730,21 @@ bool ProgramBuilder::EmitFunction(const Function& fn, uint32_t function_index) {
 bool ProgramBuilder::EmitInstruction(const Inst& inst) {
   const auto op = static_cast<spv::Op>(inst.opcode());
   switch (op) {
-    case spv::Op::OpPhi: case spv::Op::OpSelectionMerge: case spv::Op::OpLoopMerge:
+    case spv::Op::OpPhi: {
+      // Variable pointers: a phi of pointers keeps what its incoming values agree on (those
+      // already emitted; a value from a back edge has the type's facts only).
+      if (types_.Get(inst.word(1)).cls != TypeClass::kPointer) return true;
+      std::vector<uint32_t> incoming;
+      for (uint32_t i = 3; i + 1 < inst.in.count; i += 2) incoming.push_back(inst.word(i));
+      return MergePointers(inst, inst.word(2), incoming);
+    }
+    case spv::Op::OpSelect:
+      if (types_.Get(inst.word(1)).cls == TypeClass::kPointer) {
+        const uint32_t choices[] = {inst.word(4), inst.word(5)};
+        if (!MergePointers(inst, inst.word(2), choices)) return false;
+      }
+      break;  // the register copy: SelectArithmetic
+    case spv::Op::OpSelectionMerge: case spv::Op::OpLoopMerge:
     case spv::Op::OpLine: case spv::Op::OpNoLine: case spv::Op::OpNop:
       return true;
     case spv::Op::OpExtInst: {
@@ -715,7 +807,8 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
     default: break;
   }
   bool handled = false;
-  for (auto* select : {SelectArithmetic, SelectComposite, SelectMemory, SelectAtomic, SelectGlsl450, SelectSubgroup}) {
+  for (auto* select : {SelectArithmetic, SelectComposite, SelectMemory, SelectAtomic, SelectGlsl450, SelectSubgroup,
+                        SelectIntegerDot}) {
     if (!select(*this, inst, handled)) return false;
     if (handled) return error_.empty();
   }
@@ -782,15 +875,9 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
           continue;  // shares the source's register: nothing to copy
         }
         regs_[id] = AllocateRegister(type);
-        // A device address, wherever it came from (phi, select, call), is checked per lane.
-        const Type& t = types_.Get(type);
-        if (t.cls == TypeClass::kPointer && t.storage == static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer)) {
-          PointerInfo physical;
-          physical.pointee = t.element;
-          physical.storage = t.storage;
-          physical.space = simt::MemorySpace::kPhysical;
-          pointers_[id] = physical;
-        }
+        // A pointer, wherever it came from (phi, select, call, load: variable pointers), has
+        // its root read per lane; instructions that know more (access chains) refine this.
+        if (types_.Get(type).cls == TypeClass::kPointer) pointers_[id] = DynamicPointer(type);
       }
     }
   }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -57,6 +58,9 @@ class ProgramBuilder {
   uint32_t RegLayoutIndex(uint32_t type_id);
   uint32_t MemLayoutIndex(uint32_t type_id, const LayoutContext& ctx);
   const PointerInfo* Pointer(uint32_t id) const;
+  // What is known of a pointer of type `pointer_type` whose root is read per lane at run time
+  // (variable pointers: phis, selects, calls, pointers loaded from memory, null pointers).
+  PointerInfo DynamicPointer(uint32_t pointer_type) const;
   void SetPointer(uint32_t id, const PointerInfo& info) { pointers_[id] = info; }
 
   // Appends an instruction that came from `src`.
@@ -78,6 +82,12 @@ class ProgramBuilder {
  private:
   bool AllocateConstants();
   bool AllocateVariables(const EntryPoint& entry);
+  // The facts the pointers `operands` share, for `result` chosen among them (OpPhi, OpSelect).
+  bool MergePointers(const Inst& inst, uint32_t result, std::span<const uint32_t> operands);
+  // A Block-decorated struct in Workgroup storage: explicitly laid out, aliasing the others.
+  bool IsWorkgroupBlock(uint32_t pointee) const;
+  // The memory image of constant `init` as a variable of type `pointee` holds it.
+  bool InitializerBytes(uint32_t pointee, uint32_t init, std::vector<std::byte>& bytes);
   bool CollectFunctions(uint32_t entry_function);
   bool EmitFunction(const Function& fn, uint32_t function_index);
   bool EmitInstruction(const Inst& inst);
@@ -120,6 +130,7 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectSubgroup(ProgramBuilder& b, const Inst& inst, bool& handled);
+bool SelectIntegerDot(ProgramBuilder& b, const Inst& inst, bool& handled);
 
 // A store of register `src` through pointer `ptr_id` for the active lanes (select_memory.cpp),
 // for instructions with a pointer output (GLSL.std.450 Modf, Frexp).

@@ -65,6 +65,7 @@ struct AccessStep {
   uint32_t index_bytes;  // 4 or 8 (or 2/1)
   bool index_signed;
   uint64_t stride;
+  bool may_be_negative = false;  // the element operand of OpPtrAccessChain
 };
 
 struct AccessChain {

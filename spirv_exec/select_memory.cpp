@@ -1,5 +1,6 @@
-// Memory instructions: variables, access chains, loads, stores, OpCopyMemory and
-// OpArrayLength. Every access is checked against its root's bounds; out of bounds, loads
+// Memory instructions: variables, access chains, loads, stores, OpCopyMemory,
+// OpArrayLength and the pointer comparisons of variable pointers (OpPtrEqual, OpPtrNotEqual,
+// OpPtrDiff). Every access is checked against its root's bounds; out of bounds, loads
 // give zero and stores are dropped (robustBufferAccess2 rules), and the observer hears of it.
 #include <algorithm>
 #include <cstring>
@@ -23,14 +24,16 @@ inline uint64_t ReadIndex(const Warp& w, const AccessStep& step, uint32_t lane, 
     case 4: { uint32_t x; std::memcpy(&x, p, 4); v = step.index_signed ? static_cast<int32_t>(x) : static_cast<int64_t>(x); break; }
     default: { std::memcpy(&v, p, 8); if (!step.index_signed && v < 0) bad = true; break; }
   }
-  if (v < 0 || v > (int64_t{1} << 40)) bad = true;
-  return static_cast<uint64_t>(v);
+  // Negative indices leave the object, except the element operand of OpPtrAccessChain, which
+  // may step back within the array the base points into (the final offset is checked).
+  if ((v < 0 && !step.may_be_negative) || v > (int64_t{1} << 40) || v < -(int64_t{1} << 40)) bad = true;
+  return static_cast<uint64_t>(v);  // negative: wraps, and the sum wraps back
 }
 
 inline uint64_t Advance(const Warp& w, const AccessChain& ac, uint64_t pointer, uint32_t lane) {
   uint64_t root = pointer >> kRootShift;
   uint64_t offset = pointer & kOffsetMask;
-  bool bad = false;
+  bool bad = false;  // offsets below wrap modulo 2^64; a final value past the mask is outside
   if (ac.selects_root) {
     const uint64_t index = ReadIndex(w, ac.root_step, lane, bad);
     if (bad || index >= ac.root_count) return kOutOfRangeOffset;  // root 0: the null root
@@ -124,10 +127,13 @@ bool AccessChainConstantHandler(const Instr& in, Warp& w) {
   const uint64_t* base = w.Reg<uint64_t>(in.a);
   uint64_t* r = w.Reg<uint64_t>(in.r);
   const uint64_t add = uint64_t{in.b} | (uint64_t{in.c} << 32);
+  // `add` may be a negative offset wrapped to 64 bits (OpPtrAccessChain stepping back): the sum
+  // is taken on the offset alone, so it can never borrow from the root.
   auto one = [&](uint32_t l) {
     const uint64_t p = base[l];
     const uint64_t off = p & kOffsetMask;
-    r[l] = off == kOutOfRangeOffset ? p : p + add;
+    const uint64_t sum = off + add;
+    r[l] = (p & ~kOffsetMask) | (off == kOutOfRangeOffset || sum > kOffsetMask ? kOutOfRangeOffset : sum);
   };
   if (w.AllActive()) {
     for (uint32_t l = 0; l < w.width; ++l) one(l);
@@ -404,6 +410,27 @@ bool LoadUniformHandler(const Instr& in, Warp& w) {
   return inside || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, w.active);
 }
 
+// ---- Pointer comparison and difference (variable pointers) ----
+// Two pointers are equal when root and offset are: the same variable (or binding element) at
+// the same byte. r: bool, a/b: the pointers.
+template <bool kEqual>
+bool PointerCompareHandler(const Instr& in, Warp& w) {
+  ApplyBinary<uint8_t, uint64_t, uint64_t>(w, in, [](uint64_t a, uint64_t b) { return static_cast<uint8_t>((a == b) == kEqual); });
+  return true;
+}
+
+// OpPtrDiff: (a - b) in elements of c bytes, as a signed integer of the result's width. The
+// operands must point into the same array (else the result is undefined): only offsets count.
+template <typename R>
+bool PointerDiffHandler(const Instr& in, Warp& w) {
+  const auto stride = static_cast<int64_t>(in.c);
+  ApplyBinary<R, uint64_t, uint64_t>(w, in, [stride](uint64_t a, uint64_t b) {
+    const int64_t bytes = static_cast<int64_t>(a & kOffsetMask) - static_cast<int64_t>(b & kOffsetMask);
+    return static_cast<R>(bytes / stride);
+  });
+  return true;
+}
+
 // ---- Buffer device addresses ----
 // A raw 64-bit device address becomes a pointer with the physical root (and back).
 inline uint64_t TagPhysical(uint64_t address) {
@@ -466,6 +493,11 @@ Handler SelectStore(const MemLayout& layout, bool static_root) {
   return PickAccess<StoreScalarStaticOf, StoreScalarOf>(layout, static_root, StoreHandler);
 }
 
+bool IsPhysicalPointer(const TypeTable& types, uint32_t type) {
+  const Type& t = types.Get(type);
+  return t.cls == TypeClass::kPointer && t.storage == static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer);
+}
+
 bool ContainsPhysicalPointer(const TypeTable& types, uint32_t type) {
   const Type& t = types.Get(type);
   switch (t.cls) {
@@ -511,12 +543,22 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
     return true;
   };
   if (ptr_chain) {
-    const uint64_t stride = types.Get(b.ValueType(base_id)).array_stride;
+    // The element operand steps over whole pointees: by the pointer type's ArrayStride where
+    // memory is laid out explicitly, else (Workgroup, Function, Private without explicit layout)
+    // by the pointee's natural size, as an array of it would place its elements.
+    uint64_t stride = types.Get(b.ValueType(base_id)).array_stride;
+    const auto storage = static_cast<spv::StorageClass>(base->storage);
+    if (stride == 0 && (storage == spv::StorageClass::Workgroup || storage == spv::StorageClass::Function ||
+                        storage == spv::StorageClass::Private)) {
+      const uint64_t align = types.MemAlign(base->pointee);
+      stride = (types.MemSize(base->pointee, base->ctx) + align - 1) / align * align;
+    }
     uint64_t element = 0;
     if (stride == 0 && !(b.ConstantValue(inst.word(4), element) && element == 0)) {
       return b.Fail(inst, "OpPtrAccessChain on a pointer without ArrayStride");
     }
     if (!add_step(inst.word(4), stride)) return false;
+    if (!ac.steps.empty()) ac.steps.back().may_be_negative = true;
     first_index = 5;
   }
   for (uint32_t i = first_index; i < inst.in.count; ++i) {
@@ -659,7 +701,7 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
         return true;
       }
       if (p->space == simt::MemorySpace::kInput) b.program().builtins_in_memory = true;
-      if (ContainsPhysicalPointer(b.types(), inst.word(1)) && b.types().Get(inst.word(1)).cls != TypeClass::kPointer) {
+      if (ContainsPhysicalPointer(b.types(), inst.word(1)) && !IsPhysicalPointer(b.types(), inst.word(1))) {
         return b.Unsupported(inst, "of a composite holding buffer device addresses (load the pointer members one by one)");
       }
       const uint32_t layout = b.MemLayoutIndex(inst.word(1), p->ctx);
@@ -668,8 +710,10 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       in.a = b.Reg(inst.word(3));
       in.c = p->root;
       in.aux = layout;
-      if (b.types().Get(inst.word(1)).cls == TypeClass::kPointer) {
+      if (IsPhysicalPointer(b.types(), inst.word(1))) {
         // A device address read from memory: tag it as a pointer, and remember what it points to.
+        // (A logical pointer - variable pointers in Function or Private memory - is stored in
+        // its register form, root and offset, and read back as it is.)
         Instr& tag = b.Emit(TagPhysicalHandler, inst);
         tag.r = tag.a = b.Reg(inst.word(2));
         tag.n = 1;
@@ -682,7 +726,7 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       if (p == nullptr) return b.Fail(inst, "store through a pointer vksim cannot trace to a variable");
       const uint32_t layout = b.MemLayoutIndex(p->pointee, p->ctx);
       uint32_t value = b.Reg(inst.word(2));
-      if (b.types().Get(p->pointee).cls == TypeClass::kPointer) {
+      if (IsPhysicalPointer(b.types(), p->pointee)) {
         // Memory holds the raw device address.
         const uint32_t raw = b.AllocateRegister(p->pointee);
         Instr& untag = b.Emit(UntagPhysicalHandler, inst);
@@ -731,6 +775,34 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       in.a = b.Reg(inst.word(3));
       in.n = 1;
       if (to_pointer) b.SetPointer(inst.word(2), PhysicalPointerInfo(b, pointer_type));
+      return true;
+    }
+    case spv::Op::OpPtrEqual:
+    case spv::Op::OpPtrNotEqual:
+    case spv::Op::OpPtrDiff: {
+      Handler handler = op == spv::Op::OpPtrEqual ? PointerCompareHandler<true> : PointerCompareHandler<false>;
+      uint64_t stride = 0;
+      if (op == spv::Op::OpPtrDiff) {
+        const TypeTable& types = b.types();
+        const uint32_t pointer_type = b.ValueType(inst.word(3));
+        const uint32_t pointee = types.Get(pointer_type).element;
+        const uint64_t align = types.MemAlign(pointee);
+        stride = types.Get(pointer_type).array_stride != 0 ? types.Get(pointer_type).array_stride
+                                                           : (types.MemSize(pointee) + align - 1) / align * align;
+        switch (types.Get(inst.word(1)).width) {
+          case 16: handler = PointerDiffHandler<uint16_t>; break;
+          case 32: handler = PointerDiffHandler<uint32_t>; break;
+          case 64: handler = PointerDiffHandler<uint64_t>; break;
+          default: return b.Unsupported(inst, "with a result of " + types.Describe(inst.word(1)));
+        }
+        if (stride == 0 || stride >= (uint64_t{1} << 32)) return b.Unsupported(inst, "on pointers to " + types.Describe(pointee));
+      }
+      Instr& in = b.Emit(handler, inst);
+      in.r = b.Reg(inst.word(2));
+      in.a = b.Reg(inst.word(3));
+      in.b = b.Reg(inst.word(4));
+      in.c = static_cast<uint32_t>(stride);
+      in.n = 1;
       return true;
     }
     case spv::Op::OpArrayLength: {

@@ -49,13 +49,17 @@ constexpr VkExtensionProperties kDeviceExtensions[] = {
     {VK_KHR_MAINTENANCE_4_EXTENSION_NAME, VK_KHR_MAINTENANCE_4_SPEC_VERSION},
     {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME, VK_KHR_PUSH_DESCRIPTOR_SPEC_VERSION},
     {VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME, VK_KHR_SHADER_FLOAT16_INT8_SPEC_VERSION},
+    {VK_KHR_SHADER_INTEGER_DOT_PRODUCT_EXTENSION_NAME, VK_KHR_SHADER_INTEGER_DOT_PRODUCT_SPEC_VERSION},
     {VK_KHR_STORAGE_BUFFER_STORAGE_CLASS_EXTENSION_NAME,
      VK_KHR_STORAGE_BUFFER_STORAGE_CLASS_SPEC_VERSION},
     {VK_KHR_SYNCHRONIZATION_2_EXTENSION_NAME, VK_KHR_SYNCHRONIZATION_2_SPEC_VERSION},
     {VK_KHR_TIMELINE_SEMAPHORE_EXTENSION_NAME, VK_KHR_TIMELINE_SEMAPHORE_SPEC_VERSION},
     {VK_KHR_UNIFORM_BUFFER_STANDARD_LAYOUT_EXTENSION_NAME,
      VK_KHR_UNIFORM_BUFFER_STANDARD_LAYOUT_SPEC_VERSION},
+    {VK_KHR_VARIABLE_POINTERS_EXTENSION_NAME, VK_KHR_VARIABLE_POINTERS_SPEC_VERSION},
     {VK_KHR_VULKAN_MEMORY_MODEL_EXTENSION_NAME, VK_KHR_VULKAN_MEMORY_MODEL_SPEC_VERSION},
+    {VK_KHR_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_EXTENSION_NAME, VK_KHR_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_SPEC_VERSION},
+    {VK_KHR_ZERO_INITIALIZE_WORKGROUP_MEMORY_EXTENSION_NAME, VK_KHR_ZERO_INITIALIZE_WORKGROUP_MEMORY_SPEC_VERSION},
     {VK_EXT_HOST_QUERY_RESET_EXTENSION_NAME, VK_EXT_HOST_QUERY_RESET_SPEC_VERSION},
     {VK_EXT_PIPELINE_CREATION_FEEDBACK_EXTENSION_NAME, VK_EXT_PIPELINE_CREATION_FEEDBACK_SPEC_VERSION},
     {VK_EXT_PRIVATE_DATA_EXTENSION_NAME, VK_EXT_PRIVATE_DATA_SPEC_VERSION},
@@ -154,6 +158,10 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan11_features_.storageBuffer16BitAccess = VK_TRUE;
   vulkan11_features_.uniformAndStorageBuffer16BitAccess = VK_TRUE;
   vulkan11_features_.storagePushConstant16 = VK_TRUE;
+  // Pointers are (root, offset) per lane, so any pointer value works wherever it came from
+  // (tests/cases/variable_pointers/).
+  vulkan11_features_.variablePointersStorageBuffer = VK_TRUE;
+  vulkan11_features_.variablePointers = VK_TRUE;
 
   vulkan12_features_.storageBuffer8BitAccess = VK_TRUE;
   vulkan12_features_.uniformAndStorageBuffer8BitAccess = VK_TRUE;
@@ -186,6 +194,11 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan13_features_.computeFullSubgroups = VK_TRUE;
   vulkan13_features_.synchronization2 = VK_TRUE;
   vulkan13_features_.maintenance4 = VK_TRUE;
+  // Workgroup variables take their initializer at the start of every workgroup
+  // (tests/cases/workgroup/zero_initialized_shared.case).
+  vulkan13_features_.shaderZeroInitializeWorkgroupMemory = VK_TRUE;
+  // OpSDot ... OpSUDotAccSat at every width and packed (tests/cases/integer_dot/).
+  vulkan13_features_.shaderIntegerDotProduct = VK_TRUE;
 
   auto& p11 = vulkan11_properties_;
   MakeUuid("vksim device", p11.deviceUUID);
@@ -491,6 +504,16 @@ size_t PhysicalDevice::FillFeatureStruct(VkBaseOutStructure* s) const {
       VKSIM_COPY(d, f13, maintenance4);
       return VKSIM_MEMBERS_END(d, maintenance4);
     }
+    case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_FEATURES_KHR: {
+      // Block workgroup variables keep their Offset/ArrayStride layout (scalar, 8- and 16-bit
+      // members included) and alias one region (tests/cases/workgroup/explicit_layout_*).
+      auto* d = reinterpret_cast<VkPhysicalDeviceWorkgroupMemoryExplicitLayoutFeaturesKHR*>(s);
+      d->workgroupMemoryExplicitLayout = VK_TRUE;
+      d->workgroupMemoryExplicitLayoutScalarBlockLayout = VK_TRUE;
+      d->workgroupMemoryExplicitLayout8BitAccess = VK_TRUE;
+      d->workgroupMemoryExplicitLayout16BitAccess = VK_TRUE;
+      return VKSIM_MEMBERS_END(d, workgroupMemoryExplicitLayout16BitAccess);
+    }
     default:
       return 0;  // a Vulkan enum, not ours: structures vksim does not know are left alone
   }
@@ -666,8 +689,17 @@ void PhysicalDevice::FillProperties2(VkPhysicalDeviceProperties2* properties) co
         break;
       }
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_INLINE_UNIFORM_BLOCK_PROPERTIES:
-      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_INTEGER_DOT_PRODUCT_PROPERTIES:
         break;  // not supported: zeros
+      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_INTEGER_DOT_PRODUCT_PROPERTIES: {
+        // Every form runs, none faster than the multiply-adds a shader would write itself, so
+        // no "Accelerated" member is true (p13 holds them all VK_FALSE).
+        auto* d = reinterpret_cast<VkPhysicalDeviceShaderIntegerDotProductProperties*>(s);
+        constexpr size_t kFirst = offsetof(VkPhysicalDeviceShaderIntegerDotProductProperties,
+                                           integerDotProduct8BitUnsignedAccelerated);
+        constexpr size_t kEnd = VKSIM_MEMBERS_END(d, integerDotProductAccumulatingSaturating64BitMixedSignednessAccelerated);
+        std::memcpy(reinterpret_cast<unsigned char*>(d) + kFirst, &p13.integerDotProduct8BitUnsignedAccelerated, kEnd - kFirst);
+        break;
+      }
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_TEXEL_BUFFER_ALIGNMENT_PROPERTIES: {
         auto* d = reinterpret_cast<VkPhysicalDeviceTexelBufferAlignmentProperties*>(s);
         VKSIM_COPY(d, p13, storageTexelBufferOffsetAlignmentBytes);

@@ -135,6 +135,14 @@ std::string CreateDevice(Device& d) {
   VkPhysicalDeviceShaderAtomicFloat2FeaturesEXT atomic_float2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_2_FEATURES_EXT};
   const bool has_atomic_float = offer(atomic_float, UINT32_MAX, VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME);
   const bool has_atomic_float2 = offer(atomic_float2, UINT32_MAX, VK_EXT_SHADER_ATOMIC_FLOAT_2_EXTENSION_NAME);
+  VkPhysicalDeviceVariablePointersFeatures variable_pointers{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VARIABLE_POINTERS_FEATURES};
+  VkPhysicalDeviceZeroInitializeWorkgroupMemoryFeatures zero_init{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ZERO_INITIALIZE_WORKGROUP_MEMORY_FEATURES};
+  VkPhysicalDeviceShaderIntegerDotProductFeatures dot_product{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_INTEGER_DOT_PRODUCT_FEATURES};
+  VkPhysicalDeviceWorkgroupMemoryExplicitLayoutFeaturesKHR explicit_layout{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_FEATURES_KHR};
+  const bool has_variable_pointers = offer(variable_pointers, VK_API_VERSION_1_1, VK_KHR_VARIABLE_POINTERS_EXTENSION_NAME);
+  const bool has_zero_init = offer(zero_init, VK_API_VERSION_1_3, VK_KHR_ZERO_INITIALIZE_WORKGROUP_MEMORY_EXTENSION_NAME);
+  const bool has_dot_product = offer(dot_product, VK_API_VERSION_1_3, VK_KHR_SHADER_INTEGER_DOT_PRODUCT_EXTENSION_NAME);
+  const bool has_explicit_layout = offer(explicit_layout, UINT32_MAX, VK_KHR_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_EXTENSION_NAME);
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, chain};
   vkGetPhysicalDeviceFeatures2(d.physical, &features);
   // Capture-replay needs extra setup we never do.
@@ -162,6 +170,15 @@ std::string CreateDevice(Device& d) {
   f["atomic_float_add"] = has_atomic_float && atomic_float.shaderBufferFloat32AtomicAdd;
   f["shared_atomic_float_add"] = has_atomic_float && atomic_float.shaderSharedFloat32AtomicAdd;
   f["atomic_float_minmax"] = has_atomic_float2 && atomic_float2.shaderBufferFloat32AtomicMinMax;
+  f["variable_pointers_storage_buffer"] = has_variable_pointers && variable_pointers.variablePointersStorageBuffer;
+  f["variable_pointers"] = has_variable_pointers && variable_pointers.variablePointers;
+  f["zero_initialize_workgroup_memory"] = has_zero_init && zero_init.shaderZeroInitializeWorkgroupMemory;
+  f["integer_dot_product"] = has_dot_product && dot_product.shaderIntegerDotProduct;
+  f["workgroup_explicit_layout"] = has_explicit_layout && explicit_layout.workgroupMemoryExplicitLayout;
+  f["workgroup_explicit_layout_scalar"] =
+      has_explicit_layout && explicit_layout.workgroupMemoryExplicitLayoutScalarBlockLayout;
+  f["workgroup_explicit_layout_8bit"] = has_explicit_layout && explicit_layout.workgroupMemoryExplicitLayout8BitAccess;
+  f["workgroup_explicit_layout_16bit"] = has_explicit_layout && explicit_layout.workgroupMemoryExplicitLayout16BitAccess;
   const bool compute_subgroups = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0;
   auto op = [&](VkSubgroupFeatureFlagBits bit) { return compute_subgroups && (d.subgroup_ops & bit) != 0; };
   f["subgroup_basic"] = op(VK_SUBGROUP_FEATURE_BASIC_BIT);
@@ -255,8 +272,11 @@ std::string Quote(const std::string& s) { return "'" + s + "'"; }
 // Returns "" on success, else the tool's diagnostics.
 std::string CompileCase(const Case& c, std::vector<uint32_t>& words) {
   const bool glsl = c.language == ShaderLanguage::kGlsl;
-  const bool scalar = std::find(c.requires_features.begin(), c.requires_features.end(),
-                                "scalar_layout") != c.requires_features.end();
+  auto required = [&](const char* feature) {
+    return std::find(c.requires_features.begin(), c.requires_features.end(), feature) != c.requires_features.end();
+  };
+  const bool scalar = required("scalar_layout");
+  const bool workgroup_scalar = required("workgroup_explicit_layout_scalar");
   const std::string key = std::string(glsl ? "glsl" : "spvasm") + c.target_env + c.entry_point +
                           c.source;
   const fs::path cache_dir = EnvOr("VKSIM_CASES_CACHE", VKSIM_CASES_CACHE_DIR);
@@ -277,7 +297,8 @@ std::string CompileCase(const Case& c, std::vector<uint32_t>& words) {
                    " " + Quote(src);
     // Every module the suite runs passes spirv-val (STYLE.md, Tests).
     std::string validate = Quote(VKSIM_SPIRV_VAL) + " --target-env " + c.target_env +
-                           (scalar ? " --scalar-block-layout " : " ") + Quote(tmp);
+                           (scalar ? " --scalar-block-layout " : " ") +
+                           (workgroup_scalar ? "--workgroup-scalar-block-layout " : "") + Quote(tmp);
     const std::string command = "{ " + compile + " && " + validate + "; } > " + Quote(log) + " 2>&1";
     const int status = std::system(command.c_str());
     const std::string output = ReadFile(log);

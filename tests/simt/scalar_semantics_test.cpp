@@ -256,12 +256,58 @@ TEST(ScalarSemanticsTest, FClampLimitsToTheRange) {
   EXPECT_EQ(FClamp(0.5f, 0.0f, 1.0f), 0.5f);
 }
 
+// ---- Integer dot products ----
+
+TEST(ScalarSemanticsTest, PackedComponentsAreLowByteFirst) {
+  EXPECT_EQ(PackedComponent(0x80ff7f01u, 0), 0x01);
+  EXPECT_EQ(PackedComponent(0x80ff7f01u, 1), 0x7f);
+  EXPECT_EQ(PackedComponent(0x80ff7f01u, 2), 0xff);
+  EXPECT_EQ(PackedComponent(0x80ff7f01u, 3), 0x80);
+}
+
+TEST(ScalarSemanticsTest, DotProductExtendsBySignednessOfEachOperand) {
+  const uint8_t minus_one = 0xff, two = 2;
+  // Signed x signed: -1 * 2 = -2 at 32 bits.
+  EXPECT_EQ((DotProductStep<uint32_t, true, true>(0u, minus_one, two)), 0xfffffffeu);
+  // Unsigned x unsigned: 255 * 2.
+  EXPECT_EQ((DotProductStep<uint32_t, false, false>(0u, minus_one, two)), 510u);
+  // Signed x unsigned (OpSUDot): -1 * 255 = -255.
+  EXPECT_EQ((DotProductStep<uint32_t, true, false>(0u, minus_one, minus_one)), static_cast<uint32_t>(-255));
+  // 8-bit results: the products wrap, -128 * -128 = 16384 = 0 mod 256.
+  EXPECT_EQ((DotProductStep<uint8_t, true, true>(uint8_t{1}, uint8_t{0x80}, uint8_t{0x80})), 1);
+  // 16-bit results of 16-bit unsigned products cannot overflow into int (no promotion UB).
+  EXPECT_EQ((DotProductStep<uint16_t, false, false>(uint16_t{0}, uint16_t{0xffff}, uint16_t{0xffff})), 1);
+  // 64-bit: INT64_MIN-ish products wrap.
+  EXPECT_EQ((DotProductStep<uint64_t, true, true>(uint64_t{5}, uint64_t{1} << 62, uint64_t{4})), 5u);
+}
+
+TEST(ScalarSemanticsTest, UnsignedSaturatingAddClampsAtTheMaximum) {
+  EXPECT_EQ(SaturatingAddUnsigned<uint8_t>(200, 55), 255);
+  EXPECT_EQ(SaturatingAddUnsigned<uint8_t>(200, 56), 255);
+  EXPECT_EQ(SaturatingAddUnsigned<uint8_t>(200, 54), 254);
+  EXPECT_EQ(SaturatingAddUnsigned<uint64_t>(~uint64_t{0}, 1), ~uint64_t{0});
+}
+
+TEST(ScalarSemanticsTest, SignedSaturatingAddClampsAtBothEnds) {
+  auto s8 = [](int v) { return static_cast<uint8_t>(v); };
+  EXPECT_EQ(SaturatingAddSigned<uint8_t>(s8(100), s8(27)), s8(127));
+  EXPECT_EQ(SaturatingAddSigned<uint8_t>(s8(100), s8(28)), s8(127));
+  EXPECT_EQ(SaturatingAddSigned<uint8_t>(s8(-100), s8(-28)), s8(-128));
+  EXPECT_EQ(SaturatingAddSigned<uint8_t>(s8(-100), s8(-29)), s8(-128));
+  EXPECT_EQ(SaturatingAddSigned<uint8_t>(s8(-100), s8(100)), s8(0));
+  EXPECT_EQ(SaturatingAddSigned<uint32_t>(0x7fffffffu, 1u), 0x7fffffffu);
+  EXPECT_EQ(SaturatingAddSigned<uint32_t>(0x80000000u, 0xffffffffu), 0x80000000u);
+  EXPECT_EQ(SaturatingAddSigned<uint64_t>(uint64_t{1} << 63, uint64_t{1} << 63), uint64_t{1} << 63);
+}
+
 // The header promises constexpr-friendly rules; keep that promise checked at compile time.
 static_assert(SDiv<int32_t>(1, 0) == -1);
 static_assert(SMod<int32_t>(7, -3) == -2);
 static_assert(ShiftRightLogical<uint32_t, uint32_t>(1, 32) == 0);
 static_assert(FloatToInt<int32_t>(-3e9) == std::numeric_limits<int32_t>::min());
 static_assert(FMax(1.0f, 2.0f) == 2.0f && FMin(kNanF, 1.0f) == 1.0f);
+static_assert(SaturatingAddSigned<uint16_t>(0x7fff, 1) == 0x7fff);
+static_assert((DotProductStep<uint32_t, true, true>(0u, uint8_t{0xfe}, uint8_t{3})) == static_cast<uint32_t>(-6));
 // Not FMax(-0.0f, 0.0f): the signed-zero path calls std::signbit, which is constexpr only from
 // C++23 (GCC folds it anyway, clang 14 refuses).
 

@@ -10,6 +10,7 @@ All results are independent of scheduling (atomics are checked through order-fre
 
 import math
 import os
+import struct
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -295,6 +296,79 @@ def workgroup():
            "    uint extra = 0u;\n    for (uint k = 0u; k < l % (r + 2u); ++k) extra++;\n    barrier();\n"
            "    s[l] = val + extra;\n    barrier();\n  }\n  outv[gl_WorkGroupID.x * 128u + l] = s[l];\n}\n",
            0, [(0, "uint32", v)], [(1, "uint32", out)], shapes=None, extra=lambda c: c.line("dispatch 2"))
+
+    # Null-initialized shared variables (shaderZeroInitializeWorkgroupMemory): every workgroup
+    # starts from zero although the previous one left other values behind.
+    groups = 16
+    out = []
+    for g in range(groups):
+        out += [sum(l + 1 for l in range(64) if l % 8 == k) for k in range(8)] + [0] * 8
+    simple(fam, "zero_initialized_shared", "Shared variables with a null initializer (an array "
+           "counted into with atomics, a struct, a vector) read zero in each of 16 workgroups, "
+           "although every workgroup overwrites them before it ends.",
+           header(("GL_EXT_null_initializer",)) + "layout(local_size_x = 64) in;\n"
+           "layout(std430, binding = 0) writeonly buffer Out { uint outv[]; };\n"
+           "struct S { int a; float b; uvec3 c; };\nshared uint counters[8] = {};\nshared S s = {};\n"
+           "shared vec4 v = {};\nvoid main() {\n  uint l = gl_LocalInvocationIndex, base = gl_WorkGroupID.x * 16u;\n"
+           "  atomicAdd(counters[l % 8u], l + 1u);\n  barrier();\n  if (l < 8u) outv[base + l] = counters[l];\n"
+           "  if (l == 8u) outv[base + 8u] = uint(s.a);\n  if (l == 9u) outv[base + 9u] = floatBitsToUint(s.b);\n"
+           "  if (l == 10u) outv[base + 10u] = s.c.x | s.c.y | s.c.z;\n"
+           "  if (l == 11u) outv[base + 11u] = floatBitsToUint(v.x) | floatBitsToUint(v.y) | floatBitsToUint(v.z) | floatBitsToUint(v.w);\n"
+           "  barrier();\n  if (l == 0u) { s.a = -1; s.b = 2.0; s.c = uvec3(3u); v = vec4(4.0); }\n"
+           "  counters[l % 8u] = 0xdeadu;\n}\n",
+           0, [], [(0, "uint32", out)], shapes=None, reqs=("zero_initialize_workgroup_memory",),
+           extra=lambda c: c.line("target vulkan1.3").line("dispatch %d" % groups))
+
+    # VK_KHR_workgroup_memory_explicit_layout: Block-decorated shared variables alias one region.
+    explicit = "explicit layout: lavapipe (Mesa 22.3) lacks VK_KHR_workgroup_memory_explicit_layout"
+    mem = bytearray(256)
+    for l in range(64):
+        mem[4 * l:4 * l + 4] = ((l * 0x01010101 + 0x03020100) & U32).to_bytes(4, "little")
+    u16 = lambda off: int.from_bytes(mem[off:off + 2], "little")
+    u32 = lambda off: int.from_bytes(mem[off:off + 4], "little")
+    out = [mem[4 * l + 1] | (u16(2 * (2 * l + 1)) << 8)
+           for l in range(64)]
+    out += [u32(16 * l + 4) for l in range(16)]
+    simple(fam, "explicit_layout_aliased_views", "Four Block shared variables (uint[64], uint8_t[256], "
+           "uint16_t[128], uvec4[16]) alias one region: words written through the first view are read "
+           "back as bytes, halves and vector components through the others.",
+           header(("GL_EXT_shared_memory_block", "GL_EXT_shader_explicit_arithmetic_types_int8",
+                   "GL_EXT_shader_explicit_arithmetic_types_int16")) + "layout(local_size_x = 64) in;\n"
+           "layout(std430, binding = 0) writeonly buffer Out { uint outv[]; };\n"
+           "shared Words { uint w[64]; } words;\nshared Bytes { uint8_t b[256]; } bytes;\n"
+           "shared Halves { uint16_t h[128]; } halves;\nshared Vecs { uvec4 v[16]; } vecs;\n"
+           "void main() {\n  uint l = gl_LocalInvocationIndex;\n  words.w[l] = l * 0x01010101u + 0x03020100u;\n"
+           "  barrier();\n  outv[l] = uint(bytes.b[l * 4u + 1u]) | (uint(halves.h[l * 2u + 1u]) << 8);\n"
+           "  if (l < 16u) outv[64u + l] = vecs.v[l].y;\n}\n",
+           0, [], [(0, "uint32", out)], shapes=None,
+           reqs=("workgroup_explicit_layout", "workgroup_explicit_layout_8bit", "workgroup_explicit_layout_16bit",
+                 "int8", "int16"),
+           extra=lambda c: c.line("skip_on lavapipe " + explicit).line("dispatch 1"))
+
+    # Scalar layout: vec3 members packed at 12 bytes, seen through a flat word view; the bytes
+    # view writes the last word, the word view reads it.
+    mem = bytearray(128)
+    for l in range(8):
+        for k, v in enumerate((float(l), l + 0.5, -float(l))):
+            mem[12 * l + 4 * k:12 * l + 4 * k + 4] = struct.pack("<f", f32(v))
+    mem[96:100] = bytes([0x11, 0x22, 0x33, 0x44])
+    out = [int.from_bytes(mem[4 * k:4 * k + 4], "little") for k in range(25)]
+    simple(fam, "explicit_layout_scalar_alias", "A scalar-layout Block shared variable (vec3[8] at a "
+           "12-byte stride, then a uint) written member by member, a uint8_t view writing the uint's "
+           "bytes, and a uint[25] view reading all of it back.",
+           header(("GL_EXT_shared_memory_block", "GL_EXT_scalar_block_layout",
+                   "GL_EXT_shader_explicit_arithmetic_types_int8")) + "layout(local_size_x = 32) in;\n"
+           "layout(std430, binding = 0) writeonly buffer Out { uint outv[]; };\n"
+           "layout(scalar) shared Packed { vec3 p[8]; uint tail; } packed;\n"
+           "layout(scalar) shared Bytes { uint8_t b[100]; } bytes;\nlayout(scalar) shared Words { uint f[25]; } words;\n"
+           "void main() {\n  uint l = gl_LocalInvocationIndex;\n"
+           "  if (l < 8u) packed.p[l] = vec3(float(l), float(l) + 0.5, -float(l));\n"
+           "  if (l >= 8u && l < 12u) bytes.b[96u + l - 8u] = uint8_t(0x11u * (l - 7u));\n  barrier();\n"
+           "  if (l < 25u) outv[l] = words.f[l];\n}\n",
+           0, [], [(0, "uint32", out)], shapes=None,
+           reqs=("workgroup_explicit_layout", "workgroup_explicit_layout_scalar", "workgroup_explicit_layout_8bit",
+                 "int8"),
+           extra=lambda c: c.line("skip_on lavapipe " + explicit).line("dispatch 1"))
 
 
 def atomics():

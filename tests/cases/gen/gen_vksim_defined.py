@@ -7,6 +7,8 @@ in simt/scalar_semantics.h (one definition for both executors). Every case is ma
   - float -> int: NaN gives 0, out-of-range values saturate to the type's limits
   - min/max with exactly one NaN operand return the other operand (clamp follows as
     min(max(x, lo), hi))
+  - workgroup memory without an initializer holds the byte 0xa5 everywhere when each
+    workgroup starts (spirv_exec/program_internal.h), never a previous workgroup's values
 The references below restate those rules in Python, independently of the C++ header.
 """
 
@@ -15,7 +17,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from caselib import (INT_TYPES, clean_family, elementwise_case, int_range, random_ints, wrap, pad_to,
+from caselib import (INT_TYPES, Case, clean_family, header, values_lines, elementwise_case, int_range, random_ints, wrap, pad_to,
                      round_to)
 
 GEN = os.path.basename(__file__)
@@ -115,6 +117,24 @@ def main():
         write(elementwise_case(FAM, "fclamp_nan" + sfx, "clamp(NaN, 0, 1) is 0: min(max(x, lo), hi) with "
                                "NaN-ignoring min/max.", [(t, a)], t, "clamp(a0, %s, %s)" % (zero, one),
                                [fmin(fmax(x, 0.0), 1.0) for x in a]))
+
+    # Uninitialized shared memory: the fill byte in every workgroup, whatever the last one wrote.
+    groups = 8
+    c = Case(FAM, "uninitialized_shared_memory", "Shared variables without an initializer read "
+             "0xa5 in every byte when a workgroup starts (undefined in Vulkan; vksim fills it so that "
+             "shaders relying on zeroed shared memory fail visibly), although each of the 8 "
+             "workgroups overwrites them before it ends.")
+    c.shader(header() + "layout(local_size_x = 32) in;\n"
+             "layout(std430, binding = 0) writeonly buffer Out { uint outv[]; };\n"
+             "shared uint words[32];\nshared uint tail;\n" +
+             "void main() {\n  uint l = gl_LocalInvocationIndex;\n"
+             "  outv[gl_WorkGroupID.x * 33u + l] = words[l];\n"
+             "  if (l == 0u) outv[gl_WorkGroupID.x * 33u + 32u] = tail;\n  barrier();\n"
+             "  words[l] = l;\n  tail = 7u;\n}\n")
+    c.line("dispatch %d" % groups)
+    c.buffer(0, ["  uint32 fill(%d, 0)" % (33 * groups)])
+    c.expect(0, values_lines("uint32", [0xa5a5a5a5] * (33 * groups)))
+    write(c)
 
 
 if __name__ == "__main__":
