@@ -56,7 +56,7 @@ inline constexpr uint64_t kPhysicalRoot = 0xffff;
 // Workgroup memory without an initializer is undefined at the start of a workgroup (Vulkan
 // spec, "Shader Interfaces"). vksim fills it with this byte in every workgroup, so a result is
 // deterministic but a shader that relies on zeroed shared memory without asking for it (with
-// an OpConstantNull initializer) shows the mistake instead of passing by luck.
+// a null initializer) shows the mistake instead of passing by luck.
 inline constexpr std::byte kUninitializedWorkgroupByte{0xa5};
 
 enum class RootKind : uint8_t {
@@ -144,8 +144,8 @@ class Kernel {
   uint64_t invocation_bytes = 0;  // per lane arena
   uint64_t workgroup_bytes = 0;
   // The workgroup arena as each workgroup starts (workgroup_bytes long): variables with an
-  // initializer (OpConstantNull for VK_KHR_zero_initialize_workgroup_memory, or any constant)
-  // hold it; every other byte holds kUninitializedWorkgroupByte.
+  // initializer (zero for VK_KHR_zero_initialize_workgroup_memory, or any constant) hold it;
+  // every other byte holds kUninitializedWorkgroupByte.
   std::vector<std::byte> workgroup_image;
   std::vector<std::pair<uint32_t, std::vector<std::byte>>> invocation_initializers;  // offset, bytes
   std::vector<BuiltinInput> builtins;
