@@ -145,7 +145,7 @@ class Kernel {
   uint64_t workgroup_bytes = 0;
   // The workgroup arena as each workgroup starts (workgroup_bytes long): variables with an
   // initializer (zero for VK_KHR_zero_initialize_workgroup_memory, or any constant) hold it;
-  // every other byte holds kUninitializedWorkgroupByte.
+  // every other byte holds kUninitializedWorkgroupByte. Empty: no initializers at all.
   std::vector<std::byte> workgroup_image;
   std::vector<std::pair<uint32_t, std::vector<std::byte>>> invocation_initializers;  // offset, bytes
   std::vector<BuiltinInput> builtins;
