@@ -315,6 +315,29 @@ def main():
             %wb = OpVariable %ptr_wg_arr Workgroup""", interface="%wa %wb"),
          a, b, out + out_hi, reqs=("variable_pointers",))
 
+    # A Private pointer variable initialized to null, then given a pointer copied by OpCopyObject.
+    out = [1] * N + [(a[i] if odd[i] else b[i]) * 2 & U32 for i in range(N)]
+    case("null_initialized_pointer_variable", "A Private variable of pointer type starts as "
+         "OpConstantNull (compared equal to null), then holds a pointer chosen by OpSelect and "
+         "copied with OpCopyObject; loading it back and dereferencing reads the chosen buffer.",
+         module("""
+            %initial = OpLoad %ptr_sb_uint %private_slot
+            %was_null = OpPtrEqual %bool %initial %null
+            %flag = OpSelect %uint %was_null %c1 %c0
+            OpStore %out_ptr %flag
+            %p = OpSelect %ptr_sb_uint %odd %pa %pb
+            %copy = OpCopyObject %ptr_sb_uint %p
+            OpStore %private_slot %copy
+            %reloaded = OpLoad %ptr_sb_uint %private_slot
+            %v = OpLoad %uint %reloaded
+            %v2 = OpIMul %uint %v %c2
+            OpStore %out_hi %v2""", capabilities=("VariablePointers",),
+                extra_types="""
+            %null = OpConstantNull %ptr_sb_uint
+            %ptr_priv_ptr = OpTypePointer Private %ptr_sb_uint
+            %private_slot = OpVariable %ptr_priv_ptr Private %null""", interface="%private_slot"),
+         a, b, out, reqs=("variable_pointers",))
+
     # vksim_only: loads through null and out-of-range pointers read zero, stores are dropped.
     reason = "robustBufferAccess2 rules for null and out-of-range pointers (vksim applies them everywhere)"
     out = [a[i] if odd[i] else 0 for i in range(N)] + [0] * N
