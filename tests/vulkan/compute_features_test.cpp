@@ -1,8 +1,10 @@
 // End-to-end tests through the loader of the Vulkan 1.2/1.3 features that change what a
 // dispatch sees: buffer device addresses (GL_EXT_buffer_reference), descriptor indexing
 // (partially bound bindings, variable descriptor counts, update after bind), plus pipeline
-// creation feedback and the VKSIM_STATS_FILE counters. Each feature test first enables the
-// feature in vkCreateDevice, so it fails (not skips) when vksim stops advertising it.
+// creation feedback, the VKSIM_STATS_FILE counters, and the advertised shader features of
+// issue 10 (variable pointers, integer dot products, workgroup memory; their behaviour is
+// checked by tests/cases). Each feature test first enables the feature in vkCreateDevice, so
+// it fails (not skips) when vksim stops advertising it.
 #include <unistd.h>
 
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <vector>
 
 #include "compute_fixture.h"
 
@@ -211,6 +214,51 @@ TEST_F(DescriptorIndexing, FeaturesAreAdvertisedButRuntimeArraysAreNot) {
   EXPECT_FALSE(indexing.runtimeDescriptorArray);  // the interpreter rejects them
   EXPECT_FALSE(indexing.descriptorBindingUpdateUnusedWhilePending);
   EXPECT_FALSE(indexing.descriptorBindingSampledImageUpdateAfterBind);  // no images
+}
+
+// --- Shader features of issue 10 (items 4 and 15): advertised with their extensions ---------
+
+TEST_F(Compute, ShaderFeaturesAreAdvertisedWithTheirExtensions) {
+  VkPhysicalDeviceWorkgroupMemoryExplicitLayoutFeaturesKHR explicit_layout{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_FEATURES_KHR};
+  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES, &explicit_layout};
+  VkPhysicalDeviceVulkan11Features f11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &f13};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f11};
+  vkGetPhysicalDeviceFeatures2(physical_, &features);
+  EXPECT_TRUE(f11.variablePointersStorageBuffer);
+  EXPECT_TRUE(f11.variablePointers);
+  EXPECT_TRUE(f13.shaderIntegerDotProduct);
+  EXPECT_TRUE(f13.shaderZeroInitializeWorkgroupMemory);
+  EXPECT_TRUE(explicit_layout.workgroupMemoryExplicitLayout);
+  EXPECT_TRUE(explicit_layout.workgroupMemoryExplicitLayoutScalarBlockLayout);
+  EXPECT_TRUE(explicit_layout.workgroupMemoryExplicitLayout8BitAccess);
+  EXPECT_TRUE(explicit_layout.workgroupMemoryExplicitLayout16BitAccess);
+  uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, extensions.data());
+  for (const char* name : {VK_KHR_VARIABLE_POINTERS_EXTENSION_NAME, VK_KHR_SHADER_INTEGER_DOT_PRODUCT_EXTENSION_NAME,
+                           VK_KHR_ZERO_INITIALIZE_WORKGROUP_MEMORY_EXTENSION_NAME,
+                           VK_KHR_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_EXTENSION_NAME}) {
+    bool found = false;
+    for (const VkExtensionProperties& e : extensions) found = found || std::strcmp(e.extensionName, name) == 0;
+    EXPECT_TRUE(found) << name;
+  }
+}
+
+// No integer dot product is faster than the multiply-adds a shader would write: every
+// "Accelerated" member is written VK_FALSE, whatever the application's struct held before.
+TEST_F(Compute, IntegerDotProductPropertiesAreAllWrittenFalse) {
+  VkPhysicalDeviceShaderIntegerDotProductProperties dot;
+  std::memset(&dot, 0xff, sizeof dot);
+  dot.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_INTEGER_DOT_PRODUCT_PROPERTIES;
+  dot.pNext = nullptr;
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &dot};
+  vkGetPhysicalDeviceProperties2(physical_, &properties);
+  const auto* first = &dot.integerDotProduct8BitUnsignedAccelerated;
+  const auto* last = &dot.integerDotProductAccumulatingSaturating64BitMixedSignednessAccelerated;
+  ASSERT_EQ(last - first + 1, 30);
+  for (const VkBool32* b = first; b <= last; ++b) EXPECT_EQ(*b, VK_FALSE) << "member " << (b - first);
 }
 
 TEST_F(DescriptorIndexing, PartiallyBoundArrayUsesOnlyTheWrittenElement) {
