@@ -766,9 +766,17 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
       for (uint32_t i = 4; i < inst.in.count; ++i) {
         const uint32_t param = callee->params[i - 4];
         call.args.push_back(PhiCopy{Reg(param), Reg(inst.word(i)), RegLayoutIndex(callee->param_types[i - 4])});
-        // A pointer parameter takes its static facts from the argument when every call agrees.
+        // A pointer parameter takes its static facts from the argument when every call agrees
+        // (the layout of what it points to is fixed at decode; calls that disagree are refused).
         if (const PointerInfo* p = Pointer(inst.word(i))) {
           auto it = pointers_.find(param);
+          if (it != pointers_.end() &&
+              (p->ctx.matrix_stride != it->second.ctx.matrix_stride || p->ctx.row_major != it->second.ctx.row_major ||
+               p->ctx.component_stride != it->second.ctx.component_stride || p->arrayed != it->second.arrayed ||
+               p->root_count != it->second.root_count)) {
+            return Unsupported(inst, "passing pointers of different matrix layouts or descriptor array sizes to one "
+                                     "parameter of " + module_.NameOf(inst.word(3)));
+          }
           if (it == pointers_.end()) {
             PointerInfo info = *p;
             info.root = 0;  // roots differ per call site: read at run time from the value

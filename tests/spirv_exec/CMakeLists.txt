@@ -9,6 +9,7 @@ vksim_add_shaders(vksim_spirv_exec_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINAR
     shaders/image_load.comp
     shaders/math_mix.comp
     shaders/out_of_bounds.comp
+    shaders/pointer_param_layouts.spvasm
     shaders/recursion.spvasm
     shaders/shared_reduction.comp
     shaders/subgroup_ops.comp)

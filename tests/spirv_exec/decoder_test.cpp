@@ -106,5 +106,16 @@ TEST(Decoder, FlushToZeroExecutionModeIsRefusedByName) {
   EXPECT_NE(built.error.find("DenormFlushToZero"), std::string::npos) << built.error;
 }
 
+TEST(Decoder, PointerParameterWithDisagreeingLayoutsIsRefused) {
+  // Variable pointers: one function called with a column-major and a row-major matrix pointer.
+  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "pointer_param_layouts.spvasm");
+  ASSERT_FALSE(words.empty());
+  spirv_exec::ProgramOptions options;
+  options.optimize = false;  // inlining would hide the parameter
+  auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
+  EXPECT_EQ(built.program, nullptr);
+  EXPECT_NE(built.error.find("different matrix layouts"), std::string::npos) << built.error;
+}
+
 }  // namespace
 }  // namespace vksim::testing
