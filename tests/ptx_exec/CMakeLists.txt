@@ -26,11 +26,23 @@ else()
   message(STATUS "ptxas not found: the PTX files are not assembled in the tests")
 endif()
 
+# The CUDA kernels' PTX and their GLSL twins' SPIR-V on the same data, through the loader: the
+# two paths must agree (ptx_vs_spirv.cpp).
+add_executable(vksim_ptx_vs_spirv ptx_vs_spirv.cpp)
+target_link_libraries(vksim_ptx_vs_spirv PRIVATE vksim_sample_common)
+target_compile_definitions(vksim_ptx_vs_spirv PRIVATE
+  VKSIM_HISTOGRAM_SPV="${CMAKE_BINARY_DIR}/tests/spirv_exec/shaders/histogram.comp.spv")
+add_dependencies(vksim_ptx_vs_spirv vksim_sample_shaders vksim_spirv_exec_test_shaders vksim_cuda_ptx)
+vksim_set_default_options(vksim_ptx_vs_spirv)
+# The matmul reference adds products one rounding at a time, like both paths in precise mode.
+set_source_files_properties(ptx_vs_spirv.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+
 # The thesis's vector add as PTX text in a shader module, through the loader on vksim (only
 # vksim runs PTX modules, so only when the e2e driver is vksim's own).
 set(vksim_manifest "${CMAKE_BINARY_DIR}/vksim_icd.json")
 if(NOT VKSIM_E2E_DRIVER OR VKSIM_E2E_DRIVER STREQUAL vksim_manifest)
   add_test(NAME e2e.ptx_vecadd COMMAND $<TARGET_FILE:ptx_vecadd>)
-  set_tests_properties(e2e.ptx_vecadd PROPERTIES
+  add_test(NAME e2e.ptx_matches_spirv COMMAND $<TARGET_FILE:vksim_ptx_vs_spirv>)
+  set_tests_properties(e2e.ptx_vecadd e2e.ptx_matches_spirv PROPERTIES
     ENVIRONMENT "VK_DRIVER_FILES=${vksim_manifest}" TIMEOUT 300 LABELS e2e)
 endif()
