@@ -134,7 +134,6 @@ bool Unary(const Instr& in, Warp& w) {
       else return a < 0 ? static_cast<T>(Unsigned<T>{0} - static_cast<Unsigned<T>>(a)) : a;
     }
     if constexpr (kOp == Operation::kNot) return static_cast<T>(~a);
-    if constexpr (kOp == Operation::kSqrt) return std::sqrt(a);
     return a;
   });
   return true;
@@ -157,6 +156,64 @@ bool Brev(const Instr& in, Warp& w) {
   });
   return true;
 }
+template <typename T>
+bool BfeHandler(const Instr& in, Warp& w) {
+  simt::ApplyTernary<T, T, uint32_t, uint32_t>(w, in, [](T a, uint32_t b, uint32_t c) { return BitFieldExtract<T>(a, b, c); });
+  return true;
+}
+// bfi d, a, b, c, len: the fourth source (len) is the register at in.aux.
+template <typename T>
+bool BfiHandler(const Instr& in, Warp& w) {
+  const T* a = w.Reg<T>(in.a);
+  const T* b = w.Reg<T>(in.b);
+  const uint32_t* c = w.Reg<uint32_t>(in.c);
+  const uint32_t* len = w.Reg<uint32_t>(in.aux);
+  T* d = w.Reg<T>(in.r);
+  for (uint32_t l = 0; l < w.width; ++l) {
+    if (simt::LaneIsSet(w.active, l)) d[l] = BitFieldInsert<T>(a[l], b[l], c[l], len[l]);
+  }
+  return true;
+}
+bool PrmtHandler(const Instr& in, Warp& w) {
+  simt::ApplyTernary<uint32_t, uint32_t, uint32_t, uint32_t>(w, in, [](uint32_t a, uint32_t b, uint32_t c) { return Permute(a, b, c); });
+  return true;
+}
+template <typename T, bool kHigh>
+bool Mul24Handler(const Instr& in, Warp& w) {
+  simt::ApplyBinary<T, T, T>(w, in, [](T a, T b) { return Mul24<T>(a, b, kHigh); });
+  return true;
+}
+template <typename T>
+bool SadHandler(const Instr& in, Warp& w) {
+  simt::ApplyTernary<T, T, T, T>(w, in, [](T a, T b, T c) { return Sad<T>(a, b, c); });
+  return true;
+}
+template <typename T, bool kShiftAmount>
+bool BfindHandler(const Instr& in, Warp& w) {
+  simt::ApplyUnary<uint32_t, T>(w, in, [](T a) { return FindMostSignificantBit<T>(a, kShiftAmount); });
+  return true;
+}
+// The .approx functions and rcp/sqrt: evaluated in double and rounded once, which is within
+// every bound the PTX ISA documents for them (9.7.3: e.g. ex2.approx.f32 2 ulp, lg2.approx.f32
+// and sin/cos.approx.f32 2^-22 absolute in their ranges, rsqrt.approx.f32 2^-22.9 relative).
+enum class FloatFunction : uint8_t { kEx2, kLg2, kSin, kCos, kTanh, kRsqrt, kRcp, kSqrt };
+template <typename T, FloatFunction kFunction>
+bool FloatFunctionHandler(const Instr& in, Warp& w) {
+  simt::ApplyUnary<T, T>(w, in, [](T a) -> T {
+    const double x = static_cast<double>(a);
+    if constexpr (kFunction == FloatFunction::kEx2) return static_cast<T>(std::exp2(x));
+    if constexpr (kFunction == FloatFunction::kLg2) return static_cast<T>(std::log2(x));
+    if constexpr (kFunction == FloatFunction::kSin) return static_cast<T>(std::sin(x));
+    if constexpr (kFunction == FloatFunction::kCos) return static_cast<T>(std::cos(x));
+    if constexpr (kFunction == FloatFunction::kTanh) return static_cast<T>(std::tanh(x));
+    if constexpr (kFunction == FloatFunction::kRsqrt) return static_cast<T>(1.0 / std::sqrt(x));
+    if constexpr (kFunction == FloatFunction::kRcp) return static_cast<T>(T{1} / a);
+    if constexpr (kFunction == FloatFunction::kSqrt) return std::sqrt(a);
+    return a;
+  });
+  return true;
+}
+
 // Predicates are bytes 0/1.
 template <BoolOp kOp>
 bool PredicateLogic(const Instr& in, Warp& w) {
@@ -488,7 +545,8 @@ simt::Handler PickBinary(Operation op, ScalarType type, const DecodedInstruction
     // Round to nearest even only (the host's mode); ftz/sat/other roundings are refused.
     if (inst.ftz || inst.sat) return nullptr;
     if (inst.rounding != Rounding::kNone && inst.rounding != Rounding::kRn) return nullptr;
-    if (op == Operation::kDiv && (inst.approx || inst.full)) return nullptr;
+    // div.approx.f32 (2 ulp) and div.full.f32 (2 ulp): the correctly rounded quotient is within.
+    if (op == Operation::kDiv && (inst.approx || inst.full) && type != ScalarType::kF32) return nullptr;
     if (type == ScalarType::kF32) {
       switch (op) {
         case Operation::kAdd: return &Binary<float, Operation::kAdd>;
@@ -552,16 +610,13 @@ simt::Handler PickUnary(Operation op, ScalarType type, const DecodedInstruction&
   if (type == ScalarType::kPred) return op == Operation::kNot ? &PredicateNot : nullptr;
   if (IsFloat(type)) {
     if (inst.ftz || inst.approx) return nullptr;
-    if (op == Operation::kSqrt && inst.rounding != Rounding::kRn) return nullptr;
     if (type == ScalarType::kF32) {
       if (op == Operation::kNeg) return &Unary<float, Operation::kNeg>;
       if (op == Operation::kAbs) return &Unary<float, Operation::kAbs>;
-      if (op == Operation::kSqrt) return &Unary<float, Operation::kSqrt>;
     }
     if (type == ScalarType::kF64) {
       if (op == Operation::kNeg) return &Unary<double, Operation::kNeg>;
       if (op == Operation::kAbs) return &Unary<double, Operation::kAbs>;
-      if (op == Operation::kSqrt) return &Unary<double, Operation::kSqrt>;
     }
     return nullptr;
   }
@@ -742,5 +797,75 @@ simt::Handler PickVote(VoteMode mode) {
 simt::Handler PickActivemask() { return &ActiveMask; }
 simt::Handler PickSpecial() { return &MoveSpecial; }
 simt::Handler PickGuarded() { return &Guarded; }
+
+simt::Handler PickBitField(Operation op, ScalarType type, const DecodedInstruction& inst) {
+  if (op == Operation::kBfe) {
+    switch (type) {
+      case ScalarType::kU32: return &BfeHandler<uint32_t>;
+      case ScalarType::kS32: return &BfeHandler<int32_t>;
+      case ScalarType::kU64: return &BfeHandler<uint64_t>;
+      case ScalarType::kS64: return &BfeHandler<int64_t>;
+      default: return nullptr;
+    }
+  }
+  if (op == Operation::kBfi) {
+    if (type == ScalarType::kB32) return &BfiHandler<uint32_t>;
+    if (type == ScalarType::kB64) return &BfiHandler<uint64_t>;
+    return nullptr;
+  }
+  if (op == Operation::kPrmt) {
+    return type == ScalarType::kB32 && inst.permute == PermuteMode::kGeneric ? &PrmtHandler : nullptr;
+  }
+  if (op == Operation::kMul24) {
+    const bool high = inst.mul_mode == MulMode::kHi;
+    if (type == ScalarType::kU32) return high ? &Mul24Handler<uint32_t, true> : &Mul24Handler<uint32_t, false>;
+    if (type == ScalarType::kS32) return high ? &Mul24Handler<int32_t, true> : &Mul24Handler<int32_t, false>;
+    return nullptr;
+  }
+  if (op == Operation::kSad) {
+    switch (type) {
+      case ScalarType::kU32: return &SadHandler<uint32_t>;
+      case ScalarType::kS32: return &SadHandler<int32_t>;
+      case ScalarType::kU64: return &SadHandler<uint64_t>;
+      case ScalarType::kS64: return &SadHandler<int64_t>;
+      default: return nullptr;
+    }
+  }
+  if (op == Operation::kBfind) {
+    const bool shift = inst.bfind_shiftamt;
+    switch (type) {
+      case ScalarType::kU32: return shift ? &BfindHandler<uint32_t, true> : &BfindHandler<uint32_t, false>;
+      case ScalarType::kS32: return shift ? &BfindHandler<int32_t, true> : &BfindHandler<int32_t, false>;
+      case ScalarType::kU64: return shift ? &BfindHandler<uint64_t, true> : &BfindHandler<uint64_t, false>;
+      case ScalarType::kS64: return shift ? &BfindHandler<int64_t, true> : &BfindHandler<int64_t, false>;
+      default: return nullptr;
+    }
+  }
+  return nullptr;
+}
+
+simt::Handler PickFloatFunction(Operation op, ScalarType type, const DecodedInstruction& inst) {
+  if (inst.ftz) return nullptr;  // flush-to-zero is not modelled yet
+  const bool f32 = type == ScalarType::kF32;
+  if (!f32 && type != ScalarType::kF64) return nullptr;
+#define VKSIM_PTX_FLOAT_FUNCTION(F) \
+  return f32 ? &FloatFunctionHandler<float, FloatFunction::F> : &FloatFunctionHandler<double, FloatFunction::F>
+  switch (op) {
+    case Operation::kEx2: if (!f32) return nullptr; VKSIM_PTX_FLOAT_FUNCTION(kEx2);
+    case Operation::kLg2: if (!f32) return nullptr; VKSIM_PTX_FLOAT_FUNCTION(kLg2);
+    case Operation::kSin: if (!f32) return nullptr; VKSIM_PTX_FLOAT_FUNCTION(kSin);
+    case Operation::kCos: if (!f32) return nullptr; VKSIM_PTX_FLOAT_FUNCTION(kCos);
+    case Operation::kTanh: if (!f32) return nullptr; VKSIM_PTX_FLOAT_FUNCTION(kTanh);
+    case Operation::kRsqrt: VKSIM_PTX_FLOAT_FUNCTION(kRsqrt);
+    case Operation::kRcp:
+      if (!inst.approx && inst.rounding != Rounding::kRn) return nullptr;
+      VKSIM_PTX_FLOAT_FUNCTION(kRcp);
+    case Operation::kSqrt:
+      if (!inst.approx && inst.rounding != Rounding::kRn) return nullptr;
+      VKSIM_PTX_FLOAT_FUNCTION(kSqrt);
+    default: return nullptr;
+  }
+#undef VKSIM_PTX_FLOAT_FUNCTION
+}
 
 }  // namespace vksim::ptx_exec

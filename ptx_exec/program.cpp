@@ -495,7 +495,6 @@ class ProgramBuilder {
       case Operation::kNeg:
       case Operation::kAbs:
       case Operation::kNot:
-      case Operation::kSqrt:
       case Operation::kPopc:
       case Operation::kClz:
       case Operation::kBrev: {
@@ -677,12 +676,41 @@ class ProgramBuilder {
       case Operation::kPrefetch:
         instr.run = &simt::handlers::Nop;
         break;
-      case Operation::kMul24: case Operation::kMad24: case Operation::kSad: case Operation::kBfind:
-      case Operation::kFns: case Operation::kBfe: case Operation::kBfi: case Operation::kDp4a:
-      case Operation::kDp2a: case Operation::kRcp: case Operation::kRsqrt: case Operation::kSin:
-      case Operation::kCos: case Operation::kLg2: case Operation::kEx2: case Operation::kTanh:
+      case Operation::kBfe:
+      case Operation::kPrmt:
+      case Operation::kSad:
+      case Operation::kBfi: {
+        instr.run = PickBitField(op, type, inst);
+        if (instr.run == nullptr) break;
+        const bool bfe = op == Operation::kBfe;
+        instr.r = Destination(inst, inst.operands[0], type);
+        instr.a = Value(inst, inst.operands[1], type);
+        instr.b = Value(inst, inst.operands[2], bfe ? ScalarType::kU32 : type);
+        instr.c = Value(inst, inst.operands[3], op == Operation::kBfi || bfe ? ScalarType::kU32 : type);
+        if (op == Operation::kBfi) instr.aux = Value(inst, inst.operands[4], ScalarType::kU32);
+        break;
+      }
+      case Operation::kMul24:
+      case Operation::kBfind: {
+        instr.run = PickBitField(op, type, inst);
+        if (instr.run == nullptr) break;
+        instr.r = Destination(inst, inst.operands[0], op == Operation::kBfind ? ScalarType::kU32 : type);
+        instr.a = Value(inst, inst.operands[1], type);
+        if (op == Operation::kMul24) instr.b = Value(inst, inst.operands[2], type);
+        break;
+      }
+      case Operation::kSqrt: case Operation::kRcp: case Operation::kRsqrt: case Operation::kSin:
+      case Operation::kCos: case Operation::kLg2: case Operation::kEx2: case Operation::kTanh: {
+        instr.run = PickFloatFunction(op, type, inst);
+        if (instr.run == nullptr) break;
+        instr.r = Destination(inst, inst.operands[0], type);
+        instr.a = Value(inst, inst.operands[1], type);
+        break;
+      }
+      case Operation::kMad24: case Operation::kFns: case Operation::kDp4a:
+      case Operation::kDp2a:
       case Operation::kTestp: case Operation::kCopysign: case Operation::kSet: case Operation::kSlct:
-      case Operation::kCnot: case Operation::kLop3: case Operation::kShf: case Operation::kPrmt:
+      case Operation::kCnot: case Operation::kLop3: case Operation::kShf:
       case Operation::kIsspacep: case Operation::kCall: case Operation::kBarArrive:
       case Operation::kBarRed: case Operation::kMatch: case Operation::kNanosleep:
       case Operation::kTrap: case Operation::kBrkpt: case Operation::kPmevent:

@@ -100,5 +100,7 @@ simt::Handler PickVote(VoteMode mode);
 simt::Handler PickActivemask();
 simt::Handler PickSpecial();
 simt::Handler PickGuarded();
+simt::Handler PickBitField(Operation op, ScalarType type, const DecodedInstruction& inst);
+simt::Handler PickFloatFunction(Operation op, ScalarType type, const DecodedInstruction& inst);
 
 }  // namespace vksim::ptx_exec

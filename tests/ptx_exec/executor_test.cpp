@@ -6,12 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "kernel_workloads.h"
+#include "ptx_exec/scalar_rules.h"
 
 namespace vksim::ptx_exec {
 namespace {
@@ -210,10 +213,65 @@ TEST(PtxExecutor, OutOfBoundsStoresAreDroppedAndLoadsReadZero) {
   EXPECT_EQ(out[31], 1u);
 }
 
+TEST(PtxExecutor, BitFieldAndByteInstructions) {
+  // r2 = bfe.u32(tid * 0x01010101, 4, 8) + bfi(tid, 0xf0f0f0f0, 8, 4) + prmt(tid, 0x77665544,
+  // 0x5140) + mul24.lo(tid | 0x01000000, 3) + sad(tid, 16, 1) + bfind(tid): each against
+  // ptx_exec/scalar_rules.h on the host.
+  const std::vector<uint32_t> out = RunOneWarp(std::string(R"(
+  mov.u32 %r1, %tid.x;
+  mul.lo.s32 %r3, %r1, 16843009;
+  bfe.u32 %r2, %r3, 4, 8;
+  bfi.b32 %r4, %r1, -252645136, 8, 4;
+  add.s32 %r2, %r2, %r4;
+  prmt.b32 %r4, %r1, 2003195204, 20800;
+  add.s32 %r2, %r2, %r4;
+  or.b32 %r5, %r1, 16777216;
+  mul24.lo.u32 %r4, %r5, 3;
+  add.s32 %r2, %r2, %r4;
+  sad.u32 %r4, %r1, 16, 1;
+  add.s32 %r2, %r2, %r4;
+  bfind.u32 %r4, %r1;
+  add.s32 %r2, %r2, %r4;
+)") + kStoreR2);
+  ASSERT_EQ(out.size(), 32u);
+  for (uint32_t l = 0; l < 32; ++l) {
+    const uint32_t expected = BitFieldExtract<uint32_t>(l * 0x01010101u, 4, 8) +
+                              BitFieldInsert<uint32_t>(l, 0xf0f0f0f0u, 8, 4) +
+                              Permute(l, 0x77665544u, 0x5140u) + Mul24<uint32_t>(l | 0x01000000u, 3, false) +
+                              Sad<uint32_t>(l, 16, 1) + FindMostSignificantBit<uint32_t>(l, false);
+    EXPECT_EQ(out[l], expected) << l;
+  }
+}
+
+TEST(PtxExecutor, ApproximateFunctionsAreWithinTheirBounds) {
+  // ex2.approx.f32 of tid/8, stored as float bits; documented bound: 2 ulp.
+  const std::vector<uint32_t> out = RunOneWarp(std::string(R"(
+  mov.u32 %r1, %tid.x;
+  cvt.rn.f32.u32 %f1, %r1;
+  mul.f32 %f1, %f1, 0f3E000000;
+  ex2.approx.f32 %f2, %f1;
+  lg2.approx.f32 %f3, %f2;
+  sub.f32 %f4, %f3, %f1;
+  abs.f32 %f4, %f4;
+  setp.lt.f32 %p1, %f4, 0f35800000;
+  selp.b32 %r6, 0, 1, %p1;
+  mov.b32 %r2, %f2;
+  add.s32 %r2, %r2, %r6;
+)") + kStoreR2);
+  ASSERT_EQ(out.size(), 32u);
+  for (uint32_t l = 0; l < 32; ++l) {
+    float got;
+    std::memcpy(&got, &out[l], 4);
+    const double exact = std::exp2(l / 8.0);
+    // Within 2 ulp (and lg2 of it within 2^-20 of the input, else the kernel added 1 to the bits).
+    EXPECT_LE(std::fabs(got - exact), 2 * std::fabs(std::nextafter(static_cast<float>(exact), INFINITY) - static_cast<float>(exact))) << l;
+  }
+}
+
 TEST(PtxExecutor, UnsupportedInstructionsAreRefusedByName) {
   std::string error;
-  RunOneWarp("  bfe.u32 %r1, %r2, 3, 4;\n  ret;", &error);
-  EXPECT_NE(error.find("bfe.u32"), std::string::npos) << error;
+  RunOneWarp("  lop3.b32 %r1, %r2, %r3, %r4, 0x96;\n  ret;", &error);
+  EXPECT_NE(error.find("lop3.b32"), std::string::npos) << error;
   EXPECT_NE(error.find("not supported yet"), std::string::npos) << error;
   RunOneWarp("  add.rz.f32 %f1, %f2, %f3;\n  ret;", &error);
   EXPECT_NE(error.find("add.rz.f32"), std::string::npos) << error;
