@@ -308,6 +308,11 @@ class ProgramBuilder {
       }
       p_->code.push_back(terminator);
     }
+    if (block_count == 0) {
+      Instr ret;  // an empty body: every lane returns at once
+      ret.run = &simt::handlers::Return;
+      p_->code.push_back(ret);
+    }
     for (const auto& [edge, target] : pending_edges) p_->edges[edge].target_pc = block_pc_[target];
     if (return_edge_ != kNoEdge) {
       Instr ret;

@@ -295,6 +295,15 @@ TEST(PtxExecutor, EndlessLoopsMeetTheWatchdog) {
   EXPECT_EQ(result.fault.kind, simt::FaultKind::kInstructionBudgetExceeded) << result.fault.Describe();
 }
 
+TEST(PtxExecutor, EmptyKernelsAndFinalLabelsReturn) {
+  for (const char* body : {"", "  bra.uni $L__end;\n$L__end:"}) {
+    SCOPED_TRACE(body);
+    const std::vector<uint32_t> out = RunOneWarp(body);
+    ASSERT_EQ(out.size(), 32u);
+    EXPECT_EQ(out[0], 0xdeadbeefu);  // nothing stored
+  }
+}
+
 TEST(PtxExecutor, ArgumentsMustFitTheParameters) {
   PtxProgramOptions options;
   PtxBuildResult built = BuildPtxProgram(Kernel("  ret;"), "k", options);
