@@ -6,6 +6,7 @@
 // makes them correctly rounded or within a hair of it; fp64 uses the double functions
 // directly. Results never depend on the host's floating-point environment: rounding-mode
 // sensitive steps (RoundEven) are computed exactly.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -130,24 +131,18 @@ bool Float3(const Instr& in, Warp& w) {
   });
   return true;
 }
+// Fract is x - floor(x) (GLSL.std.450), and Vulkan gives it exactly the precision of that
+// formula: floor is exact and the subtraction is correctly rounded, so the result is the
+// difference rounded once to T. For tiny negative x that rounds up to exactly 1.0 (fract(-1e-30)
+// is 1.0 in fp32), as the formula does on any conforming device; fract(inf) is inf - inf, NaN.
+// Half and float subtract in double and round to T: double has more than 2p + 2 bits, so the
+// double rounding of a sum is still correctly rounded (Figueroa, "When is double rounding
+// innocuous?", 1995).
 template <typename T>
 bool FractOp(const Instr& in, Warp& w) {
   ApplyUnary<T, T>(w, in, [](T a) {
     const double x = static_cast<double>(a);
-    if (std::isinf(x)) return static_cast<T>(std::numeric_limits<double>::quiet_NaN());
-    // x - floor(x) rounded to T can round up to 1.0; the largest T below 1 is the answer then.
-    const T r = static_cast<T>(x - std::floor(x));
-    return r >= T(1) ? std::nextafter(T(1), T(0)) : r;
-  });
-  return true;
-}
-template <>
-bool FractOp<_Float16>(const Instr& in, Warp& w) {
-  ApplyUnary<_Float16, _Float16>(w, in, [](_Float16 a) {
-    const double x = static_cast<double>(a);
-    if (std::isinf(x)) return static_cast<_Float16>(std::numeric_limits<float>::quiet_NaN());
-    const _Float16 r = static_cast<_Float16>(x - std::floor(x));
-    return static_cast<double>(r) >= 1.0 ? static_cast<_Float16>(0.99951171875) : r;
+    return static_cast<T>(x - std::floor(x));
   });
   return true;
 }
@@ -178,10 +173,36 @@ bool InverseSqrtOp(const Instr& in, Warp& w) {
   });
   return true;
 }
-template <typename T>
+// Ldexp's exponent may be an integer of any width (E); its bits are read as a signed number, as
+// for GLSL's int exponents (past the type's exponent range the result is undefined anyway, so
+// the declared signedness changes nothing defined). Exponents beyond any float's range are
+// clamped before the C library sees them, which keeps 64-bit exponents exact: x * 2^e rounds
+// to 0 or infinity there either way. Double evaluation rounds once for half and float: x * 2^e
+// is exact in double until it leaves T's range, and the conversion to T then rounds it.
+template <typename T, typename E>
 bool LdexpOp(const Instr& in, Warp& w) {
-  ApplyBinary<T, T, int32_t>(w, in, [](T x, int32_t e) { return static_cast<T>(std::ldexp(static_cast<double>(x), e)); });
+  ApplyBinary<T, T, E>(w, in, [](T x, E e) {
+    const auto exponent = static_cast<int64_t>(static_cast<std::make_signed_t<E>>(e));
+    const int clamped = static_cast<int>(std::clamp<int64_t>(exponent, -4096, 4096));
+    return static_cast<T>(std::ldexp(static_cast<double>(x), clamped));
+  });
   return true;
+}
+template <typename E>
+struct LdexpWith {
+  template <typename T>
+  struct Of {
+    static constexpr Handler value = LdexpOp<T, E>;
+  };
+};
+Handler PickLdexp(uint32_t float_width, uint32_t exponent_width) {
+  switch (exponent_width) {
+    case 8: return ByFloatWidth<LdexpWith<int8_t>::Of>(float_width);
+    case 16: return ByFloatWidth<LdexpWith<int16_t>::Of>(float_width);
+    case 32: return ByFloatWidth<LdexpWith<int32_t>::Of>(float_width);
+    case 64: return ByFloatWidth<LdexpWith<int64_t>::Of>(float_width);
+    default: return nullptr;
+  }
 }
 
 // ---- Integer functions ----
@@ -416,10 +437,11 @@ bool ModfOp(const Instr& in, Warp& w) {
   });
   return true;
 }
-template <typename T>
+// E: the exponent's integer type, of any width (the exponent wraps into it, as a conversion).
+template <typename T, typename E>
 bool FrexpOp(const Instr& in, Warp& w) {
   T* mant = w.Reg<T>(in.r);
-  int32_t* exp = w.Reg<int32_t>(in.b);
+  E* exp = w.Reg<E>(in.b);
   const T* a = w.Reg<T>(in.a);
   const uint32_t width = w.width;
   simt::ForEachLane(w.active, [&](uint32_t l) {
@@ -428,10 +450,26 @@ bool FrexpOp(const Instr& in, Warp& w) {
       const double x = static_cast<double>(a[c * width + l]);
       const double m = std::isfinite(x) ? std::frexp(x, &e) : x;
       mant[c * width + l] = static_cast<T>(m);
-      exp[c * width + l] = std::isfinite(x) ? e : 0;
+      exp[c * width + l] = static_cast<E>(std::isfinite(x) ? e : 0);
     }
   });
   return true;
+}
+template <typename E>
+struct FrexpWith {
+  template <typename T>
+  struct Of {
+    static constexpr Handler value = FrexpOp<T, E>;
+  };
+};
+Handler PickFrexp(uint32_t float_width, uint32_t exponent_width) {
+  switch (exponent_width) {
+    case 8: return ByFloatWidth<FrexpWith<int8_t>::Of>(float_width);
+    case 16: return ByFloatWidth<FrexpWith<int16_t>::Of>(float_width);
+    case 32: return ByFloatWidth<FrexpWith<int32_t>::Of>(float_width);
+    case 64: return ByFloatWidth<FrexpWith<int64_t>::Of>(float_width);
+    default: return nullptr;
+  }
 }
 
 // ---- Packing ----
@@ -531,7 +569,6 @@ bool UnpackDouble2x32Op(const Instr& in, Warp& w) {
   template <typename T> struct name { static constexpr Handler value = fn; };
 VKSIM_HANDLER_OF(FractOf, FractOp<T>)
 VKSIM_HANDLER_OF(FMixOf, FMixOp<T>)
-VKSIM_HANDLER_OF(LdexpOf, LdexpOp<T>)
 VKSIM_HANDLER_OF(FmaOf, FmaOp<T>)
 VKSIM_HANDLER_OF(InverseSqrtOf, InverseSqrtOp<T>)
 VKSIM_HANDLER_OF(SAbsOf, SAbsOp<T>)
@@ -552,7 +589,6 @@ VKSIM_HANDLER_OF(RefractOf, RefractOp<T>)
 VKSIM_HANDLER_OF(DeterminantOf, DeterminantOp<T>)
 VKSIM_HANDLER_OF(InverseOf, InverseOp<T>)
 VKSIM_HANDLER_OF(ModfOf, ModfOp<T>)
-VKSIM_HANDLER_OF(FrexpOf, FrexpOp<T>)
 #define VKSIM_FN_HANDLERS(name, expr)                                                        \
   template <typename T> struct name##Of1 { static constexpr Handler value = Float1<T, name##Fn>; };
 VKSIM_GLSL_FLOAT_UNARY(VKSIM_FN_HANDLERS)
@@ -622,7 +658,7 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
     case GLSLstd450InverseSqrt: return emit(ByFloatWidth<InverseSqrtOf>(width), n) != nullptr;
     case GLSLstd450FMix: return emit(ByFloatWidth<FMixOf>(width), n) != nullptr;
     case GLSLstd450Fract: return emit(ByFloatWidth<FractOf>(width), n) != nullptr;
-    case GLSLstd450Ldexp: return emit(ByFloatWidth<LdexpOf>(width), n) != nullptr;
+    case GLSLstd450Ldexp: return emit(PickLdexp(width, types.Scalar(b.ValueType(inst.word(6))).width), n) != nullptr;
     case GLSLstd450SAbs: return emit(BySintWidth<SAbsOf>(width), n) != nullptr;
     case GLSLstd450SSign: return emit(BySintWidth<SSignOf>(width), n) != nullptr;
     case GLSLstd450UMin: return emit(ByUintWidth<MinOf>(width), n) != nullptr;
@@ -651,7 +687,8 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const PointerInfo* p = b.Pointer(ptr_id);
       if (p == nullptr) return b.Fail(inst, "output pointer cannot be traced to a variable");
       const uint32_t temp = b.AllocateRegister(p->pointee);
-      Instr* in = emit(opcode == GLSLstd450Modf ? ByFloatWidth<ModfOf>(width) : ByFloatWidth<FrexpOf>(width), n);
+      Instr* in = emit(opcode == GLSLstd450Modf ? ByFloatWidth<ModfOf>(width)
+                                                : PickFrexp(width, types.Scalar(p->pointee).width), n);
       if (in == nullptr) return false;
       in->b = temp;
       return EmitStoreThrough(b, inst, ptr_id, temp);
@@ -661,7 +698,9 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const Type& st = types.Get(result_type);
       const Type& first = types.Get(st.members[0]);
       const uint32_t w = types.Scalar(st.members[0]).width;
-      Instr* in = emit(opcode == GLSLstd450ModfStruct ? ByFloatWidth<ModfOf>(w) : ByFloatWidth<FrexpOf>(w), types.Components(st.members[0]));
+      Instr* in = emit(opcode == GLSLstd450ModfStruct ? ByFloatWidth<ModfOf>(w)
+                                                      : PickFrexp(w, types.Scalar(st.members[1]).width),
+                       types.Components(st.members[0]));
       if (in == nullptr) return false;
       in->b = in->r + first.regs.lane_bytes() * b.width();
       return true;

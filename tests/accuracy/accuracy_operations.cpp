@@ -137,13 +137,14 @@ void AddUnaryOperations(std::vector<FloatOperation>& ops, const FloatFormat& f) 
   }, SpecCovers(f)};
   AddUnary(ops, f, "Round", 6, Rounding(mpfr_round), wide, round_spec, Ulps(0, "exact (halves away from 0)"));
   AddUnary(ops, f, "RoundEven", 7, Rounding(mpfr_roundeven), wide, exact, Ulps(0));
-  // fract() of a tiny negative number is 1 - tiny, which rounds to 1.0; GLSL wants [0, 1), so
-  // vksim returns the largest number below 1, one ULP (of the binade below 1) away.
+  // The spec gives Fract the precision of its formula x - floor(x): floor is exact and the
+  // subtraction correctly rounded, so the bound is 0.5 ULP. fract() of a tiny negative number is
+  // 1 - tiny, which rounds to exactly 1.0 (the sample set includes such inputs).
   AddUnary(ops, f, "Fract", 8, [](Inputs in, Exact& e) {
     Real x(in[0]), fl;
     mpfr_floor(fl.get(), x.get());
     mpfr_sub(e.value[0].get(), x.get(), fl.get(), MPFR_RNDN);
-  }, wide, SpecUlps(f, 1, "derived: 1 ULP"), Ulps(1));
+  }, wide, SpecUlps(f, 0.5, "inherited: correctly rounded (x - floor(x))"), Ulps(0.5));
   AddUnary(ops, f, "Sqrt", 9, Unary(mpfr_sqrt), positive, SpecUlps(f, 4.5, "derived: 4.5 ULP (1/inversesqrt)"), Ulps(0.5));
   // IEEE 754's rSqrt(-0) is -inf; MPFR's rec_sqrt returns +inf there.
   AddUnary(ops, f, "InverseSqrt", 10, [](Inputs in, Exact& e) {

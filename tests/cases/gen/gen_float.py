@@ -17,7 +17,7 @@ import sys
 from fractions import Fraction
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from caselib import (clean_family, elementwise_case, kernel_case, random_floats, round_to, f32)
+from caselib import (clean_family, elementwise_case, kernel_case, pad_to, random_floats, round_to, f32)
 
 GEN = os.path.basename(__file__)
 N = 128
@@ -265,6 +265,20 @@ def std450_float():
         kernel_case(fam, "modf" + suffix, "modf on %s: fraction and whole part, both with x's sign." % t,
                     [(t, x)], [(t, frac, ""), (t, whole, "")],
                     "%s w;\nout0[i] = modf(a0, w);\nout1[i] = w;" % {"float": "float", "double": "double", "half": "float16_t"}[t]).write(GEN)
+    # fract(x) is x - floor(x) rounded once: for tiny negative x, 1 - |x| rounds to exactly 1.0
+    # (not the largest value below 1), and the spec's precision for fract is that formula's.
+    for t in ("float", "double", "half"):
+        suffix = "" if t == "float" else "_" + t
+        tiny = {"half": [2.0 ** -14, 2.0 ** -12, 2.0 ** -11, 2.0 ** -10],
+                "float": [1e-30, 2.0 ** -126, 2.0 ** -25, 2.0 ** -24],
+                "double": [1e-300, 2.0 ** -1022, 2.0 ** -54, 2.0 ** -53]}[t]
+        x = [rnd(t, -v) for v in tiny] + [rnd(t, v) for v in tiny] + [rnd(t, -1.0 - v) for v in tiny[2:]]
+        x = pad_to(x, 16)
+        exp = [round_exact(t, Fraction(v) - math.floor(v)) for v in x]
+        elementwise_case(fam, "fract_tiny" + suffix, "fract on tiny %s: x - floor(x) rounded once, so "
+                         "fract(-tiny) is exactly 1.0 where 1 - tiny rounds up, and the largest value "
+                         "below 1 where it does not." % t, [(t, x)], t, "fract(a0)", exp,
+                         shapes="16x1x1").write(GEN)
     # isnan / isinf on every class of value.
     for t in ("float", "double", "half"):
         suffix = "" if t == "float" else "_" + t
