@@ -139,6 +139,13 @@ uint32_t ProgramBuilder::MemLayoutIndex(uint32_t type_id, const LayoutContext& c
   auto it = mem_layout_index_.find(key);
   if (it != mem_layout_index_.end()) return it->second;
   MemLayout layout;
+  // A memory layout maps leaves between memory and a register value, so a type without a
+  // register form has none: no per-element table is ever built for a long array.
+  if (!types_.Get(type_id).HasRegisterForm()) {
+    if (error_.empty()) error_ = types_.RegisterLimitMessage(type_id);
+    program_.mem_layouts.emplace_back();
+    return static_cast<uint32_t>(program_.mem_layouts.size() - 1);
+  }
   types_.AppendMemLeaves(type_id, ctx, 0, 0, layout.leaves);
   for (const MemLeaf& leaf : layout.leaves) layout.extent = std::max(layout.extent, leaf.mem_offset + leaf.size);
   layout.contiguous = layout.leaves.size() == 1;
@@ -163,6 +170,10 @@ Instr& ProgramBuilder::Emit(Handler handler, const Inst& src) {
 }
 
 uint32_t ProgramBuilder::AllocateRegister(uint32_t type_id) {
+  if (!types_.Get(type_id).HasRegisterForm()) {
+    if (error_.empty()) error_ = types_.RegisterLimitMessage(type_id);
+    return 0;
+  }
   const uint32_t offset = next_reg_;
   next_reg_ = AlignUp(next_reg_ + std::max(1u, types_.Get(type_id).regs.lane_bytes()) * width(), kRegAlign);
   return offset;
@@ -277,8 +288,13 @@ bool ProgramBuilder::AllocateConstants() {
       default:
         continue;
     }
+    if (!types_.Get(type).HasRegisterForm()) {
+      // A constant too long for a register (a null long array) is usable only as an initializer
+      // of zeros (AllocateVariables); any other use reports the register limit.
+      value_types_[id] = type;
+      continue;
+    }
     if (values.size() != types_.Get(type).regs.leaf_sizes.size()) {
-      if (types_.Get(type).regs.leaf_sizes.empty()) continue;  // huge arrays: never a register
       error_ = "internal: constant " + module_.NameOf(id) + " has the wrong number of leaves";
       return false;
     }
@@ -311,6 +327,10 @@ bool ProgramBuilder::InitializerBytes(uint32_t pointee, uint32_t init, std::vect
   bytes.assign(types_.MemSize(pointee), std::byte{0});
   const Inst* def = init < module_.bound ? module_.global_defs[init] : nullptr;
   if (def != nullptr && static_cast<spv::Op>(def->opcode()) == spv::Op::OpConstantNull) return true;
+  if (!types_.Get(pointee).HasRegisterForm()) {
+    error_ = "the initializer of a variable: " + types_.RegisterLimitMessage(pointee);
+    return false;
+  }
   if (!HasReg(init)) {
     error_ = "the initializer of a variable of type " + types_.Describe(pointee) + " is not a constant vksim holds";
     return false;
@@ -882,6 +902,7 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
             HasReg(inst.word(3)) && AliasExtract(inst)) {
           continue;  // shares the source's register: nothing to copy
         }
+        if (!types_.Get(type).HasRegisterForm()) return Fail(inst, types_.RegisterLimitMessage(type));
         regs_[id] = AllocateRegister(type);
         // A pointer, wherever it came from (phi, select, call, load: variable pointers), has
         // its root read per lane; instructions that know more (access chains) refine this.
@@ -889,6 +910,7 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
       }
     }
   }
+  if (!error_.empty()) return false;  // e.g. a value past the register limit
   // Function variables (any function: no recursion, so one static copy each) are roots in
   // the per-lane arena; their addresses are constants.
   for (uint32_t fid : reachable_functions_) {

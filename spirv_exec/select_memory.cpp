@@ -748,6 +748,11 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const PointerInfo* dst = b.Pointer(inst.word(1));
       const PointerInfo* src = b.Pointer(inst.word(2));
       if (dst == nullptr || src == nullptr) return b.Fail(inst, "copy through untraceable pointers");
+      // The copy goes through a register value, so it is bounded by the register limit.
+      if (!b.types().Get(src->pointee).HasRegisterForm()) {
+        return b.Unsupported(inst, "of a whole " + b.types().Describe(src->pointee) + " (" +
+                                       b.types().RegisterLimitMessage(src->pointee) + ")");
+      }
       const uint32_t temp = b.AllocateRegister(src->pointee);
       const uint32_t load_layout = b.MemLayoutIndex(src->pointee, src->ctx);
       const uint32_t store_layout = b.MemLayoutIndex(dst->pointee, dst->ctx);

@@ -1,6 +1,7 @@
 #include "spirv_exec/types.h"
 
 #include <algorithm>
+#include <limits>
 
 #include <spirv/unified1/spirv.hpp11>
 
@@ -10,6 +11,12 @@ namespace {
 uint32_t Arg(const Decoration* d, uint32_t fallback = 0) {
   return (d != nullptr && !d->args.empty()) ? d->args[0] : fallback;
 }
+
+// Leaf counts saturate just past the register limit, so no count can wrap.
+uint64_t SaturatingProduct(uint64_t a, uint64_t b) {
+  return (b != 0 && a > (kMaxRegisterLeaves + 1) / b) ? kMaxRegisterLeaves + 1 : std::min(a * b, kMaxRegisterLeaves + 1);
+}
+uint64_t SaturatingSum(uint64_t a, uint64_t b) { return std::min(a + b, kMaxRegisterLeaves + 1); }
 
 }  // namespace
 
@@ -24,6 +31,11 @@ std::string TypeTable::Build(const Module& m) {
     if (def->in.count > 4) out |= uint64_t{def->word(4)} << 32;
     return true;
   };
+  // Appends the register leaves of `part` to `t` (only for types with a register form).
+  auto append_leaves = [this](Type& t, uint32_t part) {
+    const auto& e = types_[part].regs.leaf_sizes;
+    t.regs.leaf_sizes.insert(t.regs.leaf_sizes.end(), e.begin(), e.end());
+  };
   for (const Inst& inst : m.globals) {
     const auto op = static_cast<spv::Op>(inst.opcode());
     const uint32_t id = inst.word(1);
@@ -34,27 +46,28 @@ std::string TypeTable::Build(const Module& m) {
       case spv::Op::OpTypeBool:
         t.cls = TypeClass::kBool;
         t.regs.leaf_sizes = {1};
+        t.register_leaves = 1;
         break;
       case spv::Op::OpTypeInt:
         t.cls = TypeClass::kInt;
         t.width = inst.word(2);
         t.is_signed = inst.word(3) != 0;
         t.regs.leaf_sizes = {static_cast<uint8_t>(t.width / 8)};
+        t.register_leaves = 1;
         break;
       case spv::Op::OpTypeFloat:
         t.cls = TypeClass::kFloat;
         t.width = inst.word(2);
         t.regs.leaf_sizes = {static_cast<uint8_t>(t.width / 8)};
+        t.register_leaves = 1;
         break;
       case spv::Op::OpTypeVector:
       case spv::Op::OpTypeMatrix: {
         t.cls = op == spv::Op::OpTypeVector ? TypeClass::kVector : TypeClass::kMatrix;
         t.element = inst.word(2);
         t.count = inst.word(3);
-        for (uint32_t i = 0; i < t.count; ++i) {
-          const auto& e = types_[t.element].regs.leaf_sizes;
-          t.regs.leaf_sizes.insert(t.regs.leaf_sizes.end(), e.begin(), e.end());
-        }
+        t.register_leaves = types_[t.element].register_leaves * t.count;
+        for (uint32_t i = 0; i < t.count; ++i) append_leaves(t, t.element);
         break;
       }
       case spv::Op::OpTypeArray: {
@@ -64,13 +77,16 @@ std::string TypeTable::Build(const Module& m) {
         if (!constant_value(inst.word(3), length)) {
           return "array length of " + m.NameOf(id) + " is not a plain constant (unspecialized spec constant)";
         }
-        if (length > (1u << 20)) return "array " + m.NameOf(id) + " is too long for a register value";
+        if (length > std::numeric_limits<uint32_t>::max()) {
+          return "array " + m.NameOf(id) + " has " + std::to_string(length) +
+                 " elements; vksim supports at most 2^32 - 1 (more than any buffer range)";
+        }
         t.count = static_cast<uint32_t>(length);
         t.array_stride = Arg(m.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::ArrayStride)));
-        // Big arrays only ever live in memory; their register form is built on demand.
-        const auto& e = types_[t.element].regs.leaf_sizes;
-        if (uint64_t{e.size()} * t.count <= (1u << 16)) {
-          for (uint32_t i = 0; i < t.count; ++i) t.regs.leaf_sizes.insert(t.regs.leaf_sizes.end(), e.begin(), e.end());
+        // Long arrays only ever live in memory: no per-element register table is built for them.
+        t.register_leaves = SaturatingProduct(types_[t.element].register_leaves, t.count);
+        if (t.HasRegisterForm()) {
+          for (uint32_t i = 0; i < t.count; ++i) append_leaves(t, t.element);
         }
         break;
       }
@@ -84,8 +100,10 @@ std::string TypeTable::Build(const Module& m) {
         for (uint32_t i = 2; i < inst.in.count; ++i) {
           const uint32_t member = inst.word(i);
           t.members.push_back(member);
-          const auto& e = types_[member].regs.leaf_sizes;
-          t.regs.leaf_sizes.insert(t.regs.leaf_sizes.end(), e.begin(), e.end());
+          t.register_leaves = SaturatingSum(t.register_leaves, types_[member].register_leaves);
+        }
+        if (t.HasRegisterForm()) {
+          for (uint32_t member : t.members) append_leaves(t, member);
         }
         t.is_block = m.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Block)) != nullptr;
         t.is_buffer_block = m.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::BufferBlock)) != nullptr;
@@ -96,6 +114,7 @@ std::string TypeTable::Build(const Module& m) {
         t.storage = inst.word(2);
         t.element = inst.word(3);
         t.regs.leaf_sizes = {8};
+        t.register_leaves = 1;
         t.array_stride = Arg(m.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::ArrayStride)));
         break;
       case spv::Op::OpTypeForwardPointer:
@@ -256,6 +275,16 @@ void TypeTable::AppendMemLeaves(uint32_t id, const LayoutContext& ctx, uint64_t 
     case TypeClass::kRuntimeArray: case TypeClass::kVoid: case TypeClass::kFunction: case TypeClass::kOpaque:
       return;
   }
+}
+
+std::string TypeTable::RegisterLimitMessage(uint32_t id) const {
+  const std::string leaves = types_[id].register_leaves > kMaxRegisterLeaves
+                                 ? "more than " + std::to_string(kMaxRegisterLeaves)
+                                 : std::to_string(types_[id].register_leaves);
+  return "a value of type " + Describe(id) + " would hold " + leaves +
+         " scalars in registers, past vksim's limit of " + std::to_string(kMaxRegisterLeaves) +
+         " scalars per register value (kMaxRegisterLeaves); such a type can live only in memory, "
+         "reached element by element through access chains";
 }
 
 std::string TypeTable::Describe(uint32_t id) const {

@@ -14,6 +14,14 @@
 
 namespace vksim::spirv_exec {
 
+// The most scalars one value may hold in registers (a whole array or struct loaded at once):
+// each lane keeps its own copy, so a value past this would take megabytes per warp. Arrays of
+// any length live in memory (buffers, workgroup, private and function variables) and are
+// reached element by element through access chains; only a value of such a type in a register
+// (a load or store of the whole array, a composite, a phi, a call argument) is refused, naming
+// this limit.
+constexpr uint64_t kMaxRegisterLeaves = uint64_t{1} << 16;
+
 enum class TypeClass : uint8_t {
   kVoid, kBool, kInt, kFloat, kVector, kMatrix, kArray, kRuntimeArray, kStruct, kPointer,
   kFunction, kOpaque,
@@ -31,6 +39,10 @@ struct Type {
   bool is_block = false;     // Block or BufferBlock
   bool is_buffer_block = false;
   RegLayout regs;            // register leaves
+  // Scalars a value of this type holds in registers; past kMaxRegisterLeaves the type has no
+  // register form (regs stays empty) and may live only in memory (see types.cpp).
+  uint64_t register_leaves = 0;
+  bool HasRegisterForm() const { return register_leaves <= kMaxRegisterLeaves; }
 };
 
 // Memory layout context inherited from a struct member (matrices) or a matrix (its columns).
@@ -67,6 +79,8 @@ class TypeTable {
                        std::vector<MemLeaf>& out) const;
 
   std::string Describe(uint32_t id) const;
+  // Why a value of type `id` cannot be held in registers (the type and the limit).
+  std::string RegisterLimitMessage(uint32_t id) const;
 
  private:
   const Module* module_ = nullptr;

@@ -98,3 +98,19 @@ vksim_e2e_test(e2e.foreign_compute.validation COMMAND $<TARGET_FILE:vksim_e2e_fo
                ENVIRONMENT VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation)
 set_tests_properties(e2e.foreign_compute.validation PROPERTIES
                      FAIL_REGULAR_EXPRESSION "Validation (Error|Warning|Performance Warning)")
+
+# Buffer blocks declared as fixed arrays of more than 2^20 elements (a 16 MiB storage block):
+# pipeline creation accepts them and the shader reaches both ends of the range; also under the
+# validation layer.
+vksim_add_shaders(vksim_e2e_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders TARGET_ENV vulkan1.1
+  SOURCES large_fixed_arrays.comp)
+add_executable(vksim_e2e_large_fixed_arrays large_fixed_arrays.cpp)
+target_link_libraries(vksim_e2e_large_fixed_arrays PRIVATE vksim_sample_common)
+vksim_set_default_options(vksim_e2e_large_fixed_arrays)
+add_dependencies(vksim_e2e_large_fixed_arrays vksim_e2e_shaders)
+vksim_e2e_test(e2e.large_fixed_arrays
+               COMMAND $<TARGET_FILE:vksim_e2e_large_fixed_arrays>
+                       --shader-dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+vksim_e2e_test(e2e.large_fixed_arrays.validation
+               COMMAND $<TARGET_FILE:vksim_e2e_large_fixed_arrays> --validate
+                       --shader-dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)

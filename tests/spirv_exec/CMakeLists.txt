@@ -7,12 +7,14 @@ vksim_add_shaders(vksim_spirv_exec_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINAR
     shaders/endless_loop.comp
     shaders/histogram.comp
     shaders/image_load.comp
+    shaders/long_fixed_arrays.comp
     shaders/math_mix.comp
     shaders/out_of_bounds.comp
     shaders/pointer_param_layouts.spvasm
     shaders/recursion.spvasm
     shaders/shared_reduction.comp
-    shaders/subgroup_ops.comp)
+    shaders/subgroup_ops.comp
+    shaders/whole_long_array_copy.comp)
 
 add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp observer_test.cpp)
 target_link_libraries(vksim_spirv_exec_tests PRIVATE vksim_spirv_exec GTest::gtest_main)

@@ -4,6 +4,7 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "spirv_exec/grammar_tables.h"
+#include "spirv_exec/program_internal.h"
 #include "tests/support/shader_runner.h"
 
 namespace vksim::testing {
@@ -115,6 +116,49 @@ TEST(Decoder, PointerParameterWithDisagreeingLayoutsIsRefused) {
   auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
   EXPECT_EQ(built.program, nullptr);
   EXPECT_NE(built.error.find("different matrix layouts"), std::string::npos) << built.error;
+}
+
+TEST(Decoder, RegisterValuePastTheLimitIsRefusedNamingIt) {
+  // A whole 70000-float array loaded as one value needs more scalars than a register value may
+  // hold; the refusal names the limit, with and without the optimizer.
+  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "whole_long_array_copy.comp");
+  ASSERT_FALSE(words.empty());
+  for (bool optimize : {false, true}) {
+    spirv_exec::ProgramOptions options;
+    options.optimize = optimize;
+    auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
+    EXPECT_EQ(built.program, nullptr);
+    EXPECT_NE(built.error.find("kMaxRegisterLeaves"), std::string::npos) << built.error;
+    EXPECT_NE(built.error.find("65536"), std::string::npos) << built.error;
+    EXPECT_NE(built.error.find("float32[70000]"), std::string::npos) << built.error;
+  }
+}
+
+TEST(Decoder, LongFixedArraysLiveInMemoryWithoutPerElementTables) {
+  // A 4M-float storage block and a private array of 2^20 + 16 bytes build, run, and the
+  // decoded program holds no table with an entry per element.
+  for (bool optimize : {false, true}) {
+    ShaderRun run;
+    run.shader_dir = VKSIM_TEST_SHADER_DIR;
+    run.warp_width = 4;
+    run.optimize = optimize;
+    constexpr uint32_t kLength = 4194304;
+    std::vector<float> big(kLength, 0.0f);
+    for (uint32_t i = 0; i < 4; ++i) big[i] = 10.0f + static_cast<float>(i);
+    run.Bind(big);
+    ASSERT_TRUE(run.Build("long_fixed_arrays.comp")) << run.build_error;
+    size_t leaves = 0;
+    for (const spirv_exec::MemLayout& layout : run.program->mem_layouts) leaves += layout.leaves.size();
+    for (const spirv_exec::RegLayout& layout : run.program->reg_layouts) leaves += layout.leaf_sizes.size();
+    EXPECT_LT(leaves, 1000u);
+    ASSERT_TRUE(run.Dispatch());
+    ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
+    for (uint32_t i = 0; i < 4; ++i) {
+      const float expected = (10.0f + static_cast<float>(i)) * 2.0f + static_cast<float>(i + 1) -
+                             0.5f * static_cast<float>(i + 1);
+      EXPECT_EQ(big[kLength - 1 - i], expected) << i;
+    }
+  }
 }
 
 }  // namespace
