@@ -31,6 +31,8 @@ vksim_require(VKSIM_SPIRV_GRAMMAR_DIR spirv-headers "the SPIR-V grammar files (S
 find_package(VulkanHeaders CONFIG QUIET)
 find_path(VKSIM_VULKAN_INCLUDE_DIR vulkan/vulkan.h)
 vksim_require(VKSIM_VULKAN_INCLUDE_DIR libvulkan-dev "the Vulkan headers")
+find_file(VKSIM_VULKAN_REGISTRY vk.xml PATHS /usr/share/vulkan/registry)
+vksim_require(VKSIM_VULKAN_REGISTRY libvulkan-dev "the Vulkan registry (vk.xml)")
 pkg_check_modules(VULKAN_LOADER QUIET IMPORTED_TARGET vulkan)
 vksim_require(VULKAN_LOADER_FOUND libvulkan-dev "the Vulkan loader (libvulkan.so)")
 

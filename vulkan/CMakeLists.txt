@@ -3,7 +3,25 @@
 # vksim_vulkan is an object library holding the whole driver, so unit tests can link the
 # internals; vksim_icd is the shared library the Vulkan loader opens. Only the three vk_icd*
 # symbols are exported (hidden visibility plus the version script vksim_icd.map).
+# Stand-ins for the core commands vksim does not implement, generated from the Khronos registry
+# (libvulkan-dev's vk.xml); core_commands.txt lists every Vulkan 1.0-1.3 command for the tests.
+set(VKSIM_VULKAN_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(VKSIM_CORE_COMMAND_LIST ${VKSIM_VULKAN_GENERATED}/core_commands.txt CACHE INTERNAL
+    "Every Vulkan 1.0-1.3 command, one per line")
+add_custom_command(
+  OUTPUT ${VKSIM_VULKAN_GENERATED}/unimplemented_commands.cpp ${VKSIM_CORE_COMMAND_LIST}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${VKSIM_VULKAN_GENERATED}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/generate_unimplemented_commands.py
+          --registry ${VKSIM_VULKAN_REGISTRY}
+          --out ${VKSIM_VULKAN_GENERATED}/unimplemented_commands.cpp
+          --names ${VKSIM_CORE_COMMAND_LIST}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generate_unimplemented_commands.py ${VKSIM_VULKAN_REGISTRY}
+  COMMENT "Generating stand-ins for unimplemented Vulkan commands"
+  VERBATIM)
+add_custom_target(vksim_core_command_list DEPENDS ${VKSIM_CORE_COMMAND_LIST})
+
 add_library(vksim_vulkan OBJECT
+  ${VKSIM_VULKAN_GENERATED}/unimplemented_commands.cpp
   buffer.cpp
   command_buffer.cpp
   commands.cpp
@@ -21,7 +39,8 @@ add_library(vksim_vulkan OBJECT
   queue.cpp
   shader_module.cpp
   stats.cpp
-  sync.cpp)
+  sync.cpp
+  unimplemented.cpp)
 target_include_directories(vksim_vulkan PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
 target_compile_definitions(vksim_vulkan PUBLIC VK_NO_PROTOTYPES)
 target_link_libraries(vksim_vulkan PUBLIC vksim_spirv_exec vksim_ptx_exec vksim_simt Threads::Threads)

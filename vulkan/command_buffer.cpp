@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "vulkan/buffer.h"
+#include "vulkan/debug.h"
 #include "vulkan/descriptor.h"
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
@@ -23,6 +24,7 @@ void CommandBuffer::Begin() { Reset(); }
 void CommandBuffer::Reset() {
   commands_.clear();
   compute_ = ComputeBinding{};
+  unimplemented_command_.clear();
 }
 
 void CommandBuffer::Execute(ExecutionContext& context) const {
@@ -113,7 +115,17 @@ VkResult vkBeginCommandBuffer(VkCommandBuffer commandBuffer, const VkCommandBuff
   return VK_SUCCESS;
 }
 
-VkResult vkEndCommandBuffer(VkCommandBuffer) { return VK_SUCCESS; }
+VkResult vkEndCommandBuffer(VkCommandBuffer commandBuffer) {
+  const CommandBuffer* cb = FromHandle<CommandBuffer>(commandBuffer);
+  if (!cb->unimplemented_command().empty()) {
+    Report(cb->device(), MessageKind::kUnsupported,
+           "vkEndCommandBuffer: the command buffer recorded " + cb->unimplemented_command() +
+               ", which vksim does not implement",
+           ObjectOf(VK_OBJECT_TYPE_COMMAND_BUFFER, commandBuffer));
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  return VK_SUCCESS;
+}
 
 VkResult vkResetCommandBuffer(VkCommandBuffer commandBuffer, VkCommandBufferResetFlags) {
   FromHandle<CommandBuffer>(commandBuffer)->Reset();
@@ -230,6 +242,10 @@ void vkCmdDispatchBase(VkCommandBuffer commandBuffer, uint32_t baseGroupX, uint3
   auto* cb = FromHandle<CommandBuffer>(commandBuffer);
   cb->Record<DispatchCommand>(Capture(cb), simt::Dim3{baseGroupX, baseGroupY, baseGroupZ},
                               simt::Dim3{groupCountX, groupCountY, groupCountZ});
+}
+
+void vkCmdSetDeviceMask(VkCommandBuffer, uint32_t) {
+  // The only valid mask of a one-device group is 1, which is what every command runs on.
 }
 
 void vkCmdDispatchIndirect(VkCommandBuffer commandBuffer, VkBuffer buffer, VkDeviceSize offset) {
@@ -355,11 +371,14 @@ void vkCmdCopyQueryPoolResults(VkCommandBuffer commandBuffer, VkQueryPool queryP
 
 void vkCmdExecuteCommands(VkCommandBuffer commandBuffer, uint32_t commandBufferCount,
                           const VkCommandBuffer* pCommandBuffers) {
+  auto* cb = FromHandle<CommandBuffer>(commandBuffer);
   std::vector<const CommandBuffer*> secondaries;
   for (uint32_t i = 0; i < commandBufferCount; ++i) {
     secondaries.push_back(FromHandle<CommandBuffer>(pCommandBuffers[i]));
+    const std::string& missing = secondaries.back()->unimplemented_command();
+    if (!missing.empty()) cb->MarkUnimplemented(missing.c_str());
   }
-  FromHandle<CommandBuffer>(commandBuffer)->Record<ExecuteCommandsCommand>(std::move(secondaries));
+  cb->Record<ExecuteCommandsCommand>(std::move(secondaries));
 }
 
 }  // namespace vksim::icd

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <mutex>
 #include <unordered_set>
 #include <vector>
@@ -37,12 +38,20 @@ class CommandBuffer : public Dispatchable {
 
   ComputeBinding& compute() { return compute_; }
 
+  // A command vksim does not implement was recorded (unimplemented.h): the first one's name, or
+  // empty. vkEndCommandBuffer and vkQueueSubmit fail for such a command buffer.
+  void MarkUnimplemented(const char* command) {
+    if (unimplemented_command_.empty()) unimplemented_command_ = command;
+  }
+  const std::string& unimplemented_command() const { return unimplemented_command_; }
+
  private:
   Device* device_;
   CommandPool* pool_;
   VkCommandBufferLevel level_;
   std::vector<std::unique_ptr<Command>> commands_;
   ComputeBinding compute_;  // the state vkCmdBind*/vkCmdPush* build while recording
+  std::string unimplemented_command_;
 };
 
 class CommandPool {

@@ -32,6 +32,7 @@ Classification Classify(MessageKind kind) {
   switch (kind) {
     case MessageKind::kInvalidShader:
     case MessageKind::kLayoutMismatch:
+    case MessageKind::kInvalidUsage:
       return {kError, kValidation, VK_DEBUG_REPORT_ERROR_BIT_EXT};
     case MessageKind::kPipelineBuild:  // usually SPIR-V the interpreter does not do yet
     case MessageKind::kUnsupported:
@@ -64,6 +65,7 @@ const char* MessageIdName(MessageKind kind) {
     case MessageKind::kLayoutMismatch: return "vksim-layout-mismatch";
     case MessageKind::kUnsupported: return "vksim-unsupported";
     case MessageKind::kUnsupportedNote: return "vksim-unsupported-note";
+    case MessageKind::kInvalidUsage: return "vksim-invalid-usage";
     case MessageKind::kDeviceLost: return "vksim-device-lost";
   }
   return "vksim";

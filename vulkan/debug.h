@@ -26,6 +26,7 @@ enum class MessageKind : uint8_t {
   kLayoutMismatch,   // the shader does not fit its pipeline layout or the device limits
   kUnsupported,      // a feature, extension or object vksim does not have (the call fails)
   kUnsupportedNote,  // something vksim accepts but ignores (a warning; the call succeeds)
+  kInvalidUsage,     // the application broke a valid-usage rule vksim checks (the call fails)
   kDeviceLost,       // a shader fault or a watchdog stop: the device is lost
 };
 

@@ -111,6 +111,52 @@ void Device::ForgetPrivateDataSlot(uint64_t slot) {
   }
 }
 
+namespace {
+
+// Empty when the queue requests are valid (VkDeviceCreateInfo / VkDeviceQueueCreateInfo valid
+// usage); otherwise what is wrong. These mistakes cost nothing to find here and would crash
+// the application later (a queue it asked for comes back null), so vksim refuses the device.
+std::string CheckQueueRequests(const VkDeviceCreateInfo& info) {
+  if (info.queueCreateInfoCount == 0 || info.pQueueCreateInfos == nullptr) {
+    return "no queues are requested (queueCreateInfoCount must be greater than 0)";
+  }
+  bool family_seen[kQueueFamilyCount] = {};
+  for (uint32_t i = 0; i < info.queueCreateInfoCount; ++i) {
+    const VkDeviceQueueCreateInfo& q = info.pQueueCreateInfos[i];
+    const std::string which = "pQueueCreateInfos[" + std::to_string(i) + "]";
+    if (q.queueFamilyIndex >= kQueueFamilyCount) {
+      return which + ".queueFamilyIndex is " + std::to_string(q.queueFamilyIndex) +
+             ", but the device has " + std::to_string(kQueueFamilyCount) + " queue families";
+    }
+    if (family_seen[q.queueFamilyIndex]) {
+      return which + " names queue family " + std::to_string(q.queueFamilyIndex) +
+             " again (each family may appear once)";
+    }
+    family_seen[q.queueFamilyIndex] = true;
+    if (q.queueCount == 0) return which + ".queueCount is 0 (it must be at least 1)";
+    if (q.queueCount > kQueuesPerFamily[q.queueFamilyIndex]) {
+      return which + ".queueCount is " + std::to_string(q.queueCount) + ", but queue family " +
+             std::to_string(q.queueFamilyIndex) + " has " +
+             std::to_string(kQueuesPerFamily[q.queueFamilyIndex]) + " queues";
+    }
+    if (q.pQueuePriorities == nullptr) return which + ".pQueuePriorities is null";
+    for (uint32_t p = 0; p < q.queueCount; ++p) {
+      const float priority = q.pQueuePriorities[p];
+      if (!(priority >= 0.0f && priority <= 1.0f)) {
+        return which + ".pQueuePriorities[" + std::to_string(p) + "] is " +
+               std::to_string(priority) + " (priorities lie in [0, 1])";
+      }
+    }
+    if (q.flags & VK_DEVICE_QUEUE_CREATE_PROTECTED_BIT) {
+      return which + " asks for a protected queue; vksim has no protected memory";
+    }
+    if (q.flags != 0) return which + ".flags has unknown bits";
+  }
+  return {};
+}
+
+}  // namespace
+
 // --- Commands -----------------------------------------------------------------------------
 
 VkResult vkCreateDevice(VkPhysicalDevice physicalDevice, const VkDeviceCreateInfo* pCreateInfo,
@@ -133,12 +179,9 @@ VkResult vkCreateDevice(VkPhysicalDevice physicalDevice, const VkDeviceCreateInf
            "a requested device feature is not supported: " + missing);
     return VK_ERROR_FEATURE_NOT_PRESENT;
   }
-  for (uint32_t i = 0; i < pCreateInfo->queueCreateInfoCount; ++i) {
-    const auto& q = pCreateInfo->pQueueCreateInfos[i];
-    if (q.queueFamilyIndex >= kQueueFamilyCount ||
-        q.queueCount > kQueuesPerFamily[q.queueFamilyIndex]) {
-      return VK_ERROR_INITIALIZATION_FAILED;
-    }
+  if (std::string wrong = CheckQueueRequests(*pCreateInfo); !wrong.empty()) {
+    Report(physical->instance(), MessageKind::kInvalidUsage, "vkCreateDevice: " + wrong);
+    return VK_ERROR_INITIALIZATION_FAILED;
   }
   auto* device = NewObject<Device>(pAllocator, VK_SYSTEM_ALLOCATION_SCOPE_DEVICE, physical,
                                    *pCreateInfo, pAllocator);
@@ -152,21 +195,56 @@ void vkDestroyDevice(VkDevice device, const VkAllocationCallbacks* pAllocator) {
   WriteStatsFile();  // so every dispatch of the device is counted
 }
 
+namespace {
+
+// The queue, or null with a message saying why (the application's next use of it crashes in
+// the loader, which dereferences the handle before vksim sees it).
+Queue* FindQueue(const char* command, Device* device, uint32_t family, uint32_t index,
+                 VkDeviceQueueCreateFlags flags) {
+  Queue* queue = device->GetQueue(family, index);
+  if (queue == nullptr) {
+    Report(device, MessageKind::kInvalidUsage,
+           std::string(command) + ": the device has no queue " + std::to_string(index) +
+               " of family " + std::to_string(family) +
+               " (vkCreateDevice did not ask for it); the queue returned is VK_NULL_HANDLE");
+    return nullptr;
+  }
+  // A queue is found by vkGetDeviceQueue2 only with the flags it was created with.
+  if (queue->flags() != flags) {
+    Report(device, MessageKind::kInvalidUsage,
+           std::string(command) + ": queue " + std::to_string(index) + " of family " +
+               std::to_string(family) + " was created with other flags; the queue returned is "
+               "VK_NULL_HANDLE");
+    return nullptr;
+  }
+  return queue;
+}
+
+}  // namespace
+
 void vkGetDeviceQueue(VkDevice device, uint32_t queueFamilyIndex, uint32_t queueIndex,
                       VkQueue* pQueue) {
-  Queue* queue = FromHandle<Device>(device)->GetQueue(queueFamilyIndex, queueIndex);
+  Queue* queue =
+      FindQueue("vkGetDeviceQueue", FromHandle<Device>(device), queueFamilyIndex, queueIndex, 0);
   *pQueue = queue != nullptr ? ToHandle(queue) : VK_NULL_HANDLE;
 }
 
 void vkGetDeviceQueue2(VkDevice device, const VkDeviceQueueInfo2* pQueueInfo, VkQueue* pQueue) {
-  Queue* queue =
-      FromHandle<Device>(device)->GetQueue(pQueueInfo->queueFamilyIndex, pQueueInfo->queueIndex);
-  // A queue is found by vkGetDeviceQueue2 only with the flags it was created with.
-  *pQueue = queue != nullptr && queue->flags() == pQueueInfo->flags ? ToHandle(queue)
-                                                                     : VK_NULL_HANDLE;
+  Queue* queue = FindQueue("vkGetDeviceQueue2", FromHandle<Device>(device),
+                           pQueueInfo->queueFamilyIndex, pQueueInfo->queueIndex, pQueueInfo->flags);
+  *pQueue = queue != nullptr ? ToHandle(queue) : VK_NULL_HANDLE;
 }
 
 VkResult vkDeviceWaitIdle(VkDevice device) { return FromHandle<Device>(device)->WaitIdle(); }
+
+void vkGetDeviceGroupPeerMemoryFeatures(VkDevice, uint32_t, uint32_t, uint32_t,
+                                        VkPeerMemoryFeatureFlags* pPeerMemoryFeatures) {
+  // A group of one device has no peers (the query needs two different indices); were there
+  // any, device memory is host memory, which every access reaches.
+  *pPeerMemoryFeatures = VK_PEER_MEMORY_FEATURE_COPY_SRC_BIT | VK_PEER_MEMORY_FEATURE_COPY_DST_BIT |
+                         VK_PEER_MEMORY_FEATURE_GENERIC_SRC_BIT |
+                         VK_PEER_MEMORY_FEATURE_GENERIC_DST_BIT;
+}
 
 VkResult vkCreatePrivateDataSlot(VkDevice, const VkPrivateDataSlotCreateInfo*,
                                  const VkAllocationCallbacks* pAllocator,

@@ -3,6 +3,10 @@
 // vk_icdGetPhysicalDeviceProcAddr; "Loader and ICD interface", version 5). Everything else is
 // reached through these tables, so nothing else is exported (see vksim_icd.map).
 //
+// A Vulkan 1.0-1.3 command vksim does not implement resolves to a generated stand-in that
+// reports and fails (unimplemented.h), never to null: the loader and applications call what
+// they resolve.
+//
 // Every command is entered through Guarded<>, a generated trampoline that turns a C++ exception
 // (in practice std::bad_alloc from a container) into VK_ERROR_OUT_OF_HOST_MEMORY, so no
 // exception ever crosses into the application.
@@ -12,8 +16,12 @@
 #include <cstdio>
 #include <cstring>
 #include <new>
+#include <optional>
 #include <span>
 #include <vector>
+
+#include "vulkan/physical_device.h"
+#include "vulkan/unimplemented.h"
 
 namespace vksim::icd {
 namespace {
@@ -100,20 +108,40 @@ std::span<const CommandEntry> Table() {
   return table;
 }
 
-const CommandEntry* Find(const char* name) {
-  if (name == nullptr) return nullptr;
-  auto table = Table();
+template <typename Entry>
+const Entry* FindIn(std::span<const Entry> table, const char* name) {
   auto it = std::lower_bound(table.begin(), table.end(), name,
-                             [](const CommandEntry& e, const char* n) { return std::strcmp(e.name, n) < 0; });
+                             [](const Entry& e, const char* n) { return std::strcmp(e.name, n) < 0; });
   if (it == table.end() || std::strcmp(it->name, name) != 0) return nullptr;
   return &*it;
+}
+
+bool IsAdvertisedDeviceExtension(const char* name) {
+  for (const VkExtensionProperties& e : PhysicalDevice::DeviceExtensions()) {
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  }
+  return false;
+}
+
+// The implementation of `name`, else its stand-in (core names; extension aliases of core
+// commands only while that extension is advertised: every instance-level command vksim
+// advertises is implemented, so only device extensions need checking), else null.
+std::optional<CommandEntry> Find(const char* name) {
+  if (name == nullptr) return std::nullopt;
+  if (const CommandEntry* entry = FindIn(Table(), name)) return *entry;
+  const UnimplementedCommand* stand_in = FindIn(UnimplementedCommands(), name);
+  if (stand_in == nullptr) return std::nullopt;
+  if (stand_in->extension != nullptr && !IsAdvertisedDeviceExtension(stand_in->extension)) {
+    return std::nullopt;
+  }
+  return CommandEntry{stand_in->name, stand_in->function, stand_in->level};
 }
 
 }  // namespace
 
 PFN_vkVoidFunction LookUpCommand(const char* name, CommandLevel level) {
-  const CommandEntry* entry = Find(name);
-  if (entry == nullptr) return nullptr;
+  const std::optional<CommandEntry> entry = Find(name);
+  if (!entry) return nullptr;
   switch (level) {
     case CommandLevel::kGlobal:
       // vkGetInstanceProcAddr itself may be queried with a null instance (Vulkan 1.2+).

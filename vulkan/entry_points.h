@@ -1,8 +1,9 @@
 // The list of every Vulkan command vksim implements, once, as X-macros. entry_points.cpp expands
 // it into the proc-address tables; this header also declares each command as a function of
 // exactly its PFN_ type, so a definition whose signature drifts from the Vulkan headers fails
-// to link (the ICD links with --no-undefined). A command missing here is unimplemented, and
-// vkGet*ProcAddr returns null for it: never a stub that silently does nothing.
+// to link (the ICD links with --no-undefined). A command missing here is unimplemented: a core
+// one resolves to a generated stand-in that reports and fails (unimplemented.h), never to a
+// stub that silently does nothing; any other resolves to null.
 //
 // Commands live in namespace vksim::icd under their Vulkan names and are defined in the file of
 // their object family (buffer.cpp defines vkCreateBuffer, ...).
@@ -64,6 +65,7 @@
   X(vkGetDeviceQueue)                        \
   X(vkGetDeviceQueue2)                       \
   X(vkDeviceWaitIdle)                        \
+  X(vkGetDeviceGroupPeerMemoryFeatures)      \
   X(vkQueueSubmit)                           \
   X(vkQueueSubmit2)                          \
   X(vkQueueWaitIdle)                         \
@@ -149,6 +151,7 @@
   X(vkCmdPushDescriptorSetWithTemplateKHR)   \
   X(vkCmdDispatch)                           \
   X(vkCmdDispatchBase)                       \
+  X(vkCmdSetDeviceMask)                      \
   X(vkCmdDispatchIndirect)                   \
   X(vkCmdCopyBuffer)                         \
   X(vkCmdCopyBuffer2)                        \

@@ -35,21 +35,42 @@ constexpr VkDriverId kVksimDriverId = static_cast<VkDriverId>(0x10000);
 
 constexpr VkDeviceSize kMaxHeapSize = VkDeviceSize{64} << 30;
 
+// Every extension whose functionality vksim has, core-promoted ones included: applications ask
+// for them by name whatever the API version (tests/vulkan/loader_test.cpp enables each one).
+// Not offered, and why: descriptor_indexing (its required features include runtime descriptor
+// arrays and image descriptors), shader_subgroup_extended_types (untested in the interpreter),
+// maintenance2, multiview,
+// sampler_ycbcr_conversion, create_renderpass2, depth_stencil_resolve, imageless_framebuffer,
+// separate_depth_stencil_layouts, image_format_list, dynamic_rendering, image_robustness,
+// shader_demote_to_helper_invocation, shader_draw_parameters, draw_indirect_count,
+// texel_buffer_alignment (images and graphics), external_memory/fence/semaphore (no handle
+// types to export), device_group (needs VK_KHR_device_group_creation, see instance.cpp).
 constexpr VkExtensionProperties kDeviceExtensions[] = {
     {VK_KHR_16BIT_STORAGE_EXTENSION_NAME, VK_KHR_16BIT_STORAGE_SPEC_VERSION},
     {VK_KHR_8BIT_STORAGE_EXTENSION_NAME, VK_KHR_8BIT_STORAGE_SPEC_VERSION},
     {VK_KHR_BIND_MEMORY_2_EXTENSION_NAME, VK_KHR_BIND_MEMORY_2_SPEC_VERSION},
     {VK_KHR_BUFFER_DEVICE_ADDRESS_EXTENSION_NAME, VK_KHR_BUFFER_DEVICE_ADDRESS_SPEC_VERSION},
+    {VK_KHR_COPY_COMMANDS_2_EXTENSION_NAME, VK_KHR_COPY_COMMANDS_2_SPEC_VERSION},
     {VK_KHR_DEDICATED_ALLOCATION_EXTENSION_NAME, VK_KHR_DEDICATED_ALLOCATION_SPEC_VERSION},
     {VK_KHR_DESCRIPTOR_UPDATE_TEMPLATE_EXTENSION_NAME, VK_KHR_DESCRIPTOR_UPDATE_TEMPLATE_SPEC_VERSION},
     {VK_KHR_DRIVER_PROPERTIES_EXTENSION_NAME, VK_KHR_DRIVER_PROPERTIES_SPEC_VERSION},
+    {VK_KHR_FORMAT_FEATURE_FLAGS_2_EXTENSION_NAME, VK_KHR_FORMAT_FEATURE_FLAGS_2_SPEC_VERSION},
     {VK_KHR_GET_MEMORY_REQUIREMENTS_2_EXTENSION_NAME, VK_KHR_GET_MEMORY_REQUIREMENTS_2_SPEC_VERSION},
     {VK_KHR_MAINTENANCE_1_EXTENSION_NAME, VK_KHR_MAINTENANCE_1_SPEC_VERSION},
     {VK_KHR_MAINTENANCE_3_EXTENSION_NAME, VK_KHR_MAINTENANCE_3_SPEC_VERSION},
     {VK_KHR_MAINTENANCE_4_EXTENSION_NAME, VK_KHR_MAINTENANCE_4_SPEC_VERSION},
     {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME, VK_KHR_PUSH_DESCRIPTOR_SPEC_VERSION},
+    {VK_KHR_RELAXED_BLOCK_LAYOUT_EXTENSION_NAME, VK_KHR_RELAXED_BLOCK_LAYOUT_SPEC_VERSION},
+    {VK_KHR_SHADER_ATOMIC_INT64_EXTENSION_NAME, VK_KHR_SHADER_ATOMIC_INT64_SPEC_VERSION},
     {VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME, VK_KHR_SHADER_FLOAT16_INT8_SPEC_VERSION},
+    {VK_KHR_SHADER_FLOAT_CONTROLS_EXTENSION_NAME, VK_KHR_SHADER_FLOAT_CONTROLS_SPEC_VERSION},
     {VK_KHR_SHADER_INTEGER_DOT_PRODUCT_EXTENSION_NAME, VK_KHR_SHADER_INTEGER_DOT_PRODUCT_SPEC_VERSION},
+    {VK_KHR_SHADER_NON_SEMANTIC_INFO_EXTENSION_NAME, VK_KHR_SHADER_NON_SEMANTIC_INFO_SPEC_VERSION},
+    {VK_KHR_SHADER_SUBGROUP_UNIFORM_CONTROL_FLOW_EXTENSION_NAME,
+     VK_KHR_SHADER_SUBGROUP_UNIFORM_CONTROL_FLOW_SPEC_VERSION},
+    {VK_KHR_SHADER_TERMINATE_INVOCATION_EXTENSION_NAME,
+     VK_KHR_SHADER_TERMINATE_INVOCATION_SPEC_VERSION},
+    {VK_KHR_SPIRV_1_4_EXTENSION_NAME, VK_KHR_SPIRV_1_4_SPEC_VERSION},
     {VK_KHR_STORAGE_BUFFER_STORAGE_CLASS_EXTENSION_NAME,
      VK_KHR_STORAGE_BUFFER_STORAGE_CLASS_SPEC_VERSION},
     {VK_KHR_SYNCHRONIZATION_2_EXTENSION_NAME, VK_KHR_SYNCHRONIZATION_2_SPEC_VERSION},
@@ -61,10 +82,15 @@ constexpr VkExtensionProperties kDeviceExtensions[] = {
     {VK_KHR_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_EXTENSION_NAME, VK_KHR_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_SPEC_VERSION},
     {VK_KHR_ZERO_INITIALIZE_WORKGROUP_MEMORY_EXTENSION_NAME, VK_KHR_ZERO_INITIALIZE_WORKGROUP_MEMORY_SPEC_VERSION},
     {VK_EXT_HOST_QUERY_RESET_EXTENSION_NAME, VK_EXT_HOST_QUERY_RESET_SPEC_VERSION},
+    {VK_EXT_PIPELINE_CREATION_CACHE_CONTROL_EXTENSION_NAME,
+     VK_EXT_PIPELINE_CREATION_CACHE_CONTROL_SPEC_VERSION},
     {VK_EXT_PIPELINE_CREATION_FEEDBACK_EXTENSION_NAME, VK_EXT_PIPELINE_CREATION_FEEDBACK_SPEC_VERSION},
     {VK_EXT_PRIVATE_DATA_EXTENSION_NAME, VK_EXT_PRIVATE_DATA_SPEC_VERSION},
     {VK_EXT_SCALAR_BLOCK_LAYOUT_EXTENSION_NAME, VK_EXT_SCALAR_BLOCK_LAYOUT_SPEC_VERSION},
+    {VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME, VK_EXT_SHADER_ATOMIC_FLOAT_SPEC_VERSION},
+    {VK_EXT_SHADER_ATOMIC_FLOAT_2_EXTENSION_NAME, VK_EXT_SHADER_ATOMIC_FLOAT_2_SPEC_VERSION},
     {VK_EXT_SUBGROUP_SIZE_CONTROL_EXTENSION_NAME, VK_EXT_SUBGROUP_SIZE_CONTROL_SPEC_VERSION},
+    {VK_EXT_TOOLING_INFO_EXTENSION_NAME, VK_EXT_TOOLING_INFO_SPEC_VERSION},
 };
 
 VkDeviceSize HeapSize() {
@@ -172,6 +198,10 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan12_features_.uniformBufferStandardLayout = VK_TRUE;
   vulkan12_features_.hostQueryReset = VK_TRUE;
   vulkan12_features_.timelineSemaphore = VK_TRUE;
+  // 64-bit integer atomics on storage buffers and workgroup memory (spirv_exec/select_atomic.cpp;
+  // tests/cases/atomics *_int64 cases).
+  vulkan12_features_.shaderBufferInt64Atomics = VK_TRUE;
+  vulkan12_features_.shaderSharedInt64Atomics = VK_TRUE;
   vulkan12_features_.vulkanMemoryModel = VK_TRUE;
   vulkan12_features_.vulkanMemoryModelDeviceScope = VK_TRUE;
   // Buffer device address: the address is the host address; dispatches resolve it through the
@@ -190,6 +220,8 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan12_features_.descriptorBindingVariableDescriptorCount = VK_TRUE;
 
   vulkan13_features_.privateData = VK_TRUE;
+  vulkan13_features_.shaderTerminateInvocation = VK_TRUE;  // OpTerminateInvocation exits the lane
+  vulkan13_features_.pipelineCreationCacheControl = VK_TRUE;  // pipeline.cpp honours the flags
   vulkan13_features_.subgroupSizeControl = VK_TRUE;
   vulkan13_features_.computeFullSubgroups = VK_TRUE;
   vulkan13_features_.synchronization2 = VK_TRUE;
@@ -199,6 +231,22 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan13_features_.shaderZeroInitializeWorkgroupMemory = VK_TRUE;
   // OpSDot ... OpSUDotAccSat at every width and packed (tests/cases/integer_dot/).
   vulkan13_features_.shaderIntegerDotProduct = VK_TRUE;
+
+  // Float atomics (VK_EXT_shader_atomic_float / _float2) on storage buffers and workgroup
+  // memory, 32- and 64-bit: load, store, exchange, add, min, max (spirv_exec/select_atomic.cpp;
+  // tests/cases/atomics float*_ cases). Not: 16-bit floats, images (no images yet).
+  atomic_float_features_.shaderBufferFloat32Atomics = VK_TRUE;
+  atomic_float_features_.shaderBufferFloat32AtomicAdd = VK_TRUE;
+  atomic_float_features_.shaderBufferFloat64Atomics = VK_TRUE;
+  atomic_float_features_.shaderBufferFloat64AtomicAdd = VK_TRUE;
+  atomic_float_features_.shaderSharedFloat32Atomics = VK_TRUE;
+  atomic_float_features_.shaderSharedFloat32AtomicAdd = VK_TRUE;
+  atomic_float_features_.shaderSharedFloat64Atomics = VK_TRUE;
+  atomic_float_features_.shaderSharedFloat64AtomicAdd = VK_TRUE;
+  atomic_float2_features_.shaderBufferFloat32AtomicMinMax = VK_TRUE;
+  atomic_float2_features_.shaderBufferFloat64AtomicMinMax = VK_TRUE;
+  atomic_float2_features_.shaderSharedFloat32AtomicMinMax = VK_TRUE;
+  atomic_float2_features_.shaderSharedFloat64AtomicMinMax = VK_TRUE;
 
   auto& p11 = vulkan11_properties_;
   MakeUuid("vksim device", p11.deviceUUID);
@@ -513,6 +561,29 @@ size_t PhysicalDevice::FillFeatureStruct(VkBaseOutStructure* s) const {
       d->workgroupMemoryExplicitLayout8BitAccess = VK_TRUE;
       d->workgroupMemoryExplicitLayout16BitAccess = VK_TRUE;
       return VKSIM_MEMBERS_END(d, workgroupMemoryExplicitLayout16BitAccess);
+    }
+    case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT: {
+      auto* d = reinterpret_cast<VkPhysicalDeviceShaderAtomicFloatFeaturesEXT*>(s);
+      void* next = d->pNext;
+      *d = atomic_float_features_;
+      d->sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT;
+      d->pNext = next;
+      return VKSIM_MEMBERS_END(d, sparseImageFloat32AtomicAdd);
+    }
+    case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_2_FEATURES_EXT: {
+      auto* d = reinterpret_cast<VkPhysicalDeviceShaderAtomicFloat2FeaturesEXT*>(s);
+      void* next = d->pNext;
+      *d = atomic_float2_features_;
+      d->sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_2_FEATURES_EXT;
+      d->pNext = next;
+      return VKSIM_MEMBERS_END(d, sparseImageFloat32AtomicMinMax);
+    }
+    case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_SUBGROUP_UNIFORM_CONTROL_FLOW_FEATURES_KHR: {
+      // Subgroup operations always see exactly the active lanes, so shaders that rely on
+      // uniform control flow being kept (SPV_KHR_subgroup_uniform_control_flow) run as written.
+      auto* d = reinterpret_cast<VkPhysicalDeviceShaderSubgroupUniformControlFlowFeaturesKHR*>(s);
+      d->shaderSubgroupUniformControlFlow = VK_TRUE;
+      return VKSIM_MEMBERS_END(d, shaderSubgroupUniformControlFlow);
     }
     default:
       return 0;  // a Vulkan enum, not ours: structures vksim does not know are left alone

@@ -57,6 +57,8 @@ class PhysicalDevice : public Dispatchable {
   VkPhysicalDeviceVulkan11Features vulkan11_features_{};
   VkPhysicalDeviceVulkan12Features vulkan12_features_{};
   VkPhysicalDeviceVulkan13Features vulkan13_features_{};
+  VkPhysicalDeviceShaderAtomicFloatFeaturesEXT atomic_float_features_{};
+  VkPhysicalDeviceShaderAtomicFloat2FeaturesEXT atomic_float2_features_{};
   VkPhysicalDeviceVulkan11Properties vulkan11_properties_{};
   VkPhysicalDeviceVulkan12Properties vulkan12_properties_{};
   VkPhysicalDeviceVulkan13Properties vulkan13_properties_{};

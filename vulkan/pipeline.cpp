@@ -7,6 +7,16 @@
 // build's wall time for the pipeline and its one stage; the cache is never a hit (programs are
 // always rebuilt), so no cache-hit bit is set.
 //
+// Pipeline creation cache control (Vulkan 1.3, pipelineCreationCacheControl): vksim keeps no
+// built programs in its caches, so every pipeline needs building; one created with
+// VK_PIPELINE_CREATE_FAIL_ON_PIPELINE_COMPILE_REQUIRED_BIT is therefore not built: its handle is
+// VK_NULL_HANDLE and the call returns VK_PIPELINE_COMPILE_REQUIRED (the spec lets an
+// implementation answer so for any pipeline). A pipeline with
+// VK_PIPELINE_CREATE_EARLY_RETURN_ON_FAILURE_BIT that is not created ends the call: the later
+// create infos are not looked at and their handles are VK_NULL_HANDLE. Errors take precedence
+// over VK_PIPELINE_COMPILE_REQUIRED in the call's result. A cache created with
+// VK_PIPELINE_CACHE_CREATE_EXTERNALLY_SYNCHRONIZED_BIT keeps its own lock all the same.
+//
 // Pipeline cache data: VkPipelineCacheHeaderVersionOne (32 bytes; vendorID, deviceID and
 // pipelineCacheUUID of this vksim build) followed by a uint64 count and that many uint64
 // pipeline keys. Data whose header or length does not match is ignored, as the spec requires:
@@ -228,6 +238,9 @@ VkResult CreateComputePipeline(Device* device, PipelineCache* cache,
                                const VkComputePipelineCreateInfo& info,
                                const VkAllocationCallbacks* allocator, VkPipeline* out) {
   *out = VK_NULL_HANDLE;
+  if (info.flags & VK_PIPELINE_CREATE_FAIL_ON_PIPELINE_COMPILE_REQUIRED_BIT) {
+    return VK_PIPELINE_COMPILE_REQUIRED;  // nothing is ever cached ready-built (see the top)
+  }
   const auto started = std::chrono::steady_clock::now();
   const VkPipelineShaderStageCreateInfo& stage = info.stage;
   const ShaderModule* module = FromHandle<ShaderModule>(stage.module);
@@ -311,7 +324,12 @@ VkResult vkCreateComputePipelines(VkDevice device, VkPipelineCache pipelineCache
     VkResult r = CreateComputePipeline(FromHandle<Device>(device),
                                        FromHandle<PipelineCache>(pipelineCache), pCreateInfos[i],
                                        pAllocator, &pPipelines[i]);
-    if (r != VK_SUCCESS) result = r;
+    if (r == VK_SUCCESS) continue;
+    if (r < 0 || result == VK_SUCCESS) result = r;  // an error outranks COMPILE_REQUIRED
+    if (pCreateInfos[i].flags & VK_PIPELINE_CREATE_EARLY_RETURN_ON_FAILURE_BIT) {
+      for (uint32_t j = i + 1; j < createInfoCount; ++j) pPipelines[j] = VK_NULL_HANDLE;
+      break;
+    }
   }
   return result;
 }

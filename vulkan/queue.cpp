@@ -6,6 +6,7 @@
 #include "vulkan/queue.h"
 
 #include "vulkan/command_buffer.h"
+#include "vulkan/debug.h"
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/sync.h"
@@ -26,6 +27,19 @@ Queue::~Queue() {
 
 VkResult Queue::Submit(Submission submission) {
   if (device_->lost()) return VK_ERROR_DEVICE_LOST;
+  // A command buffer that recorded a command vksim does not implement (unimplemented.h) would
+  // run without it: the whole submission is refused before any of it runs.
+  for (const Batch& batch : submission.batches) {
+    for (const CommandBuffer* command_buffer : batch.command_buffers) {
+      if (command_buffer->unimplemented_command().empty()) continue;
+      Report(device_, MessageKind::kUnsupported,
+             "vkQueueSubmit: a command buffer of the submission recorded " +
+                 command_buffer->unimplemented_command() +
+                 ", which vksim does not implement; nothing of the submission runs",
+             ObjectOf(VK_OBJECT_TYPE_COMMAND_BUFFER, ToHandle(const_cast<CommandBuffer*>(command_buffer))));
+      return VK_ERROR_FEATURE_NOT_PRESENT;
+    }
+  }
   {
     std::lock_guard lock(mutex_);
     pending_.push_back(std::move(submission));

@@ -179,6 +179,15 @@ std::string CreateDevice(Device& d) {
       has_explicit_layout && explicit_layout.workgroupMemoryExplicitLayoutScalarBlockLayout;
   f["workgroup_explicit_layout_8bit"] = has_explicit_layout && explicit_layout.workgroupMemoryExplicitLayout8BitAccess;
   f["workgroup_explicit_layout_16bit"] = has_explicit_layout && explicit_layout.workgroupMemoryExplicitLayout16BitAccess;
+  f["shared_atomic_float_minmax"] = has_atomic_float2 && atomic_float2.shaderSharedFloat32AtomicMinMax;
+  f["atomic_float64_minmax"] = has_atomic_float2 && atomic_float2.shaderBufferFloat64AtomicMinMax;
+  f["shared_atomic_float64_minmax"] = has_atomic_float2 && atomic_float2.shaderSharedFloat64AtomicMinMax;
+  f["atomic_float64_add"] = has_atomic_float && atomic_float.shaderBufferFloat64AtomicAdd;
+  f["shared_atomic_float64_add"] = has_atomic_float && atomic_float.shaderSharedFloat64AtomicAdd;
+  f["atomic_float_exchange"] = has_atomic_float && atomic_float.shaderBufferFloat32Atomics;
+  f["shared_atomic_float_exchange"] = has_atomic_float && atomic_float.shaderSharedFloat32Atomics;
+  f["atomic_float64_exchange"] = has_atomic_float && atomic_float.shaderBufferFloat64Atomics;
+  f["shared_atomic_float64_exchange"] = has_atomic_float && atomic_float.shaderSharedFloat64Atomics;
   const bool compute_subgroups = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) != 0;
   auto op = [&](VkSubgroupFeatureFlagBits bit) { return compute_subgroups && (d.subgroup_ops & bit) != 0; };
   f["subgroup_basic"] = op(VK_SUBGROUP_FEATURE_BASIC_BIT);

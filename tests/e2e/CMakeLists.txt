@@ -114,3 +114,24 @@ vksim_e2e_test(e2e.large_fixed_arrays
 vksim_e2e_test(e2e.large_fixed_arrays.validation
                COMMAND $<TARGET_FILE:vksim_e2e_large_fixed_arrays> --validate
                        --shader-dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+
+# Real clients (issue 10): ordinary programs through the loader that check what outside
+# applications and test harnesses ran into. Each needs a driver that reports through the debug
+# messenger with ids starting "vksim" (they fail on other drivers by design).
+function(vksim_client_program name)
+  add_executable(vksim_e2e_${name} ${name}.cpp)
+  target_link_libraries(vksim_e2e_${name} PRIVATE PkgConfig::VULKAN_LOADER)
+  vksim_set_default_options(vksim_e2e_${name})
+endfunction()
+# Every core command resolves and is callable; unimplemented ones fail with
+# VK_ERROR_FEATURE_NOT_PRESENT and a message (item 6).
+vksim_client_program(unimplemented_commands)
+add_dependencies(vksim_e2e_unimplemented_commands vksim_core_command_list)
+vksim_e2e_test(e2e.client.unimplemented_commands
+               COMMAND $<TARGET_FILE:vksim_e2e_unimplemented_commands> ${VKSIM_CORE_COMMAND_LIST})
+vksim_e2e_test(e2e.client.unimplemented_commands.validation
+               COMMAND $<TARGET_FILE:vksim_e2e_unimplemented_commands> ${VKSIM_CORE_COMMAND_LIST}
+                       --validate)
+# Invalid queue requests fail at vkCreateDevice (item 11).
+vksim_client_program(queue_requests)
+vksim_e2e_test(e2e.client.queue_requests COMMAND $<TARGET_FILE:vksim_e2e_queue_requests>)

@@ -2,18 +2,23 @@
 #   vksim_vulkan_unit_test     internals: handles, proc tables, descriptors, caches, queries
 #   vksim_vulkan_loader_test   through the real loader, no shader execution needed
 #   vksim_vulkan_compute_test  through the loader, dispatching shaders (needs spirv_exec);
-#                              compute_features_test.cpp: device addresses, descriptor indexing
+#                              compute_features_test.cpp: device addresses, descriptor indexing;
+#                              client_features_test.cpp: what real clients asked for (issue 10)
 # The loader tests also run with VK_LAYER_KHRONOS_validation, which must stay silent.
 include(GoogleTest)
 
 add_executable(vksim_vulkan_unit_test handle_test.cpp descriptor_test.cpp)
 target_link_libraries(vksim_vulkan_unit_test PRIVATE vksim_vulkan GTest::gtest_main)
+target_compile_definitions(vksim_vulkan_unit_test PRIVATE
+                           VKSIM_CORE_COMMAND_LIST="${VKSIM_CORE_COMMAND_LIST}")
+add_dependencies(vksim_vulkan_unit_test vksim_core_command_list)
 vksim_set_default_options(vksim_vulkan_unit_test)
 gtest_discover_tests(vksim_vulkan_unit_test TEST_PREFIX "vulkan_unit.")
 
 vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
                   SOURCES shaders/add.comp shaders/scale.comp shaders/spin.comp shaders/bda.comp
-                          shaders/indexed.comp shaders/stress.comp)
+                          shaders/indexed.comp shaders/stress.comp
+                          shaders/subgroup_uniform_control_flow.comp)
 
 # combined_program: the issue-4 "done when" program; stress: threads submitting thousands of
 # small dispatches.
@@ -21,7 +26,7 @@ foreach(name loader compute combined_program stress)
   set(target vksim_vulkan_${name}_test)
   add_executable(${target} ${name}_test.cpp)
   if(name STREQUAL "compute")
-    target_sources(${target} PRIVATE compute_features_test.cpp)
+    target_sources(${target} PRIVATE compute_features_test.cpp client_features_test.cpp)
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE PkgConfig::VULKAN_LOADER GTest::gtest_main

@@ -6,8 +6,9 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <string>
 
 #include "vulkan/command_buffer.h"
 #include "vulkan/device.h"
@@ -117,10 +118,30 @@ TEST(AllocationMap, FindsTheAllocationHoldingAnAddressAndNothingElse) {
   EXPECT_EQ(map.Find(at(b)).data, b);
 }
 
-TEST(EntryPoints, UnimplementedCommandsAreNull) {
-  // Graphics does not exist yet: these must not resolve to anything.
-  EXPECT_EQ(LookUpCommand("vkCreateGraphicsPipelines", CommandLevel::kInstance), nullptr);
-  EXPECT_EQ(LookUpCommand("vkCmdDraw", CommandLevel::kInstance), nullptr);
+TEST(EntryPoints, EveryCoreCommandResolvesAtItsLevel) {
+  // VKSIM_CORE_COMMAND_LIST: every Vulkan 1.0-1.3 command, generated from vk.xml. Those vksim
+  // lacks resolve to stand-ins that fail (unimplemented.h), never to null.
+  std::ifstream list(VKSIM_CORE_COMMAND_LIST);
+  std::string name;
+  int count = 0;
+  while (std::getline(list, name)) {
+    if (name.empty()) continue;
+    ++count;
+    EXPECT_NE(LookUpCommand(name.c_str(), CommandLevel::kInstance), nullptr) << name;
+  }
+  EXPECT_GE(count, 200);
+  // Graphics does not exist yet: its commands resolve at their level (device) only.
+  EXPECT_NE(LookUpCommand("vkCreateGraphicsPipelines", CommandLevel::kDevice), nullptr);
+  EXPECT_NE(LookUpCommand("vkCmdDraw", CommandLevel::kDevice), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCmdDraw", CommandLevel::kPhysicalDevice), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCmdDraw", CommandLevel::kGlobal), nullptr);
+}
+
+TEST(EntryPoints, CommandsOfExtensionsNotAdvertisedAreNull) {
+  // vkCmdDrawIndirectCountKHR aliases a core command, but VK_KHR_draw_indirect_count is not
+  // offered: its name must not resolve, while the core name does.
+  EXPECT_NE(LookUpCommand("vkCmdDrawIndirectCount", CommandLevel::kDevice), nullptr);
+  EXPECT_EQ(LookUpCommand("vkCmdDrawIndirectCountKHR", CommandLevel::kDevice), nullptr);
   EXPECT_EQ(LookUpCommand("vkCreateSwapchainKHR", CommandLevel::kInstance), nullptr);
   EXPECT_EQ(LookUpCommand("vkNotAThing", CommandLevel::kInstance), nullptr);
   EXPECT_EQ(LookUpCommand(nullptr, CommandLevel::kInstance), nullptr);

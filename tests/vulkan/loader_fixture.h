@@ -145,6 +145,9 @@ class LoaderTest : public ::testing::Test {
 
   // Features a test fixture adds to those CreateDevice always enables.
   virtual void RequestFeatures(VkPhysicalDeviceFeatures&, VkPhysicalDeviceVulkan12Features&) {}
+  // Device extensions a test fixture adds, and feature structures it chains (`*next`: the head
+  // of its own chain; the fixture keeps the structures alive).
+  virtual void RequestExtensions(std::vector<const char*>&, void** /*next*/) {}
 
   // Device with every queue of both families, timeline semaphores and synchronization2 on.
   void CreateDevice() {
@@ -161,6 +164,7 @@ class LoaderTest : public ::testing::Test {
     f13.synchronization2 = VK_TRUE;
     f13.subgroupSizeControl = VK_TRUE;
     f13.maintenance4 = VK_TRUE;  // glslang for Vulkan 1.3 emits LocalSizeId, which needs it
+    f13.pipelineCreationCacheControl = VK_TRUE;
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     f12.pNext = &f13;
     f12.timelineSemaphore = VK_TRUE;
@@ -169,13 +173,14 @@ class LoaderTest : public ::testing::Test {
     features.pNext = &f12;
     features.features.pipelineStatisticsQuery = VK_TRUE;
     RequestFeatures(features.features, f12);
-    const char* push_descriptor = VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME;
+    std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    RequestExtensions(extensions, &f13.pNext);
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &features;
     info.queueCreateInfoCount = 2;
     info.pQueueCreateInfos = queues;
-    info.enabledExtensionCount = 1;
-    info.ppEnabledExtensionNames = &push_descriptor;
+    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     ASSERT_EQ(vkCreateDevice(physical_, &info, nullptr, &device_), VK_SUCCESS);
     vkGetDeviceQueue(device_, 0, 0, &queue_);
     VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};

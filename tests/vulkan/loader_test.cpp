@@ -58,6 +58,100 @@ TEST_F(Vulkan, FeatureChainsSayWhatWorks) {
   EXPECT_EQ(format.optimalTilingFeatures, 0u);  // no images yet
 }
 
+// Applications ask for core-promoted extensions by name whatever the API version (issue 10,
+// item 2): these must be listed, and every listed extension must be accepted by vkCreateDevice,
+// alone and all together, with every feature the driver reports for it enabled.
+TEST_F(Vulkan, EveryAdvertisedExtensionCanBeEnabledByName) {
+  uint32_t count = 0;
+  ASSERT_EQ(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, nullptr), VK_SUCCESS);
+  std::vector<VkExtensionProperties> extensions(count);
+  ASSERT_EQ(vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, extensions.data()),
+            VK_SUCCESS);
+  auto listed = [&](const char* name) {
+    for (const auto& e : extensions) {
+      if (std::strcmp(e.extensionName, name) == 0) return true;
+    }
+    return false;
+  };
+  for (const char* name :
+       {VK_KHR_SPIRV_1_4_EXTENSION_NAME, VK_KHR_SHADER_FLOAT_CONTROLS_EXTENSION_NAME,
+        VK_KHR_8BIT_STORAGE_EXTENSION_NAME, VK_KHR_16BIT_STORAGE_EXTENSION_NAME,
+        VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME, VK_KHR_STORAGE_BUFFER_STORAGE_CLASS_EXTENSION_NAME,
+        VK_KHR_TIMELINE_SEMAPHORE_EXTENSION_NAME, VK_KHR_BUFFER_DEVICE_ADDRESS_EXTENSION_NAME,
+        VK_KHR_SYNCHRONIZATION_2_EXTENSION_NAME, VK_KHR_MAINTENANCE_1_EXTENSION_NAME,
+        VK_KHR_MAINTENANCE_3_EXTENSION_NAME, VK_KHR_MAINTENANCE_4_EXTENSION_NAME,
+        VK_KHR_SHADER_TERMINATE_INVOCATION_EXTENSION_NAME,
+        VK_EXT_PIPELINE_CREATION_CACHE_CONTROL_EXTENSION_NAME,
+        VK_KHR_SHADER_ATOMIC_INT64_EXTENSION_NAME, VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME,
+        VK_EXT_SHADER_ATOMIC_FLOAT_2_EXTENSION_NAME,
+        VK_KHR_SHADER_SUBGROUP_UNIFORM_CONTROL_FLOW_EXTENSION_NAME,
+        VK_KHR_SHADER_NON_SEMANTIC_INFO_EXTENSION_NAME}) {
+    EXPECT_TRUE(listed(name)) << name << " is not listed";
+  }
+
+  // Every feature structure the driver knows, filled by the driver, chained as the request.
+  VkPhysicalDeviceShaderAtomicFloatFeaturesEXT atomic_float{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT};
+  VkPhysicalDeviceShaderAtomicFloat2FeaturesEXT atomic_float2{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_2_FEATURES_EXT};
+  atomic_float2.pNext = &atomic_float;
+  VkPhysicalDeviceShaderSubgroupUniformControlFlowFeaturesKHR uniform_control_flow{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_SUBGROUP_UNIFORM_CONTROL_FLOW_FEATURES_KHR};
+  uniform_control_flow.pNext = &atomic_float2;
+  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  f13.pNext = &uniform_control_flow;
+  VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  f12.pNext = &f13;
+  VkPhysicalDeviceVulkan11Features f11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  f11.pNext = &f12;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  features.pNext = &f11;
+  vkGetPhysicalDeviceFeatures2(physical_, &features);
+  EXPECT_TRUE(f12.shaderBufferInt64Atomics);
+  EXPECT_TRUE(f12.shaderSharedInt64Atomics);
+  EXPECT_TRUE(f13.shaderTerminateInvocation);
+  EXPECT_TRUE(f13.pipelineCreationCacheControl);
+  EXPECT_TRUE(atomic_float.shaderBufferFloat32AtomicAdd);
+  EXPECT_TRUE(atomic_float.shaderSharedFloat64AtomicAdd);
+  EXPECT_FALSE(atomic_float.shaderImageFloat32Atomics);  // no images yet
+  EXPECT_TRUE(atomic_float2.shaderBufferFloat32AtomicMinMax);
+  EXPECT_FALSE(atomic_float2.shaderBufferFloat16AtomicAdd);  // no 16-bit float atomics
+  EXPECT_TRUE(uniform_control_flow.shaderSubgroupUniformControlFlow);
+  // Capture/replay needs fixed addresses the application never asks for here (and the layer
+  // wants it only with its own setup).
+  f12.bufferDeviceAddressCaptureReplay = VK_FALSE;
+  f12.bufferDeviceAddressMultiDevice = VK_FALSE;
+
+  float priority = 1;
+  VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue.queueCount = 1;
+  queue.pQueuePriorities = &priority;
+  auto create = [&](std::vector<const char*> names, const void* chain) {
+    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    info.pNext = chain;
+    info.queueCreateInfoCount = 1;
+    info.pQueueCreateInfos = &queue;
+    info.enabledExtensionCount = static_cast<uint32_t>(names.size());
+    info.ppEnabledExtensionNames = names.data();
+    VkDevice device = VK_NULL_HANDLE;
+    const VkResult result = vkCreateDevice(physical_, &info, nullptr, &device);
+    if (result == VK_SUCCESS) vkDestroyDevice(device, nullptr);
+    return result;
+  };
+  std::vector<const char*> all;
+  for (const auto& e : extensions) {
+    std::vector<const char*> names = {e.extensionName};
+    // Device extensions that another one requires (not promoted to core, so the layer wants it).
+    if (std::strcmp(e.extensionName, VK_EXT_SHADER_ATOMIC_FLOAT_2_EXTENSION_NAME) == 0) {
+      names.push_back(VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME);
+    }
+    EXPECT_EQ(create(names, nullptr), VK_SUCCESS) << e.extensionName;
+    all.push_back(e.extensionName);
+  }
+  EXPECT_EQ(create(all, &features), VK_SUCCESS) << "all " << all.size() << " extensions at once";
+  EXPECT_TRUE(DriverMessages().empty()) << Joined(DriverMessages());
+}
+
 TEST_F(Vulkan, QueueFamiliesAreComputeAndTransferWithoutGraphics) {
   uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, nullptr);

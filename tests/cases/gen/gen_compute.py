@@ -513,6 +513,84 @@ def atomics():
            extra=lambda c: (c.buffer(1, ["  float fill(16, inf)", "  float fill(16, -inf)"]),
                             c.expect(1, values_lines("float", [min(fv[s::16]) for s in range(16)] +
                                                      [max(fv[s::16]) for s in range(16)]))))
+    float_atomic_variants(fam, v, sums, fv)
+
+
+def float_atomic_variants(fam, v, sums, fv):
+    """The float atomics not covered above, one case per feature bit of VK_EXT_shader_atomic_float
+    / _float2 that vksim advertises: 64-bit add (buffer, shared), min/max in shared memory and on
+    doubles, and exchange (the Float32/64Atomics bits: load, store, exchange)."""
+    shared_add = ("layout(local_size_x = 128) in;\n"
+                  "layout(std430, binding = 0) readonly buffer In { T inv[]; };\n"
+                  "layout(std430, binding = 1) buffer R { T slots[16]; };\nshared T s[16];\n"
+                  "void main() {\n  uint l = gl_LocalInvocationIndex;\n  if (l < 16u) s[l] = T(0);\n  barrier();\n"
+                  "  atomicAdd(s[l % 16u], inv[gl_WorkGroupID.x * 128u + l]);\n  barrier();\n"
+                  "  if (l < 16u) atomicAdd(slots[l], s[l]);\n}\n")
+    buffer_add = ("layout(std430, binding = 0) readonly buffer In { T inv[]; };\n"
+                  "layout(std430, binding = 1) buffer R { T slots[16]; };\nvoid main() {\n  uint i = " + LINEAR_INDEX + ";\n"
+                  "  atomicAdd(slots[i % 16u], inv[i]);\n}\n")
+    simple(fam, "float64_add_buffer", "atomicAdd on double storage-buffer words (integer-valued "
+           "addends: exact in any order).",
+           header(["GL_EXT_shader_atomic_float"]) + SHAPE_DECL + buffer_add.replace("T ", "double "),
+           1024, [(0, "double", v)], [(1, "double", sums)], reqs=["float64", "atomic_float64_add"])
+    simple(fam, "float64_add_shared", "atomicAdd on double shared memory per workgroup, then one "
+           "atomicAdd per slot into the buffer.",
+           header(["GL_EXT_shader_atomic_float"]) + shared_add.replace("T ", "double ").replace("T(0)", "0.0lf"),
+           0, [(0, "double", v)], [(1, "double", sums)], shapes=None,
+           reqs=["float64", "atomic_float64_add", "shared_atomic_float64_add"],
+           extra=lambda c: c.line("dispatch 8"))
+    minmax_buffer = ("layout(std430, binding = 0) readonly buffer In { T inv[]; };\n"
+                     "layout(std430, binding = 1) buffer R { T lo[16]; T hi[16]; };\nvoid main() {\n  uint i = " + LINEAR_INDEX + ";\n"
+                     "  atomicMin(lo[i % 16u], inv[i]);\n  atomicMax(hi[i % 16u], inv[i]);\n}\n")
+    minmax_shared = ("layout(local_size_x = 128) in;\n"
+                     "layout(std430, binding = 0) readonly buffer In { T inv[]; };\n"
+                     "layout(std430, binding = 1) buffer R { T lo[16]; T hi[16]; };\nshared T slo[16];\nshared T shi[16];\n"
+                     "void main() {\n  uint l = gl_LocalInvocationIndex;\n"
+                     "  if (l < 16u) { slo[l] = T(1e30); shi[l] = T(-1e30); }\n  barrier();\n"
+                     "  T x = inv[gl_WorkGroupID.x * 128u + l];\n"
+                     "  atomicMin(slo[l % 16u], x);\n  atomicMax(shi[l % 16u], x);\n  barrier();\n"
+                     "  if (l < 16u) { atomicMin(lo[l], slo[l]); atomicMax(hi[l], shi[l]); }\n}\n")
+    expected_minmax = [min(fv[s::16]) for s in range(16)] + [max(fv[s::16]) for s in range(16)]
+    for t, prefix, reqs in (("float", "float", []), ("double", "float64", ["float64"])):
+        buffer_req = "atomic_float64_minmax" if t == "double" else "atomic_float_minmax"
+        shared_req = "shared_" + buffer_req
+        init = lambda c, t=t: c.buffer(1, ["  %s fill(16, inf)" % t, "  %s fill(16, -inf)" % t])
+        if t == "double":
+            simple(fam, "float64_min_max_buffer", "atomicMin and atomicMax on double storage-buffer "
+                   "words (GL_EXT_shader_atomic_float2).",
+                   header(["GL_EXT_shader_atomic_float2"]) + SHAPE_DECL + minmax_buffer.replace("T ", "double "),
+                   1024, [(0, "double", fv)], [], reqs=reqs + [buffer_req],
+                   extra=lambda c: (init(c), c.expect(1, values_lines("double", expected_minmax))))
+        simple(fam, prefix + "_min_max_shared", "atomicMin and atomicMax on %s shared memory per "
+               "workgroup, then into the buffer (GL_EXT_shader_atomic_float2)." % t,
+               header(["GL_EXT_shader_atomic_float2"]) +
+               minmax_shared.replace("T ", t + " ").replace("T(", t + "("),
+               0, [(0, t, fv)], [], shapes=None, reqs=reqs + [buffer_req, shared_req],
+               extra=lambda c, t=t: (c.line("dispatch 8"), init(c),
+                                     c.expect(1, values_lines(t, expected_minmax))))
+    # Exchange: each invocation swaps its own buffer word and its own shared word, and writes
+    # back what it found there, so the results do not depend on the order.
+    exchange = ("layout(local_size_x = 64) in;\n"
+                "layout(std430, binding = 0) buffer Words { T words[]; };\n"
+                "layout(std430, binding = 1) buffer Found { T found[]; };\nshared T s[64];\n"
+                "void main() {\n  uint l = gl_LocalInvocationIndex;\n  uint i = gl_GlobalInvocationID.x;\n"
+                "  s[l] = T(l);\n  barrier();\n"
+                "  T old = atomicExchange(words[i], words[i] * T(2));\n"
+                "  T old_shared = atomicExchange(s[l], T(0));\n"
+                "  found[2u * i] = old;\n  found[2u * i + 1u] = old_shared + s[l];\n}\n")
+    for t, prefix, reqs in (("float", "float", []), ("double", "float64", ["float64"])):
+        key = "atomic_float64_exchange" if t == "double" else "atomic_float_exchange"
+        words = v[:256]
+        found = []
+        for i, w in enumerate(words):
+            found += [w, float(i % 64)]
+        simple(fam, prefix + "_exchange", "atomicExchange on %s storage-buffer and shared words "
+               "(the Float%dAtomics bits of VK_EXT_shader_atomic_float)." % (t, 64 if t == "double" else 32),
+               header(["GL_EXT_shader_atomic_float"]) + exchange.replace("T ", t + " ").replace("T(", t + "("),
+               0, [(0, t, words)], [(1, t, found)], shapes=None,
+               reqs=reqs + [key, "shared_" + key],
+               extra=lambda c, t=t, words=words: (c.line("dispatch 4"),
+                                                  c.expect(0, values_lines(t, [2 * w for w in words]))))
 
 
 def builtins():
