@@ -33,6 +33,8 @@ find_path(VKSIM_VULKAN_INCLUDE_DIR vulkan/vulkan.h)
 vksim_require(VKSIM_VULKAN_INCLUDE_DIR libvulkan-dev "the Vulkan headers")
 find_file(VKSIM_VULKAN_REGISTRY vk.xml PATHS /usr/share/vulkan/registry)
 vksim_require(VKSIM_VULKAN_REGISTRY libvulkan-dev "the Vulkan registry (vk.xml)")
+find_file(VKSIM_VULKAN_PROFILES VP_KHR_roadmap_2022.json PATHS /usr/share/vulkan/registry/profiles)
+vksim_require(VKSIM_VULKAN_PROFILES libvulkan-dev "the Khronos profiles (VP_KHR_roadmap_2022.json)")
 pkg_check_modules(VULKAN_LOADER QUIET IMPORTED_TARGET vulkan)
 vksim_require(VULKAN_LOADER_FOUND libvulkan-dev "the Vulkan loader (libvulkan.so)")
 

@@ -154,6 +154,13 @@ std::string ParseModule(std::vector<uint32_t> words, Module& m) {
         continue;
       default: break;
     }
+    if (op == spv::Op::OpExtInst && count >= 5) {
+      // Non-semantic instructions (NonSemantic.Shader.DebugInfo.100 and the like) never affect
+      // execution, and may stand where no instruction of the block may (spirv-opt writes a
+      // DebugNoScope after a block's terminator): they are dropped wherever they are.
+      auto set = m.ext_inst_sets.find(inst.word(3));
+      if (set != m.ext_inst_sets.end() && set->second.rfind("NonSemantic.", 0) == 0) continue;
+    }
     if (block != nullptr) {
       if (op == spv::Op::OpSelectionMerge) block->merge = inst.word(1);
       if (op == spv::Op::OpLoopMerge) {

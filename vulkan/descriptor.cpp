@@ -1,12 +1,14 @@
 // Descriptor set layouts, pools, sets, updates (writes and copies), update templates
 // (Vulkan spec, "Resource Descriptors"). vksim supports storage and uniform buffers, plain and
-// dynamic; other descriptor types are accepted in layouts (vkCreateDescriptorSetLayout cannot
-// fail for them) with a message, stay unbound, and any pipeline that uses them fails to build.
+// dynamic, and inline uniform blocks (bytes kept in the set, see descriptor.h); other descriptor
+// types are accepted in layouts (vkCreateDescriptorSetLayout cannot fail for them) with a
+// message, stay unbound, and any pipeline that uses them fails to build.
 // Dynamic descriptors are ordered by binding number, then array element, which is the order of
 // the offsets given to vkCmdBindDescriptorSets.
 #include "vulkan/descriptor.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "vulkan/buffer.h"
@@ -32,6 +34,7 @@ simt::DescriptorKind KindOf(VkDescriptorType type) {
       return simt::DescriptorKind::kStorageBuffer;
     case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER:
     case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC:
+    case VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK:  // the shader sees a Uniform block
       return simt::DescriptorKind::kUniformBuffer;
     default:
       return simt::DescriptorKind::kNone;  // a Vulkan enum: every other type is unsupported
@@ -67,11 +70,43 @@ DescriptorStore::DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> 
     : layout_(std::move(layout)) {
   contents_.bindings.resize(layout_->binding_slots);
   room_.resize(layout_->binding_slots);
+  inline_bytes_.resize(layout_->binding_slots);
   for (const DescriptorBinding& b : layout_->bindings) {
     uint32_t count = &b == layout_->variable_binding ? std::min(b.count, variable_count) : b.count;
+    if (b.type == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+      inline_bytes_[b.binding].resize(count);  // zeros until written
+      contents_.bindings[b.binding].resize(count > 0 ? 1 : 0);
+      room_[b.binding].resize(count > 0 ? 1 : 0, 0);
+      continue;
+    }
     contents_.bindings[b.binding].resize(count);
     room_[b.binding].resize(count, 0);
   }
+  PointInlineDescriptors();
+}
+
+DescriptorStore::DescriptorStore(const DescriptorStore& other)
+    : layout_(other.layout_),
+      contents_(other.contents_),
+      room_(other.room_),
+      inline_bytes_(other.inline_bytes_) {
+  PointInlineDescriptors();
+}
+
+void DescriptorStore::PointInlineDescriptors() {
+  for (uint32_t binding = 0; binding < inline_bytes_.size(); ++binding) {
+    std::vector<std::byte>& bytes = inline_bytes_[binding];
+    if (bytes.empty()) continue;
+    contents_.bindings[binding][0] = {simt::DescriptorKind::kUniformBuffer, {bytes.data(), bytes.size()}};
+  }
+}
+
+void DescriptorStore::WriteInline(uint32_t binding, uint32_t offset, uint32_t size,
+                                  const void* data) {
+  if (binding >= inline_bytes_.size()) return;
+  std::vector<std::byte>& bytes = inline_bytes_[binding];
+  if (offset >= bytes.size()) return;
+  std::memcpy(bytes.data() + offset, data, std::min<size_t>(size, bytes.size() - offset));
 }
 
 bool DescriptorStore::Advance(uint32_t* binding, uint32_t* element) const {
@@ -102,6 +137,14 @@ void DescriptorStore::WriteOne(uint32_t binding, uint32_t element,
 void DescriptorStore::CopyFrom(const DescriptorStore& source, uint32_t source_binding,
                                uint32_t source_element, uint32_t binding, uint32_t element,
                                uint32_t count) {
+  if (source_binding < source.inline_bytes_.size() && !source.inline_bytes_[source_binding].empty()) {
+    // Inline uniform blocks: `count` bytes from byte `source_element` to byte `element`.
+    const std::vector<std::byte>& from = source.inline_bytes_[source_binding];
+    if (source_element >= from.size()) return;
+    WriteInline(binding, element, std::min<uint32_t>(count, uint32_t(from.size() - source_element)),
+                from.data() + source_element);
+    return;
+  }
   for (uint32_t i = 0; i < count; ++i) {
     if (i > 0 && (!source.Advance(&source_binding, &source_element) || !Advance(&binding, &element))) {
       return;
@@ -135,6 +178,15 @@ void DescriptorStore::Resolve(std::span<const uint32_t> dynamic_offsets,
 }
 
 void ApplyWrite(DescriptorStore& store, const VkWriteDescriptorSet& write) {
+  if (write.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+    const auto* block = FindInChain<VkWriteDescriptorSetInlineUniformBlock>(
+        write.pNext, VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_INLINE_UNIFORM_BLOCK);
+    if (block != nullptr) {
+      store.WriteInline(write.dstBinding, write.dstArrayElement,
+                        std::min(block->dataSize, write.descriptorCount), block->pData);
+    }
+    return;
+  }
   if (!IsBufferDescriptor(write.descriptorType)) return;  // cannot be written: no such objects
   store.WriteBuffers(write.dstBinding, write.dstArrayElement, write.descriptorCount,
                      [&](uint32_t i) { return write.pBufferInfo[i]; });
@@ -143,6 +195,11 @@ void ApplyWrite(DescriptorStore& store, const VkWriteDescriptorSet& write) {
 void DescriptorUpdateTemplate::Apply(DescriptorStore& store, const void* data) const {
   const auto* bytes = static_cast<const std::byte*>(data);
   for (const DescriptorUpdateEntry& entry : entries_) {
+    if (entry.type == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+      // count bytes at byte `element`, read from offset (the stride does not apply).
+      store.WriteInline(entry.binding, entry.element, entry.count, bytes + entry.offset);
+      continue;
+    }
     if (!IsBufferDescriptor(entry.type)) continue;
     store.WriteBuffers(entry.binding, entry.element, entry.count, [&](uint32_t i) {
       return *reinterpret_cast<const VkDescriptorBufferInfo*>(bytes + entry.offset +
@@ -232,6 +289,8 @@ void vkGetDescriptorSetLayoutSupport(VkDevice, const VkDescriptorSetLayoutCreate
   for (uint32_t i = 0; i < pCreateInfo->bindingCount; ++i) {
     const auto& b = pCreateInfo->pBindings[i];
     supported = supported && (b.descriptorCount == 0 || IsBufferDescriptor(b.descriptorType));
+    supported = supported && (b.descriptorType != VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK ||
+                              b.descriptorCount <= kMaxInlineUniformBlockSize);
   }
   pSupport->supported = supported ? VK_TRUE : VK_FALSE;
   const bool variable = MakeLayoutInfo(*pCreateInfo, nullptr)->variable_binding != nullptr;

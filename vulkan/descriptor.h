@@ -19,6 +19,11 @@ class DescriptorPool;
 // The most descriptors a variable-count binding may have: maxDescriptorSetStorageBuffers and
 // maxDescriptorSetUniformBuffers (physical_device.cpp).
 inline constexpr uint32_t kMaxVariableDescriptorCount = 1u << 16;
+// maxInlineUniformBlockSize: the bytes of one inline uniform block binding (they live in host
+// memory with the set, so the limit is only there to be a limit).
+inline constexpr uint32_t kMaxInlineUniformBlockSize = 1u << 16;
+// maxPerStage/maxDescriptorSet(UpdateAfterBind)InlineUniformBlocks.
+inline constexpr uint32_t kMaxInlineUniformBlocks = 1024;
 
 struct DescriptorBinding {
   uint32_t binding = 0;
@@ -29,6 +34,7 @@ struct DescriptorBinding {
 };
 
 bool IsDynamic(VkDescriptorType type);
+// Descriptors vksim has: storage and uniform buffers (plain, dynamic) and inline uniform blocks.
 bool IsBufferDescriptor(VkDescriptorType type);
 simt::DescriptorKind KindOf(VkDescriptorType type);
 const char* DescriptorTypeName(VkDescriptorType type);
@@ -58,12 +64,21 @@ class DescriptorSetLayout {
 };
 
 // The contents of one set (or of one push-descriptor snapshot).
+//
+// An inline uniform block binding (VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) holds its bytes in
+// the store itself: its descriptorCount is a size in bytes, and it appears to the executor as
+// one uniform-buffer descriptor whose view is those bytes, so the shader reads it as the
+// Uniform block it declares. Writes and copies address it by byte offset (dstArrayElement) and
+// byte count (descriptorCount), and never roll over into the next binding.
 class DescriptorStore {
  public:
   // `variable_count`: descriptors of the layout's variable-count binding, if it has one (at
-  // most the binding's layout count).
+  // most the binding's layout count; bytes for an inline uniform block).
   explicit DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> layout,
                            uint32_t variable_count = UINT32_MAX);
+  // Copies point their inline-uniform-block descriptors at their own bytes.
+  DescriptorStore(const DescriptorStore& other);
+  DescriptorStore& operator=(const DescriptorStore&) = delete;
 
   const DescriptorSetLayoutInfo& layout() const { return *layout_; }
   const simt::DescriptorSetContents& contents() const { return contents_; }
@@ -74,6 +89,8 @@ class DescriptorStore {
   void WriteBuffers(uint32_t binding, uint32_t element, uint32_t count, InfoAt&& info);
   void CopyFrom(const DescriptorStore& source, uint32_t source_binding, uint32_t source_element,
                 uint32_t binding, uint32_t element, uint32_t count);
+  // Writes `size` bytes at byte `offset` of an inline uniform block binding (clamped to it).
+  void WriteInline(uint32_t binding, uint32_t offset, uint32_t size, const void* data);
 
   // The contents with the dynamic offsets applied (one per dynamic descriptor, in order).
   void Resolve(std::span<const uint32_t> dynamic_offsets, simt::DescriptorSetContents* out) const;
@@ -82,12 +99,16 @@ class DescriptorStore {
   // Steps (binding, element) forward by one descriptor, skipping empty bindings.
   bool Advance(uint32_t* binding, uint32_t* element) const;
   void WriteOne(uint32_t binding, uint32_t element, const VkDescriptorBufferInfo& info);
+  // Points each inline uniform block's descriptor at this store's bytes.
+  void PointInlineDescriptors();
 
   std::shared_ptr<const DescriptorSetLayoutInfo> layout_;
   simt::DescriptorSetContents contents_;
   // Per descriptor: bytes from the view's first byte to the end of its buffer, the room a
   // dynamic offset may move the view within.
   std::vector<std::vector<VkDeviceSize>> room_;
+  // Per binding: the bytes of an inline uniform block (empty for other bindings).
+  std::vector<std::vector<std::byte>> inline_bytes_;
 };
 
 class DescriptorSet {

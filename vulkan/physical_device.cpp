@@ -17,6 +17,7 @@
 
 #include "simt/machine_config.h"
 #include "simt/resources.h"
+#include "vulkan/descriptor.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/enumerate.h"
 #include "vulkan/instance.h"
@@ -82,6 +83,7 @@ constexpr VkExtensionProperties kDeviceExtensions[] = {
     {VK_KHR_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_EXTENSION_NAME, VK_KHR_WORKGROUP_MEMORY_EXPLICIT_LAYOUT_SPEC_VERSION},
     {VK_KHR_ZERO_INITIALIZE_WORKGROUP_MEMORY_EXTENSION_NAME, VK_KHR_ZERO_INITIALIZE_WORKGROUP_MEMORY_SPEC_VERSION},
     {VK_EXT_HOST_QUERY_RESET_EXTENSION_NAME, VK_EXT_HOST_QUERY_RESET_SPEC_VERSION},
+    {VK_EXT_INLINE_UNIFORM_BLOCK_EXTENSION_NAME, VK_EXT_INLINE_UNIFORM_BLOCK_SPEC_VERSION},
     {VK_EXT_PIPELINE_CREATION_CACHE_CONTROL_EXTENSION_NAME,
      VK_EXT_PIPELINE_CREATION_CACHE_CONTROL_SPEC_VERSION},
     {VK_EXT_PIPELINE_CREATION_FEEDBACK_EXTENSION_NAME, VK_EXT_PIPELINE_CREATION_FEEDBACK_SPEC_VERSION},
@@ -197,6 +199,9 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan12_features_.scalarBlockLayout = VK_TRUE;
   vulkan12_features_.uniformBufferStandardLayout = VK_TRUE;
   vulkan12_features_.hostQueryReset = VK_TRUE;
+  // OpGroupNonUniformBroadcast reads its id from a register: any dynamically uniform id works
+  // (tests/vulkan/client_features_test.cpp).
+  vulkan12_features_.subgroupBroadcastDynamicId = VK_TRUE;
   vulkan12_features_.timelineSemaphore = VK_TRUE;
   // 64-bit integer atomics on storage buffers and workgroup memory (spirv_exec/select_atomic.cpp;
   // tests/cases/atomics *_int64 cases).
@@ -220,6 +225,10 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan12_features_.descriptorBindingVariableDescriptorCount = VK_TRUE;
 
   vulkan13_features_.privateData = VK_TRUE;
+  // Inline uniform blocks: bytes kept in the descriptor set (descriptor.h), read by the shader
+  // as a Uniform block when a dispatch executes, so updates after binding are seen.
+  vulkan13_features_.inlineUniformBlock = VK_TRUE;
+  vulkan13_features_.descriptorBindingInlineUniformBlockUpdateAfterBind = VK_TRUE;
   vulkan13_features_.shaderTerminateInvocation = VK_TRUE;  // OpTerminateInvocation exits the lane
   vulkan13_features_.pipelineCreationCacheControl = VK_TRUE;  // pipeline.cpp honours the flags
   vulkan13_features_.subgroupSizeControl = VK_TRUE;
@@ -307,6 +316,12 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   p13.storageTexelBufferOffsetAlignmentBytes = 16;
   p13.uniformTexelBufferOffsetAlignmentBytes = 16;
   p13.maxBufferSize = heap;
+  p13.maxInlineUniformBlockSize = kMaxInlineUniformBlockSize;
+  p13.maxPerStageDescriptorInlineUniformBlocks = kMaxInlineUniformBlocks;
+  p13.maxPerStageDescriptorUpdateAfterBindInlineUniformBlocks = kMaxInlineUniformBlocks;
+  p13.maxDescriptorSetInlineUniformBlocks = kMaxInlineUniformBlocks;
+  p13.maxDescriptorSetUpdateAfterBindInlineUniformBlocks = kMaxInlineUniformBlocks;
+  p13.maxInlineUniformTotalSize = kMaxInlineUniformBlockSize * kMaxInlineUniformBlocks;
 
   memory_.memoryHeapCount = 1;
   memory_.memoryHeaps[0] = {heap, VK_MEMORY_HEAP_DEVICE_LOCAL_BIT};
@@ -759,8 +774,15 @@ void PhysicalDevice::FillProperties2(VkPhysicalDeviceProperties2* properties) co
         VKSIM_COPY(d, p13, requiredSubgroupSizeStages);
         break;
       }
-      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_INLINE_UNIFORM_BLOCK_PROPERTIES:
-        break;  // not supported: zeros
+      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_INLINE_UNIFORM_BLOCK_PROPERTIES: {
+        auto* d = reinterpret_cast<VkPhysicalDeviceInlineUniformBlockProperties*>(s);
+        VKSIM_COPY(d, p13, maxInlineUniformBlockSize);
+        VKSIM_COPY(d, p13, maxPerStageDescriptorInlineUniformBlocks);
+        VKSIM_COPY(d, p13, maxPerStageDescriptorUpdateAfterBindInlineUniformBlocks);
+        VKSIM_COPY(d, p13, maxDescriptorSetInlineUniformBlocks);
+        VKSIM_COPY(d, p13, maxDescriptorSetUpdateAfterBindInlineUniformBlocks);
+        break;
+      }
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_INTEGER_DOT_PRODUCT_PROPERTIES: {
         // Every form runs, none faster than the multiply-adds a shader would write itself, so
         // no "Accelerated" member is true (p13 holds them all VK_FALSE).

@@ -2,7 +2,9 @@
 // SPIRV-Tools for Vulkan 1.3 (spirv_exec::ValidateModule); an invalid module fails with the
 // validator's message (on stderr, prefixed "vksim: ", and to the application's debug messengers)
 // and VK_ERROR_UNKNOWN (the only core error that fits; VK_ERROR_INVALID_SHADER_NV belongs to an
-// NVIDIA extension).
+// NVIDIA extension). A module that passes only with its unknown debug or non-semantic content
+// set aside (a newer compiler's) is accepted, with a warning that says so, and the module keeps
+// the words with that content set aside.
 #include "vulkan/shader_module.h"
 
 #include <cinttypes>
@@ -38,15 +40,21 @@ VkResult vkCreateShaderModule(VkDevice device, const VkShaderModuleCreateInfo* p
                               VkShaderModule* pShaderModule) {
   std::vector<uint32_t> words(pCreateInfo->pCode, pCreateInfo->pCode + pCreateInfo->codeSize / 4);
   // PTX text (vulkan/ptx_pipeline.h) is parsed when a pipeline is built from it.
-  std::string error = IsPtxText(words.data(), words.size() * 4) ? std::string()
-                                                                : spirv_exec::ValidateModule(words);
-  if (!error.empty()) {
+  if (IsPtxText(words.data(), words.size() * 4)) {
+    return CreateObject<ShaderModule>(pAllocator, pShaderModule, std::move(words));
+  }
+  spirv_exec::ValidatedModule module = spirv_exec::ValidateForExecution(words);
+  if (!module.error.empty()) {
     Report(FromHandle<Device>(device), MessageKind::kInvalidShader,
-           "vkCreateShaderModule: invalid SPIR-V module:\n" + error);
+           "vkCreateShaderModule: invalid SPIR-V module:\n" + module.error);
     *pShaderModule = VK_NULL_HANDLE;
     return VK_ERROR_UNKNOWN;
   }
-  return CreateObject<ShaderModule>(pAllocator, pShaderModule, std::move(words));
+  if (!module.note.empty()) {
+    Report(FromHandle<Device>(device), MessageKind::kUnsupportedNote,
+           "vkCreateShaderModule: accepted: " + module.note);
+  }
+  return CreateObject<ShaderModule>(pAllocator, pShaderModule, std::move(module.words));
 }
 
 void vkDestroyShaderModule(VkDevice, VkShaderModule shaderModule,

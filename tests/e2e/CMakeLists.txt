@@ -135,3 +135,27 @@ vksim_e2e_test(e2e.client.unimplemented_commands.validation
 # Invalid queue requests fail at vkCreateDevice (item 11).
 vksim_client_program(queue_requests)
 vksim_e2e_test(e2e.client.queue_requests COMMAND $<TARGET_FILE:vksim_e2e_queue_requests>)
+# A newer compiler's debug words do not make a valid module fail; an invalid one still fails
+# (item 3). The kernel is compiled with glslang -g (OpSource) and -gV (NonSemantic.Shader.DebugInfo.100).
+set(newer_compiler_spv ${CMAKE_CURRENT_BINARY_DIR}/newer_compiler-g.spv
+                       ${CMAKE_CURRENT_BINARY_DIR}/newer_compiler-gV.spv)
+add_custom_command(
+  OUTPUT ${newer_compiler_spv}
+  COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.3 -g
+          -o ${CMAKE_CURRENT_BINARY_DIR}/newer_compiler-g.spv
+          ${CMAKE_CURRENT_SOURCE_DIR}/newer_compiler.comp
+  COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.3 -gV
+          -o ${CMAKE_CURRENT_BINARY_DIR}/newer_compiler-gV.spv
+          ${CMAKE_CURRENT_SOURCE_DIR}/newer_compiler.comp
+  COMMAND ${SPIRV_VAL} --target-env vulkan1.3 ${CMAKE_CURRENT_BINARY_DIR}/newer_compiler-g.spv
+  COMMAND ${SPIRV_VAL} --target-env vulkan1.3 ${CMAKE_CURRENT_BINARY_DIR}/newer_compiler-gV.spv
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/newer_compiler.comp
+  COMMENT "glslang -g / -gV newer_compiler.comp"
+  VERBATIM)
+add_custom_target(vksim_e2e_newer_compiler_spv DEPENDS ${newer_compiler_spv})
+add_executable(vksim_e2e_newer_compiler_module newer_compiler_module.cpp)
+target_link_libraries(vksim_e2e_newer_compiler_module PRIVATE vksim_sample_common)
+vksim_set_default_options(vksim_e2e_newer_compiler_module)
+add_dependencies(vksim_e2e_newer_compiler_module vksim_e2e_newer_compiler_spv)
+vksim_e2e_test(e2e.client.newer_compiler_module
+               COMMAND $<TARGET_FILE:vksim_e2e_newer_compiler_module> ${newer_compiler_spv})

@@ -1,6 +1,7 @@
 # Tests of the ICD (vulkan/). Three executables:
 #   vksim_vulkan_unit_test     internals: handles, proc tables, descriptors, caches, queries
-#   vksim_vulkan_loader_test   through the real loader, no shader execution needed
+#   vksim_vulkan_loader_test   through the real loader, no shader execution needed;
+#                              core_features_test.cpp: the mandatory Vulkan 1.0-1.3 features
 #   vksim_vulkan_compute_test  through the loader, dispatching shaders (needs spirv_exec);
 #                              compute_features_test.cpp: device addresses, descriptor indexing;
 #                              client_features_test.cpp: what real clients asked for (issue 10)
@@ -18,7 +19,19 @@ gtest_discover_tests(vksim_vulkan_unit_test TEST_PREFIX "vulkan_unit.")
 vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
                   SOURCES shaders/add.comp shaders/scale.comp shaders/spin.comp shaders/bda.comp
                           shaders/indexed.comp shaders/stress.comp
-                          shaders/subgroup_uniform_control_flow.comp)
+                          shaders/subgroup_uniform_control_flow.comp shaders/inline_uniform.comp
+                          shaders/broadcast_dynamic.comp)
+
+# The features Vulkan 1.0-1.3 make mandatory, from the Khronos profiles file (core_features_test).
+set(mandatory_features ${CMAKE_CURRENT_BINARY_DIR}/generated/mandatory_features.h)
+add_custom_command(
+  OUTPUT ${mandatory_features}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/generate_mandatory_features.py
+          --profiles ${VKSIM_VULKAN_PROFILES} --out ${mandatory_features}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generate_mandatory_features.py ${VKSIM_VULKAN_PROFILES}
+  COMMENT "Generating the list of mandatory Vulkan features"
+  VERBATIM)
 
 # combined_program: the issue-4 "done when" program; stress: threads submitting thousands of
 # small dispatches.
@@ -27,6 +40,10 @@ foreach(name loader compute combined_program stress)
   add_executable(${target} ${name}_test.cpp)
   if(name STREQUAL "compute")
     target_sources(${target} PRIVATE compute_features_test.cpp client_features_test.cpp)
+  endif()
+  if(name STREQUAL "loader")
+    target_sources(${target} PRIVATE core_features_test.cpp ${mandatory_features})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE PkgConfig::VULKAN_LOADER GTest::gtest_main

@@ -145,9 +145,10 @@ class LoaderTest : public ::testing::Test {
 
   // Features a test fixture adds to those CreateDevice always enables.
   virtual void RequestFeatures(VkPhysicalDeviceFeatures&, VkPhysicalDeviceVulkan12Features&) {}
-  // Device extensions a test fixture adds, and feature structures it chains (`*next`: the head
-  // of its own chain; the fixture keeps the structures alive).
-  virtual void RequestExtensions(std::vector<const char*>&, void** /*next*/) {}
+  // Device extensions and Vulkan 1.3 features a test fixture adds, and feature structures it
+  // chains (`*next`: the head of its own chain; the fixture keeps the structures alive).
+  virtual void RequestExtensions(std::vector<const char*>&, VkPhysicalDeviceVulkan13Features&,
+                                 void** /*next*/) {}
 
   // Device with every queue of both families, timeline semaphores and synchronization2 on.
   void CreateDevice() {
@@ -174,7 +175,7 @@ class LoaderTest : public ::testing::Test {
     features.features.pipelineStatisticsQuery = VK_TRUE;
     RequestFeatures(features.features, f12);
     std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
-    RequestExtensions(extensions, &f13.pNext);
+    RequestExtensions(extensions, f13, &f13.pNext);
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &features;
     info.queueCreateInfoCount = 2;
