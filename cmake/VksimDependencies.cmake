@@ -28,6 +28,10 @@ find_path(VKSIM_SPIRV_GRAMMAR_DIR spirv.core.grammar.json PATH_SUFFIXES spirv/un
           PATHS /usr/include /usr/share/include)
 vksim_require(VKSIM_SPIRV_GRAMMAR_DIR spirv-headers "the SPIR-V grammar files (SPIRV-Headers)")
 
+# ASTC textures are decoded by ARM's reference codec (graphics/astc_decoder.cpp).
+find_package(astcenc CONFIG QUIET)
+vksim_require(astcenc_FOUND libastcenc-dev "ARM's ASTC codec (astcenc)")
+
 find_package(VulkanHeaders CONFIG QUIET)
 find_path(VKSIM_VULKAN_INCLUDE_DIR vulkan/vulkan.h)
 vksim_require(VKSIM_VULKAN_INCLUDE_DIR libvulkan-dev "the Vulkan headers")

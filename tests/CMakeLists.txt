@@ -1,5 +1,6 @@
 # The test suite. Folders mirror the sources; each is one set of ctest tests:
 #   simt/        unit tests of the simt machine's contracts (lane masks, scalar semantics)
+#   graphics/    texel conversions, the format table, ASTC decoding
 #   spirv_exec/  decoder and instruction semantics            (when that folder exists)
 #   ptx_exec/    PTX parser, decoder and semantics; ptxas on the CUDA kernels' PTX
 #   vulkan/      the ICD's handle plumbing                    (when that folder exists)
@@ -10,6 +11,7 @@
 include(GoogleTest)
 
 add_subdirectory(simt)
+add_subdirectory(graphics)
 foreach(folder IN ITEMS spirv_exec ptx_exec vulkan cases robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})

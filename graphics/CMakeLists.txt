@@ -1,0 +1,13 @@
+# graphics: texel formats (the one format table), ASTC decoding, and (to come) sampling and the
+# fixed-function pipeline. Knows nothing of vulkan/ (the ICD translates Vulkan state into plain
+# structs); uses the Vulkan headers only for VkFormat numbering and the registry's format traits.
+add_library(vksim_graphics STATIC
+  astc_decoder.cpp
+  format.cpp
+  texel_conversion.cpp)
+target_include_directories(vksim_graphics PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
+# vulkan_format_traits.hpp pulls in vulkan.hpp; only its format functions are used, no dispatch.
+target_compile_definitions(vksim_graphics PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1
+                                                  VULKAN_HPP_NO_EXCEPTIONS)
+target_link_libraries(vksim_graphics PUBLIC vksim_simt PRIVATE astcenc::astcenc)
+vksim_set_default_options(vksim_graphics)

@@ -1,0 +1,344 @@
+// The format table (format.h), built once from Khronos' vulkan_format_traits.hpp, and the
+// per-channel decode and encode of texels through the spec's conversions (texel_conversion.h).
+#include "graphics/format.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+#include <vulkan/vulkan_format_traits.hpp>
+
+#include "graphics/texel_conversion.h"
+
+namespace vksim::graphics {
+namespace {
+
+// Every format vksim supports. Adding one here is all the table needs, unless it stores depth
+// or stencil (see BuildInfo's special cases).
+#define VKSIM_NORM_SCALED_INT(F, base) \
+  F(base##_UNORM) F(base##_SNORM) F(base##_USCALED) F(base##_SSCALED) F(base##_UINT) F(base##_SINT)
+#define VKSIM_8BIT(F, base) VKSIM_NORM_SCALED_INT(F, base) F(base##_SRGB)
+#define VKSIM_16BIT(F, base) VKSIM_NORM_SCALED_INT(F, base) F(base##_SFLOAT)
+#define VKSIM_WIDE(F, base) F(base##_UINT) F(base##_SINT) F(base##_SFLOAT)
+#define VKSIM_ASTC(F, size) F(ASTC_##size##_UNORM_BLOCK) F(ASTC_##size##_SRGB_BLOCK)
+#define VKSIM_FORMATS(F)                                                                        \
+  F(R4G4_UNORM_PACK8) F(R4G4B4A4_UNORM_PACK16) F(B4G4R4A4_UNORM_PACK16) F(R5G6B5_UNORM_PACK16) \
+  F(B5G6R5_UNORM_PACK16) F(R5G5B5A1_UNORM_PACK16) F(B5G5R5A1_UNORM_PACK16)                     \
+  F(A1R5G5B5_UNORM_PACK16)                                                                     \
+  VKSIM_8BIT(F, R8) VKSIM_8BIT(F, R8G8) VKSIM_8BIT(F, R8G8B8) VKSIM_8BIT(F, B8G8R8)            \
+  VKSIM_8BIT(F, R8G8B8A8) VKSIM_8BIT(F, B8G8R8A8)                                              \
+  F(A8B8G8R8_UNORM_PACK32) F(A8B8G8R8_SNORM_PACK32) F(A8B8G8R8_USCALED_PACK32)                 \
+  F(A8B8G8R8_SSCALED_PACK32) F(A8B8G8R8_UINT_PACK32) F(A8B8G8R8_SINT_PACK32)                   \
+  F(A8B8G8R8_SRGB_PACK32)                                                                      \
+  F(A2R10G10B10_UNORM_PACK32) F(A2R10G10B10_SNORM_PACK32) F(A2R10G10B10_USCALED_PACK32)        \
+  F(A2R10G10B10_SSCALED_PACK32) F(A2R10G10B10_UINT_PACK32) F(A2R10G10B10_SINT_PACK32)          \
+  F(A2B10G10R10_UNORM_PACK32) F(A2B10G10R10_SNORM_PACK32) F(A2B10G10R10_USCALED_PACK32)        \
+  F(A2B10G10R10_SSCALED_PACK32) F(A2B10G10R10_UINT_PACK32) F(A2B10G10R10_SINT_PACK32)          \
+  VKSIM_16BIT(F, R16) VKSIM_16BIT(F, R16G16) VKSIM_16BIT(F, R16G16B16)                         \
+  VKSIM_16BIT(F, R16G16B16A16)                                                                 \
+  VKSIM_WIDE(F, R32) VKSIM_WIDE(F, R32G32) VKSIM_WIDE(F, R32G32B32) VKSIM_WIDE(F, R32G32B32A32) \
+  VKSIM_WIDE(F, R64) VKSIM_WIDE(F, R64G64) VKSIM_WIDE(F, R64G64B64) VKSIM_WIDE(F, R64G64B64A64) \
+  F(B10G11R11_UFLOAT_PACK32) F(E5B9G9R9_UFLOAT_PACK32)                                         \
+  F(D16_UNORM) F(X8_D24_UNORM_PACK32) F(D32_SFLOAT) F(S8_UINT) F(D24_UNORM_S8_UINT)            \
+  F(D32_SFLOAT_S8_UINT)                                                                        \
+  VKSIM_ASTC(F, 4x4) VKSIM_ASTC(F, 5x4) VKSIM_ASTC(F, 5x5) VKSIM_ASTC(F, 6x5)                  \
+  VKSIM_ASTC(F, 6x6) VKSIM_ASTC(F, 8x5) VKSIM_ASTC(F, 8x6) VKSIM_ASTC(F, 8x8)                  \
+  VKSIM_ASTC(F, 10x5) VKSIM_ASTC(F, 10x6) VKSIM_ASTC(F, 10x8) VKSIM_ASTC(F, 10x10)             \
+  VKSIM_ASTC(F, 12x10) VKSIM_ASTC(F, 12x12)
+
+struct NamedFormat {
+  VkFormat format;
+  const char* name;
+};
+#define VKSIM_NAMED(suffix) NamedFormat{VK_FORMAT_##suffix, "VK_FORMAT_" #suffix},
+constexpr NamedFormat kNamedFormats[] = {VKSIM_FORMATS(VKSIM_NAMED)};
+#undef VKSIM_NAMED
+
+// Core formats only: every supported VkFormat is below this, so lookup is one array index.
+constexpr size_t kCoreFormatCount = VK_FORMAT_ASTC_12x12_SRGB_BLOCK + 1;
+
+Component ComponentNamed(std::string_view name) {
+  if (name == "R") return Component::kR;
+  if (name == "G") return Component::kG;
+  if (name == "B") return Component::kB;
+  if (name == "A") return Component::kA;
+  if (name == "D") return Component::kDepth;
+  return Component::kStencil;  // "S": the traits name no other component for these formats
+}
+
+NumericFormat NumericNamed(std::string_view name) {
+  if (name == "UNORM") return NumericFormat::kUnorm;
+  if (name == "SNORM") return NumericFormat::kSnorm;
+  if (name == "USCALED") return NumericFormat::kUscaled;
+  if (name == "SSCALED") return NumericFormat::kSscaled;
+  if (name == "UINT") return NumericFormat::kUint;
+  if (name == "SINT") return NumericFormat::kSint;
+  if (name == "UFLOAT") return NumericFormat::kUfloat;
+  if (name == "SFLOAT") return NumericFormat::kSfloat;
+  return NumericFormat::kSrgb;  // "SRGB"
+}
+
+uint32_t AspectOf(Component c) {
+  switch (c) {
+    case Component::kR:
+    case Component::kG:
+    case Component::kB:
+    case Component::kA:
+      return kAspectColor;
+    case Component::kDepth:
+      return kAspectDepth;
+    case Component::kStencil:
+      return kAspectStencil;
+  }
+  return kAspectColor;
+}
+
+size_t IndexOf(Component c) {
+  switch (c) {
+    case Component::kR: return 0;
+    case Component::kG: return 1;
+    case Component::kB: return 2;
+    case Component::kA: return 3;
+    case Component::kDepth:
+    case Component::kStencil:
+      return 0;
+  }
+  return 0;
+}
+
+FormatInfo BuildInfo(const NamedFormat& named) {
+  const auto vf = static_cast<vk::Format>(named.format);
+  FormatInfo info{};
+  info.format = named.format;
+  info.name = named.name;
+  info.compatibility = vk::compatibilityClass(vf);
+  info.texel_bytes = vk::blockSize(vf);
+  info.block_width = vk::blockExtent(vf)[0];
+  info.block_height = vk::blockExtent(vf)[1];
+  info.packed = vk::packed(vf) != 0;
+  info.encoding = vk::isCompressed(vf) ? Encoding::kAstc : Encoding::kChannels;
+  if (named.format == VK_FORMAT_E5B9G9R9_UFLOAT_PACK32) info.encoding = Encoding::kSharedExponent;
+  info.channel_count = vk::componentCount(vf);
+  unsigned total_bits = 0;
+  for (uint8_t i = 0; i < info.channel_count; ++i) total_bits += vk::componentBits(vf, i);
+  unsigned next_offset = info.packed ? vk::packed(vf) : 0;
+  for (uint8_t i = 0; i < info.channel_count; ++i) {
+    Channel& ch = info.channels[i];
+    ch.component = ComponentNamed(vk::componentName(vf, i));
+    ch.numeric = NumericNamed(vk::componentNumericFormat(vf, i));
+    // sRGB formats encode only R, G and B; alpha is linear (spec, "sRGB formats").
+    if (ch.numeric == NumericFormat::kSrgb && ch.component == Component::kA) {
+      ch.numeric = NumericFormat::kUnorm;
+    }
+    ch.bit_width = vk::componentBits(vf, i);
+    if (info.packed) {
+      next_offset -= ch.bit_width;
+      ch.bit_offset = static_cast<uint8_t>(next_offset);
+    } else {
+      ch.bit_offset = static_cast<uint8_t>(next_offset);
+      next_offset += ch.bit_width;
+    }
+    info.aspects |= AspectOf(ch.component);
+  }
+  if (info.compressed()) info.aspects = kAspectColor;
+  // What the registry leaves to the implementation (format.h): X8_D24 keeps depth in the low
+  // 24 bits, D32_SFLOAT_S8_UINT takes 8 bytes so that texels stay 4-byte aligned.
+  if (named.format == VK_FORMAT_X8_D24_UNORM_PACK32) info.channels[0].bit_offset = 0;
+  if (named.format == VK_FORMAT_E5B9G9R9_UFLOAT_PACK32) {
+    // Traits list B, G, R from the top; the stored mantissas are R 0-8, G 9-17, B 18-26.
+    info.channel_count = 3;
+    info.channels[0] = {Component::kR, NumericFormat::kUfloat, 0, 9};
+    info.channels[1] = {Component::kG, NumericFormat::kUfloat, 9, 9};
+    info.channels[2] = {Component::kB, NumericFormat::kUfloat, 18, 9};
+  }
+  if (named.format == VK_FORMAT_D32_SFLOAT_S8_UINT) info.texel_bytes = 8;
+  return info;
+}
+
+struct Table {
+  std::vector<FormatInfo> formats;
+  std::array<int16_t, kCoreFormatCount> index_of{};
+  Table() {
+    index_of.fill(-1);
+    for (const NamedFormat& named : kNamedFormats) formats.push_back(BuildInfo(named));
+    std::sort(formats.begin(), formats.end(),
+              [](const FormatInfo& a, const FormatInfo& b) { return a.format < b.format; });
+    for (size_t i = 0; i < formats.size(); ++i) {
+      index_of[static_cast<size_t>(formats[i].format)] = static_cast<int16_t>(i);
+    }
+  }
+};
+
+const Table& TheTable() {
+  static const Table table;
+  return table;
+}
+
+uint64_t ReadBits(const std::byte* texel, unsigned offset, unsigned width) {
+  const unsigned first = offset / 8, last = (offset + width - 1) / 8;
+  uint64_t bits = 0;
+  for (unsigned b = last + 1; b-- > first;) bits = (bits << 8) | std::to_integer<uint64_t>(texel[b]);
+  return (bits >> (offset % 8)) & UintMax(width);
+}
+
+void WriteBits(std::byte* texel, unsigned offset, unsigned width, uint64_t value) {
+  // Channels of the supported formats never straddle more than 8 bytes.
+  const unsigned first = offset / 8, last = (offset + width - 1) / 8;
+  for (unsigned b = first; b <= last; ++b) {
+    const unsigned low = b * 8;  // first bit of this byte in the texel
+    uint8_t mask = 0;
+    uint8_t byte_bits = 0;
+    for (unsigned bit = 0; bit < 8; ++bit) {
+      const unsigned at = low + bit;
+      if (at < offset || at >= offset + width) continue;
+      mask = static_cast<uint8_t>(mask | (1u << bit));
+      if ((value >> (at - offset)) & 1u) byte_bits = static_cast<uint8_t>(byte_bits | (1u << bit));
+    }
+    texel[b] = static_cast<std::byte>((std::to_integer<uint8_t>(texel[b]) & ~mask) | byte_bits);
+  }
+}
+
+double DecodeFloatChannel(const Channel& ch, uint64_t bits) {
+  switch (ch.numeric) {
+    case NumericFormat::kUnorm: return UnormToFloat(bits, ch.bit_width);
+    case NumericFormat::kSrgb: return SrgbToLinear(UnormToFloat(bits, ch.bit_width));
+    case NumericFormat::kSnorm: return SnormToFloat(bits, ch.bit_width);
+    case NumericFormat::kUscaled: return static_cast<double>(bits);
+    case NumericFormat::kSscaled: return static_cast<double>(SignExtend(bits, ch.bit_width));
+    case NumericFormat::kUfloat:
+      return UnsignedSmallFloatToFloat(static_cast<uint32_t>(bits), ch.bit_width - 5u);
+    case NumericFormat::kSfloat:
+      if (ch.bit_width == 16) return HalfBitsToFloat(static_cast<uint16_t>(bits));
+      if (ch.bit_width == 32) return std::bit_cast<float>(static_cast<uint32_t>(bits));
+      return std::bit_cast<double>(bits);
+    case NumericFormat::kUint:
+    case NumericFormat::kSint:
+      break;  // integer channels decode into Texel::i
+  }
+  return 0.0;
+}
+
+uint64_t EncodeChannel(const Channel& ch, const Texel& value, size_t index) {
+  const double f = value.f[index];
+  const unsigned w = ch.bit_width;
+  switch (ch.numeric) {
+    case NumericFormat::kUnorm: return FloatToUnorm(f, w);
+    case NumericFormat::kSrgb: return FloatToUnorm(LinearToSrgb(f), w);
+    case NumericFormat::kSnorm: return FloatToSnorm(f, w);
+    case NumericFormat::kUscaled:
+      if (std::isnan(f)) return 0;
+      return static_cast<uint64_t>(std::clamp(std::round(f), 0.0, static_cast<double>(UintMax(w))));
+    case NumericFormat::kSscaled: {
+      if (std::isnan(f)) return 0;
+      const double c = std::clamp(std::round(f), static_cast<double>(SintMin(w)),
+                                  static_cast<double>(SintMax(w)));
+      return static_cast<uint64_t>(static_cast<int64_t>(c)) & UintMax(w);
+    }
+    case NumericFormat::kUfloat: return FloatToUnsignedSmallFloat(f, w - 5u);
+    case NumericFormat::kSfloat:
+      if (w == 16) return FloatToHalfBits(f);
+      if (w == 32) return std::bit_cast<uint32_t>(static_cast<float>(f));
+      return std::bit_cast<uint64_t>(f);
+    case NumericFormat::kUint: return std::min(value.i[index], UintMax(w));
+    case NumericFormat::kSint: {
+      const int64_t v = std::clamp(static_cast<int64_t>(value.i[index]), SintMin(w), SintMax(w));
+      return static_cast<uint64_t>(v) & UintMax(w);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+bool FormatInfo::is_srgb() const {
+  return encoding != Encoding::kSharedExponent && channel_count > 0 &&
+         channels[0].numeric == NumericFormat::kSrgb;
+}
+
+TexelClass FormatInfo::texel_class(uint32_t aspect) const {
+  for (uint8_t i = 0; i < channel_count; ++i) {
+    if (AspectOf(channels[i].component) != aspect) continue;
+    if (channels[i].numeric == NumericFormat::kUint) return TexelClass::kUint;
+    if (channels[i].numeric == NumericFormat::kSint) return TexelClass::kSint;
+    return TexelClass::kFloat;
+  }
+  return TexelClass::kFloat;
+}
+
+unsigned FormatInfo::widest_channel() const {
+  unsigned widest = 0;
+  for (uint8_t i = 0; i < channel_count; ++i) widest = std::max<unsigned>(widest, channels[i].bit_width);
+  return widest;
+}
+
+bool FormatInfo::all_channels(NumericFormat numeric) const {
+  if (channel_count == 0) return false;
+  for (uint8_t i = 0; i < channel_count; ++i) {
+    const bool srgb_alpha = numeric == NumericFormat::kSrgb && channels[i].component == Component::kA;
+    if (channels[i].numeric != numeric && !srgb_alpha) return false;
+  }
+  return true;
+}
+
+const FormatInfo* LookUpFormat(VkFormat format) {
+  const Table& table = TheTable();
+  if (format < 0 || static_cast<size_t>(format) >= kCoreFormatCount) return nullptr;
+  const int16_t index = table.index_of[static_cast<size_t>(format)];
+  return index < 0 ? nullptr : &table.formats[static_cast<size_t>(index)];
+}
+
+std::span<const FormatInfo> SupportedFormats() { return TheTable().formats; }
+
+Texel DecodeTexel(const FormatInfo& format, const std::byte* texel, uint32_t aspect) {
+  Texel out;
+  if (format.encoding == Encoding::kSharedExponent) {
+    uint32_t packed = 0;
+    std::memcpy(&packed, texel, sizeof(packed));
+    const auto rgb = SharedExponentToFloat(packed);
+    out.f = {rgb[0], rgb[1], rgb[2], 1.0};
+    return out;
+  }
+  for (uint8_t i = 0; i < format.channel_count; ++i) {
+    const Channel& ch = format.channels[i];
+    if (AspectOf(ch.component) != aspect) continue;
+    const uint64_t bits = ReadBits(texel, ch.bit_offset, ch.bit_width);
+    const size_t index = IndexOf(ch.component);
+    if (ch.numeric == NumericFormat::kUint) {
+      out.i[index] = bits;
+    } else if (ch.numeric == NumericFormat::kSint) {
+      out.i[index] = static_cast<uint64_t>(SignExtend(bits, ch.bit_width));
+    } else {
+      out.f[index] = DecodeFloatChannel(ch, bits);
+    }
+  }
+  return out;
+}
+
+void EncodeTexel(const FormatInfo& format, const Texel& value, std::byte* texel, uint32_t aspect) {
+  if (format.encoding == Encoding::kSharedExponent) {
+    const uint32_t packed = FloatToSharedExponent(value.f[0], value.f[1], value.f[2]);
+    std::memcpy(texel, &packed, sizeof(packed));
+    return;
+  }
+  for (uint8_t i = 0; i < format.channel_count; ++i) {
+    const Channel& ch = format.channels[i];
+    if (AspectOf(ch.component) != aspect) continue;
+    WriteBits(texel, ch.bit_offset, ch.bit_width, EncodeChannel(ch, value, IndexOf(ch.component)));
+  }
+}
+
+const FormatInfo& CopyFormatOfAspect(const FormatInfo& format, uint32_t aspect) {
+  if (!(format.has_depth() && format.has_stencil())) return format;
+  if (aspect == kAspectStencil) return *LookUpFormat(VK_FORMAT_S8_UINT);
+  return format.format == VK_FORMAT_D24_UNORM_S8_UINT ? *LookUpFormat(VK_FORMAT_X8_D24_UNORM_PACK32)
+                                                      : *LookUpFormat(VK_FORMAT_D32_SFLOAT);
+}
+
+bool FormatsCompatible(const FormatInfo& a, const FormatInfo& b) {
+  return std::strcmp(a.compatibility, b.compatibility) == 0;
+}
+
+}  // namespace vksim::graphics
