@@ -29,6 +29,8 @@ add_library(vksim_vulkan OBJECT
   descriptor.cpp
   device.cpp
   entry_points.cpp
+  format_properties.cpp
+  image.cpp
   instance.cpp
   memory.cpp
   object.cpp
@@ -37,13 +39,16 @@ add_library(vksim_vulkan OBJECT
   ptx_pipeline.cpp
   query.cpp
   queue.cpp
+  sampler.cpp
   shader_module.cpp
   stats.cpp
   sync.cpp
+  transfer_commands.cpp
   unimplemented.cpp)
 target_include_directories(vksim_vulkan PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
 target_compile_definitions(vksim_vulkan PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(vksim_vulkan PUBLIC vksim_spirv_exec vksim_ptx_exec vksim_simt Threads::Threads)
+target_link_libraries(vksim_vulkan PUBLIC vksim_graphics vksim_spirv_exec vksim_ptx_exec vksim_simt
+                      Threads::Threads)
 vksim_set_default_options(vksim_vulkan)
 
 add_library(vksim_icd SHARED)

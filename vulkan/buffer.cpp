@@ -1,7 +1,7 @@
 // Buffers and their memory requirements and binding (Vulkan spec, "Resource Creation"). A
-// buffer's contents live in the memory it is bound to; vksim adds no storage of its own. Images
-// and buffer views (texel buffers) do not exist yet: their creation fails with
-// VK_ERROR_FEATURE_NOT_PRESENT and a message, instead of handing out objects that do nothing.
+// buffer's contents live in the memory it is bound to; vksim adds no storage of its own. Buffer
+// views (texel buffers) do not exist yet: their creation fails with VK_ERROR_FEATURE_NOT_PRESENT
+// and a message, instead of handing out objects that do nothing. Images are in image.cpp.
 #include "vulkan/buffer.h"
 
 #include <algorithm>
@@ -106,18 +106,6 @@ VkResult vkCreateBufferView(VkDevice device, const VkBufferViewCreateInfo*,
 }
 
 void vkDestroyBufferView(VkDevice, VkBufferView, const VkAllocationCallbacks*) {
-  // Creation always fails, so the only valid handle here is VK_NULL_HANDLE.
-}
-
-VkResult vkCreateImage(VkDevice device, const VkImageCreateInfo*, const VkAllocationCallbacks*,
-                       VkImage* pImage) {
-  Report(FromHandle<Device>(device), MessageKind::kUnsupported,
-         "images are not supported yet (images issue)");
-  *pImage = VK_NULL_HANDLE;
-  return VK_ERROR_FEATURE_NOT_PRESENT;
-}
-
-void vkDestroyImage(VkDevice, VkImage, const VkAllocationCallbacks*) {
   // Creation always fails, so the only valid handle here is VK_NULL_HANDLE.
 }
 

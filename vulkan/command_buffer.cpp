@@ -16,6 +16,7 @@
 #include "vulkan/pipeline.h"
 #include "vulkan/query.h"
 #include "vulkan/sync.h"
+#include "vulkan/transfer_commands.h"
 
 namespace vksim::icd {
 
@@ -289,12 +290,18 @@ void vkCmdUpdateBuffer(VkCommandBuffer commandBuffer, VkBuffer dstBuffer, VkDevi
 
 void vkCmdPipelineBarrier(VkCommandBuffer commandBuffer, VkPipelineStageFlags, VkPipelineStageFlags,
                           VkDependencyFlags, uint32_t, const VkMemoryBarrier*, uint32_t,
-                          const VkBufferMemoryBarrier*, uint32_t, const VkImageMemoryBarrier*) {
-  FromHandle<CommandBuffer>(commandBuffer)->Record<BarrierCommand>("vkCmdPipelineBarrier");
+                          const VkBufferMemoryBarrier*, uint32_t imageMemoryBarrierCount,
+                          const VkImageMemoryBarrier* pImageMemoryBarriers) {
+  auto* cb = FromHandle<CommandBuffer>(commandBuffer);
+  ValidateImageBarriers(cb->device(), "vkCmdPipelineBarrier", imageMemoryBarrierCount,
+                        pImageMemoryBarriers);
+  cb->Record<BarrierCommand>("vkCmdPipelineBarrier");
 }
 
-void vkCmdPipelineBarrier2(VkCommandBuffer commandBuffer, const VkDependencyInfo*) {
-  FromHandle<CommandBuffer>(commandBuffer)->Record<BarrierCommand>("vkCmdPipelineBarrier2");
+void vkCmdPipelineBarrier2(VkCommandBuffer commandBuffer, const VkDependencyInfo* pDependencyInfo) {
+  auto* cb = FromHandle<CommandBuffer>(commandBuffer);
+  ValidateImageBarriers2(cb->device(), "vkCmdPipelineBarrier2", pDependencyInfo);
+  cb->Record<BarrierCommand>("vkCmdPipelineBarrier2");
 }
 
 void vkCmdSetEvent(VkCommandBuffer commandBuffer, VkEvent event, VkPipelineStageFlags) {

@@ -90,6 +90,19 @@
   X(vkDestroyBufferView)                     \
   X(vkCreateImage)                           \
   X(vkDestroyImage)                          \
+  X(vkGetImageMemoryRequirements)            \
+  X(vkGetImageMemoryRequirements2)           \
+  X(vkGetDeviceImageMemoryRequirements)      \
+  X(vkGetImageSparseMemoryRequirements)      \
+  X(vkGetImageSparseMemoryRequirements2)     \
+  X(vkGetDeviceImageSparseMemoryRequirements) \
+  X(vkBindImageMemory)                       \
+  X(vkBindImageMemory2)                      \
+  X(vkGetImageSubresourceLayout)             \
+  X(vkCreateImageView)                       \
+  X(vkDestroyImageView)                      \
+  X(vkCreateSampler)                         \
+  X(vkDestroySampler)                        \
   X(vkCreateFence)                           \
   X(vkDestroyFence)                          \
   X(vkResetFences)                           \
@@ -157,6 +170,18 @@
   X(vkCmdCopyBuffer2)                        \
   X(vkCmdFillBuffer)                         \
   X(vkCmdUpdateBuffer)                       \
+  X(vkCmdCopyBufferToImage)                  \
+  X(vkCmdCopyBufferToImage2)                 \
+  X(vkCmdCopyImageToBuffer)                  \
+  X(vkCmdCopyImageToBuffer2)                 \
+  X(vkCmdCopyImage)                          \
+  X(vkCmdCopyImage2)                         \
+  X(vkCmdBlitImage)                          \
+  X(vkCmdBlitImage2)                         \
+  X(vkCmdResolveImage)                       \
+  X(vkCmdResolveImage2)                      \
+  X(vkCmdClearColorImage)                    \
+  X(vkCmdClearDepthStencilImage)             \
   X(vkCmdPipelineBarrier)                    \
   X(vkCmdPipelineBarrier2)                   \
   X(vkCmdSetEvent)                           \
@@ -220,6 +245,16 @@
   A(vkTrimCommandPoolKHR, vkTrimCommandPool)                                               \
   A(vkCmdDispatchBaseKHR, vkCmdDispatchBase)                                               \
   A(vkCmdCopyBuffer2KHR, vkCmdCopyBuffer2)                                                 \
+  A(vkGetImageMemoryRequirements2KHR, vkGetImageMemoryRequirements2)                       \
+  A(vkGetDeviceImageMemoryRequirementsKHR, vkGetDeviceImageMemoryRequirements)             \
+  A(vkGetImageSparseMemoryRequirements2KHR, vkGetImageSparseMemoryRequirements2)           \
+  A(vkGetDeviceImageSparseMemoryRequirementsKHR, vkGetDeviceImageSparseMemoryRequirements) \
+  A(vkBindImageMemory2KHR, vkBindImageMemory2)                                             \
+  A(vkCmdCopyBufferToImage2KHR, vkCmdCopyBufferToImage2)                                   \
+  A(vkCmdCopyImageToBuffer2KHR, vkCmdCopyImageToBuffer2)                                   \
+  A(vkCmdCopyImage2KHR, vkCmdCopyImage2)                                                   \
+  A(vkCmdBlitImage2KHR, vkCmdBlitImage2)                                                   \
+  A(vkCmdResolveImage2KHR, vkCmdResolveImage2)                                             \
   A(vkCmdPipelineBarrier2KHR, vkCmdPipelineBarrier2)                                       \
   A(vkCmdSetEvent2KHR, vkCmdSetEvent2)                                                     \
   A(vkCmdResetEvent2KHR, vkCmdResetEvent2)                                                 \

@@ -1,7 +1,7 @@
 // The physical device queries (Vulkan spec, "Devices and Queues", "Limits", "Features",
-// "Formats"). Rule: advertise exactly what works. vksim has no graphics and no images yet, so
-// graphics and image limits are zero, every format reports no features, and image format
-// queries fail; compute limits follow the executor (simt::MachineConfig) and the interpreter.
+// "Formats"). Rule: advertise exactly what works. vksim has no graphics yet, so graphics limits
+// are zero; image limits and format queries are format_properties.cpp's; compute limits follow
+// the executor (simt::MachineConfig) and the interpreter.
 //
 // Identity: vksim has neither a PCI vendor id nor a Khronos-registered vendor or driver id.
 // vendorID 0 and deviceID 0 say "none"; driverID is a value outside the registry (see
@@ -20,6 +20,7 @@
 #include "vulkan/descriptor.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/enumerate.h"
+#include "vulkan/format_properties.h"
 #include "vulkan/instance.h"
 
 namespace vksim::icd {
@@ -116,7 +117,7 @@ void MakeUuid(const char* text, uint8_t out[VK_UUID_SIZE]) {
 }
 
 void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
-  // Graphics and image limits stay zero: vksim cannot create images or graphics pipelines yet.
+  // Graphics limits stay zero: vksim cannot create graphics pipelines yet.
   l.maxUniformBufferRange = 1u << 31;
   l.maxStorageBufferRange = 1u << 31;
   l.maxPushConstantsSize = simt::kMaxPushConstantsSize;
@@ -138,7 +139,6 @@ void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
   l.maxComputeWorkGroupSize[0] = 1024;
   l.maxComputeWorkGroupSize[1] = 1024;
   l.maxComputeWorkGroupSize[2] = 64;
-  l.maxSamplerAllocationCount = 0;
   l.minMemoryMapAlignment = 64;
   l.minTexelBufferOffsetAlignment = 16;
   l.minUniformBufferOffsetAlignment = 16;
@@ -151,6 +151,7 @@ void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
   l.nonCoherentAtomSize = 64;
   l.maxFragmentCombinedOutputResources = 0;
   l.sparseAddressSpaceSize = 0;
+  FillImageLimits(l);  // format_properties.cpp
   (void)heap_size;
 }
 
@@ -854,53 +855,6 @@ void vkGetPhysicalDeviceProperties(VkPhysicalDevice physicalDevice,
 void vkGetPhysicalDeviceProperties2(VkPhysicalDevice physicalDevice,
                                     VkPhysicalDeviceProperties2* pProperties) {
   FromHandle<PhysicalDevice>(physicalDevice)->FillProperties2(pProperties);
-}
-
-void vkGetPhysicalDeviceFormatProperties(VkPhysicalDevice, VkFormat,
-                                         VkFormatProperties* pFormatProperties) {
-  *pFormatProperties = {};  // no images or texel buffers yet: no format has any feature
-}
-
-void vkGetPhysicalDeviceFormatProperties2(VkPhysicalDevice, VkFormat,
-                                          VkFormatProperties2* pFormatProperties) {
-  pFormatProperties->formatProperties = {};
-  for (auto* s = static_cast<VkBaseOutStructure*>(pFormatProperties->pNext); s; s = s->pNext) {
-    if (s->sType == VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3) {
-      auto* d = reinterpret_cast<VkFormatProperties3*>(s);
-      d->linearTilingFeatures = 0;
-      d->optimalTilingFeatures = 0;
-      d->bufferFeatures = 0;
-    }
-  }
-}
-
-VkResult vkGetPhysicalDeviceImageFormatProperties(VkPhysicalDevice, VkFormat, VkImageType,
-                                                  VkImageTiling, VkImageUsageFlags,
-                                                  VkImageCreateFlags,
-                                                  VkImageFormatProperties* pProperties) {
-  *pProperties = {};
-  return VK_ERROR_FORMAT_NOT_SUPPORTED;
-}
-
-VkResult vkGetPhysicalDeviceImageFormatProperties2(VkPhysicalDevice,
-                                                   const VkPhysicalDeviceImageFormatInfo2*,
-                                                   VkImageFormatProperties2* pProperties) {
-  pProperties->imageFormatProperties = {};
-  return VK_ERROR_FORMAT_NOT_SUPPORTED;
-}
-
-void vkGetPhysicalDeviceSparseImageFormatProperties(VkPhysicalDevice, VkFormat, VkImageType,
-                                                    VkSampleCountFlagBits, VkImageUsageFlags,
-                                                    VkImageTiling, uint32_t* pPropertyCount,
-                                                    VkSparseImageFormatProperties*) {
-  *pPropertyCount = 0;
-}
-
-void vkGetPhysicalDeviceSparseImageFormatProperties2(VkPhysicalDevice,
-                                                     const VkPhysicalDeviceSparseImageFormatInfo2*,
-                                                     uint32_t* pPropertyCount,
-                                                     VkSparseImageFormatProperties2*) {
-  *pPropertyCount = 0;
 }
 
 void vkGetPhysicalDeviceQueueFamilyProperties(VkPhysicalDevice physicalDevice,

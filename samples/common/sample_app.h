@@ -88,6 +88,7 @@ class Context {
   Context& operator=(const Context&) = delete;
 
   VkDevice device() const { return device_; }
+  VkPhysicalDevice physical_device() const { return physical_device_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   // Vulkan 1.1 subgroup properties (subgroupSize is what a compute shader's gl_SubgroupSize is).
   const VkPhysicalDeviceSubgroupProperties& subgroup_properties() const {

@@ -159,3 +159,13 @@ vksim_set_default_options(vksim_e2e_newer_compiler_module)
 add_dependencies(vksim_e2e_newer_compiler_module vksim_e2e_newer_compiler_spv)
 vksim_e2e_test(e2e.client.newer_compiler_module
                COMMAND $<TARGET_FILE:vksim_e2e_newer_compiler_module> ${newer_compiler_spv})
+
+# Image transfers on the driver under test: every advertised transfer format round-trips
+# through upload, copy and download; blits and clears against CPU references; an honest linear
+# layout. Also under the validation layer, which must stay silent.
+add_executable(vksim_e2e_image_transfers image_transfers.cpp)
+target_link_libraries(vksim_e2e_image_transfers PRIVATE vksim_sample_common)
+vksim_set_default_options(vksim_e2e_image_transfers)
+vksim_e2e_test(e2e.image_transfers COMMAND $<TARGET_FILE:vksim_e2e_image_transfers>)
+vksim_e2e_test(e2e.image_transfers.validation COMMAND $<TARGET_FILE:vksim_e2e_image_transfers>
+                                                       --validate)

@@ -34,8 +34,8 @@ add_custom_command(
   VERBATIM)
 
 # combined_program: the issue-4 "done when" program; stress: threads submitting thousands of
-# small dispatches.
-foreach(name loader compute combined_program stress)
+# small dispatches; image: image, view and sampler objects, format queries, refusals by rule.
+foreach(name loader compute combined_program stress image)
   set(target vksim_vulkan_${name}_test)
   add_executable(${target} ${name}_test.cpp)
   if(name STREQUAL "compute")

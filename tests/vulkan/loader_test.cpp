@@ -55,7 +55,12 @@ TEST_F(Vulkan, FeatureChainsSayWhatWorks) {
   EXPECT_TRUE(features.features.shaderInt64);
   VkFormatProperties format;
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R8G8B8A8_UNORM, &format);
-  EXPECT_EQ(format.optimalTilingFeatures, 0u);  // no images yet
+  // Transfers only: no sampled or storage images, texel buffers or attachments yet.
+  EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_DST_BIT, 0u);
+  EXPECT_EQ(format.optimalTilingFeatures & (VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
+                                            VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT |
+                                            VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT), 0u);
+  EXPECT_EQ(format.bufferFeatures, 0u);
 }
 
 // Applications ask for core-promoted extensions by name whatever the API version (issue 10,
@@ -219,7 +224,7 @@ TEST_F(Vulkan, AllocationBeyondTheHeapFailsCleanly) {
   vkFreeMemory(device_, second, nullptr);
 }
 
-TEST_F(Vulkan, ImagesAreRefusedOutLoud) {
+TEST_F(Vulkan, StorageImagesAreRefusedOutLoud) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = VK_FORMAT_R8G8B8A8_UNORM;
@@ -254,12 +259,14 @@ TEST_F(Vulkan, ImagesAreRefusedOutLoud) {
   ASSERT_EQ(create(instance_, &report, nullptr, &callback), VK_SUCCESS);
   testing::internal::CaptureStderr();
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("vksim: images"), std::string::npos);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("vksim: vkCreateImage: "), std::string::npos);
   destroy(instance_, callback, nullptr);
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
   ASSERT_EQ(heard.messages.size(), 1u);  // none after the callback was destroyed
-  EXPECT_EQ(heard.messages[0], "vksim: vksim: images are not supported yet (images issue)");
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "vksim: images are not supported"));
+  EXPECT_EQ(heard.messages[0].rfind("vksim: vksim: vkCreateImage: VUID-VkImageCreateInfo-"
+                                    "imageCreateMaxMipLevels-02251: VK_FORMAT_R8G8B8A8_UNORM", 0),
+            0u);
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "sampled, storage and attachment usages"));
 }
 
 TEST_F(Vulkan, FillUpdateCopyRecordedOnceSubmittedTwice) {

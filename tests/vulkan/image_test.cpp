@@ -1,0 +1,187 @@
+// Image, view and sampler objects through the loader: format queries answer from the format
+// table, valid objects are created, and invalid or unsupported create parameters fail with a
+// message naming the rule or the feature (the validation-layer run skips those: the layer
+// reports them too). Transfers are tested on any driver by tests/e2e/image_transfers.cpp.
+#include "loader_fixture.h"
+
+namespace vksim::test {
+namespace {
+
+class ImageTest : public LoaderTest {
+ protected:
+  VkImageCreateInfo Info2D(VkFormat format, uint32_t size, uint32_t mips) {
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = format;
+    info.extent = {size, size, 1};
+    info.mipLevels = mips;
+    info.arrayLayers = 1;
+    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    return info;
+  }
+};
+
+TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
+  VkFormatProperties props;
+  vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R8G8B8A8_SRGB, &props);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_DST_BIT);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT);
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);  // not yet
+  EXPECT_EQ(props.bufferFeatures, 0u);
+  vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_ASTC_8x5_SRGB_BLOCK, &props);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_SRC_BIT);
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT);
+  EXPECT_EQ(props.linearTilingFeatures, 0u);
+  vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_BC1_RGB_UNORM_BLOCK, &props);
+  EXPECT_EQ(props.optimalTilingFeatures, 0u);  // BC is not supported
+  VkImageFormatProperties limits;
+  EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R16G16_SFLOAT, VK_IMAGE_TYPE_3D,
+                                                     VK_IMAGE_TILING_OPTIMAL, VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                                     0, &limits),
+            VK_SUCCESS);
+  EXPECT_EQ(limits.maxArrayLayers, 1u);
+  EXPECT_EQ(limits.sampleCounts, VK_SAMPLE_COUNT_1_BIT);
+  EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8_UNORM, VK_IMAGE_TYPE_2D,
+                                                     VK_IMAGE_TILING_OPTIMAL, VK_IMAGE_USAGE_SAMPLED_BIT, 0,
+                                                     &limits),
+            VK_ERROR_FORMAT_NOT_SUPPORTED);
+}
+
+TEST_F(ImageTest, LayoutsAndRequirementsCoverEverySubresource) {
+  VkImageCreateInfo info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 4);
+  info.tiling = VK_IMAGE_TILING_LINEAR;
+  info.arrayLayers = 3;
+  info.mipLevels = 1;
+  info.extent = {7, 3, 1};
+  VkImage image;
+  ASSERT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_SUCCESS);
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(device_, image, &req);
+  VkImageSubresource sub{VK_IMAGE_ASPECT_COLOR_BIT, 0, 2};
+  VkSubresourceLayout layout;
+  vkGetImageSubresourceLayout(device_, image, &sub, &layout);
+  EXPECT_EQ(layout.rowPitch, 28u);
+  EXPECT_EQ(layout.size, 84u);
+  EXPECT_EQ(layout.offset, 2 * layout.arrayPitch);
+  EXPECT_GE(req.size, layout.offset + layout.size);
+  vkDestroyImage(device_, image, nullptr);
+}
+
+TEST_F(ImageTest, MutableFormatViewsNeedACompatibleClass) {
+  // A view needs a sampled, storage or attachment usage, none of which vksim supports yet, so
+  // the validation layer rightly calls every view invalid for now.
+  if (ValidationRequested()) GTEST_SKIP() << "no image usage allows views yet";
+  VkImageCreateInfo info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 5);
+  info.flags = VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+  VkImage image;
+  ASSERT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_SUCCESS);
+  VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view_info.image = image;
+  view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view_info.format = VK_FORMAT_R32_UINT;  // same 32-bit class
+  view_info.components = {VK_COMPONENT_SWIZZLE_B, VK_COMPONENT_SWIZZLE_G, VK_COMPONENT_SWIZZLE_R,
+                          VK_COMPONENT_SWIZZLE_ONE};
+  view_info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_REMAINING_MIP_LEVELS, 0, 1};
+  VkImageView view;
+  ASSERT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_SUCCESS);
+  vkDestroyImageView(device_, view, nullptr);
+  view_info.format = VK_FORMAT_R16_UINT;  // 16-bit class
+  EXPECT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "VUID-VkImageViewCreateInfo-image-01761"));
+  view_info.format = VK_FORMAT_R8G8B8A8_UNORM;
+  view_info.subresourceRange.baseMipLevel = 5;
+  EXPECT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "baseMipLevel-01486"));
+  vkDestroyImage(device_, image, nullptr);
+}
+
+TEST_F(ImageTest, InvalidImagesAreRefusedByRule) {
+  if (ValidationRequested()) GTEST_SKIP() << "the validation layer reports these itself";
+  VkImage image;
+  VkImageCreateInfo info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 6);  // at most 5 levels
+  EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "VUID-VkImageCreateInfo-mipLevels-00958"));
+  info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
+  info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;  // needs 6 layers
+  EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "imageType-00954"));
+  info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
+  info.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+  EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "sampled, storage and attachment usages"));
+  info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
+  info.samples = VK_SAMPLE_COUNT_4_BIT;
+  EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "multisampled"));
+}
+
+TEST_F(ImageTest, SamplersValidateEveryParameter) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = info.minFilter = VK_FILTER_LINEAR;
+  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  info.addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  info.addressModeV = VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+  info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+  info.mipLodBias = 1.5f;
+  info.maxLod = VK_LOD_CLAMP_NONE;
+  info.compareEnable = VK_TRUE;
+  info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+  VkSampler sampler;
+  ASSERT_EQ(vkCreateSampler(device_, &info, nullptr, &sampler), VK_SUCCESS);
+  vkDestroySampler(device_, sampler, nullptr);
+  if (ValidationRequested()) return;
+  VkSamplerCreateInfo bad = info;
+  bad.anisotropyEnable = VK_TRUE;
+  bad.maxAnisotropy = 4;
+  EXPECT_EQ(vkCreateSampler(device_, &bad, nullptr, &sampler), VK_ERROR_FEATURE_NOT_PRESENT);
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "samplerAnisotropy"));
+  bad = info;
+  bad.minLod = 3;
+  bad.maxLod = 2;
+  EXPECT_EQ(vkCreateSampler(device_, &bad, nullptr, &sampler), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "maxLod-01973"));
+  bad = info;
+  bad.unnormalizedCoordinates = VK_TRUE;  // with LINEAR mipmaps, REPEAT and compare: invalid
+  EXPECT_EQ(vkCreateSampler(device_, &bad, nullptr, &sampler), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "unnormalizedCoordinates-01073"));
+  bad = info;
+  bad.mipLodBias = 100;
+  EXPECT_EQ(vkCreateSampler(device_, &bad, nullptr, &sampler), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "mipLodBias-01069"));
+}
+
+TEST_F(ImageTest, BadCopyRegionsAreDroppedNotExecuted) {
+  if (ValidationRequested()) GTEST_SKIP() << "the validation layer reports these itself";
+  VkImageCreateInfo info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 4, 1);
+  VkImage image;
+  ASSERT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_SUCCESS);
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(device_, image, &req);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = MemoryType(0);
+  VkDeviceMemory memory;
+  ASSERT_EQ(vkAllocateMemory(device_, &alloc, nullptr, &memory), VK_SUCCESS);
+  ASSERT_EQ(vkBindImageMemory(device_, image, memory, 0), VK_SUCCESS);
+  Buffer buffer = MakeBuffer(32);
+  VkCommandBuffer cb = BeginCommands();
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageOffset = {2, 0, 0};
+  region.imageExtent = {4, 4, 1};  // reaches past the 4x4 image
+  vkCmdCopyBufferToImage(cb, buffer.buffer, image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+  region.imageOffset = {0, 0, 0};  // fits the image, but 32 bytes hold only 8 of its 16 texels
+  vkCmdCopyImageToBuffer(cb, image, VK_IMAGE_LAYOUT_GENERAL, buffer.buffer, 1, &region);
+  ASSERT_EQ(vkEndCommandBuffer(cb), VK_SUCCESS);
+  SubmitAndWait(cb);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "region 0 dropped: VUID-VkBufferImageCopy-imageOffset"));
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "pRegions-00171"));
+  vkDestroyImage(device_, image, nullptr);
+  vkFreeMemory(device_, memory, nullptr);
+}
+
+}  // namespace
+}  // namespace vksim::test

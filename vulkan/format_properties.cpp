@@ -1,0 +1,173 @@
+// Format and image-format queries (Vulkan spec, "Formats" and "Image Creation Limits"), answered
+// from the format table and from what vksim implements (format_properties.h).
+#include "vulkan/format_properties.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "vulkan/entry_points.h"
+
+namespace vksim::icd {
+
+VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, VkImageTiling tiling) {
+  const bool depth_stencil = format.has_depth() || format.has_stencil();
+  // Linear tiling: uncompressed color only (the layouts reported for it are the only ones an
+  // application can address directly).
+  if (tiling == VK_IMAGE_TILING_LINEAR && (depth_stencil || format.compressed())) return 0;
+  if (tiling != VK_IMAGE_TILING_LINEAR && tiling != VK_IMAGE_TILING_OPTIMAL) return 0;
+  VkFormatFeatureFlags2 features = VK_FORMAT_FEATURE_2_TRANSFER_SRC_BIT |
+                                   VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT |
+                                   VK_FORMAT_FEATURE_2_BLIT_SRC_BIT;
+  if (!format.compressed()) features |= VK_FORMAT_FEATURE_2_BLIT_DST_BIT;
+  // Linear blits filter float-class color (vkCmdBlitImage with VK_FILTER_LINEAR).
+  if (!depth_stencil && format.texel_class(graphics::kAspectColor) == graphics::TexelClass::kFloat) {
+    features |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  }
+  return features;
+}
+
+VkImageUsageFlags UsagesAllowedBy(VkFormatFeatureFlags2 features) {
+  VkImageUsageFlags usages = 0;
+  if (features & VK_FORMAT_FEATURE_2_TRANSFER_SRC_BIT) usages |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  if (features & VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT) usages |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  if (features & VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT) usages |= VK_IMAGE_USAGE_SAMPLED_BIT;
+  if (features & VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT) usages |= VK_IMAGE_USAGE_STORAGE_BIT;
+  return usages;
+}
+
+void FillImageLimits(VkPhysicalDeviceLimits& l) {
+  l.maxImageDimension1D = kMaxImageDimension1D;
+  l.maxImageDimension2D = kMaxImageDimension2D;
+  l.maxImageDimension3D = kMaxImageDimension3D;
+  l.maxImageDimensionCube = kMaxImageDimensionCube;
+  l.maxImageArrayLayers = kMaxImageArrayLayers;
+  l.maxSamplerAllocationCount = 1u << 20;
+  l.maxSamplerLodBias = kMaxSamplerLodBias;
+  l.maxSamplerAnisotropy = 1.0f;  // samplerAnisotropy is not supported
+  l.subTexelPrecisionBits = 8;
+  l.mipmapPrecisionBits = 8;
+  // One sample per texel: images are single-sampled (no multisampling, so no resolves).
+  l.sampledImageColorSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.sampledImageIntegerSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.sampledImageDepthSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.sampledImageStencilSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.storageImageSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.optimalBufferCopyOffsetAlignment = 1;
+  l.optimalBufferCopyRowPitchAlignment = 1;
+}
+
+namespace {
+
+VkFormatFeatureFlags Narrow(VkFormatFeatureFlags2 features) {
+  return static_cast<VkFormatFeatureFlags>(features & 0x7FFFFFFFull);
+}
+
+void FillFormatProperties(VkFormat vk_format, VkFormatProperties* out,
+                          VkFormatProperties3* out3) {
+  const graphics::FormatInfo* format = graphics::LookUpFormat(vk_format);
+  VkFormatFeatureFlags2 linear = 0, optimal = 0;
+  if (format != nullptr) {
+    linear = ImageFormatFeatures(*format, VK_IMAGE_TILING_LINEAR);
+    optimal = ImageFormatFeatures(*format, VK_IMAGE_TILING_OPTIMAL);
+  }
+  // Buffer features (vertex input, texel buffers) stay off: no texel buffers or graphics yet.
+  *out = {Narrow(linear), Narrow(optimal), 0};
+  if (out3 != nullptr) {
+    out3->linearTilingFeatures = linear;
+    out3->optimalTilingFeatures = optimal;
+    out3->bufferFeatures = 0;
+  }
+}
+
+uint32_t MipLevelsFor(uint32_t largest) { return static_cast<uint32_t>(std::bit_width(largest)); }
+
+}  // namespace
+
+VkResult ImageFormatLimits(VkFormat vk_format, VkImageType type, VkImageTiling tiling,
+                           VkImageUsageFlags usage, VkImageCreateFlags flags,
+                           VkImageFormatProperties* out) {
+  *out = {};
+  const graphics::FormatInfo* format = graphics::LookUpFormat(vk_format);
+  if (format == nullptr) return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  const VkFormatFeatureFlags2 features = ImageFormatFeatures(*format, tiling);
+  if (features == 0 || (usage & ~UsagesAllowedBy(features)) != 0) return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  if ((flags & ~kSupportedImageCreateFlags) != 0) return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  const bool depth_stencil = format->has_depth() || format->has_stencil();
+  if ((depth_stencil || format->compressed()) && type != VK_IMAGE_TYPE_2D) {
+    return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  }
+  if ((flags & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) && type != VK_IMAGE_TYPE_2D) {
+    return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  }
+  switch (type) {
+    case VK_IMAGE_TYPE_1D:
+      out->maxExtent = {kMaxImageDimension1D, 1, 1};
+      out->maxArrayLayers = kMaxImageArrayLayers;
+      break;
+    case VK_IMAGE_TYPE_2D: {
+      const uint32_t side = (flags & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) ? kMaxImageDimensionCube
+                                                                          : kMaxImageDimension2D;
+      out->maxExtent = {side, side, 1};
+      out->maxArrayLayers = kMaxImageArrayLayers;
+      break;
+    }
+    case VK_IMAGE_TYPE_3D:
+      out->maxExtent = {kMaxImageDimension3D, kMaxImageDimension3D, kMaxImageDimension3D};
+      out->maxArrayLayers = 1;
+      break;
+    default:
+      return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  }
+  out->maxMipLevels = MipLevelsFor(std::max({out->maxExtent.width, out->maxExtent.height,
+                                             out->maxExtent.depth}));
+  out->sampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  out->maxResourceSize = kMaxImageResourceSize;
+  return VK_SUCCESS;
+}
+
+void vkGetPhysicalDeviceFormatProperties(VkPhysicalDevice, VkFormat format,
+                                         VkFormatProperties* pFormatProperties) {
+  FillFormatProperties(format, pFormatProperties, nullptr);
+}
+
+void vkGetPhysicalDeviceFormatProperties2(VkPhysicalDevice, VkFormat format,
+                                          VkFormatProperties2* pFormatProperties) {
+  auto* props3 = const_cast<VkFormatProperties3*>(FindInChain<VkFormatProperties3>(
+      pFormatProperties->pNext, VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3));
+  FillFormatProperties(format, &pFormatProperties->formatProperties, props3);
+}
+
+VkResult vkGetPhysicalDeviceImageFormatProperties(VkPhysicalDevice, VkFormat format,
+                                                  VkImageType type, VkImageTiling tiling,
+                                                  VkImageUsageFlags usage, VkImageCreateFlags flags,
+                                                  VkImageFormatProperties* pProperties) {
+  return ImageFormatLimits(format, type, tiling, usage, flags, pProperties);
+}
+
+VkResult vkGetPhysicalDeviceImageFormatProperties2(VkPhysicalDevice,
+                                                   const VkPhysicalDeviceImageFormatInfo2* pInfo,
+                                                   VkImageFormatProperties2* pProperties) {
+  pProperties->imageFormatProperties = {};
+  auto* external = FindInChain<VkPhysicalDeviceExternalImageFormatInfo>(
+      pInfo->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTERNAL_IMAGE_FORMAT_INFO);
+  if (external != nullptr && external->handleType != 0) return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  if (pInfo->tiling == VK_IMAGE_TILING_DRM_FORMAT_MODIFIER_EXT) return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  return ImageFormatLimits(pInfo->format, pInfo->type, pInfo->tiling, pInfo->usage,
+                                   pInfo->flags, &pProperties->imageFormatProperties);
+}
+
+void vkGetPhysicalDeviceSparseImageFormatProperties(VkPhysicalDevice, VkFormat, VkImageType,
+                                                    VkSampleCountFlagBits, VkImageUsageFlags,
+                                                    VkImageTiling, uint32_t* pPropertyCount,
+                                                    VkSparseImageFormatProperties*) {
+  *pPropertyCount = 0;  // no sparse images
+}
+
+void vkGetPhysicalDeviceSparseImageFormatProperties2(VkPhysicalDevice,
+                                                     const VkPhysicalDeviceSparseImageFormatInfo2*,
+                                                     uint32_t* pPropertyCount,
+                                                     VkSparseImageFormatProperties2*) {
+  *pPropertyCount = 0;
+}
+
+}  // namespace vksim::icd

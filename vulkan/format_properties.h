@@ -1,0 +1,40 @@
+// What each format supports, derived from the format table (graphics/format.h) and from what
+// vksim can do with it today; and the image limits the format queries and vkCreateImage share.
+// The rule: advertise exactly what works. Images are transfer sources and destinations (copies,
+// blits, clears); sampling, storage images, texel buffers and attachments come with the shader
+// image instructions and graphics, so those feature bits stay off until then.
+#pragma once
+
+#include "graphics/format.h"
+#include "vulkan/object.h"
+
+namespace vksim::icd {
+
+inline constexpr uint32_t kMaxImageDimension1D = 16384;
+inline constexpr uint32_t kMaxImageDimension2D = 16384;
+inline constexpr uint32_t kMaxImageDimension3D = 2048;
+inline constexpr uint32_t kMaxImageDimensionCube = 16384;
+inline constexpr uint32_t kMaxImageArrayLayers = 2048;
+inline constexpr VkDeviceSize kMaxImageResourceSize = VkDeviceSize{1} << 32;
+inline constexpr VkDeviceSize kImageAlignment = 64;
+inline constexpr float kMaxSamplerLodBias = 15.0f;
+
+// The features of `format` for images of `tiling` (0 for an unsupported format).
+VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, VkImageTiling tiling);
+// The image usages whose features `features` has.
+VkImageUsageFlags UsagesAllowedBy(VkFormatFeatureFlags2 features);
+// The image create flags vksim supports.
+inline constexpr VkImageCreateFlags kSupportedImageCreateFlags =
+    VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT | VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT |
+    VK_IMAGE_CREATE_EXTENDED_USAGE_BIT;
+
+// vkGetPhysicalDeviceImageFormatProperties: the limits of images with these parameters, or
+// VK_ERROR_FORMAT_NOT_SUPPORTED.
+VkResult ImageFormatLimits(VkFormat format, VkImageType type, VkImageTiling tiling,
+                           VkImageUsageFlags usage, VkImageCreateFlags flags,
+                           VkImageFormatProperties* out);
+
+// Sets the image and sampler limits of `limits`.
+void FillImageLimits(VkPhysicalDeviceLimits& limits);
+
+}  // namespace vksim::icd

@@ -1,0 +1,386 @@
+// Images and image views: creation with the spec's valid-usage rules checked (each failure
+// names its rule), memory requirements and binding, and the linear layout every image has
+// (image.h). Views resolve their subresource range and check format compatibility
+// (VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT: same compatibility class) and view-type rules.
+#include "vulkan/image.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "vulkan/debug.h"
+#include "vulkan/device.h"
+#include "vulkan/entry_points.h"
+#include "vulkan/format_properties.h"
+#include "vulkan/memory.h"
+#include "vulkan/physical_device.h"
+
+namespace vksim::icd {
+namespace {
+
+constexpr VkDeviceSize kSubresourceAlignment = 16;
+
+VkDeviceSize AlignUp(VkDeviceSize value, VkDeviceSize alignment) {
+  return (value + alignment - 1) / alignment * alignment;
+}
+
+uint32_t Blocks(uint32_t texels, uint32_t block) { return (texels + block - 1) / block; }
+
+std::string FormatName(VkFormat format) {
+  const graphics::FormatInfo* info = graphics::LookUpFormat(format);
+  return info != nullptr ? info->name : "VkFormat " + std::to_string(format);
+}
+
+}  // namespace
+
+std::string Image::Validate(const VkImageCreateInfo& info) {
+  const VkExtent3D e = info.extent;
+  if (e.width == 0 || e.height == 0 || e.depth == 0) {
+    return "VUID-VkImageCreateInfo-extent-00944/00945/00946: every extent must be greater than 0";
+  }
+  if (info.mipLevels == 0) return "VUID-VkImageCreateInfo-mipLevels-00947: mipLevels must be > 0";
+  if (info.arrayLayers == 0) {
+    return "VUID-VkImageCreateInfo-arrayLayers-00948: arrayLayers must be > 0";
+  }
+  if (info.imageType == VK_IMAGE_TYPE_1D && (e.height != 1 || e.depth != 1)) {
+    return "VUID-VkImageCreateInfo-imageType-00956: a 1-D image has height and depth 1";
+  }
+  if (info.imageType == VK_IMAGE_TYPE_2D && e.depth != 1) {
+    return "VUID-VkImageCreateInfo-imageType-00957: a 2-D image has depth 1";
+  }
+  if (info.imageType == VK_IMAGE_TYPE_3D && info.arrayLayers != 1) {
+    return "VUID-VkImageCreateInfo-imageType-00961: a 3-D image has one array layer";
+  }
+  const uint32_t largest = std::max({e.width, e.height, e.depth});
+  if (info.mipLevels > static_cast<uint32_t>(std::bit_width(largest))) {
+    return "VUID-VkImageCreateInfo-mipLevels-00958: mipLevels must be at most "
+           "floor(log2(max(width, height, depth))) + 1";
+  }
+  if (info.flags & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) {
+    if (info.imageType != VK_IMAGE_TYPE_2D) {
+      return "VUID-VkImageCreateInfo-flags-00949: CUBE_COMPATIBLE needs a 2-D image";
+    }
+    if (e.width != e.height || info.arrayLayers < 6) {
+      return "VUID-VkImageCreateInfo-imageType-00954: a cube-compatible image is square with at "
+             "least 6 layers";
+    }
+  }
+  if (info.initialLayout != VK_IMAGE_LAYOUT_UNDEFINED &&
+      info.initialLayout != VK_IMAGE_LAYOUT_PREINITIALIZED) {
+    return "VUID-VkImageCreateInfo-initialLayout-00993: initialLayout must be UNDEFINED or "
+           "PREINITIALIZED";
+  }
+  if (info.usage == 0) return "VUID-VkImageCreateInfo-usage-requiredbitmask: usage must not be 0";
+  return {};
+}
+
+Image::Image(const VkImageCreateInfo& info, const graphics::FormatInfo& format)
+    : format_(&format), type_(info.imageType), extent_(info.extent), mip_levels_(info.mipLevels),
+      array_layers_(info.arrayLayers), tiling_(info.tiling), usage_(info.usage),
+      flags_(info.flags) {
+  VkDeviceSize offset = 0;
+  for (uint32_t level = 0; level < mip_levels_; ++level) {
+    level_offsets_.push_back(offset);
+    const VkSubresourceLayout layout = Layout(level, 0);
+    offset = AlignUp(offset + layout.size, kSubresourceAlignment);
+  }
+  layer_size_ = offset;
+  size_ = layer_size_ * array_layers_;
+}
+
+VkExtent3D Image::LevelExtent(uint32_t level) const {
+  return {std::max(1u, extent_.width >> level), std::max(1u, extent_.height >> level),
+          std::max(1u, extent_.depth >> level)};
+}
+
+VkSubresourceLayout Image::Layout(uint32_t level, uint32_t layer) const {
+  const VkExtent3D e = LevelExtent(level);
+  VkSubresourceLayout layout{};
+  layout.rowPitch = VkDeviceSize{Blocks(e.width, format_->block_width)} * format_->texel_bytes;
+  layout.depthPitch = layout.rowPitch * Blocks(e.height, format_->block_height);
+  layout.size = layout.depthPitch * e.depth;
+  layout.arrayPitch = layer_size_;
+  layout.offset = level < level_offsets_.size()
+                      ? VkDeviceSize{layer} * layer_size_ + level_offsets_[level]
+                      : 0;
+  return layout;
+}
+
+graphics::SubresourceView Image::View(uint32_t level, uint32_t layer) const {
+  const VkSubresourceLayout layout = Layout(level, layer);
+  const VkExtent3D e = LevelExtent(level);
+  return {format_, data_ + layout.offset, e.width, e.height, e.depth,
+          static_cast<size_t>(layout.rowPitch), static_cast<size_t>(layout.depthPitch)};
+}
+
+bool AspectsValid(const graphics::FormatInfo& format, VkImageAspectFlags mask) {
+  return mask != 0 && (mask & ~format.aspects) == 0;
+}
+
+std::string ResolveRange(const Image& image, VkImageSubresourceRange* range) {
+  if (!AspectsValid(image.format(), range->aspectMask)) {
+    return "VUID-VkImageSubresourceRange-aspectMask: the aspect mask names aspects " +
+           std::string(image.format().name) + " does not have";
+  }
+  if (range->baseMipLevel >= image.mip_levels()) {
+    return "VUID-VkImageSubresourceRange-baseMipLevel-01486: baseMipLevel must be less than the "
+           "image's mipLevels";
+  }
+  if (range->levelCount == VK_REMAINING_MIP_LEVELS) {
+    range->levelCount = image.mip_levels() - range->baseMipLevel;
+  }
+  if (range->levelCount == 0 || range->baseMipLevel + range->levelCount > image.mip_levels()) {
+    return "VUID-VkImageSubresourceRange-levelCount-01720: the mip levels must lie inside the image";
+  }
+  if (range->baseArrayLayer >= image.array_layers()) {
+    return "VUID-VkImageSubresourceRange-baseArrayLayer-01488: baseArrayLayer must be less than the "
+           "image's arrayLayers";
+  }
+  if (range->layerCount == VK_REMAINING_ARRAY_LAYERS) {
+    range->layerCount = image.array_layers() - range->baseArrayLayer;
+  }
+  if (range->layerCount == 0 ||
+      range->baseArrayLayer + range->layerCount > image.array_layers()) {
+    return "VUID-VkImageSubresourceRange-layerCount-01724: the array layers must lie inside the image";
+  }
+  return {};
+}
+
+std::string ImageView::Validate(const VkImageViewCreateInfo& info) {
+  const Image* image = FromHandle<Image>(info.image);
+  if (image == nullptr) return "VUID-VkImageViewCreateInfo-image-parameter: image must be valid";
+  const graphics::FormatInfo* format = graphics::LookUpFormat(info.format);
+  if (format == nullptr) {
+    return "VUID-VkImageViewCreateInfo-format: " + FormatName(info.format) + " is not supported";
+  }
+  if (format != &image->format()) {
+    if (!(image->flags() & VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT)) {
+      return "VUID-VkImageViewCreateInfo-image-01762: a view's format must be the image's unless "
+             "the image was created with VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT";
+    }
+    if (!graphics::FormatsCompatible(*format, image->format()) || format->has_depth() ||
+        format->has_stencil()) {
+      return "VUID-VkImageViewCreateInfo-image-01761: " + std::string(format->name) +
+             " is not in the compatibility class of " + image->format().name;
+    }
+  }
+  bool type_fits = false;
+  switch (info.viewType) {
+    case VK_IMAGE_VIEW_TYPE_1D:
+    case VK_IMAGE_VIEW_TYPE_1D_ARRAY:
+      type_fits = image->type() == VK_IMAGE_TYPE_1D;
+      break;
+    case VK_IMAGE_VIEW_TYPE_2D:
+    case VK_IMAGE_VIEW_TYPE_2D_ARRAY:
+      type_fits = image->type() == VK_IMAGE_TYPE_2D;
+      break;
+    case VK_IMAGE_VIEW_TYPE_CUBE:
+    case VK_IMAGE_VIEW_TYPE_CUBE_ARRAY:
+      type_fits = image->type() == VK_IMAGE_TYPE_2D &&
+                  (image->flags() & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) != 0;
+      break;
+    case VK_IMAGE_VIEW_TYPE_3D:
+      type_fits = image->type() == VK_IMAGE_TYPE_3D;
+      break;
+    default:
+      break;
+  }
+  if (!type_fits) {
+    return "VUID-VkImageViewCreateInfo-subResourceRange-01021: the view type does not fit the "
+           "image type (cube views need a CUBE_COMPATIBLE 2-D image; 2-D views of 3-D images are "
+           "not supported)";
+  }
+  for (VkComponentSwizzle s : {info.components.r, info.components.g, info.components.b,
+                               info.components.a}) {
+    if (s < VK_COMPONENT_SWIZZLE_IDENTITY || s > VK_COMPONENT_SWIZZLE_A) {
+      return "VUID-VkComponentMapping-r-parameter: invalid component swizzle";
+    }
+  }
+  VkImageSubresourceRange range = info.subresourceRange;
+  if (std::string why = ResolveRange(*image, &range); !why.empty()) return why;
+  if ((range.aspectMask & graphics::kAspectColor) && (range.aspectMask & ~graphics::kAspectColor)) {
+    return "VUID-VkImageViewCreateInfo-subresourceRange-09594: color and depth/stencil aspects "
+           "cannot be mixed";
+  }
+  const bool single_layer = info.viewType == VK_IMAGE_VIEW_TYPE_1D ||
+                            info.viewType == VK_IMAGE_VIEW_TYPE_2D ||
+                            info.viewType == VK_IMAGE_VIEW_TYPE_3D;
+  if (single_layer && range.layerCount != 1) {
+    return "VUID-VkImageViewCreateInfo-viewType-02960: a 1D, 2D or 3D view has one array layer";
+  }
+  if (info.viewType == VK_IMAGE_VIEW_TYPE_CUBE && range.layerCount != 6) {
+    return "VUID-VkImageViewCreateInfo-viewType-02960: a cube view has 6 array layers";
+  }
+  if (info.viewType == VK_IMAGE_VIEW_TYPE_CUBE_ARRAY && range.layerCount % 6 != 0) {
+    return "VUID-VkImageViewCreateInfo-viewType-02961: a cube array view has a multiple of 6 layers";
+  }
+  return {};
+}
+
+ImageView::ImageView(const VkImageViewCreateInfo& info, const graphics::FormatInfo& format)
+    : image_(FromHandle<Image>(info.image)), format_(&format), view_type_(info.viewType),
+      components_(info.components), range_(info.subresourceRange) {
+  ResolveRange(*image_, &range_);
+}
+
+namespace {
+
+VkMemoryRequirements Requirements(const Image& image) {
+  VkMemoryRequirements r{};
+  r.alignment = kImageAlignment;
+  r.size = AlignUp(std::max<VkDeviceSize>(image.size(), 1), kImageAlignment);
+  r.memoryTypeBits = (1u << kMemoryTypeCount) - 1;
+  return r;
+}
+
+void FillRequirements2(const Image& image, VkMemoryRequirements2* out) {
+  out->memoryRequirements = Requirements(image);
+  for (auto* s = static_cast<VkBaseOutStructure*>(out->pNext); s; s = s->pNext) {
+    if (s->sType == VK_STRUCTURE_TYPE_MEMORY_DEDICATED_REQUIREMENTS) {
+      auto* d = reinterpret_cast<VkMemoryDedicatedRequirements*>(s);
+      d->prefersDedicatedAllocation = VK_FALSE;
+      d->requiresDedicatedAllocation = VK_FALSE;
+    }
+  }
+}
+
+constexpr VkImageCreateFlags kUnsupportedImageFlags =
+    VK_IMAGE_CREATE_SPARSE_BINDING_BIT | VK_IMAGE_CREATE_SPARSE_RESIDENCY_BIT |
+    VK_IMAGE_CREATE_SPARSE_ALIASED_BIT | VK_IMAGE_CREATE_PROTECTED_BIT |
+    VK_IMAGE_CREATE_DISJOINT_BIT | VK_IMAGE_CREATE_ALIAS_BIT |
+    VK_IMAGE_CREATE_SPLIT_INSTANCE_BIND_REGIONS_BIT | VK_IMAGE_CREATE_2D_ARRAY_COMPATIBLE_BIT |
+    VK_IMAGE_CREATE_BLOCK_TEXEL_VIEW_COMPATIBLE_BIT;
+
+// Creates the Image for `info` or explains why not. `device` receives the messages (may be null
+// for vkGetDeviceImageMemoryRequirements, which has no object to create).
+VkResult CheckImage(const Device* device, const VkImageCreateInfo& info,
+                    const graphics::FormatInfo** format_out) {
+  if (info.flags & kUnsupportedImageFlags) {
+    Report(device, MessageKind::kUnsupported,
+           "vkCreateImage: sparse, protected, disjoint, alias, split-instance, 2D-array-compatible "
+           "and block-texel-view-compatible images are not supported");
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  if (info.samples != VK_SAMPLE_COUNT_1_BIT) {
+    Report(device, MessageKind::kUnsupported,
+           "vkCreateImage: multisampled images are not supported (sampleCounts is 1)");
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  if (std::string why = Image::Validate(info); !why.empty()) {
+    Report(device, MessageKind::kInvalidUsage, "vkCreateImage: " + why);
+    return VK_ERROR_VALIDATION_FAILED_EXT;
+  }
+  const graphics::FormatInfo* format = graphics::LookUpFormat(info.format);
+  VkImageFormatProperties limits{};
+  if (format == nullptr || ImageFormatLimits(info.format, info.imageType, info.tiling, info.usage,
+                                             info.flags, &limits) != VK_SUCCESS) {
+    Report(device, MessageKind::kUnsupported,
+           "vkCreateImage: VUID-VkImageCreateInfo-imageCreateMaxMipLevels-02251: " +
+               FormatName(info.format) +
+               " with this type, tiling, usage and flags is not supported (see "
+               "vkGetPhysicalDeviceImageFormatProperties; sampled, storage and attachment usages "
+               "are not supported yet)");
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  if (info.extent.width > limits.maxExtent.width || info.extent.height > limits.maxExtent.height ||
+      info.extent.depth > limits.maxExtent.depth || info.arrayLayers > limits.maxArrayLayers) {
+    Report(device, MessageKind::kInvalidUsage,
+           "vkCreateImage: VUID-VkImageCreateInfo-extent-02252/arrayLayers-02256: the extent or "
+           "array layers exceed vkGetPhysicalDeviceImageFormatProperties' limits");
+    return VK_ERROR_VALIDATION_FAILED_EXT;
+  }
+  *format_out = format;
+  return VK_SUCCESS;
+}
+
+}  // namespace
+
+VkResult vkCreateImage(VkDevice device, const VkImageCreateInfo* pCreateInfo,
+                       const VkAllocationCallbacks* pAllocator, VkImage* pImage) {
+  *pImage = VK_NULL_HANDLE;
+  const graphics::FormatInfo* format = nullptr;
+  if (VkResult r = CheckImage(FromHandle<Device>(device), *pCreateInfo, &format); r != VK_SUCCESS) {
+    return r;
+  }
+  Image image(*pCreateInfo, *format);
+  if (image.size() > kMaxImageResourceSize) {
+    Report(FromHandle<Device>(device), MessageKind::kInvalidUsage,
+           "vkCreateImage: VUID-VkImageCreateInfo-extent-02252: the image is larger than "
+           "maxResourceSize");
+    return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+  }
+  return CreateObject<Image>(pAllocator, pImage, *pCreateInfo, *format);
+}
+
+void vkDestroyImage(VkDevice, VkImage image, const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<Image>(image));
+}
+
+void vkGetImageMemoryRequirements(VkDevice, VkImage image, VkMemoryRequirements* pRequirements) {
+  *pRequirements = Requirements(*FromHandle<Image>(image));
+}
+
+void vkGetImageMemoryRequirements2(VkDevice, const VkImageMemoryRequirementsInfo2* pInfo,
+                                   VkMemoryRequirements2* pRequirements) {
+  FillRequirements2(*FromHandle<Image>(pInfo->image), pRequirements);
+}
+
+void vkGetDeviceImageMemoryRequirements(VkDevice device, const VkDeviceImageMemoryRequirements* pInfo,
+                                        VkMemoryRequirements2* pRequirements) {
+  const graphics::FormatInfo* format = nullptr;
+  if (CheckImage(FromHandle<Device>(device), *pInfo->pCreateInfo, &format) != VK_SUCCESS) {
+    pRequirements->memoryRequirements = {};
+    return;
+  }
+  FillRequirements2(Image(*pInfo->pCreateInfo, *format), pRequirements);
+}
+
+void vkGetImageSparseMemoryRequirements(VkDevice, VkImage, uint32_t* pCount,
+                                        VkSparseImageMemoryRequirements*) {
+  *pCount = 0;  // no sparse images
+}
+
+void vkGetImageSparseMemoryRequirements2(VkDevice, const VkImageSparseMemoryRequirementsInfo2*,
+                                         uint32_t* pCount, VkSparseImageMemoryRequirements2*) {
+  *pCount = 0;
+}
+
+void vkGetDeviceImageSparseMemoryRequirements(VkDevice, const VkDeviceImageMemoryRequirements*,
+                                              uint32_t* pCount, VkSparseImageMemoryRequirements2*) {
+  *pCount = 0;
+}
+
+VkResult vkBindImageMemory(VkDevice, VkImage image, VkDeviceMemory memory,
+                           VkDeviceSize memoryOffset) {
+  FromHandle<Image>(image)->Bind(FromHandle<DeviceMemory>(memory)->data() + memoryOffset);
+  return VK_SUCCESS;
+}
+
+VkResult vkBindImageMemory2(VkDevice, uint32_t bindInfoCount, const VkBindImageMemoryInfo* pInfos) {
+  for (uint32_t i = 0; i < bindInfoCount; ++i) {
+    FromHandle<Image>(pInfos[i].image)
+        ->Bind(FromHandle<DeviceMemory>(pInfos[i].memory)->data() + pInfos[i].memoryOffset);
+  }
+  return VK_SUCCESS;
+}
+
+void vkGetImageSubresourceLayout(VkDevice, VkImage image, const VkImageSubresource* pSubresource,
+                                 VkSubresourceLayout* pLayout) {
+  *pLayout = FromHandle<Image>(image)->Layout(pSubresource->mipLevel, pSubresource->arrayLayer);
+}
+
+VkResult vkCreateImageView(VkDevice device, const VkImageViewCreateInfo* pCreateInfo,
+                           const VkAllocationCallbacks* pAllocator, VkImageView* pView) {
+  *pView = VK_NULL_HANDLE;
+  if (std::string why = ImageView::Validate(*pCreateInfo); !why.empty()) {
+    Report(FromHandle<Device>(device), MessageKind::kInvalidUsage, "vkCreateImageView: " + why);
+    return VK_ERROR_VALIDATION_FAILED_EXT;
+  }
+  return CreateObject<ImageView>(pAllocator, pView, *pCreateInfo,
+                                 *graphics::LookUpFormat(pCreateInfo->format));
+}
+
+void vkDestroyImageView(VkDevice, VkImageView view, const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<ImageView>(view));
+}
+
+}  // namespace vksim::icd

@@ -1,0 +1,89 @@
+// VkImage and VkImageView. An image is a format, an extent, mip levels and array layers, and
+// once bound, a range of one DeviceMemory holding every subresource linearly (both tilings):
+// array layer by array layer, each layer its mip levels from 0 down, each level its depth slices,
+// rows and texels (blocks for compressed formats) tightly packed. vkGetImageSubresourceLayout
+// reports exactly these offsets and pitches. Combined depth/stencil texels keep both aspects
+// in one texel (graphics/format.h says where).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graphics/format.h"
+#include "graphics/image_access.h"
+#include "vulkan/object.h"
+
+namespace vksim::icd {
+
+class Device;
+
+class Image {
+ public:
+  using VkHandle = VkImage;
+
+  // Checks `info` against the spec's valid-usage rules vksim relies on and its own limits;
+  // returns an empty string when valid, else the rule that fails.
+  static std::string Validate(const VkImageCreateInfo& info);
+  Image(const VkImageCreateInfo& info, const graphics::FormatInfo& format);
+
+  const graphics::FormatInfo& format() const { return *format_; }
+  VkImageType type() const { return type_; }
+  VkExtent3D extent() const { return extent_; }
+  VkExtent3D LevelExtent(uint32_t level) const;
+  uint32_t mip_levels() const { return mip_levels_; }
+  uint32_t array_layers() const { return array_layers_; }
+  VkImageTiling tiling() const { return tiling_; }
+  VkImageUsageFlags usage() const { return usage_; }
+  VkImageCreateFlags flags() const { return flags_; }
+  VkDeviceSize size() const { return size_; }
+
+  void Bind(std::byte* first) { data_ = first; }
+  std::byte* data() const { return data_; }
+
+  // Where subresource (level, layer) lives, relative to the bound memory offset.
+  VkSubresourceLayout Layout(uint32_t level, uint32_t layer) const;
+  // Texel access to (level, layer) of the bound image; for 3-D images all depth slices.
+  graphics::SubresourceView View(uint32_t level, uint32_t layer) const;
+
+ private:
+  const graphics::FormatInfo* format_;
+  VkImageType type_;
+  VkExtent3D extent_;
+  uint32_t mip_levels_, array_layers_;
+  VkImageTiling tiling_;
+  VkImageUsageFlags usage_;
+  VkImageCreateFlags flags_;
+  std::vector<VkDeviceSize> level_offsets_;  // within one layer
+  VkDeviceSize layer_size_ = 0;
+  VkDeviceSize size_ = 0;
+  std::byte* data_ = nullptr;
+};
+
+class ImageView {
+ public:
+  using VkHandle = VkImageView;
+
+  static std::string Validate(const VkImageViewCreateInfo& info);
+  ImageView(const VkImageViewCreateInfo& info, const graphics::FormatInfo& format);
+
+  const Image& image() const { return *image_; }
+  const graphics::FormatInfo& format() const { return *format_; }
+  VkImageViewType view_type() const { return view_type_; }
+  VkComponentMapping components() const { return components_; }
+  VkImageSubresourceRange range() const { return range_; }
+
+ private:
+  const Image* image_;
+  const graphics::FormatInfo* format_;
+  VkImageViewType view_type_;
+  VkComponentMapping components_;
+  VkImageSubresourceRange range_;  // with REMAINING counts resolved
+};
+
+// The aspect bits `mask` names that `format` has; false (with `why`) when it names others.
+bool AspectsValid(const graphics::FormatInfo& format, VkImageAspectFlags mask);
+// Resolves VK_REMAINING_MIP_LEVELS / VK_REMAINING_ARRAY_LAYERS against `image`, and checks the
+// range lies inside it: an empty string when it does, else the rule that fails.
+std::string ResolveRange(const Image& image, VkImageSubresourceRange* range);
+
+}  // namespace vksim::icd
