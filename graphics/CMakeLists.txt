@@ -5,6 +5,7 @@ add_library(vksim_graphics STATIC
   astc_decoder.cpp
   format.cpp
   image_access.cpp
+  sampling.cpp
   texel_conversion.cpp)
 target_include_directories(vksim_graphics PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
 # vulkan_format_traits.hpp pulls in vulkan.hpp; only its format functions are used, no dispatch.
