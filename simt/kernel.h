@@ -13,6 +13,14 @@
 //
 // Pointers are 64-bit per lane: (root << 48) | byte offset. A root is one binding, one
 // workgroup variable or one per-invocation variable; its bounds are checked on every access.
+// The offset of a pointer into any root but device addresses is 32 bits (maxStorageBufferRange
+// is 2^31; arenas are smaller), and bits 32..47 above it name the element of a descriptor array
+// (RootKind::kDescriptorArray; 0 for every other root). So a whole binding `bufs[]`, however
+// many elements it has, fixed or runtime-sized, is one root, and each lane's pointer carries its
+// own element: non-uniform indices cost nothing, and an index is checked against the count bound
+// at dispatch time, not at decode. Offset arithmetic that would carry into the element bits (or
+// borrow from them) is out of range instead (LeavesItsRoot), so no lane can step from one
+// element's buffer into another's. Device addresses (kPhysicalRoot) use all 48 bits.
 #pragma once
 
 #include <cstddef>
@@ -49,6 +57,10 @@ struct Instr {
 inline constexpr uint32_t kRootShift = 48;
 inline constexpr uint64_t kOffsetMask = (uint64_t{1} << kRootShift) - 1;
 inline constexpr uint64_t kOutOfRangeOffset = kOffsetMask;  // never inside any root
+inline constexpr uint32_t kElementShift = 32;
+inline constexpr uint64_t kElementOffsetMask = (uint64_t{1} << kElementShift) - 1;
+// kMaxDescriptorArrayElements (resources.h): the element bits of kOutOfRangeOffset are never valid.
+static_assert(kMaxDescriptorArrayElements <= (kOffsetMask >> kElementShift));
 // Pointers into PhysicalStorageBuffer memory (buffer device addresses) carry this root and the
 // host address as offset; they are checked against the dispatch's DeviceAddressMap.
 inline constexpr uint64_t kPhysicalRoot = 0xffff;
@@ -59,9 +71,18 @@ inline constexpr uint64_t kPhysicalRoot = 0xffff;
 // a null initializer) shows the mistake instead of passing by luck.
 inline constexpr std::byte kUninitializedWorkgroupByte{0xa5};
 
+// Whether offset `to`, computed from the offset `from` of pointer `p`, has left p's memory:
+// past 48 bits for device addresses; for every other root, out of the 32-bit offset (into
+// another descriptor array element, or below zero).
+inline bool LeavesItsRoot(uint64_t p, uint64_t from, uint64_t to) {
+  return (p >> kRootShift) == kPhysicalRoot ? to > kOffsetMask : ((to ^ from) >> kElementShift) != 0;
+}
+
 enum class RootKind : uint8_t {
   kNull,           // root 0: nothing is inside it
   kDescriptor,     // a buffer descriptor: set, binding, element
+  kDescriptorArray,  // every element of an arrayed binding: set, binding; element = the declared
+                     // count (0: runtime-sized, the count bound at dispatch)
   kPushConstant,
   kWorkgroup,      // per workgroup, offset into the workgroup arena
   kInvocation,     // per lane: Function, Private and Input variables, in the warp arena

@@ -38,6 +38,8 @@ const MachineConfig& DefaultMachineConfig() {
     if (c.worker_threads == 0) c.worker_threads = std::max(1u, std::thread::hardware_concurrency());
     c.instruction_budget =
         ReadEnv("VKSIM_INSTRUCTION_BUDGET", c.instruction_budget, [](uint64_t v) { return v > 0; });
+    c.workgroup_budget_per_warp =
+        ReadEnv("VKSIM_WORKGROUP_BUDGET", c.workgroup_budget_per_warp, [](uint64_t v) { return v > 0; });
     if (const char* robust = std::getenv("VKSIM_ROBUST_ACCESS"); robust != nullptr && *robust != '\0') {
       const std::string value = robust;
       if (value == "fault") {

@@ -40,6 +40,9 @@ struct DescriptorSetContents {
 };
 
 inline constexpr uint32_t kMaxBoundDescriptorSets = 8;
+// The most elements one descriptor array may have (the pointer encoding's element bits,
+// simt/kernel.h); the ICD advertises it as the per-stage buffer descriptor limits.
+inline constexpr uint32_t kMaxDescriptorArrayElements = 0xffff;
 inline constexpr uint32_t kMaxPushConstantsSize = 256;
 
 // Buffer device addresses (VK_KHR_buffer_device_address, SPIR-V PhysicalStorageBuffer): the

@@ -31,6 +31,10 @@ struct RootView {
   uint64_t size = 0;
   uint64_t lane_stride = 0;  // per-invocation roots: bytes between lanes
   bool writable = false;
+  // A descriptor array (RootKind::kDescriptorArray): the views of its bound elements, indexed
+  // by the pointer's element bits; elements never written are empty views (null descriptors).
+  const RootView* elements = nullptr;
+  uint64_t element_count = 0;
 };
 
 struct PendingEntry {
@@ -85,17 +89,34 @@ struct Warp {
 // Runs the warp until it finishes, reaches a workgroup barrier, or faults.
 void RunWarp(Warp& warp);
 
+// The view pointer `p` points into (the element's, for a descriptor array) and the offset in
+// it, or null for device addresses and pointers to no root or to an element not bound.
+inline const RootView* LaneRoot(const Warp& w, uint64_t p, uint64_t& offset) {
+  const uint64_t root = p >> kRootShift;
+  offset = p & kOffsetMask;
+  if (root >= w.root_count) return nullptr;
+  const RootView* view = &w.roots[root];
+  if (view->elements != nullptr) {
+    const uint64_t element = offset >> kElementShift;
+    if (element >= view->element_count) return nullptr;
+    offset &= kElementOffsetMask;
+    return &view->elements[element];
+  }
+  return view;
+}
+
 // The host address lane `lane` reaches through pointer `p` for `bytes` bytes, or null when the
 // access is outside its binding (or not writable, for stores): the one bounds rule every
 // generic memory handler applies. (The static-root fast paths check whole warps instead.)
 inline std::byte* LaneAddress(const Warp& w, uint64_t p, uint32_t lane, uint64_t bytes, bool write) {
   const uint64_t root = p >> kRootShift;
-  const uint64_t offset = p & kOffsetMask;
   if (root < w.root_count) {
-    const RootView& view = w.roots[root];
-    if (offset + bytes > view.size || (write && !view.writable)) return nullptr;
-    return view.base + lane * view.lane_stride + offset;
+    uint64_t offset = 0;
+    const RootView* view = LaneRoot(w, p, offset);
+    if (view == nullptr || offset + bytes > view->size || (write && !view->writable)) return nullptr;
+    return view->base + lane * view->lane_stride + offset;
   }
+  const uint64_t offset = p & kOffsetMask;
   if (root == kPhysicalRoot && w.addresses != nullptr && offset != kOutOfRangeOffset) {
     const BufferView view = w.addresses->Find(offset);
     const auto begin = reinterpret_cast<uint64_t>(view.data);

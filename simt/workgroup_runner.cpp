@@ -24,7 +24,8 @@ struct DispatchContext {
   Dim3 total_groups;  // NumWorkgroups
   std::vector<RootView> descriptor_roots;  // resolved once; per-thread roots are added later
   std::atomic<uint64_t> instructions{0};
-  uint64_t budget = 0;
+  uint64_t budget = 0;            // warp instructions for the whole dispatch
+  uint64_t workgroup_budget = 0;  // warp instructions for one workgroup
   bool fault_on_out_of_bounds = false;
 };
 
@@ -43,6 +44,7 @@ struct WorkerState {
   Fault fault;
   uint64_t instructions = 0;
   uint64_t lane_instructions = 0;
+  uint64_t peak_workgroup_instructions = 0;
 };
 
 void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
@@ -65,6 +67,7 @@ void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
       switch (info.kind) {
         case RootKind::kNull: break;
         case RootKind::kDescriptor:
+        case RootKind::kDescriptorArray:
         case RootKind::kPushConstant: roots[r] = ctx.descriptor_roots[r]; break;
         case RootKind::kWorkgroup:
           roots[r] = RootView{ws.workgroup_arena.get() + info.offset, info.size, 0, true};
@@ -107,6 +110,17 @@ void FillBuiltins(const DispatchContext& ctx, const Warp& w, std::byte* arena) {
   }
 }
 
+// Which watchdog budget ran out, and the variable that raises it.
+std::string BudgetReport(const DispatchContext& ctx, bool workgroup) {
+  if (workgroup) {
+    return "the workgroup ran past its instruction budget of " + std::to_string(ctx.workgroup_budget) +
+           " warp instructions (" + std::to_string(ctx.workgroup_budget / ctx.program->warps_per_workgroup) +
+           " per warp; set VKSIM_WORKGROUP_BUDGET to raise it): an endless loop?";
+  }
+  return "the dispatch ran past its instruction budget of " + std::to_string(ctx.budget) +
+         " warp instructions (set VKSIM_INSTRUCTION_BUDGET to raise it): an endless loop?";
+}
+
 bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
   const Kernel& p = *ctx.program;
   const uint32_t width = p.width;
@@ -117,8 +131,11 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
   } else if (p.workgroup_bytes > 0) {
     std::memset(ws.workgroup_arena.get(), static_cast<int>(kUninitializedWorkgroupByte), p.workgroup_bytes);
   }
+  // The watchdog: the workgroup may run its own budget, or what is left of the dispatch's
+  // when that is less (then the dispatch's budget is the one named when it runs out).
   const uint64_t used = ctx.instructions.load(std::memory_order_relaxed);
-  const uint64_t limit = used >= ctx.budget ? 0 : ctx.budget - used;
+  const uint64_t dispatch_left = used >= ctx.budget ? 0 : ctx.budget - used;
+  const uint64_t limit = std::min(dispatch_left, ctx.workgroup_budget);
   const size_t arena_per_warp = std::max<size_t>(8, p.invocation_bytes * width);
   for (uint32_t k = 0; k < p.warps_per_workgroup; ++k) {
     Warp& w = ws.warps[k];
@@ -194,14 +211,17 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
     ws.lane_instructions += ws.warps[k].lane_instructions;
   }
   ws.instructions += total;
+  ws.peak_workgroup_instructions = std::max(ws.peak_workgroup_instructions, total);
   const uint64_t after = ctx.instructions.fetch_add(total, std::memory_order_relaxed) + total;
-  if (!faulted && after > ctx.budget) {
+  const bool over_workgroup_budget = limit == ctx.workgroup_budget && limit < dispatch_left;
+  if (faulted && ws.fault.kind == FaultKind::kInstructionBudgetExceeded) {
+    ws.fault.detail = BudgetReport(ctx, over_workgroup_budget);
+  } else if (!faulted && after > ctx.budget) {
     ws.fault.kind = FaultKind::kInstructionBudgetExceeded;
     ws.fault.shader = p.name;
     ws.fault.entry_point = p.entry_point;
     ws.fault.workgroup = group;
-    ws.fault.detail = "the dispatch ran past its instruction budget of " + std::to_string(ctx.budget) +
-                      " warp instructions (set VKSIM_INSTRUCTION_BUDGET to raise it)";
+    ws.fault.detail = BudgetReport(ctx, false);
     faulted = true;
   }
   return !faulted;
@@ -223,6 +243,8 @@ GridResult RunGrid(const GridLaunch& request) {
   ctx.request = &request;
   ctx.total_groups = request.group_count;
   ctx.budget = machine.instruction_budget;
+  const uint64_t per_warp = std::max<uint64_t>(1, machine.workgroup_budget_per_warp);
+  ctx.workgroup_budget = per_warp > UINT64_MAX / p.warps_per_workgroup ? UINT64_MAX : per_warp * p.warps_per_workgroup;
   ctx.fault_on_out_of_bounds = machine.fault_on_out_of_bounds;
   ctx.descriptor_roots = request.bound_roots;
   ctx.descriptor_roots.resize(p.roots.size());
@@ -237,6 +259,8 @@ GridResult RunGrid(const GridLaunch& request) {
   for (WorkerState& ws : workers) {
     result.warp_instructions += ws.instructions;
     result.lane_instructions += ws.lane_instructions;
+    result.peak_workgroup_warp_instructions =
+        std::max(result.peak_workgroup_warp_instructions, ws.peak_workgroup_instructions);
     if (ws.fault && !result.fault) result.fault = ws.fault;
   }
   return result;

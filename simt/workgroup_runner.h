@@ -34,6 +34,7 @@ struct GridResult {
   Fault fault;  // kind == kNone on success
   uint64_t warp_instructions = 0;  // instructions issued, counted once per warp
   uint64_t lane_instructions = 0;  // the same, counted once per active lane
+  uint64_t peak_workgroup_warp_instructions = 0;  // the most one workgroup ran (the watchdog's)
 };
 
 GridResult RunGrid(const GridLaunch& launch);

@@ -26,6 +26,10 @@ struct DispatchStats {
   uint64_t invocations = 0;
   uint64_t warp_instructions = 0;  // instructions issued, counted once per warp
   uint64_t lane_instructions = 0;  // the same, counted once per active lane
+  // The most warp instructions one workgroup executed (what VKSIM_WORKGROUP_BUDGET bounds,
+  // as workgroup_budget_per_warp x warps_per_workgroup), and that workgroup's warp count.
+  uint64_t peak_workgroup_warp_instructions = 0;
+  uint32_t warps_per_workgroup = 0;
 };
 
 struct DispatchResult {

@@ -113,12 +113,10 @@ bool ProgramBuilder::MergePointers(const Inst& inst, uint32_t result, std::span<
     if (first) {
       merged.ctx = p->ctx;
       merged.arrayed = p->arrayed;
-      merged.root_count = p->root_count;
       first = false;
     } else if (p->ctx.matrix_stride != merged.ctx.matrix_stride || p->ctx.row_major != merged.ctx.row_major ||
-               p->ctx.component_stride != merged.ctx.component_stride || p->arrayed != merged.arrayed ||
-               p->root_count != merged.root_count) {
-      return Unsupported(inst, "choosing between pointers of different matrix layouts or descriptor array sizes");
+               p->ctx.component_stride != merged.ctx.component_stride || p->arrayed != merged.arrayed) {
+      return Unsupported(inst, "choosing between pointers of different matrix layouts, or between a descriptor array and a single descriptor");
     }
   }
   pointers_[result] = merged;
@@ -387,15 +385,18 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         const Decoration* set = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::DescriptorSet));
         const Decoration* binding = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Binding));
         uint32_t block_type = ptr.element;
-        uint32_t count = 1;
+        uint32_t count = 1;  // 0: runtime-sized
         bool arrayed = false;
-        if (types_.Get(block_type).cls == TypeClass::kArray) {
-          count = types_.Get(block_type).count;
+        if (types_.Get(block_type).cls == TypeClass::kArray || types_.Get(block_type).cls == TypeClass::kRuntimeArray) {
+          count = types_.Get(block_type).cls == TypeClass::kArray ? types_.Get(block_type).count : 0;
           block_type = types_.Get(block_type).element;
           arrayed = true;
-        } else if (types_.Get(block_type).cls == TypeClass::kRuntimeArray) {
-          error_ = "runtime-sized descriptor arrays (" + module_.NameOf(id) + ") are not supported yet";
-          return false;
+          if (count > kMaxDescriptorArrayElements) {
+            error_ = "descriptor array " + module_.NameOf(id) + " has " + std::to_string(count) +
+                     " elements; vksim allows " + std::to_string(kMaxDescriptorArrayElements) +
+                     " (maxPerStageDescriptorStorageBuffers)";
+            return false;
+          }
         }
         const Type& block = types_.Get(block_type);
         const bool storage_buffer = sc == spv::StorageClass::StorageBuffer || block.is_buffer_block;
@@ -405,17 +406,16 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         root.binding = binding ? binding->args[0] : 0;
         root.writable = storage_buffer &&
                         module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::NonWritable)) == nullptr;
-        uint32_t first = 0;
-        for (uint32_t e = 0; e < count; ++e) {
-          root.element = e;
-          const uint32_t r = AddRoot(root);
-          if (e == 0) first = r;
+        // One root for the binding, arrayed or not (program_internal.h, "Pointers").
+        if (arrayed) {
+          root.kind = RootKind::kDescriptorArray;
+          root.element = count;
         }
+        const uint32_t r = AddRoot(root);
         info.space = root.space;
-        info.root = arrayed ? 0 : first;
-        info.root_count = count;
+        info.root = arrayed ? 0 : r;
         info.arrayed = arrayed;
-        place_pointer(id, type, first);
+        place_pointer(id, type, r);
         ResourceUse use;
         use.set = root.set;
         use.binding = root.binding;
@@ -816,6 +816,9 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
     case spv::Op::OpControlBarrier: {
       uint64_t scope = 0;
       if (!ConstantValue(inst.word(1), scope)) return Fail(inst, "barrier scope is not a constant");
+      // The memory half first (a fence when its scope reaches past the workgroup); the
+      // workgroup's own invocations are ordered by running on one host thread.
+      if (!EmitMemoryBarrier(*this, inst, 2, 3)) return false;
       const bool workgroup = scope == static_cast<uint64_t>(spv::Scope::Workgroup) ||
                              scope == static_cast<uint64_t>(spv::Scope::Device);
       if (workgroup && program_.warps_per_workgroup > 1) {
@@ -829,9 +832,7 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
       return true;
     }
     case spv::Op::OpMemoryBarrier:
-      // Workgroups run on one host thread and buffer stores are plain stores into memory the
-      // whole process sees in order; a memory barrier needs no work of its own.
-      return true;
+      return EmitMemoryBarrier(*this, inst, 1, 2);  // select_atomic.cpp: the memory model
     default: break;
   }
   bool handled = false;

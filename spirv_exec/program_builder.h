@@ -24,8 +24,7 @@ struct PointerInfo {
   uint32_t storage = 0;     // spv::StorageClass
   simt::MemorySpace space = simt::MemorySpace::kFunction;
   uint32_t root = 0;        // static root when known (0: dynamic)
-  uint32_t root_count = 1;  // > 1: an arrayed descriptor whose first index picks the root
-  bool arrayed = false;
+  bool arrayed = false;     // a descriptor array: the first index picks the element
   // Every lane holds the same address: a variable shared by the workgroup or dispatch
   // (buffers, push constants, workgroup memory) reached through constant indices only.
   bool uniform = false;
@@ -137,5 +136,8 @@ bool SelectIntegerDot(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool EmitStoreThrough(ProgramBuilder& b, const Inst& inst, uint32_t ptr_id, uint32_t src);
 // OpBitcast between PhysicalStorageBuffer pointers and uint64 / uvec2 (select_memory.cpp).
 bool EmitPointerBitcast(ProgramBuilder& b, const Inst& inst);
+// The memory half of OpMemoryBarrier / OpControlBarrier, whose memory scope and semantics are
+// the given words: a host fence when the scope reaches past the workgroup (select_atomic.cpp).
+bool EmitMemoryBarrier(ProgramBuilder& b, const Inst& inst, uint32_t scope_word, uint32_t semantics_word);
 
 }  // namespace vksim::spirv_exec

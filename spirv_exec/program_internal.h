@@ -27,11 +27,16 @@ using simt::CallSite;
 using simt::CopyValue;
 using simt::ExpandMask;
 using simt::LaneAddress;
+using simt::LaneRoot;
+using simt::LeavesItsRoot;
 using simt::RaiseFault;
 using simt::Edge;
 using simt::FunctionInfo;
 using simt::Handler;
 using simt::Instr;
+using simt::kElementOffsetMask;
+using simt::kElementShift;
+using simt::kMaxDescriptorArrayElements;
 using simt::kOffsetMask;
 using simt::kOutOfRangeOffset;
 using simt::kPhysicalRoot;
@@ -71,10 +76,9 @@ struct AccessStep {
 struct AccessChain {
   uint64_t constant_offset = 0;
   std::vector<AccessStep> steps;
-  // Arrayed descriptors: the first index selects the root (root += index, up to count).
-  bool selects_root = false;
-  AccessStep root_step{};
-  uint32_t root_count = 0;
+  // Arrayed descriptors: the first index selects the element (into the offset's element bits).
+  bool selects_element = false;
+  AccessStep element_step{};
 };
 
 class Program : public simt::Kernel {

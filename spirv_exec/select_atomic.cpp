@@ -1,8 +1,20 @@
 // Atomic instructions on storage buffers and workgroup memory, 32- and 64-bit integers and
-// 32/64-bit float add/min/max (SPV_EXT_shader_atomic_float_add / _min_max). Workgroups run on
-// several host threads at once, so buffer atomics are real host atomics (std::atomic_ref) on
-// the application's memory; within a warp, lanes apply in lane order, which keeps results
-// that depend on the order (exchange, returned old values) deterministic per warp.
+// 32/64-bit float add/min/max (SPV_EXT_shader_atomic_float_add / _min_max), and memory
+// barriers. Workgroups run on several host threads at once, so buffer atomics are real host
+// atomics (std::atomic_ref) on the application's memory; within a warp, lanes apply in lane
+// order, which keeps results that depend on the order (exchange, returned old values)
+// deterministic per warp.
+//
+// The memory model (Vulkan memory model appendix; GLSL.450 shaders get the same rules through
+// their OpMemoryBarrier): each atomic's memory semantics become the C++ memory order of its host
+// operation (HostOrder), and an OpMemoryBarrier, or the memory half of an OpControlBarrier, whose
+// scope reaches past the workgroup becomes a std::atomic_thread_fence of that order. C++'s
+// fence-to-atomic synchronization is the SPIR-V one, so a release (store, or fence then relaxed
+// atomic) read by an acquire (load, or relaxed atomic then fence) on another host thread makes
+// every earlier store visible there, whatever the host's hardware model; and neither the
+// compiler nor the processor may move a memory access across them the wrong way. Scopes up to
+// the workgroup need nothing: a workgroup's warps are all stepped on one host thread, so its
+// invocations see each other's accesses in the order they ran.
 #include <atomic>
 #include <cstring>
 
@@ -20,57 +32,94 @@ enum class AtomicKind : uint8_t {
   kSMin, kUMin, kSMax, kUMax, kAnd, kOr, kXor, kFAdd, kFMin, kFMax,
 };
 
+// The host order of an atomic with these SPIR-V memory semantics. Vulkan treats
+// SequentiallyConsistent as AcquireRelease; seq_cst is stronger, so it is kept.
+std::memory_order HostOrder(uint32_t semantics) {
+  const auto has = [&](spv::MemorySemanticsMask bit) { return (semantics & static_cast<uint32_t>(bit)) != 0; };
+  using enum spv::MemorySemanticsMask;
+  if (has(SequentiallyConsistent)) return std::memory_order_seq_cst;
+  if (has(AcquireRelease) || (has(Acquire) && has(Release))) return std::memory_order_acq_rel;
+  if (has(Acquire)) return std::memory_order_acquire;
+  if (has(Release)) return std::memory_order_release;
+  return std::memory_order_relaxed;
+}
+
+// The orders C++ allows for a load, a store, and a compare-exchange that fails (none may
+// release; the store may not acquire), from the instruction's order.
+std::memory_order LoadOrder(std::memory_order order) {
+  if (order == std::memory_order_seq_cst) return order;
+  return order == std::memory_order_acquire || order == std::memory_order_acq_rel ? std::memory_order_acquire
+                                                                                   : std::memory_order_relaxed;
+}
+std::memory_order StoreOrder(std::memory_order order) {
+  if (order == std::memory_order_seq_cst) return order;
+  return order == std::memory_order_release || order == std::memory_order_acq_rel ? std::memory_order_release
+                                                                                   : std::memory_order_relaxed;
+}
+
+// The orders of one atomic instruction (decoded from its semantics operands).
+struct AtomicOrders {
+  std::memory_order order = std::memory_order_seq_cst;    // loads, stores, read-modify-writes
+  std::memory_order failure = std::memory_order_seq_cst;  // compare-exchange that does not store
+};
+
 template <typename T, AtomicKind kKind>
-T Apply(std::atomic_ref<T> ref, T value, T comparator) {
+T Apply(std::atomic_ref<T> ref, T value, T comparator, AtomicOrders orders) {
   using enum AtomicKind;
+  const std::memory_order order = orders.order;
   if constexpr (kKind == kLoad) {
-    return ref.load();
+    return ref.load(LoadOrder(order));
   } else if constexpr (kKind == kStore) {
-    ref.store(value);
+    ref.store(value, StoreOrder(order));
     return T{};
   } else if constexpr (kKind == kExchange) {
-    return ref.exchange(value);
+    return ref.exchange(value, order);
   } else if constexpr (kKind == kCompareExchange) {
     T expected = comparator;
-    ref.compare_exchange_strong(expected, value);
+    ref.compare_exchange_strong(expected, value, order, LoadOrder(orders.failure));
     return expected;  // the original value either way
   } else if constexpr (kKind == kIncrement) {
-    return ref.fetch_add(T{1});
+    return ref.fetch_add(T{1}, order);
   } else if constexpr (kKind == kDecrement) {
-    return ref.fetch_sub(T{1});
+    return ref.fetch_sub(T{1}, order);
   } else if constexpr (kKind == kAdd) {
-    return ref.fetch_add(value);
+    return ref.fetch_add(value, order);
   } else if constexpr (kKind == kSub) {
-    return ref.fetch_sub(value);
+    return ref.fetch_sub(value, order);
   } else if constexpr (kKind == kAnd) {
-    return ref.fetch_and(value);
+    return ref.fetch_and(value, order);
   } else if constexpr (kKind == kOr) {
-    return ref.fetch_or(value);
+    return ref.fetch_or(value, order);
   } else if constexpr (kKind == kXor) {
-    return ref.fetch_xor(value);
+    return ref.fetch_xor(value, order);
   } else if constexpr (kKind == kFAdd) {
-    return ref.fetch_add(value);
+    return ref.fetch_add(value, order);
   } else {
-    // Min/max: a compare-exchange loop (integer min/max and float min/max alike).
-    T old = ref.load();
+    // Min/max: a compare-exchange loop (integer min/max and float min/max alike). An unchanged
+    // value is stored again only when the instruction releases (the store is what releases).
+    T old = ref.load(LoadOrder(order));
     for (;;) {
       T desired;
       if constexpr (kKind == kFMin) desired = simt::FMin(old, value);
       else if constexpr (kKind == kFMax) desired = simt::FMax(old, value);
       else if constexpr (kKind == kSMin || kKind == kUMin) desired = value < old ? value : old;
       else desired = old < value ? value : old;
-      if (std::memcmp(&desired, &old, sizeof(T)) == 0 || ref.compare_exchange_weak(old, desired)) return old;
+      const bool unchanged = std::memcmp(&desired, &old, sizeof(T)) == 0;
+      if (unchanged && StoreOrder(order) == std::memory_order_relaxed) return old;
+      if (ref.compare_exchange_weak(old, desired, order, LoadOrder(order))) return old;
     }
   }
 }
 
-// r: result (old value), a: pointer, b: value, c: comparator.
+// r: result (old value), a: pointer, b: value, c: comparator, n and aux: the host orders (of
+// the instruction and of a failing compare-exchange) as std::memory_order values.
 template <typename T, AtomicKind kKind>
 bool AtomicHandler(const Instr& in, Warp& w) {
   const uint64_t* ptr = w.Reg<uint64_t>(in.a);
   T* result = w.Reg<T>(in.r);
   const T* value = w.Reg<T>(in.b);
   const T* comparator = w.Reg<T>(in.c);
+  const AtomicOrders orders{static_cast<std::memory_order>(in.n), static_cast<std::memory_order>(in.aux)};
   LaneMask oob = 0;
   simt::ForEachLane(w.active, [&](uint32_t l) {
     std::byte* target = LaneAddress(w, ptr[l], l, sizeof(T), kKind != AtomicKind::kLoad);
@@ -80,7 +129,7 @@ bool AtomicHandler(const Instr& in, Warp& w) {
       return;
     }
     T* address = reinterpret_cast<T*>(target);
-    const T old = Apply<T, kKind>(std::atomic_ref<T>(*address), value[l], comparator[l]);
+    const T old = Apply<T, kKind>(std::atomic_ref<T>(*address), value[l], comparator[l], orders);
     if constexpr (kKind != AtomicKind::kStore) result[l] = old;
   });
   if (w.observer != nullptr) {
@@ -127,7 +176,43 @@ Handler ForBits(uint32_t width) {
   }
 }
 
+// A device-scope memory barrier: a fence of the barrier's order. ThreadSanitizer does not model
+// std::atomic_thread_fence (GCC warns, -Wtsan); under it an acquire-release read-modify-write of
+// one process-wide atomic stands in, which orders the same accesses for TSan's happens-before.
+bool DeviceFenceHandler(const Instr& in, Warp&) {
+  const auto order = static_cast<std::memory_order>(in.n);
+#if defined(__SANITIZE_THREAD__)
+  static std::atomic<uint32_t> tsan_fence{0};
+  tsan_fence.fetch_add(0, order == std::memory_order_seq_cst ? order : std::memory_order_acq_rel);
+#else
+  std::atomic_thread_fence(order);
+#endif
+  return true;
+}
+
+bool ConstantOperand(const ProgramBuilder& b, const Inst& inst, uint32_t word, uint32_t& value) {
+  uint64_t v = 0;
+  if (!b.ConstantValue(inst.word(word), v)) return false;
+  value = static_cast<uint32_t>(v);
+  return true;
+}
+
 }  // namespace
+
+bool EmitMemoryBarrier(ProgramBuilder& b, const Inst& inst, uint32_t scope_word, uint32_t semantics_word) {
+  uint32_t scope = 0, semantics = 0;
+  if (!ConstantOperand(b, inst, scope_word, scope) || !ConstantOperand(b, inst, semantics_word, semantics)) {
+    return b.Fail(inst, "memory barrier scope or semantics is not a constant");
+  }
+  const std::memory_order order = HostOrder(semantics);
+  const bool wider_than_workgroup = scope == static_cast<uint32_t>(spv::Scope::CrossDevice) ||
+                                    scope == static_cast<uint32_t>(spv::Scope::Device) ||
+                                    scope == static_cast<uint32_t>(spv::Scope::QueueFamily);
+  if (!wider_than_workgroup || order == std::memory_order_relaxed) return true;  // see the file's opening
+  Instr& in = b.Emit(DeviceFenceHandler, inst);
+  in.n = static_cast<uint32_t>(order);
+  return true;
+}
 
 bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled) {
   handled = true;
@@ -140,12 +225,23 @@ bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled) {
     pointer = inst.word(1);
     result_type = types.Get(b.ValueType(pointer)).element;
   }
+  // Memory semantics follow the scope: word 5 (word 3 for stores); compare-exchange has the
+  // semantics of a failing compare after them.
+  const uint32_t semantics_word = op == spv::Op::OpAtomicStore ? 3 : 5;
   auto emit = [&](Handler h, uint32_t value_word, uint32_t comparator_word) -> bool {
     const Type& t = types.Get(result_type);
     if (h == nullptr) return b.Unsupported(inst, "on " + types.Describe(result_type));
     if (t.cls != TypeClass::kInt && t.cls != TypeClass::kFloat) return b.Unsupported(inst, "on " + types.Describe(result_type));
     if (b.Pointer(pointer) == nullptr) return b.Fail(inst, "atomic on a pointer vksim cannot trace to a variable");
+    uint32_t semantics = 0, failure_semantics = 0;
+    if (!ConstantOperand(b, inst, semantics_word, semantics) ||
+        (op == spv::Op::OpAtomicCompareExchange && !ConstantOperand(b, inst, semantics_word + 1, failure_semantics))) {
+      return b.Fail(inst, "atomic memory semantics are not a constant");
+    }
+    if (op != spv::Op::OpAtomicCompareExchange) failure_semantics = semantics;
     Instr& in = b.Emit(h, inst);
+    in.n = static_cast<uint32_t>(HostOrder(semantics));
+    in.aux = static_cast<uint32_t>(HostOrder(failure_semantics));
     if (op != spv::Op::OpAtomicStore) {
       in.r = b.Reg(inst.word(2));
     } else {

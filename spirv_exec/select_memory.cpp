@@ -31,26 +31,28 @@ inline uint64_t ReadIndex(const Warp& w, const AccessStep& step, uint32_t lane, 
 }
 
 inline uint64_t Advance(const Warp& w, const AccessChain& ac, uint64_t pointer, uint32_t lane) {
-  uint64_t root = pointer >> kRootShift;
-  uint64_t offset = pointer & kOffsetMask;
-  bool bad = false;  // offsets below wrap modulo 2^64; a final value past the mask is outside
-  if (ac.selects_root) {
-    const uint64_t index = ReadIndex(w, ac.root_step, lane, bad);
-    if (bad || index >= ac.root_count) return kOutOfRangeOffset;  // root 0: the null root
-    root += index;
+  const uint64_t root_bits = pointer & ~kOffsetMask;
+  uint64_t from = pointer & kOffsetMask;
+  if (from == kOutOfRangeOffset) return pointer;
+  bool bad = false;
+  if (ac.selects_element) {
+    // The element goes into the offset's element bits; the count is checked at the access,
+    // against what the dispatch has bound (runtime-sized and variable-count arrays).
+    const uint64_t index = ReadIndex(w, ac.element_step, lane, bad);
+    if (bad || index >= kMaxDescriptorArrayElements) return root_bits | kOutOfRangeOffset;
+    from |= index << kElementShift;
   }
-  if (offset == kOutOfRangeOffset) return (root << kRootShift) | kOutOfRangeOffset;
-  offset += ac.constant_offset;
+  uint64_t offset = from + ac.constant_offset;
   for (const AccessStep& step : ac.steps) offset += ReadIndex(w, step, lane, bad) * step.stride;
-  if (bad || offset > kOffsetMask) offset = kOutOfRangeOffset;
-  return (root << kRootShift) | offset;
+  if (bad || LeavesItsRoot(pointer, from, offset)) offset = kOutOfRangeOffset;
+  return root_bits | offset;
 }
 
 bool AccessChainHandler(const Instr& in, Warp& w) {
   const AccessChain& ac = ProgramOf(w).access_chains[in.aux];
   const uint64_t* base = w.Reg<uint64_t>(in.a);
   uint64_t* r = w.Reg<uint64_t>(in.r);
-  if (w.AllActive() && ac.steps.size() == 1 && !ac.selects_root) {
+  if (w.AllActive() && ac.steps.size() == 1 && !ac.selects_element) {
     // The common case (buffer[index]): one loop the compiler can keep tight.
     const AccessStep& step = ac.steps[0];
     for (uint32_t l = 0; l < w.width; ++l) r[l] = Advance(w, ac, base[l], l);
@@ -74,7 +76,7 @@ bool AccessChainOneIndexHandler(const Instr& in, Warp& w) {
     const uint64_t offset = p & kOffsetMask;
     const uint64_t i = kSigned ? static_cast<uint64_t>(static_cast<int64_t>(static_cast<int32_t>(index[l]))) : index[l];
     uint64_t o = offset + add + i * stride;  // cannot overflow 64 bits: offset < 2^48, i * stride < 2^48
-    if (offset == kOutOfRangeOffset || o > kOffsetMask) o = kOutOfRangeOffset;
+    if (offset == kOutOfRangeOffset || LeavesItsRoot(p, offset, o)) o = kOutOfRangeOffset;
     r[l] = (p & ~kOffsetMask) | o;
   };
   if (w.AllActive()) {
@@ -110,7 +112,7 @@ bool AccessChainFewIndicesHandler(const Instr& in, Warp& w) {
       const uint64_t i = is_signed[s] ? static_cast<uint64_t>(static_cast<int64_t>(static_cast<int32_t>(index[s][l]))) : index[s][l];
       o += i * stride[s];
     }
-    if (offset == kOutOfRangeOffset || o > kOffsetMask) o = kOutOfRangeOffset;
+    if (offset == kOutOfRangeOffset || LeavesItsRoot(p, offset, o)) o = kOutOfRangeOffset;
     r[l] = (p & ~kOffsetMask) | o;
   };
   if (w.AllActive()) {
@@ -132,8 +134,8 @@ bool AccessChainConstantHandler(const Instr& in, Warp& w) {
   auto one = [&](uint32_t l) {
     const uint64_t p = base[l];
     const uint64_t off = p & kOffsetMask;
-    const uint64_t sum = off + add;
-    r[l] = (p & ~kOffsetMask) | (off == kOutOfRangeOffset || sum > kOffsetMask ? kOutOfRangeOffset : sum);
+    const uint64_t o = off + add;
+    r[l] = off == kOutOfRangeOffset ? p : (p & ~kOffsetMask) | (LeavesItsRoot(p, off, o) ? kOutOfRangeOffset : o);
   };
   if (w.AllActive()) {
     for (uint32_t l = 0; l < w.width; ++l) one(l);
@@ -344,8 +346,9 @@ bool ArrayLengthHandler(const Instr& in, Warp& w) {
     return true;
   }
   simt::ForEachLane(w.active, [&](uint32_t l) {
-    const uint64_t root = ptr[l] >> kRootShift;
-    r[l] = root < w.root_count ? length(w.roots[root].size) : 0u;
+    uint64_t offset = 0;
+    const RootView* view = LaneRoot(w, ptr[l], offset);
+    r[l] = view != nullptr ? length(view->size) : 0u;
   });
   return true;
 }
@@ -565,15 +568,14 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
     const uint32_t index_id = inst.word(i);
     const Type& t = types.Get(type);
     if (info.arrayed && i == first_index && !ptr_chain) {
-      // Arrayed descriptor: the first index picks the binding element (the root). Constant
-      // indices have registers too, so one rule serves both.
+      // Arrayed descriptor: the first index picks the binding element, per lane (it may be
+      // non-uniform). Constant indices have registers too, so one rule serves both.
       const Type& it = types.Get(b.ValueType(index_id));
-      ac.selects_root = true;
-      ac.root_step = AccessStep{b.Reg(index_id), it.width / 8, it.is_signed, 0};
-      ac.root_count = base->root_count;
+      if (it.cls != TypeClass::kInt) return b.Fail(inst, "descriptor array index is not an integer");
+      ac.selects_element = true;
+      ac.element_step = AccessStep{b.Reg(index_id), it.width / 8, it.is_signed, 0};
       info.root = 0;
       info.arrayed = false;
-      info.root_count = 1;
       type = t.element;
       continue;
     }
@@ -621,7 +623,7 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
   }
   info.pointee = type;
   info.ctx = ctx;
-  info.uniform = base->uniform && ac.steps.empty() && !ac.selects_root && info.root != 0;
+  info.uniform = base->uniform && ac.steps.empty() && !ac.selects_element && info.root != 0;
   if (base->builtin != PointerInfo::kNotBuiltin) {
     uint64_t component = 0;
     if (inst.in.count == 5 && !ptr_chain && b.ConstantValue(inst.word(4), component)) {
@@ -633,7 +635,7 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
   }
   b.SetPointer(result, info);
   const uint32_t base_reg = b.Reg(base_id), result_reg = b.Reg(result);
-  if (ac.steps.empty() && !ac.selects_root) {
+  if (ac.steps.empty() && !ac.selects_element) {
     Instr& in = b.Emit(AccessChainConstantHandler, inst);
     in.r = result_reg;
     in.a = base_reg;
@@ -641,7 +643,7 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
     in.c = static_cast<uint32_t>(ac.constant_offset >> 32);
     return true;
   }
-  if (!ac.selects_root && ac.steps.size() == 1 && ac.steps[0].index_bytes == 4 && ac.steps[0].stride < (1u << 16) &&
+  if (!ac.selects_element && ac.steps.size() == 1 && ac.steps[0].index_bytes == 4 && ac.steps[0].stride < (1u << 16) &&
       ac.constant_offset < (uint64_t{1} << 32)) {
     Instr& in = b.Emit(ac.steps[0].index_signed ? AccessChainOneIndexHandler<true> : AccessChainOneIndexHandler<false>, inst);
     in.r = result_reg;
@@ -651,7 +653,7 @@ bool EmitAccessChain(ProgramBuilder& b, const Inst& inst, bool ptr_chain) {
     in.n = static_cast<uint32_t>(ac.constant_offset);
     return true;
   }
-  bool small = !ac.selects_root && ac.constant_offset < (uint64_t{1} << 32) && (ac.steps.size() == 2 || ac.steps.size() == 3);
+  bool small = !ac.selects_element && ac.constant_offset < (uint64_t{1} << 32) && (ac.steps.size() == 2 || ac.steps.size() == 3);
   for (const AccessStep& step : ac.steps) small = small && step.index_bytes == 4 && step.stride < (1u << 16);
   const size_t steps = ac.steps.size();
   b.program().access_chains.push_back(std::move(ac));

@@ -124,8 +124,9 @@ void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
   l.maxMemoryAllocationCount = kMaxMemoryAllocationCount;
   l.bufferImageGranularity = 1;
   l.maxBoundDescriptorSets = simt::kMaxBoundDescriptorSets;
-  l.maxPerStageDescriptorUniformBuffers = 1u << 16;
-  l.maxPerStageDescriptorStorageBuffers = 1u << 16;
+  // One descriptor array may have this many elements (simt/resources.h).
+  l.maxPerStageDescriptorUniformBuffers = simt::kMaxDescriptorArrayElements;
+  l.maxPerStageDescriptorStorageBuffers = simt::kMaxDescriptorArrayElements;
   l.maxPerStageResources = 1u << 17;
   l.maxDescriptorSetUniformBuffers = 1u << 16;
   l.maxDescriptorSetUniformBuffersDynamic = 64;
@@ -213,17 +214,21 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   // Buffer device address: the address is the host address; dispatches resolve it through the
   // device's AllocationMap (device.h). Capture/replay would need fixed addresses: not offered.
   vulkan12_features_.bufferDeviceAddress = VK_TRUE;
-  // Descriptor indexing, only the parts that work (tests/vulkan/descriptor_indexing_test.cpp):
-  // set contents are read when a dispatch executes, so updates after binding are seen; unwritten
-  // descriptors are unbound, harmless while unused; variable-count bindings get their count.
-  // Not offered: runtimeDescriptorArray (the interpreter rejects runtime-sized descriptor
-  // arrays), non-uniform indexing (untested), updateUnusedWhilePending (a dispatch reads every
-  // descriptor its program declares when it starts, so a host update of one it does not use
-  // would race with that read), and the aggregate descriptorIndexing, which needs all of them.
+  // Descriptor indexing, only the parts that work (tests/vulkan/compute_features_test.cpp,
+  // bindless_test.cpp): set contents are read when a dispatch executes, so updates after binding
+  // are seen; unwritten descriptors read as null descriptors; variable-count bindings get their
+  // count; runtime-sized buffer arrays indexed per lane (non-uniform) by each pointer's element
+  // bits (spirv_exec/program_internal.h). Not offered: updateUnusedWhilePending (a dispatch reads
+  // every descriptor its program declares when it starts, so a host update of one it does not
+  // use would race with that read), image and texel-buffer arrays (no images yet), and the
+  // aggregate descriptorIndexing, which needs all of them.
   vulkan12_features_.descriptorBindingUniformBufferUpdateAfterBind = VK_TRUE;
   vulkan12_features_.descriptorBindingStorageBufferUpdateAfterBind = VK_TRUE;
   vulkan12_features_.descriptorBindingPartiallyBound = VK_TRUE;
   vulkan12_features_.descriptorBindingVariableDescriptorCount = VK_TRUE;
+  vulkan12_features_.runtimeDescriptorArray = VK_TRUE;
+  vulkan12_features_.shaderStorageBufferArrayNonUniformIndexing = VK_TRUE;
+  vulkan12_features_.shaderUniformBufferArrayNonUniformIndexing = VK_TRUE;
 
   vulkan13_features_.privateData = VK_TRUE;
   // Inline uniform blocks: bytes kept in the descriptor set (descriptor.h), read by the shader

@@ -36,6 +36,15 @@ std::vector<float> Run(const std::string& shader, uint32_t count, size_t floats_
   run.groups = simt::Dim3{(count + 63) / 64, 1, 1};
   EXPECT_TRUE(run.Run(shader)) << run.build_error;
   EXPECT_FALSE(run.result.fault) << run.result.fault.Describe();
+  // The watchdog's margin (issue 10, item 7): the Kahan summation here runs the longest
+  // workgroups of the tests, samples and benchmarks (README, VKSIM_WORKGROUP_BUDGET). Each stays
+  // 16x below the default budgets, counted in instructions, at every warp width.
+  const simt::MachineConfig defaults;
+  EXPECT_LE(run.result.stats.peak_workgroup_warp_instructions,
+            defaults.workgroup_budget_per_warp * run.result.stats.warps_per_workgroup / 16)
+      << shader << ": " << run.result.stats.peak_workgroup_warp_instructions << " warp instructions in one workgroup of "
+      << run.result.stats.warps_per_workgroup << " warps";
+  EXPECT_LE(run.result.stats.warp_instructions, defaults.instruction_budget / 16) << shader;
   return out;
 }
 

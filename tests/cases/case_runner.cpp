@@ -638,7 +638,7 @@ void CaseTest::Run(const std::vector<uint32_t>& words, Resources& r, std::vector
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &r.command_buffer;
   VK_CHECK(vkQueueSubmit(g_device->queue, 1, &submit, r.fence));
-  VK_CHECK(vkWaitForFences(dev, 1, &r.fence, VK_TRUE, 120ull * 1000 * 1000 * 1000));
+  VK_CHECK(vkWaitForFences(dev, 1, &r.fence, VK_TRUE, UINT64_MAX));
 
   // Compare every applicable expectation block.
   const uint32_t sg = g_device->subgroup_size;

@@ -8,7 +8,8 @@ include(GoogleTest)
 
 vksim_add_shaders(vksim_robustness_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
                   SOURCES shaders/oob_write.comp shaders/spin.comp shaders/add_constant.comp
-                          shaders/barrier_spin.comp shaders/divergent_barrier.comp)
+                          shaders/barrier_spin.comp shaders/divergent_barrier.comp
+                          shaders/spin_wide.comp)
 # The executor tests reuse the interpreter tests' shaders (built by tests/spirv_exec).
 set(exec_shader_dir ${CMAKE_BINARY_DIR}/tests/spirv_exec/shaders)
 

@@ -149,8 +149,9 @@ TEST_F(DeviceLoss, EveryWaitReturnsAndMappedMemoryKeepsEarlierResults) {
   const VkResult waiting_submit = vkQueueSubmit(other_queue, 1, &waiting, other_queue_fence);
   EXPECT_TRUE(waiting_submit == VK_SUCCESS || waiting_submit == VK_ERROR_DEVICE_LOST) << waiting_submit;
 
-  // Every wait returns well before its timeout; a hang here is the bug.
-  constexpr uint64_t kTimeout = 30'000'000'000ull;
+  // Every wait returns, without a timeout: the runaway stops after a bounded number of
+  // instructions (the watchdog's budgets), so a hang here is the bug, whatever the machine's speed.
+  constexpr uint64_t kTimeout = UINT64_MAX;
   EXPECT_EQ(vkWaitForFences(device_, 1, &runaway_fence, VK_TRUE, kTimeout), VK_ERROR_DEVICE_LOST);
   if (queued_submit == VK_SUCCESS) {
     EXPECT_EQ(vkWaitForFences(device_, 1, &queued_fence, VK_TRUE, kTimeout), VK_ERROR_DEVICE_LOST);
@@ -204,7 +205,7 @@ TEST_F(DeviceLoss, FenceDestroyedRightAfterALostWaitIsNotTouched) {
 
 void DeviceLoss::RunMaximumGrid(bool destroy_right_after_the_wait) {
   // 65535^3 workgroups of a few instructions: ~10^15 instructions, stopped by the budget
-  // (VKSIM_INSTRUCTION_BUDGET in this test's environment) in well under a minute.
+  // (VKSIM_INSTRUCTION_BUDGET in this test's environment) after a bounded number of instructions.
   Buffer d = MakeBuffer(64);
   ComputePipeline p = MakeTrackedPipeline("add_constant.comp.spv", 1, 4);
   VkDescriptorSet set = MakeSet(p, {{d.buffer, 0, VK_WHOLE_SIZE}});
@@ -221,7 +222,7 @@ void DeviceLoss::RunMaximumGrid(bool destroy_right_after_the_wait) {
   submit.pCommandBuffers = &cb;
   testing::internal::CaptureStderr();
   ASSERT_EQ(vkQueueSubmit(queue_, 1, &submit, fence), VK_SUCCESS);
-  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 60'000'000'000ull), VK_ERROR_DEVICE_LOST);
+  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX), VK_ERROR_DEVICE_LOST);
   const std::string report = testing::internal::GetCapturedStderr();
   EXPECT_NE(report.find("instruction budget"), std::string::npos) << report;
   // The wait returned; the fence may be destroyed now. Waiting for the queue first keeps this

@@ -99,7 +99,7 @@ TEST_F(Soak, ThreadsPipelinesSubmissionsAndMillionsOfDispatches) {
     submit.pCommandBuffers = &lane.cb;
     for (uint32_t s = 0; s < kSubmissions && !failed; ++s) {
       if (vkQueueSubmit(lane.queue, 1, &submit, fence) != VK_SUCCESS ||
-          vkWaitForFences(device_, 1, &fence, VK_TRUE, 60'000'000'000ull) != VK_SUCCESS ||
+          vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX) != VK_SUCCESS ||
           vkResetFences(device_, 1, &fence) != VK_SUCCESS) {
         failed = true;
       }

@@ -3,6 +3,7 @@
 // enable each once the executor is fixed.
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "tests/support/shader_runner.h"
@@ -55,6 +56,40 @@ TEST(Watchdog, ManyWorkgroupsOnManyThreadsStopNearTheBudget) {
   ASSERT_TRUE(run.Run("barrier_spin.comp")) << run.build_error;
   ASSERT_EQ(run.result.fault.kind, simt::FaultKind::kInstructionBudgetExceeded);
   EXPECT_LE(run.result.stats.warp_instructions, 2 * kBudget);
+}
+
+// Issue 10, item 7: with the default budgets an endless loop stops after its workgroup's budget
+// (VKSIM_WORKGROUP_BUDGET per warp, times the workgroup's warps), a bounded number of
+// instructions, however large the dispatch's budget is; the report names the variable.
+// The one-invocation loop runs at the default budgets; the 1024-invocation one (1024/width
+// warps of the same loop) with a smaller per-warp budget, to keep the test short.
+TEST(Watchdog, EndlessLoopStopsAtTheWorkgroupBudget) {
+  const simt::MachineConfig defaults;
+  struct Case {
+    const char* shader;
+    uint32_t invocations, warp_width;
+    uint64_t per_warp;
+  };
+  for (const Case& c : {Case{"spin.comp", 1, 32, defaults.workgroup_budget_per_warp},
+                        Case{"spin.comp", 1, 4, defaults.workgroup_budget_per_warp},
+                        Case{"spin_wide.comp", 1024, 32, 1u << 16}, Case{"spin_wide.comp", 1024, 4, 1u << 16}}) {
+    std::vector<uint32_t> data(1 + 1024, 0);
+    ShaderRun run = NewRun(c.warp_width, 2, defaults.instruction_budget);
+    run.workgroup_budget_per_warp = c.per_warp;
+    run.Bind(data);
+    ASSERT_TRUE(run.Run(c.shader)) << run.build_error;
+    const std::string where = std::string(c.shader) + " at width " + std::to_string(c.warp_width);
+    ASSERT_EQ(run.result.fault.kind, simt::FaultKind::kInstructionBudgetExceeded) << where;
+    const uint64_t warps = (c.invocations + c.warp_width - 1) / c.warp_width;
+    const uint64_t budget = c.per_warp * warps;
+    EXPECT_LE(run.result.stats.warp_instructions, budget + 64 * warps) << where;  // a block past it at most
+    EXPECT_GE(run.result.stats.warp_instructions, budget) << where;
+    EXPECT_EQ(run.result.stats.peak_workgroup_warp_instructions, run.result.stats.warp_instructions) << where;
+    EXPECT_NE(run.result.fault.Describe().find("VKSIM_WORKGROUP_BUDGET"), std::string::npos)
+        << run.result.fault.Describe();
+  }
+  // The default workgroup budget is the one that stops a loop, long before the dispatch's.
+  EXPECT_LE(defaults.workgroup_budget_per_warp * 32, defaults.instruction_budget / 16);
 }
 
 // FINDINGS.md F2: a barrier that only part of the workgroup reaches is released when the rest

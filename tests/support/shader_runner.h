@@ -37,7 +37,8 @@ struct ShaderRun {
   simt::Observer* observer = nullptr;
   simt::Dim3 groups{1, 1, 1};
   uint32_t threads = 2;
-  uint64_t budget = uint64_t{1} << 32;
+  uint64_t budget = uint64_t{1} << 32;  // warp instructions per dispatch (MachineConfig)
+  uint64_t workgroup_budget_per_warp = simt::MachineConfig{}.workgroup_budget_per_warp;
   bool fault_on_out_of_bounds = false;
 
   std::string build_error;
@@ -94,6 +95,7 @@ struct ShaderRun {
     machine.warp_width = warp_width;
     machine.worker_threads = threads;
     machine.instruction_budget = budget;
+    machine.workgroup_budget_per_warp = workgroup_budget_per_warp;
     machine.fault_on_out_of_bounds = fault_on_out_of_bounds;
     spirv_exec::DispatchRequest request;
     request.program = program.get();

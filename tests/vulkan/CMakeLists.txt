@@ -5,6 +5,8 @@
 #   vksim_vulkan_compute_test  through the loader, dispatching shaders (needs spirv_exec);
 #                              compute_features_test.cpp: device addresses, descriptor indexing;
 #                              client_features_test.cpp: what real clients asked for (issue 10)
+#                              bindless_test.cpp: runtime descriptor arrays, non-uniform indices
+#   vksim_vulkan_memory_model_test  acquire/release and barriers between workgroups
 # The loader tests also run with VK_LAYER_KHRONOS_validation, which must stay silent.
 include(GoogleTest)
 
@@ -20,7 +22,9 @@ vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DI
                   SOURCES shaders/add.comp shaders/scale.comp shaders/spin.comp shaders/bda.comp
                           shaders/indexed.comp shaders/stress.comp
                           shaders/subgroup_uniform_control_flow.comp shaders/inline_uniform.comp
-                          shaders/broadcast_dynamic.comp)
+                          shaders/broadcast_dynamic.comp shaders/message_passing_vmm.comp
+                          shaders/message_passing_glsl450.comp shaders/spin_lock_vmm.comp
+                          shaders/spin_lock_glsl450.comp shaders/bindless.comp)
 
 # The features Vulkan 1.0-1.3 make mandatory, from the Khronos profiles file (core_features_test).
 set(mandatory_features ${CMAKE_CURRENT_BINARY_DIR}/generated/mandatory_features.h)
@@ -34,12 +38,13 @@ add_custom_command(
   VERBATIM)
 
 # combined_program: the issue-4 "done when" program; stress: threads submitting thousands of
-# small dispatches; image: image, view and sampler objects, format queries, refusals by rule.
-foreach(name loader compute combined_program stress image)
+# small dispatches; image: image, view and sampler objects, format queries, refusals by rule;
+# memory_model: acquire/release and barriers between workgroups on threads.
+foreach(name loader compute combined_program stress image memory_model)
   set(target vksim_vulkan_${name}_test)
   add_executable(${target} ${name}_test.cpp)
   if(name STREQUAL "compute")
-    target_sources(${target} PRIVATE compute_features_test.cpp client_features_test.cpp)
+    target_sources(${target} PRIVATE compute_features_test.cpp client_features_test.cpp bindless_test.cpp)
   endif()
   if(name STREQUAL "loader")
     target_sources(${target} PRIVATE core_features_test.cpp ${mandatory_features})
@@ -56,6 +61,10 @@ foreach(name loader compute combined_program stress image)
   vksim_set_default_options(${target})
   # The watchdog budget keeps the runaway-shader test short; XDG_RUNTIME_DIR quiets loader WSI.
   set(env "VKSIM_INSTRUCTION_BUDGET=50000000")
+  if(name STREQUAL "memory_model")
+    # Workgroups on four host threads, so they overlap even on two cores.
+    set(env "VKSIM_INSTRUCTION_BUDGET=1000000000;VKSIM_THREADS=4")
+  endif()
   gtest_discover_tests(${target} TEST_PREFIX "vulkan_${name}." PROPERTIES ENVIRONMENT "${env}")
   gtest_discover_tests(${target} TEST_PREFIX "vulkan_${name}_validation."
                        PROPERTIES ENVIRONMENT "${env};VKSIM_TEST_VALIDATION=1")

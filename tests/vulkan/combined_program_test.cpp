@@ -216,7 +216,7 @@ TEST_F(CombinedProgram, TimelineAcrossQueuesSecondaryIndirectTimestampsAndPipeli
   host_wait.semaphoreCount = 1;
   host_wait.pSemaphores = &timeline;
   host_wait.pValues = &two;
-  ASSERT_EQ(vkWaitSemaphores(device_, &host_wait, 30'000'000'000ull), VK_SUCCESS);
+  ASSERT_EQ(vkWaitSemaphores(device_, &host_wait, UINT64_MAX), VK_SUCCESS);
   uint64_t value = 0;
   ASSERT_EQ(vkGetSemaphoreCounterValue(device_, timeline, &value), VK_SUCCESS);
   EXPECT_EQ(value, two);

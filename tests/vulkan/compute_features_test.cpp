@@ -201,7 +201,7 @@ class DescriptorIndexing : public Compute {
   }
 };
 
-TEST_F(DescriptorIndexing, FeaturesAreAdvertisedButRuntimeArraysAreNot) {
+TEST_F(DescriptorIndexing, FeaturesAreAdvertised) {
   VkPhysicalDeviceDescriptorIndexingFeatures indexing{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DESCRIPTOR_INDEXING_FEATURES};
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
@@ -211,7 +211,8 @@ TEST_F(DescriptorIndexing, FeaturesAreAdvertisedButRuntimeArraysAreNot) {
   EXPECT_TRUE(indexing.descriptorBindingVariableDescriptorCount);
   EXPECT_TRUE(indexing.descriptorBindingStorageBufferUpdateAfterBind);
   EXPECT_TRUE(indexing.descriptorBindingUniformBufferUpdateAfterBind);
-  EXPECT_FALSE(indexing.runtimeDescriptorArray);  // the interpreter rejects them
+  EXPECT_TRUE(indexing.runtimeDescriptorArray);  // bindless_test.cpp
+  EXPECT_TRUE(indexing.shaderStorageBufferArrayNonUniformIndexing);
   EXPECT_FALSE(indexing.descriptorBindingUpdateUnusedWhilePending);
   EXPECT_FALSE(indexing.descriptorBindingSampledImageUpdateAfterBind);  // no images
 }

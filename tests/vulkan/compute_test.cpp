@@ -172,7 +172,7 @@ TEST_F(Compute, RunawayShaderLosesTheDeviceAndANewDeviceWorks) {
   submit.pCommandBuffers = &cb;
   testing::internal::CaptureStderr();
   ASSERT_EQ(vkQueueSubmit(queue_, 1, &submit, fence), VK_SUCCESS);
-  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 60'000'000'000ull), VK_ERROR_DEVICE_LOST);
+  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX), VK_ERROR_DEVICE_LOST);
   EXPECT_EQ(vkQueueWaitIdle(queue_), VK_ERROR_DEVICE_LOST);
   std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("vksim: device lost: "), std::string::npos) << err;

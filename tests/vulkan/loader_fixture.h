@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <vulkan/vulkan.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -19,9 +20,14 @@
 
 namespace vksim::test {
 
+// VKSIM_TEST_DRIVER=<manifest> points the tests at another driver instead, to check a test
+// itself (e.g. lavapipe: /usr/share/vulkan/icd.d/lvp_icd.x86_64.json); tests of what vksim
+// alone reports then fail, the others must pass.
 inline void PointLoaderAtVksim() {
-  setenv("VK_DRIVER_FILES", VKSIM_ICD_MANIFEST, 1);
-  setenv("VK_ICD_FILENAMES", VKSIM_ICD_MANIFEST, 1);  // older loaders
+  const char* other = std::getenv("VKSIM_TEST_DRIVER");
+  const char* manifest = other != nullptr && *other != '\0' ? other : VKSIM_ICD_MANIFEST;
+  setenv("VK_DRIVER_FILES", manifest, 1);
+  setenv("VK_ICD_FILENAMES", manifest, 1);  // older loaders
 }
 
 inline bool ValidationRequested() {
@@ -155,12 +161,19 @@ class LoaderTest : public ::testing::Test {
     float priorities[4] = {1, 1, 1, 1};
     VkDeviceQueueCreateInfo queues[2] = {{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO},
                                          {VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO}};
+    // vksim has two families (two queues in the first); another driver checked with
+    // VKSIM_TEST_DRIVER gets what it has.
+    uint32_t family_count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &family_count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(family_count);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical_, &family_count, families.data());
     queues[0].queueFamilyIndex = 0;
-    queues[0].queueCount = 2;
+    queues[0].queueCount = std::min(2u, families[0].queueCount);
     queues[0].pQueuePriorities = priorities;
     queues[1].queueFamilyIndex = 1;
     queues[1].queueCount = 1;
     queues[1].pQueuePriorities = priorities;
+    const uint32_t queue_families = std::min(2u, family_count);
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     f13.synchronization2 = VK_TRUE;
     f13.subgroupSizeControl = VK_TRUE;
@@ -178,7 +191,7 @@ class LoaderTest : public ::testing::Test {
     RequestExtensions(extensions, f13, &f13.pNext);
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &features;
-    info.queueCreateInfoCount = 2;
+    info.queueCreateInfoCount = queue_families;
     info.pQueueCreateInfos = queues;
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
@@ -187,7 +200,7 @@ class LoaderTest : public ::testing::Test {
     VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     ASSERT_EQ(vkCreateCommandPool(device_, &pool, nullptr, &pool_), VK_SUCCESS);
-    pool.queueFamilyIndex = 1;
+    pool.queueFamilyIndex = queue_families - 1;
     ASSERT_EQ(vkCreateCommandPool(device_, &pool, nullptr, &compute_pool_), VK_SUCCESS);
   }
 
@@ -253,7 +266,7 @@ class LoaderTest : public ::testing::Test {
     VkFence fence;
     ASSERT_EQ(vkCreateFence(device_, &fence_info, nullptr, &fence), VK_SUCCESS);
     ASSERT_EQ(vkQueueSubmit(queue, 1, &submit, fence), VK_SUCCESS);
-    EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 10'000'000'000ull), VK_SUCCESS);
+    EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX), VK_SUCCESS);
     vkDestroyFence(device_, fence, nullptr);
   }
 

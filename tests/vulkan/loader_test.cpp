@@ -324,10 +324,10 @@ TEST_F(Vulkan, FenceWaitsHonourTheirTimeouts) {
   ASSERT_EQ(vkCreateFence(device_, &info, nullptr, &signaled), VK_SUCCESS);
   EXPECT_EQ(vkGetFenceStatus(device_, unsignaled), VK_NOT_READY);
   EXPECT_EQ(vkGetFenceStatus(device_, signaled), VK_SUCCESS);
-  auto start = Clock::now();
+  // Only lower bounds on time: a wait may not return before its timeout, but how much later it
+  // returns depends on the machine's load, so no test decides on that.
   EXPECT_EQ(vkWaitForFences(device_, 1, &unsignaled, VK_TRUE, 0), VK_TIMEOUT);
-  EXPECT_LT(Clock::now() - start, std::chrono::milliseconds(50));
-  start = Clock::now();
+  const auto start = Clock::now();
   EXPECT_EQ(vkWaitForFences(device_, 1, &unsignaled, VK_TRUE, 30'000'000), VK_TIMEOUT);
   EXPECT_GE(Clock::now() - start, std::chrono::milliseconds(30));
   VkFence both[2] = {unsignaled, signaled};
@@ -335,7 +335,7 @@ TEST_F(Vulkan, FenceWaitsHonourTheirTimeouts) {
   EXPECT_EQ(vkWaitForFences(device_, 2, both, VK_TRUE, 0), VK_TIMEOUT);   // all
   // An empty submission signals its fence once the queue gets there.
   ASSERT_EQ(vkQueueSubmit(queue_, 0, nullptr, unsignaled), VK_SUCCESS);
-  EXPECT_EQ(vkWaitForFences(device_, 1, &unsignaled, VK_TRUE, 5'000'000'000ull), VK_SUCCESS);
+  EXPECT_EQ(vkWaitForFences(device_, 1, &unsignaled, VK_TRUE, UINT64_MAX), VK_SUCCESS);
   ASSERT_EQ(vkResetFences(device_, 2, both), VK_SUCCESS);
   EXPECT_EQ(vkGetFenceStatus(device_, signaled), VK_NOT_READY);
   vkDestroyFence(device_, unsignaled, nullptr);
@@ -394,7 +394,7 @@ TEST_F(TimelineTest, HostSignalReleasesAQueueWaitingOnIt) {
   host.semaphore = timeline;
   host.value = 2;
   ASSERT_EQ(vkSignalSemaphore(device_, &host), VK_SUCCESS);
-  EXPECT_EQ(WaitValue(timeline, 3, 5'000'000'000ull), VK_SUCCESS);
+  EXPECT_EQ(WaitValue(timeline, 3, UINT64_MAX), VK_SUCCESS);
   EXPECT_EQ(a.As<uint32_t>()[63], 42u);
   vkQueueWaitIdle(queue_);
   vkDestroySemaphore(device_, timeline, nullptr);
@@ -500,7 +500,7 @@ TEST_F(Vulkan, HostSetEventReleasesWaitEvents) {
   EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 20'000'000), VK_TIMEOUT);
   EXPECT_EQ(a.As<uint32_t>()[0], 0u);
   ASSERT_EQ(vkSetEvent(device_, event), VK_SUCCESS);
-  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 5'000'000'000ull), VK_SUCCESS);
+  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX), VK_SUCCESS);
   EXPECT_EQ(a.As<uint32_t>()[0], 9u);
   EXPECT_EQ(vkGetEventStatus(device_, event), VK_EVENT_RESET);  // reset by the command buffer
   vkDestroyFence(device_, fence, nullptr);

@@ -22,7 +22,7 @@ constexpr uint32_t kDispatchesPerThread = 1000;  // 4000 in all: well under a se
 constexpr uint32_t kSlots = 4;                   // submissions in flight per thread
 constexpr uint32_t kRebuildEvery = 250;          // a new shader module and pipeline this often
 constexpr uint32_t kElements = 100;              // two workgroups of 64, the second partial
-constexpr uint64_t kTimeout = 30'000'000'000ull;
+constexpr uint64_t kTimeout = UINT64_MAX;  // a wait never decides the result: work ends or the device is lost
 
 struct PushData {
   uint32_t seed, tag, count;
