@@ -792,10 +792,9 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
           auto it = pointers_.find(param);
           if (it != pointers_.end() &&
               (p->ctx.matrix_stride != it->second.ctx.matrix_stride || p->ctx.row_major != it->second.ctx.row_major ||
-               p->ctx.component_stride != it->second.ctx.component_stride || p->arrayed != it->second.arrayed ||
-               p->root_count != it->second.root_count)) {
-            return Unsupported(inst, "passing pointers of different matrix layouts or descriptor array sizes to one "
-                                     "parameter of " + module_.NameOf(inst.word(3)));
+               p->ctx.component_stride != it->second.ctx.component_stride || p->arrayed != it->second.arrayed)) {
+            return Unsupported(inst, "passing pointers of different matrix layouts, or a descriptor array and a single "
+                                     "descriptor, to one parameter of " + module_.NameOf(inst.word(3)));
           }
           if (it == pointers_.end()) {
             PointerInfo info = *p;
