@@ -19,6 +19,7 @@ add_library(vksim_spirv_exec STATIC
   compute_runner.cpp
   module.cpp
   module_validation.cpp
+  optimizer_guards.cpp
   program.cpp
   program_builder.cpp
   select_arithmetic.cpp
@@ -28,6 +29,7 @@ add_library(vksim_spirv_exec STATIC
   select_integer_dot.cpp
   select_memory.cpp
   select_subgroup.cpp
+  spec_constants.cpp
   types.cpp)
 target_include_directories(vksim_spirv_exec PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vksim_spirv_exec PUBLIC vksim_simt PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)

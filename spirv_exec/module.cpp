@@ -1,5 +1,7 @@
 #include "spirv_exec/module.h"
 
+#include "spirv_exec/optimizer_guards.h"
+
 #include <spirv/unified1/spirv.hpp11>
 
 namespace vksim::spirv_exec {
@@ -159,7 +161,10 @@ std::string ParseModule(std::vector<uint32_t> words, Module& m) {
       // execution, and may stand where no instruction of the block may (spirv-opt writes a
       // DebugNoScope after a block's terminator): they are dropped wherever they are.
       auto set = m.ext_inst_sets.find(inst.word(3));
-      if (set != m.ext_inst_sets.end() && set->second.rfind("NonSemantic.", 0) == 0) continue;
+      // vksim's own folding guards (optimizer_guards.h) are values and stay.
+      if (set != m.ext_inst_sets.end() && set->second.rfind("NonSemantic.", 0) == 0 && set->second != kOpaqueSet) {
+        continue;
+      }
     }
     if (block != nullptr) {
       if (op == spv::Op::OpSelectionMerge) block->merge = inst.word(1);

@@ -37,6 +37,14 @@ inline T FModOf(T a, T b) {
   return static_cast<T>(r);
 }
 
+// OpQuantizeToF16: round to half precision; values too small for a normal half become a zero
+// of the same sign, values too large become infinity, NaN stays NaN.
+inline float QuantizeToF16Of(float a) {
+  const float q = static_cast<float>(static_cast<_Float16>(a));
+  if (std::fabs(q) < 6.103515625e-05f) return std::copysign(0.0f, a);
+  return q;
+}
+
 // Narrow unsigned operands promote to (signed) int in C++, where a 16-bit product can overflow:
 // wrapping arithmetic is done in unsigned int at least.
 template <typename T>

@@ -9,7 +9,9 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "spirv_exec/module.h"
+#include "spirv_exec/optimizer_guards.h"
 #include "spirv_exec/program_builder.h"
+#include "spirv_exec/spec_constants.h"
 #include "spirv_exec/types.h"
 
 namespace vksim::spirv_exec {
@@ -42,74 +44,6 @@ void PreventContraction(std::vector<uint32_t>& words) {
   words.insert(words.begin() + static_cast<std::ptrdiff_t>(insert_at), decorations.begin(), decorations.end());
 }
 
-// OpSpecConstantOp CompositeExtract/CompositeInsert with an index past the composite passes
-// the validator but crashes SPIRV-Tools' folding pass (2023.1); such modules are refused here.
-std::string CheckSpecConstantOps(const std::vector<uint32_t>& words) {
-  std::unordered_map<uint32_t, std::vector<uint32_t>> defs;  // result id -> instruction words
-  auto result_of = [](const std::vector<uint32_t>& inst) -> uint32_t {
-    const auto op = static_cast<spv::Op>(inst[0] & 0xffffu);
-    if (op >= spv::Op::OpTypeVoid && op <= spv::Op::OpTypeForwardPointer) return inst.size() > 1 ? inst[1] : 0;
-    return inst.size() > 2 ? inst[2] : 0;
-  };
-  std::vector<std::vector<uint32_t>> spec_ops;
-  for (size_t pos = 5; pos < words.size();) {
-    const uint32_t count = words[pos] >> 16;
-    if (count == 0 || pos + count > words.size()) return {};  // the parser reports it
-    std::vector<uint32_t> inst(words.begin() + static_cast<std::ptrdiff_t>(pos),
-                               words.begin() + static_cast<std::ptrdiff_t>(pos + count));
-    const auto op = static_cast<spv::Op>(inst[0] & 0xffffu);
-    if (op == spv::Op::OpFunction) break;  // constants and types come before any function
-    if (op == spv::Op::OpSpecConstantOp) spec_ops.push_back(inst);
-    defs[result_of(inst)] = std::move(inst);
-    pos += count;
-  }
-  auto members = [&](uint32_t type) -> uint64_t {
-    auto it = defs.find(type);
-    if (it == defs.end()) return 0;
-    const std::vector<uint32_t>& t = it->second;
-    switch (static_cast<spv::Op>(t[0] & 0xffffu)) {
-      case spv::Op::OpTypeVector: case spv::Op::OpTypeMatrix: return t.size() > 3 ? t[3] : 0;
-      case spv::Op::OpTypeStruct: return t.size() - 2;
-      case spv::Op::OpTypeArray: {
-        auto length = defs.find(t.size() > 3 ? t[3] : 0);
-        return length != defs.end() && length->second.size() > 3 ? length->second[3] : ~uint64_t{0};
-      }
-      default: return 0;
-    }
-  };
-  auto element = [&](uint32_t type, uint32_t index) -> uint32_t {
-    const std::vector<uint32_t>& t = defs[type];
-    if (static_cast<spv::Op>(t[0] & 0xffffu) == spv::Op::OpTypeStruct) return t[2 + index];
-    return t.size() > 2 ? t[2] : 0;
-  };
-  for (const std::vector<uint32_t>& inst : spec_ops) {
-    if (inst.size() < 5) continue;
-    const auto inner = static_cast<spv::Op>(inst[3]);
-    size_t composite_word = 0, first_index = 0;
-    if (inner == spv::Op::OpCompositeExtract) {
-      composite_word = 4;
-      first_index = 5;
-    } else if (inner == spv::Op::OpCompositeInsert) {
-      composite_word = 5;
-      first_index = 6;
-    } else {
-      continue;
-    }
-    if (composite_word >= inst.size()) continue;
-    auto composite = defs.find(inst[composite_word]);
-    if (composite == defs.end() || composite->second.size() < 2) continue;
-    uint32_t type = composite->second[1];
-    for (size_t i = first_index; i < inst.size(); ++i) {
-      if (inst[i] >= members(type)) {
-        return "OpSpecConstantOp " + std::string(inner == spv::Op::OpCompositeExtract ? "CompositeExtract" : "CompositeInsert") +
-               " indexes past the end of its composite (index " + std::to_string(inst[i]) + ")";
-      }
-      type = element(type, inst[i]);
-    }
-  }
-  return {};
-}
-
 // Specialization constants are applied at the SPIR-V level, so the decoder only ever sees
 // plain constants; then (optionally) the performance passes turn function variables into SSA
 // values, inline calls and fold constants.
@@ -125,23 +59,29 @@ std::string Specialize(std::vector<uint32_t>& words, std::span<const Specializat
   auto consumer = [&messages](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
     if (level <= SPV_MSG_ERROR) messages += std::string(m) + "\n";
   };
-  spvtools::Optimizer opt(SPV_ENV_VULKAN_1_3);
-  opt.SetMessageConsumer(consumer);
-  opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(values));
-  opt.RegisterPass(spvtools::CreateFreezeSpecConstantValuePass());
-  opt.RegisterPass(spvtools::CreateFoldSpecConstantOpAndCompositePass());
-  opt.RegisterPass(spvtools::CreateUnifyConstantPass());
-  opt.RegisterPass(spvtools::CreateFlattenDecorationPass());
-  std::vector<uint32_t> out;
-  spvtools::ValidatorOptions val;
-  val.SetScalarBlockLayout(true);
   spvtools::OptimizerOptions options;
   options.set_run_validator(false);
-  if (!opt.Run(words.data(), words.size(), &out, options)) {
+  // SPIRV-Tools gives the specialization constants their values; vksim folds the expressions
+  // over them itself (spec_constants.h says why), then constants are unified.
+  spvtools::Optimizer set_values(SPV_ENV_VULKAN_1_3);
+  set_values.SetMessageConsumer(consumer);
+  set_values.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(values));
+  set_values.RegisterPass(spvtools::CreateFreezeSpecConstantValuePass());
+  std::vector<uint32_t> out;
+  if (!set_values.Run(words.data(), words.size(), &out, options)) {
     return "specialization failed: " + messages;
   }
-  words = std::move(out);
+  if (std::string error = FoldSpecConstants(out); !error.empty()) return error;
+  spvtools::Optimizer unify(SPV_ENV_VULKAN_1_3);
+  unify.SetMessageConsumer(consumer);
+  unify.RegisterPass(spvtools::CreateUnifyConstantPass());
+  unify.RegisterPass(spvtools::CreateFlattenDecorationPass());
+  words.clear();
+  if (!unify.Run(out.data(), out.size(), &words, options)) {
+    return "specialization failed: " + messages;
+  }
   if (optimize) {
+    GuardFolding(words);
     if (!allow_contraction) PreventContraction(words);
     spvtools::Optimizer perf(SPV_ENV_VULKAN_1_3);
     perf.SetMessageConsumer(consumer);
@@ -160,10 +100,6 @@ BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_vie
                                 const ProgramOptions& options) {
   BuildResult result;
   std::vector<uint32_t> code(words.begin(), words.end());
-  if (std::string error = CheckSpecConstantOps(code); !error.empty()) {
-    result.error = error;
-    return result;
-  }
   if (std::string error = Specialize(code, specialization, options.optimize,
                                      options.precision == simt::Precision::kFast);
       !error.empty()) {

@@ -8,6 +8,8 @@
 // construct, which is what makes lanes reconverge there.
 #include "spirv_exec/program_builder.h"
 
+#include "spirv_exec/optimizer_guards.h"
+
 #include <algorithm>
 #include <cstring>
 #include <functional>
@@ -769,6 +771,7 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
       return true;
     case spv::Op::OpExtInst: {
       const auto set = module_.ext_inst_sets.find(inst.word(3));
+      if (IsFoldingGuard(inst)) break;  // a copy of its operand (SelectComposite)
       if (set != module_.ext_inst_sets.end() && set->second.rfind("NonSemantic.", 0) == 0) return true;
       break;
     }
@@ -872,6 +875,12 @@ void ProgramBuilder::FindLocalValues(const Function& fn, std::unordered_set<uint
   }
 }
 
+bool ProgramBuilder::IsFoldingGuard(const Inst& inst) const {
+  if (static_cast<spv::Op>(inst.opcode()) != spv::Op::OpExtInst || inst.in.count != 6) return false;
+  const auto set = module_.ext_inst_sets.find(inst.word(3));
+  return set != module_.ext_inst_sets.end() && set->second == kOpaqueSet;
+}
+
 bool ProgramBuilder::Build(const EntryPoint& entry) {
   program_.info.entry_point = entry.name;
   program_.info.warp_width = width();
@@ -901,6 +910,11 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
         if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpCompositeExtract && local.count(id) &&
             HasReg(inst.word(3)) && AliasExtract(inst)) {
           continue;  // shares the source's register: nothing to copy
+        }
+        if (IsFoldingGuard(inst) && local.count(id) && HasReg(inst.word(5))) {
+          regs_[id] = regs_[inst.word(5)];  // the guard is its operand (optimizer_guards.h)
+          aliases_.insert(id);
+          continue;
         }
         if (!types_.Get(type).HasRegisterForm()) return Fail(inst, types_.RegisterLimitMessage(type));
         regs_[id] = AllocateRegister(type);

@@ -50,6 +50,8 @@ class ProgramBuilder {
   bool HasReg(uint32_t id) const { return id < regs_.size() && regs_[id] != kNoReg; }
   // The value shares its register with part of another value and needs no instruction.
   bool IsAlias(uint32_t id) const { return aliases_.count(id) != 0; }
+  // An OpExtInst of kOpaqueSet (optimizer_guards.h): a copy of its operand.
+  bool IsFoldingGuard(const Inst& inst) const;
   uint32_t ValueType(uint32_t id) const { return id < value_types_.size() ? value_types_[id] : 0; }
   // A plain scalar integer constant's value (false when `id` is not one).
   bool ConstantValue(uint32_t id, uint64_t& value) const;

@@ -170,13 +170,8 @@ Handler PickConvert(TypeClass from_cls, bool from_signed, uint32_t from_width, T
   }
 }
 
-// OpQuantizeToF16: round to half precision; values too small for a normal half become zero.
 bool QuantizeToF16(const Instr& in, Warp& w) {
-  ApplyUnary<float, float>(w, in, [](float a) -> float {
-    const float q = static_cast<float>(static_cast<_Float16>(a));
-    if (std::fabs(q) < 6.103515625e-05f) return std::copysign(0.0f, a);
-    return q;
-  });
+  ApplyUnary<float, float>(w, in, [](float a) { return ops::QuantizeToF16Of(a); });
   return true;
 }
 

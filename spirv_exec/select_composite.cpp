@@ -117,6 +117,15 @@ bool SelectComposite(ProgramBuilder& b, const Inst& inst, bool& handled) {
       if (const PointerInfo* p = b.Pointer(inst.word(3))) b.SetPointer(inst.word(2), *p);
       copy(b.Reg(inst.word(2)), b.Reg(inst.word(3)), inst.word(1));
       return true;
+    case spv::Op::OpExtInst:
+      // A folding guard (optimizer_guards.h) is the value it wraps: read in place when its
+      // register aliases the operand's (ProgramBuilder::Build), else copied once.
+      if (!b.IsFoldingGuard(inst)) {
+        handled = false;
+        return true;
+      }
+      if (!b.IsAlias(inst.word(2))) copy(b.Reg(inst.word(2)), b.Reg(inst.word(5)), inst.word(1));
+      return true;
     case spv::Op::OpUndef:
       return true;  // its register holds whatever it holds: any value is a valid undef
     case spv::Op::OpCompositeExtract: {

@@ -11,7 +11,10 @@ set(VKSIM_CASES_DRIVER "${CMAKE_BINARY_DIR}/vksim_icd.json" CACHE FILEPATH
 set(VKSIM_CASES_WARP_SIZES "8;32;64" CACHE STRING "VKSIM_WARP_SIZE values the case suite runs with")
 # Families whose results cannot depend on the warp width run once, at the default width, to keep
 # the suite fast (large_grid dispatches over a million workgroups).
-set(VKSIM_CASES_WARP_INDEPENDENT "large_grid" CACHE STRING "Case families run at one warp width only")
+set(VKSIM_CASES_WARP_INDEPENDENT "large_grid;bitcast;folding;spec_ops" CACHE STRING "Case families run at one warp width only")
+# Families whose results must not depend on the precision mode (what is folded at pipeline
+# creation equals what runs): also run with VKSIM_PRECISION=fast on vksim.
+set(VKSIM_CASES_BOTH_PRECISIONS "bitcast;folding;spec_ops" CACHE STRING "Case families also run in fast precision mode")
 
 add_executable(vksim_case_runner case_runner.cpp case_file.cpp)
 vksim_set_default_options(vksim_case_runner)
@@ -63,6 +66,14 @@ foreach(family IN LISTS families)
         TIMEOUT 300
         ENVIRONMENT "VK_DRIVER_FILES=${VKSIM_CASES_DRIVER};VKSIM_WARP_SIZE=${warp}")
     endforeach()
+    if(family IN_LIST VKSIM_CASES_BOTH_PRECISIONS)
+      add_test(NAME cases.${family}.fast
+               COMMAND vksim_case_runner --gtest_filter=${family}.* --gtest_brief=1)
+      set_tests_properties(cases.${family}.fast PROPERTIES
+        LABELS "cases"
+        TIMEOUT 300
+        ENVIRONMENT "VK_DRIVER_FILES=${VKSIM_CASES_DRIVER};VKSIM_PRECISION=fast")
+    endif()
   else()
     add_test(NAME cases.${family}
              COMMAND vksim_case_runner --gtest_filter=${family}.* --gtest_brief=1)
