@@ -68,6 +68,7 @@ constexpr VkExtensionProperties kDeviceExtensions[] = {
     {VK_KHR_SHADER_FLOAT_CONTROLS_EXTENSION_NAME, VK_KHR_SHADER_FLOAT_CONTROLS_SPEC_VERSION},
     {VK_KHR_SHADER_INTEGER_DOT_PRODUCT_EXTENSION_NAME, VK_KHR_SHADER_INTEGER_DOT_PRODUCT_SPEC_VERSION},
     {VK_KHR_SHADER_NON_SEMANTIC_INFO_EXTENSION_NAME, VK_KHR_SHADER_NON_SEMANTIC_INFO_SPEC_VERSION},
+    {VK_KHR_SHADER_SUBGROUP_EXTENDED_TYPES_EXTENSION_NAME, VK_KHR_SHADER_SUBGROUP_EXTENDED_TYPES_SPEC_VERSION},
     {VK_KHR_SHADER_SUBGROUP_UNIFORM_CONTROL_FLOW_EXTENSION_NAME,
      VK_KHR_SHADER_SUBGROUP_UNIFORM_CONTROL_FLOW_SPEC_VERSION},
     {VK_KHR_SHADER_TERMINATE_INVOCATION_EXTENSION_NAME,
@@ -204,6 +205,9 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   // OpGroupNonUniformBroadcast reads its id from a register: any dynamically uniform id works
   // (tests/vulkan/client_features_test.cpp).
   vulkan12_features_.subgroupBroadcastDynamicId = VK_TRUE;
+  // Subgroup operations on 8/16/64-bit integers and 16-bit floats (tests/cases/subgroup/
+  // extended_types.case): the handlers are instantiated for every width.
+  vulkan12_features_.shaderSubgroupExtendedTypes = VK_TRUE;
   vulkan12_features_.timelineSemaphore = VK_TRUE;
   // 64-bit integer atomics on storage buffers and workgroup memory (spirv_exec/select_atomic.cpp;
   // tests/cases/atomics *_int64 cases).

@@ -22,9 +22,6 @@ const std::set<std::string> kNotYet = {
     "multiview",
     "imagelessFramebuffer",
     "separateDepthStencilLayouts",
-    // Interpreter work with no owner yet: subgroup operations on 8/16/64-bit and 16-bit float
-    // types (untested, so not advertised).
-    "shaderSubgroupExtendedTypes",
 };
 
 class CoreFeatures : public LoaderTest {};
