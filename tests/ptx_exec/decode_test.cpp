@@ -12,16 +12,10 @@
 #include <string>
 
 #include "ptx_exec/parser.h"
+#include "ptx_text.h"
 
 namespace vksim::ptx_exec {
 namespace {
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 DecodeResult ParseAndDecode(std::string_view text) {
   ParseResult parsed = ParsePtx(text);

@@ -14,17 +14,11 @@
 #include <string>
 
 #include "kernel_workloads.h"
+#include "ptx_text.h"
 #include "ptx_exec/scalar_rules.h"
 
 namespace vksim::ptx_exec {
 namespace {
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 struct KernelCase {
   std::string kernel;

@@ -12,15 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "ptx_text.h"
+
 namespace vksim::ptx_exec {
 namespace {
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 std::vector<std::filesystem::path> KernelPtxFiles() {
   std::vector<std::filesystem::path> files;
