@@ -13,10 +13,11 @@
 #include <vector>
 
 #include "common/sample_app.h"
+#include "common/thesis_vecadd.h"
 
 namespace {
 
-constexpr uint32_t kElements = 16384;
+constexpr uint32_t kElements = samples::kThesisVecaddElements;
 
 // PTX text as shader code: the bytes, NUL-padded to whole words (codeSize % 4 == 0).
 std::vector<uint32_t> ReadPtxAsWords(const std::string& path) {
@@ -43,12 +44,8 @@ bool RunOne(samples::Context& context, const samples::Options& options, const ch
   context.BindBuffers(pipeline, bindings, {&a, &b});
   auto* a_data = static_cast<int32_t*>(a.mapped);
   auto* b_data = static_cast<int32_t*>(b.mapped);
-  std::vector<int32_t> expected(kElements);
-  for (uint32_t i = 0; i < kElements; ++i) {
-    a_data[i] = static_cast<int32_t>(i * 7u) - 50000;
-    b_data[i] = static_cast<int32_t>(i * i % 65521u);
-    expected[i] = a_data[i] + b_data[i];
-  }
+  std::vector<int32_t> expected;
+  samples::FillThesisVecaddInputs(a_data, b_data, expected);
   context.FlushToDevice(a);
   context.FlushToDevice(b);
   outcome.dispatch_ms += context.SubmitAndWait([&](VkCommandBuffer commands) {

@@ -6,10 +6,11 @@
 #include <vector>
 
 #include "common/sample_app.h"
+#include "common/thesis_vecadd.h"
 
 namespace {
 
-constexpr uint32_t kElements = 16384;
+constexpr uint32_t kElements = samples::kThesisVecaddElements;
 constexpr uint32_t kWorkgroupSize = 64;  // local_size_x in vecadd.comp
 
 samples::Outcome RunVecadd(samples::Context& context, const samples::Options& options) {
@@ -22,15 +23,10 @@ samples::Outcome RunVecadd(samples::Context& context, const samples::Options& op
   const samples::HostBuffer b = context.CreateHostBuffer(bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   context.BindBuffers(pipeline, bindings, {&a, &b});
 
-  // Inputs with negative values and carries, so a wrong sign or width would show.
   auto* a_data = static_cast<int32_t*>(a.mapped);
   auto* b_data = static_cast<int32_t*>(b.mapped);
-  std::vector<int32_t> expected(kElements);
-  for (uint32_t i = 0; i < kElements; ++i) {
-    a_data[i] = static_cast<int32_t>(i * 7u) - 50000;
-    b_data[i] = static_cast<int32_t>(i * i % 65521u);
-    expected[i] = a_data[i] + b_data[i];
-  }
+  std::vector<int32_t> expected;
+  samples::FillThesisVecaddInputs(a_data, b_data, expected);
   context.FlushToDevice(a);
   context.FlushToDevice(b);
 
