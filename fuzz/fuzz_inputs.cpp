@@ -63,21 +63,21 @@ Outcome RunSpirvInput(const uint8_t* data, size_t size) {
   }
 
   // Every declared descriptor gets a small zeroed buffer of its own (up to a few per array).
-  std::array<simt::DescriptorSetContents, simt::kMaxBoundDescriptorSets> sets;
+  std::array<spirv_exec::DescriptorSetContents, spirv_exec::kMaxBoundDescriptorSets> sets;
   std::vector<std::vector<std::byte>> storage;
   storage.reserve(64);
   for (const spirv_exec::ResourceUse& use : info.resources) {
-    if (use.set >= simt::kMaxBoundDescriptorSets || use.binding > 64) continue;
+    if (use.set >= spirv_exec::kMaxBoundDescriptorSets || use.binding > 64) continue;
     auto& bindings = sets[use.set].bindings;
     if (bindings.size() <= use.binding) bindings.resize(use.binding + 1);
     const uint32_t count = std::min(use.array_size == 0 ? 2u : use.array_size, kMaxBoundArrayElements);
-    bindings[use.binding].assign(count, simt::Descriptor{});
+    bindings[use.binding].assign(count, spirv_exec::Descriptor{});
     for (uint32_t e = 0; e < count && storage.size() < storage.capacity(); ++e) {
       storage.emplace_back(kBufferBytes, std::byte{0});
-      bindings[use.binding][e] = simt::Descriptor{use.kind, {storage.back().data(), kBufferBytes}};
+      bindings[use.binding][e] = spirv_exec::Descriptor{use.kind, {storage.back().data(), kBufferBytes}};
     }
   }
-  std::array<std::byte, simt::kMaxPushConstantsSize> push{};
+  std::array<std::byte, spirv_exec::kMaxPushConstantsSize> push{};
 
   simt::MachineConfig machine;
   machine.warp_width = options.warp_width;
@@ -85,7 +85,7 @@ Outcome RunSpirvInput(const uint8_t* data, size_t size) {
   machine.instruction_budget = kBudget;
   spirv_exec::DispatchRequest request;
   request.program = built.program.get();
-  for (uint32_t s = 0; s < simt::kMaxBoundDescriptorSets; ++s) request.resources.sets[s] = &sets[s];
+  for (uint32_t s = 0; s < spirv_exec::kMaxBoundDescriptorSets; ++s) request.resources.sets[s] = &sets[s];
   request.resources.push_constants = push;
   request.group_count = {2, 1, 1};
   request.machine = &machine;

@@ -114,11 +114,11 @@ class ProgramBuilder {
       shared += bytes;
     }
     p_->roots.assign(kFirstBufferRoot + function_.variables.size(), simt::RootInfo{});
-    p_->roots[kParamRoot] = simt::RootInfo{simt::RootKind::kPushConstant, simt::MemorySpace::kPushConstant, 0, 0, 0, 0, params, false};
+    p_->roots[kParamRoot] = simt::RootInfo{simt::RootKind::kParameter, simt::MemorySpace::kParameter, 0, 0, 0, 0, params, false};
     p_->roots[kSharedRoot] = simt::RootInfo{simt::RootKind::kWorkgroup, simt::MemorySpace::kWorkgroup, 0, 0, 0, 0, shared, true};
-    p_->roots[kLocalRoot] = simt::RootInfo{simt::RootKind::kInvocation, simt::MemorySpace::kFunction, 0, 0, 0, 0, local, true};
+    p_->roots[kLocalRoot] = simt::RootInfo{simt::RootKind::kInvocation, simt::MemorySpace::kInvocation, 0, 0, 0, 0, local, true};
     for (size_t i = 0; i < p_->info.parameters.size(); ++i) {
-      p_->roots[kFirstBufferRoot + i] = simt::RootInfo{simt::RootKind::kDescriptor, simt::MemorySpace::kStorageBuffer, 0, static_cast<uint32_t>(i), 0, 0, 0, true};
+      p_->roots[kFirstBufferRoot + i] = simt::RootInfo{simt::RootKind::kBinding, simt::MemorySpace::kGlobal, 0, static_cast<uint32_t>(i), 0, 0, 0, true};
     }
     p_->info.parameter_bytes = static_cast<uint32_t>(params);
     p_->info.shared_bytes = static_cast<uint32_t>(shared);

@@ -286,6 +286,7 @@ bool ReturnValue(const Instr& in, Warp& w) {
 bool Terminate(const Instr& in, Warp& w) {
   CountBlock(w, in);
   w.exited |= w.active;
+  w.may_store &= ~w.active;  // a terminated invocation's outputs do not count
   w.active = 0;
   return Resume(w);
 }

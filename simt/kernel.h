@@ -15,7 +15,7 @@
 // workgroup variable or one per-invocation variable; its bounds are checked on every access.
 // The offset of a pointer into any root but device addresses is 32 bits (maxStorageBufferRange
 // is 2^31; arenas are smaller), and bits 32..47 above it name the element of a descriptor array
-// (RootKind::kDescriptorArray; 0 for every other root). So a whole binding `bufs[]`, however
+// (RootKind::kBindingArray; 0 for every other root). So a whole binding `bufs[]`, however
 // many elements it has, fixed or runtime-sized, is one root, and each lane's pointer carries its
 // own element: non-uniform indices cost nothing, and an index is checked against the count bound
 // at dispatch time, not at decode. Offset arithmetic that would carry into the element bits (or
@@ -59,8 +59,10 @@ inline constexpr uint64_t kOffsetMask = (uint64_t{1} << kRootShift) - 1;
 inline constexpr uint64_t kOutOfRangeOffset = kOffsetMask;  // never inside any root
 inline constexpr uint32_t kElementShift = 32;
 inline constexpr uint64_t kElementOffsetMask = (uint64_t{1} << kElementShift) - 1;
-// kMaxDescriptorArrayElements (resources.h): the element bits of kOutOfRangeOffset are never valid.
-static_assert(kMaxDescriptorArrayElements <= (kOffsetMask >> kElementShift));
+// The most elements an arrayed root (kBindingArray) may address: the element bits of an
+// offset, less the all-ones value of kOutOfRangeOffset, which is never valid.
+inline constexpr uint32_t kMaxRootElements = 0xffff;
+static_assert(kMaxRootElements <= (kOffsetMask >> kElementShift));
 // Pointers into PhysicalStorageBuffer memory (buffer device addresses) carry this root and the
 // host address as offset; they are checked against the dispatch's DeviceAddressMap.
 inline constexpr uint64_t kPhysicalRoot = 0xffff;
@@ -80,17 +82,17 @@ inline bool LeavesItsRoot(uint64_t p, uint64_t from, uint64_t to) {
 
 enum class RootKind : uint8_t {
   kNull,           // root 0: nothing is inside it
-  kDescriptor,     // a buffer descriptor: set, binding, element
-  kDescriptorArray,  // every element of an arrayed binding: set, binding; element = the declared
-                     // count (0: runtime-sized, the count bound at dispatch)
-  kPushConstant,
+  kBinding,        // memory the launch binds (a buffer): set, binding, element
+  kBindingArray,   // every element of an arrayed binding: set, binding; element = the declared
+                   // count (0: runtime-sized, the count bound at launch)
+  kParameter,      // the launch's parameter block (push constants)
   kWorkgroup,      // per workgroup, offset into the workgroup arena
   kInvocation,     // per lane: Function, Private and Input variables, in the warp arena
 };
 
 struct RootInfo {
   RootKind kind = RootKind::kNull;
-  simt::MemorySpace space = simt::MemorySpace::kStorageBuffer;
+  simt::MemorySpace space = simt::MemorySpace::kGlobal;
   uint32_t set = 0, binding = 0, element = 0;
   uint64_t offset = 0;  // workgroup/invocation: offset in the arena (per lane for invocation)
   uint64_t size = 0;    // workgroup/invocation: bytes

@@ -13,14 +13,16 @@ namespace vksim::simt {
 
 enum class MemoryAccessKind : uint8_t { kLoad, kStore, kAtomic };
 
+// The machine's memory spaces, named for what they are; each executor maps its language's
+// storage classes onto them (SPIR-V: StorageBuffer and PhysicalStorageBuffer -> global,
+// Uniform -> constant, PushConstant -> parameter, Workgroup -> workgroup, Function, Private,
+// Input and Output -> invocation; PTX: .global, .const, .param, .shared, .local).
 enum class MemorySpace : uint8_t {
-  kStorageBuffer,
-  kUniformBuffer,
-  kPushConstant,
-  kWorkgroup,
-  kFunction,  // function and private variables, per invocation
-  kInput,     // builtin inputs
-  kPhysical,  // buffer device address
+  kGlobal,      // device memory shared by every invocation (buffers, device addresses)
+  kConstant,    // read-only device memory (uniform buffers)
+  kParameter,   // the launch's small read-only parameter block (push constants)
+  kWorkgroup,   // shared by one workgroup
+  kInvocation,  // private to one invocation (function, private, input and output variables)
 };
 
 struct WarpId {

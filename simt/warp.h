@@ -5,6 +5,11 @@
 //   launched  lanes that exist (the last warp of a workgroup may be partial)
 //   active    lanes executing the current block
 //   exited    lanes that returned from the entry point or were terminated
+//   may_store lanes whose stores and atomics reach memory outside their own invocation
+//             memory: launched lanes, less fragment helper lanes (never set), lanes demoted to
+//             helpers (OpDemoteToHelperInvocation) and terminated lanes (OpKill). Every store
+//             and atomic honours it through StoringLanes (SwiftShader's storesAndAtomicsMask);
+//             a launch reads it back to learn which invocations' outputs count.
 // Lanes that are neither active nor exited wait in `pending` at the block they go to next.
 // A warp runs the waiting group whose block comes first in the block order the executor gave
 // each edge (Edge::target_order; SPIR-V: the function's structured order, PTX: immediate
@@ -31,7 +36,7 @@ struct RootView {
   uint64_t size = 0;
   uint64_t lane_stride = 0;  // per-invocation roots: bytes between lanes
   bool writable = false;
-  // A descriptor array (RootKind::kDescriptorArray): the views of its bound elements, indexed
+  // A descriptor array (RootKind::kBindingArray): the views of its bound elements, indexed
   // by the pointer's element bits; elements never written are empty views (null descriptors).
   const RootView* elements = nullptr;
   uint64_t element_count = 0;
@@ -64,6 +69,7 @@ struct Warp {
   uint32_t lanes = 0;  // launched lanes (always the lowest ones); memory is touched only by these
   LaneMask active = 0;
   LaneMask exited = 0;
+  LaneMask may_store = 0;
   uint32_t pc = 0;
   WarpState state = WarpState::kRunning;
   std::vector<PendingEntry> pending;  // sorted by order, highest first: back() runs next
@@ -124,6 +130,21 @@ inline std::byte* LaneAddress(const Warp& w, uint64_t p, uint32_t lane, uint64_t
     return view.data + (offset - begin);
   }
   return nullptr;
+}
+
+// The lanes of the active mask whose store (or atomic) through the per-lane pointers `ptr`
+// takes effect: all active lanes unless some may not store; those still write their own
+// invocation memory (a helper's local variables work as any lane's), never shared memory.
+// The one rule for stores and atomics; handlers take their fast paths only when it returns
+// every launched lane.
+inline LaneMask StoringLanes(const Warp& w, const uint64_t* ptr) {
+  if (w.may_store == w.launched) return w.active;
+  LaneMask lanes = w.active & w.may_store;
+  ForEachLane(w.active & ~w.may_store, [&](uint32_t l) {
+    const uint64_t root = ptr[l] >> kRootShift;
+    if (root < w.root_count && w.roots[root].lane_stride != 0) lanes |= LaneMask{1} << l;
+  });
+  return lanes;
 }
 
 // Bit l set where the bool (one byte, 0 or 1) of lane l is 1.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cstring>
 #include <memory>
 #include <mutex>
@@ -66,9 +67,9 @@ void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
       const RootInfo& info = p.roots[r];
       switch (info.kind) {
         case RootKind::kNull: break;
-        case RootKind::kDescriptor:
-        case RootKind::kDescriptorArray:
-        case RootKind::kPushConstant: roots[r] = ctx.descriptor_roots[r]; break;
+        case RootKind::kBinding:
+        case RootKind::kBindingArray:
+        case RootKind::kParameter: roots[r] = ctx.descriptor_roots[r]; break;
         case RootKind::kWorkgroup:
           roots[r] = RootView{ws.workgroup_arena.get() + info.offset, info.size, 0, true};
           break;
@@ -144,6 +145,7 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
     w.launched = FullMask(lanes);
     w.lanes = lanes;
     w.active = w.launched;
+    w.may_store = w.launched;
     w.exited = 0;
     w.pc = p.entry_pc;
     w.state = WarpState::kRunning;
@@ -227,6 +229,80 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
   return !faulted;
 }
 
+// One warp of a WarpLaunch: lanes and masks from the launch, inputs placed into each lane's
+// invocation memory, the warp run to its end, outputs copied back for every launched lane.
+bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, const WarpLaunch& launch, uint32_t index) {
+  const Kernel& p = *ctx.program;
+  WarpInvocations& desc = launch.warps[index];
+  Warp& w = ws.warps[0];
+  const uint32_t width = p.width;
+  const uint32_t lanes = static_cast<uint32_t>(std::bit_width(desc.launched));
+  if (desc.launched != FullMask(lanes) || lanes > width) {
+    ws.fault.kind = FaultKind::kInternal;
+    ws.fault.shader = p.name;
+    ws.fault.entry_point = p.entry_point;
+    ws.fault.detail = "a warp launch must use the lowest lanes of the warp";
+    return false;
+  }
+  const uint64_t used = ctx.instructions.load(std::memory_order_relaxed);
+  w.launched = desc.launched;
+  w.lanes = lanes;
+  w.active = w.launched;
+  w.may_store = desc.may_store & w.launched;
+  w.exited = 0;
+  w.pc = p.entry_pc;
+  w.state = WarpState::kRunning;
+  w.pending.clear();
+  w.frames.clear();
+  w.pending_base = 0;
+  w.instructions = 0;
+  w.lane_instructions = 0;
+  w.instruction_limit = used >= ctx.budget ? 0 : ctx.budget - used;
+  w.id = WarpId{Dim3{index, 0, 0}, 0};
+  w.dispatch_groups = ctx.total_groups;
+  std::byte* arena = ws.invocation_arena.get();
+  const size_t lane_bytes = p.invocation_bytes;
+  if (lane_bytes > 0) std::memset(arena, 0, lane_bytes * width);  // outputs start at zero
+  for (const auto& [offset, bytes] : p.invocation_initializers) {
+    for (uint32_t l = 0; l < lanes; ++l) std::memcpy(arena + l * lane_bytes + offset, bytes.data(), bytes.size());
+  }
+  uint64_t base = 0;
+  for (const InvocationSlot& slot : launch.inputs) {
+    for (uint32_t l = 0; l < lanes; ++l) {
+      std::memcpy(arena + l * lane_bytes + slot.offset, desc.inputs + base + uint64_t{l} * slot.bytes, slot.bytes);
+    }
+    base += uint64_t{slot.bytes} * width;
+  }
+  if (p.builtins_in_memory) FillBuiltins(ctx, w, arena);
+  RunWarp(w);
+  ws.instructions += w.instructions;
+  ws.lane_instructions += w.lane_instructions;
+  const uint64_t after = ctx.instructions.fetch_add(w.instructions, std::memory_order_relaxed) + w.instructions;
+  if (w.state == WarpState::kFaulted) return false;
+  if (w.state == WarpState::kAtBarrier) {
+    RaiseFault(w, p.code[w.pc - 1], FaultKind::kBarrierDeadlock, 0,
+               "a workgroup barrier in a stage whose invocations have no workgroup");
+    return false;
+  }
+  if (after > ctx.budget) {
+    ws.fault.kind = FaultKind::kInstructionBudgetExceeded;
+    ws.fault.shader = p.name;
+    ws.fault.entry_point = p.entry_point;
+    ws.fault.detail = "the launch ran past its instruction budget of " + std::to_string(ctx.budget) +
+                      " warp instructions (set VKSIM_INSTRUCTION_BUDGET to raise it)";
+    return false;
+  }
+  base = 0;
+  for (const InvocationSlot& slot : launch.outputs) {
+    for (uint32_t l = 0; l < lanes; ++l) {
+      std::memcpy(desc.outputs + base + uint64_t{l} * slot.bytes, arena + l * lane_bytes + slot.offset, slot.bytes);
+    }
+    base += uint64_t{slot.bytes} * width;
+  }
+  desc.kept = w.may_store & w.launched;
+  return true;
+}
+
 }  // namespace
 
 GridResult RunGrid(const GridLaunch& request) {
@@ -261,6 +337,50 @@ GridResult RunGrid(const GridLaunch& request) {
     result.lane_instructions += ws.lane_instructions;
     result.peak_workgroup_warp_instructions =
         std::max(result.peak_workgroup_warp_instructions, ws.peak_workgroup_instructions);
+    if (ws.fault && !result.fault) result.fault = ws.fault;
+  }
+  return result;
+}
+
+}  // namespace vksim::simt
+
+namespace vksim::simt {
+
+GridResult RunWarps(const WarpLaunch& launch) {
+  GridResult result;
+  if (launch.kernel == nullptr || launch.kernel->warps_per_workgroup != 1) {
+    result.fault.kind = FaultKind::kInternal;
+    result.fault.detail = "a warp launch needs a kernel of one-warp workgroups";
+    return result;
+  }
+  const Kernel& p = *launch.kernel;
+  const MachineConfig& machine = launch.machine ? *launch.machine : DefaultMachineConfig();
+  GridLaunch grid;  // what the per-thread state is prepared from
+  grid.kernel = launch.kernel;
+  grid.bound_roots = launch.bound_roots;
+  grid.addresses = launch.addresses;
+  grid.observer = launch.observer;
+  grid.machine = launch.machine;
+  grid.group_count = Dim3{static_cast<uint32_t>(launch.warps.size()), 1, 1};
+  DispatchContext ctx;
+  ctx.program = &p;
+  ctx.request = &grid;
+  ctx.total_groups = grid.group_count;
+  ctx.budget = machine.instruction_budget;
+  ctx.fault_on_out_of_bounds = machine.fault_on_out_of_bounds;
+  ctx.descriptor_roots = launch.bound_roots;
+  ctx.descriptor_roots.resize(p.roots.size());
+  if (launch.warps.empty()) return result;
+  const uint32_t threads = std::max(1u, machine.worker_threads);
+  std::vector<WorkerState> workers(threads);
+  RunWorkgroups(Dim3{0, 0, 0}, grid.group_count, threads, [&](const Dim3& group, uint32_t worker) {
+    WorkerState& ws = workers[std::min(worker, threads - 1)];
+    if (!ws.ready) PrepareWorker(ctx, ws);
+    return RunInvocationWarp(ctx, ws, launch, group.x);
+  });
+  for (WorkerState& ws : workers) {
+    result.warp_instructions += ws.instructions;
+    result.lane_instructions += ws.lane_instructions;
     if (ws.fault && !result.fault) result.fault = ws.fault;
   }
   return result;

@@ -1,11 +1,17 @@
-// Runs a kernel over a grid of workgroups on the machine: each workgroup's warps are launched
-// from the workgroup size, stepped until every warp is done (barriers, barrier-deadlock
-// reports, the workgroup-wide watchdog), and the first fault wins. The executor resolves the
-// roots bound by the launch (buffers, parameters) into views; the machine places workgroup and
-// per-invocation memory itself.
+// The machine's two ways to launch a kernel; the first fault wins in both. The executor
+// resolves the roots bound by the launch (buffers, parameters) into views; the machine places
+// workgroup and per-invocation memory itself.
+//   RunGrid   a grid of workgroups (compute): each workgroup's warps are launched from the
+//             workgroup size and stepped until every warp is done (barriers, barrier-deadlock
+//             reports, the workgroup-wide watchdog).
+//   RunWarps  independent warps the caller describes lane by lane (vertex and fragment
+//             stages): which lanes exist, which may store (fragment helpers may not), the
+//             input values placed into each lane's invocation memory before the warp runs,
+//             and the output values read back after it, with the lanes whose outputs count.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "simt/dim3.h"
@@ -38,5 +44,34 @@ struct GridResult {
 };
 
 GridResult RunGrid(const GridLaunch& launch);
+
+// A value a launch places into (input) or reads from (output) each lane's invocation memory.
+struct InvocationSlot {
+  uint32_t offset = 0;  // in the per-lane invocation memory
+  uint32_t bytes = 0;
+};
+
+// One warp of independent invocations. Values are slot-major: slot s of lane l lies at
+// (sum of slots[i].bytes * width for i < s) + l * slots[s].bytes from `inputs` (or `outputs`).
+struct WarpInvocations {
+  LaneMask launched = 0;   // the lowest lanes of the warp
+  LaneMask may_store = 0;  // launched lanes that are not helpers
+  const std::byte* inputs = nullptr;
+  std::byte* outputs = nullptr;
+  LaneMask kept = 0;  // out: lanes that may still store at the end (not demoted, not killed)
+};
+
+struct WarpLaunch {
+  const Kernel* kernel = nullptr;  // warps_per_workgroup must be 1
+  std::vector<RootView> bound_roots;  // as GridLaunch::bound_roots
+  const DeviceAddressMap* addresses = nullptr;
+  std::span<const InvocationSlot> inputs;
+  std::span<const InvocationSlot> outputs;
+  std::span<WarpInvocations> warps;
+  Observer* observer = nullptr;
+  const MachineConfig* machine = nullptr;
+};
+
+GridResult RunWarps(const WarpLaunch& launch);
 
 }  // namespace vksim::simt

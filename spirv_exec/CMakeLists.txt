@@ -25,11 +25,13 @@ add_library(vksim_spirv_exec STATIC
   select_arithmetic.cpp
   select_atomic.cpp
   select_composite.cpp
+  select_fragment.cpp
   select_glsl450.cpp
   select_integer_dot.cpp
   select_memory.cpp
   select_subgroup.cpp
   spec_constants.cpp
+  stage_runner.cpp
   types.cpp)
 target_include_directories(vksim_spirv_exec PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vksim_spirv_exec PUBLIC vksim_simt PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)

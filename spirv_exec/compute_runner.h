@@ -8,14 +8,14 @@
 #include "simt/fault.h"
 #include "simt/machine_config.h"
 #include "simt/observer.h"
-#include "simt/resources.h"
+#include "spirv_exec/resources.h"
 #include "spirv_exec/program.h"
 
 namespace vksim::spirv_exec {
 
 struct DispatchRequest {
   const Program* program = nullptr;
-  simt::BoundResources resources;
+  spirv_exec::BoundResources resources;
   simt::Dim3 base_group{0, 0, 0};  // vkCmdDispatchBase
   simt::Dim3 group_count{1, 1, 1};
   simt::Observer* observer = nullptr;            // null: unobserved, no cost

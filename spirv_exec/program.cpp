@@ -98,6 +98,11 @@ std::string Specialize(std::vector<uint32_t>& words, std::span<const Specializat
 BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_view entry_point,
                                 std::span<const SpecializationConstant> specialization,
                                 const ProgramOptions& options) {
+  return BuildProgram(words, entry_point, ShaderStage::kCompute, specialization, options);
+}
+
+BuildResult BuildProgram(std::span<const uint32_t> words, std::string_view entry_point, ShaderStage stage,
+                         std::span<const SpecializationConstant> specialization, const ProgramOptions& options) {
   BuildResult result;
   std::vector<uint32_t> code(words.begin(), words.end());
   if (std::string error = Specialize(code, specialization, options.optimize,
@@ -111,12 +116,18 @@ BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_vie
     result.error = error;
     return result;
   }
+  const spv::ExecutionModel model = stage == ShaderStage::kCompute  ? spv::ExecutionModel::GLCompute
+                                    : stage == ShaderStage::kVertex ? spv::ExecutionModel::Vertex
+                                                                    : spv::ExecutionModel::Fragment;
+  const char* model_name = stage == ShaderStage::kCompute  ? "GLCompute"
+                           : stage == ShaderStage::kVertex ? "Vertex"
+                                                           : "Fragment";
   const EntryPoint* entry = nullptr;
   for (const EntryPoint& e : module.entry_points) {
-    if (e.name == entry_point && e.execution_model == static_cast<uint32_t>(spv::ExecutionModel::GLCompute)) entry = &e;
+    if (e.name == entry_point && e.execution_model == static_cast<uint32_t>(model)) entry = &e;
   }
   if (entry == nullptr) {
-    result.error = "the module has no GLCompute entry point named '" + std::string(entry_point) + "'";
+    result.error = std::string("the module has no ") + model_name + " entry point named '" + std::string(entry_point) + "'";
     return result;
   }
   // Float controls (SPV_KHR_float_controls): vksim always preserves denormals, signed zeros,
@@ -142,6 +153,7 @@ BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_vie
   program->width = options.warp_width;
   program->precision = options.precision;
   program->name = options.name;
+  program->info.stage = stage;
   ProgramBuilder builder(module, types, *program);
   if (!builder.Build(*entry)) {
     result.error = builder.error();

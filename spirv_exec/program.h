@@ -14,7 +14,7 @@
 
 #include "simt/dim3.h"
 #include "simt/machine_config.h"
-#include "simt/resources.h"
+#include "spirv_exec/resources.h"
 
 namespace vksim::spirv_exec {
 
@@ -39,12 +39,48 @@ struct ResourceUse {
   uint32_t set = 0;
   uint32_t binding = 0;
   uint32_t array_size = 1;  // 0: runtime-sized descriptor array
-  simt::DescriptorKind kind = simt::DescriptorKind::kNone;
+  spirv_exec::DescriptorKind kind = spirv_exec::DescriptorKind::kNone;
   bool written = false;  // the shader may store to it
+};
+
+// The pipeline stage an entry point runs in. Each has its own rules for interface variables
+// (program_builder.cpp): compute reads builtins only; vertex and fragment read Input
+// variables (by Location, or graphics builtins) and write Output variables, all of them
+// per-invocation values a launch places and reads back (stage_runner.h).
+enum class ShaderStage : uint8_t { kCompute, kVertex, kFragment };
+
+// Graphics builtins a vertex or fragment interface may hold; the launch supplies the inputs
+// and reads the outputs like any Location variable.
+enum class InterfaceBuiltin : uint8_t {
+  kNone,  // a Location variable
+  kPosition,
+  kPointSize,
+  kClipDistance,
+  kCullDistance,
+  kVertexIndex,
+  kInstanceIndex,
+  kFragCoord,
+  kFrontFacing,
+  kPointCoord,
+  kFragDepth,
+};
+
+// One value of the stage interface: its place in each invocation's memory.
+struct InterfaceSlot {
+  InterfaceBuiltin builtin = InterfaceBuiltin::kNone;
+  uint32_t location = 0;    // Location variables
+  uint32_t component = 0;   // Component decoration
+  uint32_t offset = 0;      // in the per-invocation memory
+  uint32_t bytes = 0;       // the value's size in memory (a vec4 of float: 16)
+  std::string name;         // for reports
 };
 
 struct ProgramInfo {
   std::string entry_point;
+  ShaderStage stage = ShaderStage::kCompute;
+  std::vector<InterfaceSlot> inputs;   // vertex/fragment: what a launch writes per lane
+  std::vector<InterfaceSlot> outputs;  // vertex/fragment: what a launch reads back per lane
+  bool uses_derivatives = false;       // fragment: OpDPdx & co (lanes must come as 2x2 quads)
   simt::Dim3 workgroup_size;
   uint32_t warp_width = 32;
   std::vector<ResourceUse> resources;
@@ -58,6 +94,10 @@ struct BuildResult {
   std::shared_ptr<const Program> program;  // null on failure
   std::string error;                       // why it failed
 };
+
+// Decodes the entry point `entry_point` of `stage` (its execution model must match).
+BuildResult BuildProgram(std::span<const uint32_t> words, std::string_view entry_point, ShaderStage stage,
+                         std::span<const SpecializationConstant> specialization, const ProgramOptions& options);
 
 BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_view entry_point,
                                 std::span<const SpecializationConstant> specialization,

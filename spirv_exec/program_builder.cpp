@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <set>
 #include <span>
 
@@ -56,13 +57,13 @@ std::vector<uint32_t> Successors(const Block& block) {
 
 simt::MemorySpace SpaceOf(uint32_t storage) {
   switch (static_cast<spv::StorageClass>(storage)) {
-    case spv::StorageClass::StorageBuffer: return simt::MemorySpace::kStorageBuffer;
-    case spv::StorageClass::Uniform: return simt::MemorySpace::kUniformBuffer;
-    case spv::StorageClass::PushConstant: return simt::MemorySpace::kPushConstant;
+    case spv::StorageClass::StorageBuffer: return simt::MemorySpace::kGlobal;
+    case spv::StorageClass::Uniform: return simt::MemorySpace::kConstant;
+    case spv::StorageClass::PushConstant: return simt::MemorySpace::kParameter;
     case spv::StorageClass::Workgroup: return simt::MemorySpace::kWorkgroup;
-    case spv::StorageClass::Input: return simt::MemorySpace::kInput;
-    case spv::StorageClass::PhysicalStorageBuffer: return simt::MemorySpace::kPhysical;
-    default: return simt::MemorySpace::kFunction;
+    case spv::StorageClass::Input: return simt::MemorySpace::kInvocation;
+    case spv::StorageClass::PhysicalStorageBuffer: return simt::MemorySpace::kGlobal;
+    default: return simt::MemorySpace::kInvocation;
   }
 }
 
@@ -109,7 +110,7 @@ bool ProgramBuilder::MergePointers(const Inst& inst, uint32_t result, std::span<
   for (uint32_t id : operands) {
     const PointerInfo* p = Pointer(id);
     if (p == nullptr) continue;
-    if (p->builtin != PointerInfo::kNotBuiltin || p->space == simt::MemorySpace::kInput) {
+    if (p->builtin != PointerInfo::kNotBuiltin || p->storage == static_cast<uint32_t>(spv::StorageClass::Input)) {
       program_.builtins_in_memory = true;  // the builtin is read through a per-lane pointer
     }
     if (first) {
@@ -200,6 +201,12 @@ uint32_t ProgramBuilder::AddRoot(const RootInfo& root) {
 }
 
 bool ProgramBuilder::ResolveWorkgroupSize(const EntryPoint& entry) {
+  if (program_.info.stage != ShaderStage::kCompute) {
+    // Vertex and fragment invocations come in independent warps the launch fills.
+    program_.info.workgroup_size = simt::Dim3{width(), 1, 1};
+    program_.warps_per_workgroup = 1;
+    return true;
+  }
   simt::Dim3 size{1, 1, 1};
   bool found = false;
   auto modes = module_.execution_modes.find(entry.function);
@@ -345,8 +352,95 @@ bool ProgramBuilder::InitializerBytes(uint32_t pointee, uint32_t init, std::vect
   return true;
 }
 
+// Machine builtins (subgroup size, lane id) are computed in any stage; other Input variables
+// of vertex and fragment entry points are interface values the launch supplies.
+bool ProgramBuilder::IsMachineBuiltinVariable(uint32_t id) const {
+  const Decoration* builtin = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::BuiltIn));
+  return builtin != nullptr && !builtin->args.empty() && MachineBuiltin(builtin->args[0]).has_value();
+}
+
+namespace {
+
+std::optional<InterfaceBuiltin> InterfaceBuiltinOf(uint32_t spirv_builtin, ShaderStage stage, bool output) {
+  using B = InterfaceBuiltin;
+  switch (static_cast<spv::BuiltIn>(spirv_builtin)) {
+    case spv::BuiltIn::Position: return B::kPosition;
+    case spv::BuiltIn::PointSize: return B::kPointSize;
+    case spv::BuiltIn::ClipDistance: return B::kClipDistance;
+    case spv::BuiltIn::CullDistance: return B::kCullDistance;
+    case spv::BuiltIn::VertexIndex: return !output && stage == ShaderStage::kVertex ? std::optional(B::kVertexIndex) : std::nullopt;
+    case spv::BuiltIn::InstanceIndex: return !output && stage == ShaderStage::kVertex ? std::optional(B::kInstanceIndex) : std::nullopt;
+    case spv::BuiltIn::FragCoord: return !output && stage == ShaderStage::kFragment ? std::optional(B::kFragCoord) : std::nullopt;
+    case spv::BuiltIn::FrontFacing: return !output && stage == ShaderStage::kFragment ? std::optional(B::kFrontFacing) : std::nullopt;
+    case spv::BuiltIn::PointCoord: return !output && stage == ShaderStage::kFragment ? std::optional(B::kPointCoord) : std::nullopt;
+    case spv::BuiltIn::FragDepth: return output && stage == ShaderStage::kFragment ? std::optional(B::kFragDepth) : std::nullopt;
+    default: return std::nullopt;  // spv::BuiltIn is SPIR-V's enum: anything else is refused
+  }
+}
+
+}  // namespace
+
+// The interface slots of one Input or Output variable of a vertex or fragment entry point: a
+// Location variable is one slot; a builtin one; a block of builtins (gl_PerVertex) one slot
+// per member. Variables outside the entry point's interface get no slot.
+bool ProgramBuilder::AddInterfaceSlots(const EntryPoint& entry, uint32_t id, uint32_t pointee, const RootInfo& root,
+                                       std::vector<InterfaceSlot>& slots) {
+  if (std::find(entry.interface.begin(), entry.interface.end(), id) == entry.interface.end()) return true;
+  const bool output = &slots == &program_.info.outputs;
+  const char* stage = program_.info.stage == ShaderStage::kVertex ? "vertex" : "fragment";
+  auto builtin_slot = [&](uint32_t spirv_builtin, uint64_t offset, uint64_t bytes, const std::string& name) {
+    const std::optional<InterfaceBuiltin> b = InterfaceBuiltinOf(spirv_builtin, program_.info.stage, output);
+    if (!b) {
+      error_ = std::string("vksim does not support the ") + stage + (output ? " output" : " input") + " builtin " +
+               std::to_string(spirv_builtin) + " (" + name + ") yet";
+      return false;
+    }
+    InterfaceSlot slot;
+    slot.builtin = *b;
+    slot.offset = static_cast<uint32_t>(offset);
+    slot.bytes = static_cast<uint32_t>(bytes);
+    slot.name = name;
+    slots.push_back(slot);
+    return true;
+  };
+  if (const Decoration* b = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::BuiltIn))) {
+    return builtin_slot(b->args.empty() ? ~0u : b->args[0], root.offset, root.size, module_.NameOf(id));
+  }
+  const Type& t = types_.Get(pointee);
+  if (t.cls == TypeClass::kStruct &&
+      module_.FindMemberDecoration(pointee, 0, static_cast<uint32_t>(spv::Decoration::BuiltIn)) != nullptr) {
+    for (uint32_t m = 0; m < t.members.size(); ++m) {
+      const Decoration* b = module_.FindMemberDecoration(pointee, m, static_cast<uint32_t>(spv::Decoration::BuiltIn));
+      if (b == nullptr || b->args.empty()) {
+        error_ = "interface block " + module_.NameOf(id) + " mixes builtin and user members";
+        return false;
+      }
+      const uint64_t offset = root.offset + types_.MemberOffset(pointee, m);
+      if (!builtin_slot(b->args[0], offset, types_.MemSize(t.members[m]), module_.NameOf(id) + "." + std::to_string(m))) {
+        return false;
+      }
+    }
+    return true;
+  }
+  const Decoration* location = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Location));
+  if (location == nullptr || location->args.empty()) {
+    error_ = std::string(stage) + (output ? " output " : " input ") + module_.NameOf(id) +
+             " has neither a Location nor a BuiltIn decoration (interface blocks are not supported yet)";
+    return false;
+  }
+  InterfaceSlot slot;
+  slot.location = location->args[0];
+  if (const Decoration* c = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Component))) {
+    slot.component = c->args.empty() ? 0 : c->args[0];
+  }
+  slot.offset = static_cast<uint32_t>(root.offset);
+  slot.bytes = static_cast<uint32_t>(root.size);
+  slot.name = module_.NameOf(id);
+  slots.push_back(slot);
+  return true;
+}
+
 bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
-  (void)entry;
   program_.roots.assign(1, RootInfo{});  // root 0: null
   // Block-decorated Workgroup variables (SPV_KHR_workgroup_memory_explicit_layout) all alias
   // one region at the start of the arena, as large as the largest of them; the Vulkan spec
@@ -402,15 +496,15 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         }
         const Type& block = types_.Get(block_type);
         const bool storage_buffer = sc == spv::StorageClass::StorageBuffer || block.is_buffer_block;
-        root.kind = RootKind::kDescriptor;
-        root.space = storage_buffer ? simt::MemorySpace::kStorageBuffer : simt::MemorySpace::kUniformBuffer;
+        root.kind = RootKind::kBinding;
+        root.space = storage_buffer ? simt::MemorySpace::kGlobal : simt::MemorySpace::kConstant;
         root.set = set ? set->args[0] : 0;
         root.binding = binding ? binding->args[0] : 0;
         root.writable = storage_buffer &&
                         module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::NonWritable)) == nullptr;
         // One root for the binding, arrayed or not (program_internal.h, "Pointers").
         if (arrayed) {
-          root.kind = RootKind::kDescriptorArray;
+          root.kind = RootKind::kBindingArray;
           root.element = count;
         }
         const uint32_t r = AddRoot(root);
@@ -422,13 +516,13 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         use.set = root.set;
         use.binding = root.binding;
         use.array_size = count;
-        use.kind = storage_buffer ? simt::DescriptorKind::kStorageBuffer : simt::DescriptorKind::kUniformBuffer;
+        use.kind = storage_buffer ? spirv_exec::DescriptorKind::kStorageBuffer : spirv_exec::DescriptorKind::kUniformBuffer;
         use.written = root.writable;
         program_.info.resources.push_back(use);
         break;
       }
       case spv::StorageClass::PushConstant:
-        root.kind = RootKind::kPushConstant;
+        root.kind = RootKind::kParameter;
         root.writable = false;
         info.root = AddRoot(root);
         place_pointer(id, type, info.root);
@@ -479,7 +573,10 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         program_.invocation_bytes += root.size;
         info.root = AddRoot(root);
         place_pointer(id, type, info.root);
-        if (sc == spv::StorageClass::Input) {
+        if (sc == spv::StorageClass::Input && program_.info.stage != ShaderStage::kCompute &&
+            !IsMachineBuiltinVariable(id)) {
+          if (!AddInterfaceSlots(entry, id, ptr.element, root, program_.info.inputs)) return false;
+        } else if (sc == spv::StorageClass::Input) {
           const Decoration* builtin = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::BuiltIn));
           if (builtin == nullptr || builtin->args.empty()) {
             error_ = "compute input " + module_.NameOf(id) + " is not a builtin";
@@ -500,9 +597,24 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         }
         break;
       }
-      case spv::StorageClass::Output:
-        error_ = "compute shaders have no outputs (" + module_.NameOf(id) + ")";
-        return false;
+      case spv::StorageClass::Output: {
+        if (program_.info.stage == ShaderStage::kCompute) {
+          error_ = "compute shaders have no outputs (" + module_.NameOf(id) + ")";
+          return false;
+        }
+        // Per-invocation memory the launch reads back once the warp has run.
+        const uint64_t align = std::max<uint32_t>(types_.MemAlign(ptr.element), 8);
+        program_.invocation_bytes = (program_.invocation_bytes + align - 1) / align * align;
+        root.kind = RootKind::kInvocation;
+        root.offset = program_.invocation_bytes;
+        root.size = types_.MemSize(ptr.element);
+        root.writable = true;
+        program_.invocation_bytes += root.size;
+        info.root = AddRoot(root);
+        place_pointer(id, type, info.root);
+        if (!AddInterfaceSlots(entry, id, ptr.element, root, program_.info.outputs)) return false;
+        break;
+      }
       case spv::StorageClass::UniformConstant:
         // Images and samplers arrive with the images issue; unused ones are harmless.
         place_pointer(id, type, 0);
@@ -511,9 +623,9 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         error_ = "variable " + module_.NameOf(id) + " has an unsupported storage class " + std::to_string(storage);
         return false;
     }
-    info.uniform = info.root != 0 && (info.space == simt::MemorySpace::kStorageBuffer ||
-                                      info.space == simt::MemorySpace::kUniformBuffer ||
-                                      info.space == simt::MemorySpace::kPushConstant ||
+    info.uniform = info.root != 0 && (info.space == simt::MemorySpace::kGlobal ||
+                                      info.space == simt::MemorySpace::kConstant ||
+                                      info.space == simt::MemorySpace::kParameter ||
                                       info.space == simt::MemorySpace::kWorkgroup);
     pointers_[id] = info;
   }
@@ -839,7 +951,7 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
   }
   bool handled = false;
   for (auto* select : {SelectArithmetic, SelectComposite, SelectMemory, SelectAtomic, SelectGlsl450, SelectSubgroup,
-                        SelectIntegerDot}) {
+                        SelectIntegerDot, SelectFragment}) {
     if (!select(*this, inst, handled)) return false;
     if (handled) return error_.empty();
   }
@@ -936,7 +1048,7 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
         const uint32_t pointee = types_.Get(type).element;
         RootInfo root;
         root.kind = RootKind::kInvocation;
-        root.space = simt::MemorySpace::kFunction;
+        root.space = simt::MemorySpace::kInvocation;
         const uint64_t align = std::max<uint32_t>(types_.MemAlign(pointee), 8);
         program_.invocation_bytes = (program_.invocation_bytes + align - 1) / align * align;
         root.offset = program_.invocation_bytes;
@@ -950,7 +1062,7 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
         PointerInfo info;
         info.pointee = pointee;
         info.storage = static_cast<uint32_t>(spv::StorageClass::Function);
-        info.space = simt::MemorySpace::kFunction;
+        info.space = simt::MemorySpace::kInvocation;
         info.root = r;
         pointers_[id] = info;
       }

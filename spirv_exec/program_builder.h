@@ -22,7 +22,7 @@ struct PointerInfo {
   uint32_t pointee = 0;     // type id
   LayoutContext ctx;        // layout of the pointee (row-major columns, matrix strides)
   uint32_t storage = 0;     // spv::StorageClass
-  simt::MemorySpace space = simt::MemorySpace::kFunction;
+  simt::MemorySpace space = simt::MemorySpace::kInvocation;
   uint32_t root = 0;        // static root when known (0: dynamic)
   bool arrayed = false;     // a descriptor array: the first index picks the element
   // Every lane holds the same address: a variable shared by the workgroup or dispatch
@@ -99,6 +99,9 @@ class ProgramBuilder {
                     const std::unordered_map<uint32_t, uint32_t>& block_index,
                     const std::vector<uint32_t>& order);
   bool ResolveWorkgroupSize(const EntryPoint& entry);
+  bool IsMachineBuiltinVariable(uint32_t id) const;
+  bool AddInterfaceSlots(const EntryPoint& entry, uint32_t id, uint32_t pointee, const RootInfo& root,
+                         std::vector<InterfaceSlot>& slots);
   uint32_t AddRoot(const RootInfo& root);
 
   const Module& module_;
@@ -132,6 +135,7 @@ bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectSubgroup(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectIntegerDot(ProgramBuilder& b, const Inst& inst, bool& handled);
+bool SelectFragment(ProgramBuilder& b, const Inst& inst, bool& handled);
 
 // A store of register `src` through pointer `ptr_id` for the active lanes (select_memory.cpp),
 // for instructions with a pointer output (GLSL.std.450 Modf, Frexp).

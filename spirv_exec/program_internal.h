@@ -14,6 +14,7 @@
 #include "simt/machine_config.h"
 #include "simt/warp.h"
 #include "spirv_exec/program.h"
+#include "spirv_exec/resources.h"
 
 namespace vksim::spirv_exec {
 
@@ -36,7 +37,6 @@ using simt::Handler;
 using simt::Instr;
 using simt::kElementOffsetMask;
 using simt::kElementShift;
-using simt::kMaxDescriptorArrayElements;
 using simt::kOffsetMask;
 using simt::kOutOfRangeOffset;
 using simt::kPhysicalRoot;

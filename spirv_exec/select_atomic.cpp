@@ -121,7 +121,13 @@ bool AtomicHandler(const Instr& in, Warp& w) {
   const T* comparator = w.Reg<T>(in.c);
   const AtomicOrders orders{static_cast<std::memory_order>(in.n), static_cast<std::memory_order>(in.aux)};
   LaneMask oob = 0;
-  simt::ForEachLane(w.active, [&](uint32_t l) {
+  // Lanes that may not store (helpers) make no atomic access; their results are zero. Atomic
+  // loads change nothing and run for every active lane.
+  const LaneMask lanes = kKind == AtomicKind::kLoad ? w.active : simt::StoringLanes(w, ptr);
+  if (lanes != w.active && kKind != AtomicKind::kStore) {
+    simt::ForEachLane(w.active & ~lanes, [&](uint32_t l) { result[l] = T{}; });
+  }
+  simt::ForEachLane(lanes, [&](uint32_t l) {
     std::byte* target = LaneAddress(w, ptr[l], l, sizeof(T), kKind != AtomicKind::kLoad);
     if (target == nullptr || reinterpret_cast<uintptr_t>(target) % sizeof(T) != 0) {
       oob |= LaneMask{1} << l;
@@ -135,8 +141,8 @@ bool AtomicHandler(const Instr& in, Warp& w) {
   if (w.observer != nullptr) {
     uint64_t offsets[simt::kMaxWarpWidth] = {};
     for (uint32_t l = 0; l < w.width; ++l) offsets[l] = ptr[l] & kOffsetMask;
-    simt::MemoryAccess access{simt::MemoryAccessKind::kAtomic, simt::MemorySpace::kStorageBuffer, sizeof(T),
-                              w.active, oob, std::span<const uint64_t>(offsets, w.width)};
+    simt::MemoryAccess access{simt::MemoryAccessKind::kAtomic, simt::MemorySpace::kGlobal, sizeof(T),
+                              lanes, oob, std::span<const uint64_t>(offsets, w.width)};
     w.observer->OnMemoryAccess(w.id, static_cast<uint32_t>(&in - w.program->code.data()), access);
   }
   if (oob != 0 && w.fault_on_out_of_bounds) {

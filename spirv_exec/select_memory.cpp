@@ -145,14 +145,15 @@ bool AccessChainConstantHandler(const Instr& in, Warp& w) {
   return true;
 }
 
-void ReportAccess(Warp& w, const Instr& in, simt::MemoryAccessKind kind, uint32_t bytes, LaneMask oob) {
+void ReportAccess(Warp& w, const Instr& in, simt::MemoryAccessKind kind, uint32_t bytes, LaneMask oob,
+                  LaneMask lanes) {
   uint64_t offsets[simt::kMaxWarpWidth] = {};
   const uint64_t* ptr = w.Reg<uint64_t>(in.a);
   for (uint32_t l = 0; l < w.width; ++l) offsets[l] = ptr[l] & kOffsetMask;
   const uint64_t first = ptr[std::countr_zero(w.active | (LaneMask{1} << 63))] >> kRootShift;
   const simt::MemorySpace space = first < w.program->roots.size() ? w.program->roots[first].space
-                                                                  : simt::MemorySpace::kStorageBuffer;
-  simt::MemoryAccess access{kind, space, bytes, w.active, oob, std::span<const uint64_t>(offsets, w.width)};
+                                                                  : simt::MemorySpace::kGlobal;
+  simt::MemoryAccess access{kind, space, bytes, lanes, oob, std::span<const uint64_t>(offsets, w.width)};
   w.observer->OnMemoryAccess(w.id, static_cast<uint32_t>(&in - w.program->code.data()), access);
 }
 
@@ -183,7 +184,7 @@ bool LoadHandler(const Instr& in, Warp& w) {
       std::memcpy(w.regs + in.r + leaf.reg_prefix * width + l * leaf.size, src + leaf.mem_offset, leaf.size);
     }
   });
-  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, layout.extent, oob);
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, layout.extent, oob, w.active);
   return oob == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, oob);
 }
 
@@ -207,7 +208,7 @@ bool LoadScalarHandler(const Instr& in, Warp& w) {
   } else {
     simt::ForEachLane(w.active, one);
   }
-  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, sizeof(T), oob);
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, sizeof(T), oob, w.active);
   return oob == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, oob);
 }
 
@@ -264,7 +265,9 @@ bool StoreScalarStaticHandler(const Instr& in, Warp& w) {
   const T* __restrict src = w.Reg<T>(in.b);
   const RootView root = w.roots[in.c];
   const uint32_t lanes = w.lanes;
-  if (w.AllActive() && w.observer == nullptr && root.writable) {
+  // Every active lane stores: none is barred (helpers), or the root is invocation memory.
+  const bool all_store = w.may_store == w.launched || root.lane_stride != 0;
+  if (w.AllActive() && all_store && w.observer == nullptr && root.writable) {
     if (root.lane_stride == 0 && IsContiguous<T>(ptr, lanes)) {
       const uint64_t first = ptr[0] & kOffsetMask;
       if (first + uint64_t{lanes} * sizeof(T) <= root.size) {
@@ -295,8 +298,9 @@ bool StoreHandler(const Instr& in, Warp& w) {
   const MemLayout& layout = ProgramOf(w).mem_layouts[in.aux];
   const uint64_t* ptr = w.Reg<uint64_t>(in.a);
   const uint32_t width = w.width;
+  const LaneMask storing = simt::StoringLanes(w, ptr);
   LaneMask oob = 0;
-  simt::ForEachLane(w.active, [&](uint32_t l) {
+  simt::ForEachLane(storing, [&](uint32_t l) {
     std::byte* dst = LaneAddress(w, ptr[l], l, layout.extent, true);
     if (dst == nullptr) {
       oob |= LaneMask{1} << l;
@@ -306,7 +310,7 @@ bool StoreHandler(const Instr& in, Warp& w) {
       std::memcpy(dst + leaf.mem_offset, w.regs + in.b + leaf.reg_prefix * width + l * leaf.size, leaf.size);
     }
   });
-  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, layout.extent, oob);
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, layout.extent, oob, storing);
   return oob == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, oob);
 }
 
@@ -314,6 +318,7 @@ template <typename T>
 bool StoreScalarHandler(const Instr& in, Warp& w) {
   const uint64_t* ptr = w.Reg<uint64_t>(in.a);
   const T* src = w.Reg<T>(in.b);
+  const LaneMask storing = simt::StoringLanes(w, ptr);
   LaneMask oob = 0;
   auto one = [&](uint32_t l) {
     std::byte* dst = LaneAddress(w, ptr[l], l, sizeof(T), true);
@@ -323,12 +328,12 @@ bool StoreScalarHandler(const Instr& in, Warp& w) {
     }
     std::memcpy(dst, &src[l], sizeof(T));
   };
-  if (w.AllActive()) {
+  if (storing == w.launched) {
     for (uint32_t l = 0; l < w.lanes; ++l) one(l);
   } else {
-    simt::ForEachLane(w.active, one);
+    simt::ForEachLane(storing, one);
   }
-  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, sizeof(T), oob);
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, sizeof(T), oob, storing);
   return oob == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, oob);
 }
 
@@ -409,7 +414,7 @@ bool LoadUniformHandler(const Instr& in, Warp& w) {
         break;
     }
   }
-  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, layout.extent, inside ? 0 : w.active);
+  if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, layout.extent, inside ? 0 : w.active, w.active);
   return inside || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, in, w.active);
 }
 
@@ -519,7 +524,7 @@ PointerInfo PhysicalPointerInfo(const ProgramBuilder& b, uint32_t pointer_type) 
   PointerInfo info;
   info.pointee = b.types().Get(pointer_type).element;
   info.storage = static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer);
-  info.space = simt::MemorySpace::kPhysical;
+  info.space = simt::MemorySpace::kGlobal;
   info.root = 0;  // per lane: checked against the device address map
   return info;
 }
@@ -702,7 +707,7 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
         in.n = b.types().Components(inst.word(1));
         return true;
       }
-      if (p->space == simt::MemorySpace::kInput) b.program().builtins_in_memory = true;
+      if (p->storage == static_cast<uint32_t>(spv::StorageClass::Input)) b.program().builtins_in_memory = true;
       if (ContainsPhysicalPointer(b.types(), inst.word(1)) && !IsPhysicalPointer(b.types(), inst.word(1))) {
         return b.Unsupported(inst, "of a composite holding buffer device addresses (load the pointer members one by one)");
       }

@@ -12,6 +12,15 @@ include(GoogleTest)
 
 add_subdirectory(simt)
 add_subdirectory(graphics)
+
+# The layering check (docs/architecture.md, "Layers"): no include points up the layer list.
+# Its own test runs it on a tree with a deliberate upward include, which must fail.
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layering.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layering.detects_upward_include
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layering.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layering/upward_include)
+set_tests_properties(layering.detects_upward_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "simt/upward.h:4: simt/ includes \"spirv_exec/program.h\" from a layer above it")
 foreach(folder IN ITEMS spirv_exec ptx_exec vulkan cases robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})

@@ -152,7 +152,7 @@ void vkCmdBindDescriptorSets(VkCommandBuffer commandBuffer, VkPipelineBindPoint 
   if (pipelineBindPoint != VK_PIPELINE_BIND_POINT_COMPUTE) return;
   ComputeBinding& compute = FromHandle<CommandBuffer>(commandBuffer)->compute();
   uint32_t next_offset = 0;
-  for (uint32_t i = 0; i < descriptorSetCount && firstSet + i < simt::kMaxBoundDescriptorSets; ++i) {
+  for (uint32_t i = 0; i < descriptorSetCount && firstSet + i < spirv_exec::kMaxBoundDescriptorSets; ++i) {
     BoundSet& bound = compute.sets[firstSet + i];
     bound = BoundSet{};
     bound.set = FromHandle<DescriptorSet>(pDescriptorSets[i]);
@@ -167,7 +167,7 @@ void vkCmdBindDescriptorSets(VkCommandBuffer commandBuffer, VkPipelineBindPoint 
 void vkCmdPushConstants(VkCommandBuffer commandBuffer, VkPipelineLayout, VkShaderStageFlags,
                         uint32_t offset, uint32_t size, const void* pValues) {
   std::vector<std::byte>& push = FromHandle<CommandBuffer>(commandBuffer)->compute().push_constants;
-  if (offset + size > simt::kMaxPushConstantsSize) return;
+  if (offset + size > spirv_exec::kMaxPushConstantsSize) return;
   if (push.size() < offset + size) push.resize(offset + size);
   std::memcpy(push.data() + offset, pValues, size);
 }
@@ -179,7 +179,7 @@ namespace {
 template <typename Update>
 void PushDescriptors(VkCommandBuffer commandBuffer, VkPipelineBindPoint bind_point,
                      VkPipelineLayout layout, uint32_t set, Update&& update) {
-  if (bind_point != VK_PIPELINE_BIND_POINT_COMPUTE || set >= simt::kMaxBoundDescriptorSets) return;
+  if (bind_point != VK_PIPELINE_BIND_POINT_COMPUTE || set >= spirv_exec::kMaxBoundDescriptorSets) return;
   const PipelineLayout* pipeline_layout = FromHandle<PipelineLayout>(layout);
   if (set >= pipeline_layout->sets().size() || pipeline_layout->sets()[set] == nullptr) return;
   BoundSet& bound = FromHandle<CommandBuffer>(commandBuffer)->compute().sets[set];

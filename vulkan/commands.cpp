@@ -47,8 +47,8 @@ void DispatchCommand::Run(ExecutionContext& context, const ComputeBinding& bindi
   if (binding.ptx != nullptr) return RunPtxDispatch(context, binding, base, count);
   spirv_exec::DispatchRequest request;
   request.program = binding.program.get();
-  std::array<simt::DescriptorSetContents, simt::kMaxBoundDescriptorSets> resolved;
-  for (uint32_t i = 0; i < simt::kMaxBoundDescriptorSets; ++i) {
+  std::array<spirv_exec::DescriptorSetContents, spirv_exec::kMaxBoundDescriptorSets> resolved;
+  for (uint32_t i = 0; i < spirv_exec::kMaxBoundDescriptorSets; ++i) {
     const BoundSet& bound = binding.sets[i];
     const DescriptorStore* store = bound.store();
     if (store == nullptr) continue;

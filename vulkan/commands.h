@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "simt/resources.h"
+#include "spirv_exec/resources.h"
 #include "spirv_exec/program.h"
 #include "vulkan/object.h"
 
@@ -61,7 +61,7 @@ struct ComputeBinding {
   std::shared_ptr<const spirv_exec::Program> program;
   std::shared_ptr<const PtxPipelineProgram> ptx;  // a PTX pipeline instead (program is null)
   std::string pipeline_name;
-  std::array<BoundSet, simt::kMaxBoundDescriptorSets> sets;
+  std::array<BoundSet, spirv_exec::kMaxBoundDescriptorSets> sets;
   std::vector<std::byte> push_constants;
 };
 

@@ -24,20 +24,20 @@ bool IsDynamic(VkDescriptorType type) {
 }
 
 bool IsBufferDescriptor(VkDescriptorType type) {
-  return KindOf(type) != simt::DescriptorKind::kNone;
+  return KindOf(type) != spirv_exec::DescriptorKind::kNone;
 }
 
-simt::DescriptorKind KindOf(VkDescriptorType type) {
+spirv_exec::DescriptorKind KindOf(VkDescriptorType type) {
   switch (type) {
     case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER:
     case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC:
-      return simt::DescriptorKind::kStorageBuffer;
+      return spirv_exec::DescriptorKind::kStorageBuffer;
     case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER:
     case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC:
     case VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK:  // the shader sees a Uniform block
-      return simt::DescriptorKind::kUniformBuffer;
+      return spirv_exec::DescriptorKind::kUniformBuffer;
     default:
-      return simt::DescriptorKind::kNone;  // a Vulkan enum: every other type is unsupported
+      return spirv_exec::DescriptorKind::kNone;  // a Vulkan enum: every other type is unsupported
   }
 }
 
@@ -97,7 +97,7 @@ void DescriptorStore::PointInlineDescriptors() {
   for (uint32_t binding = 0; binding < inline_bytes_.size(); ++binding) {
     std::vector<std::byte>& bytes = inline_bytes_[binding];
     if (bytes.empty()) continue;
-    contents_.bindings[binding][0] = {simt::DescriptorKind::kUniformBuffer, {bytes.data(), bytes.size()}};
+    contents_.bindings[binding][0] = {spirv_exec::DescriptorKind::kUniformBuffer, {bytes.data(), bytes.size()}};
   }
 }
 
@@ -122,7 +122,7 @@ void DescriptorStore::WriteOne(uint32_t binding, uint32_t element,
                                const VkDescriptorBufferInfo& info) {
   const DescriptorBinding* b = layout_->Find(binding);
   if (b == nullptr || element >= contents_.bindings[binding].size()) return;
-  simt::Descriptor& d = contents_.bindings[binding][element];
+  spirv_exec::Descriptor& d = contents_.bindings[binding][element];
   const Buffer* buffer = FromHandle<Buffer>(info.buffer);
   if (buffer == nullptr) {  // a null descriptor (robustness2)
     d = {};
@@ -160,7 +160,7 @@ void DescriptorStore::CopyFrom(const DescriptorStore& source, uint32_t source_bi
 }
 
 void DescriptorStore::Resolve(std::span<const uint32_t> dynamic_offsets,
-                              simt::DescriptorSetContents* out) const {
+                              spirv_exec::DescriptorSetContents* out) const {
   *out = contents_;
   for (const DescriptorBinding& b : layout_->bindings) {
     if (!IsDynamic(b.type)) continue;

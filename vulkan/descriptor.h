@@ -1,5 +1,5 @@
 // Descriptor set layouts, pools, sets and update templates. A set's contents are kept directly
-// in the executor's shape (simt::DescriptorSetContents: BufferViews into device memory), so a
+// in the executor's shape (spirv_exec::DescriptorSetContents: BufferViews into device memory), so a
 // dispatch hands them over without translation; only dynamic offsets need a resolved copy.
 #pragma once
 
@@ -9,7 +9,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "simt/resources.h"
+#include "spirv_exec/resources.h"
 #include "vulkan/object.h"
 
 namespace vksim::icd {
@@ -36,7 +36,7 @@ struct DescriptorBinding {
 bool IsDynamic(VkDescriptorType type);
 // Descriptors vksim has: storage and uniform buffers (plain, dynamic) and inline uniform blocks.
 bool IsBufferDescriptor(VkDescriptorType type);
-simt::DescriptorKind KindOf(VkDescriptorType type);
+spirv_exec::DescriptorKind KindOf(VkDescriptorType type);
 const char* DescriptorTypeName(VkDescriptorType type);
 
 // Immutable after creation and shared (sets and pipeline layouts outlive their layout handle).
@@ -81,7 +81,7 @@ class DescriptorStore {
   DescriptorStore& operator=(const DescriptorStore&) = delete;
 
   const DescriptorSetLayoutInfo& layout() const { return *layout_; }
-  const simt::DescriptorSetContents& contents() const { return contents_; }
+  const spirv_exec::DescriptorSetContents& contents() const { return contents_; }
 
   // Writes `count` consecutive descriptors from (binding, element), rolling over into the next
   // bindings as vkUpdateDescriptorSets specifies. `info(i)` gives the i-th buffer info.
@@ -93,7 +93,7 @@ class DescriptorStore {
   void WriteInline(uint32_t binding, uint32_t offset, uint32_t size, const void* data);
 
   // The contents with the dynamic offsets applied (one per dynamic descriptor, in order).
-  void Resolve(std::span<const uint32_t> dynamic_offsets, simt::DescriptorSetContents* out) const;
+  void Resolve(std::span<const uint32_t> dynamic_offsets, spirv_exec::DescriptorSetContents* out) const;
 
  private:
   // Steps (binding, element) forward by one descriptor, skipping empty bindings.
@@ -103,7 +103,7 @@ class DescriptorStore {
   void PointInlineDescriptors();
 
   std::shared_ptr<const DescriptorSetLayoutInfo> layout_;
-  simt::DescriptorSetContents contents_;
+  spirv_exec::DescriptorSetContents contents_;
   // Per descriptor: bytes from the view's first byte to the end of its buffer, the room a
   // dynamic offset may move the view within.
   std::vector<std::vector<VkDeviceSize>> room_;

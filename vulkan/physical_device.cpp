@@ -16,7 +16,7 @@
 #include <type_traits>
 
 #include "simt/machine_config.h"
-#include "simt/resources.h"
+#include "spirv_exec/resources.h"
 #include "vulkan/descriptor.h"
 #include "vulkan/entry_points.h"
 #include "vulkan/enumerate.h"
@@ -121,13 +121,13 @@ void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
   // Graphics limits stay zero: vksim cannot create graphics pipelines yet.
   l.maxUniformBufferRange = 1u << 31;
   l.maxStorageBufferRange = 1u << 31;
-  l.maxPushConstantsSize = simt::kMaxPushConstantsSize;
+  l.maxPushConstantsSize = spirv_exec::kMaxPushConstantsSize;
   l.maxMemoryAllocationCount = kMaxMemoryAllocationCount;
   l.bufferImageGranularity = 1;
-  l.maxBoundDescriptorSets = simt::kMaxBoundDescriptorSets;
-  // One descriptor array may have this many elements (simt/resources.h).
-  l.maxPerStageDescriptorUniformBuffers = simt::kMaxDescriptorArrayElements;
-  l.maxPerStageDescriptorStorageBuffers = simt::kMaxDescriptorArrayElements;
+  l.maxBoundDescriptorSets = spirv_exec::kMaxBoundDescriptorSets;
+  // One descriptor array may have this many elements (spirv_exec/resources.h).
+  l.maxPerStageDescriptorUniformBuffers = spirv_exec::kMaxDescriptorArrayElements;
+  l.maxPerStageDescriptorStorageBuffers = spirv_exec::kMaxDescriptorArrayElements;
   l.maxPerStageResources = 1u << 17;
   l.maxDescriptorSetUniformBuffers = 1u << 16;
   l.maxDescriptorSetUniformBuffersDynamic = 64;

@@ -173,11 +173,11 @@ void vkDestroyPipelineLayout(VkDevice, VkPipelineLayout pipelineLayout,
 
 namespace {
 
-const char* KindName(simt::DescriptorKind kind) {
+const char* KindName(spirv_exec::DescriptorKind kind) {
   switch (kind) {
-    case simt::DescriptorKind::kNone: return "unsupported resource";
-    case simt::DescriptorKind::kStorageBuffer: return "storage buffer";
-    case simt::DescriptorKind::kUniformBuffer: return "uniform buffer";
+    case spirv_exec::DescriptorKind::kNone: return "unsupported resource";
+    case spirv_exec::DescriptorKind::kStorageBuffer: return "storage buffer";
+    case spirv_exec::DescriptorKind::kUniformBuffer: return "uniform buffer";
   }
   return "?";
 }

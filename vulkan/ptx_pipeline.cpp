@@ -103,7 +103,7 @@ VkResult CreatePtxComputePipeline(Device* device, const ShaderModule& module,
     const DescriptorBinding* binding =
         set0 != nullptr ? set0->Find(static_cast<uint32_t>(i)) : nullptr;
     if (parameter.is_pointer_sized && binding != nullptr &&
-        KindOf(binding->type) != simt::DescriptorKind::kNone) {
+        KindOf(binding->type) != spirv_exec::DescriptorKind::kNone) {
       mapped.is_buffer = true;
       mapped.binding = static_cast<uint32_t>(i);
     } else {
@@ -129,8 +129,8 @@ void RunPtxDispatch(ExecutionContext& context, const ComputeBinding& binding, si
                     simt::Dim3 count) {
   const PtxPipelineProgram& ptx = *binding.ptx;
   const DescriptorStore* store = binding.sets[0].store();
-  simt::DescriptorSetContents resolved;
-  const simt::DescriptorSetContents* set0 = nullptr;
+  spirv_exec::DescriptorSetContents resolved;
+  const spirv_exec::DescriptorSetContents* set0 = nullptr;
   if (store != nullptr) {
     if (binding.sets[0].dynamic_offsets.empty()) {
       set0 = &store->contents();
@@ -145,7 +145,7 @@ void RunPtxDispatch(ExecutionContext& context, const ComputeBinding& binding, si
   launch.base_block = base;
   for (const PtxPipelineProgram::Parameter& parameter : ptx.parameters) {
     if (parameter.is_buffer) {
-      const simt::Descriptor* d = set0 != nullptr ? set0->Find(parameter.binding, 0) : nullptr;
+      const spirv_exec::Descriptor* d = set0 != nullptr ? set0->Find(parameter.binding, 0) : nullptr;
       // An unbound or null descriptor is an empty buffer: every access is out of range.
       launch.arguments.push_back(d != nullptr ? ptx_exec::PtxArgument::Buffer(d->buffer.data, d->buffer.size)
                                               : ptx_exec::PtxArgument::Buffer(nullptr, 0));

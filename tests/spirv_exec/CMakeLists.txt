@@ -14,12 +14,18 @@ vksim_add_shaders(vksim_spirv_exec_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINAR
     shaders/recursion.spvasm
     shaders/shared_reduction.comp
     shaders/subgroup_ops.comp
-    shaders/whole_long_array_copy.comp)
+    shaders/whole_long_array_copy.comp
+    shaders/stage_vertex.vert)
+# OpKill (not OpTerminateInvocation) comes from SPIR-V before 1.6.
+vksim_add_shaders(vksim_spirv_exec_test_shaders_vk11 OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
+  TARGET_ENV vulkan1.1
+  SOURCES
+    shaders/stage_fragment.frag)
 
-add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp observer_test.cpp)
+add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp observer_test.cpp stage_runner_test.cpp)
 target_link_libraries(vksim_spirv_exec_tests PRIVATE vksim_spirv_exec GTest::gtest_main)
 target_compile_definitions(vksim_spirv_exec_tests PRIVATE VKSIM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
-add_dependencies(vksim_spirv_exec_tests vksim_spirv_exec_test_shaders)
+add_dependencies(vksim_spirv_exec_tests vksim_spirv_exec_test_shaders vksim_spirv_exec_test_shaders_vk11)
 vksim_set_default_options(vksim_spirv_exec_tests)
 include(GoogleTest)
 gtest_discover_tests(vksim_spirv_exec_tests DISCOVERY_TIMEOUT 60)

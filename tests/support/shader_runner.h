@@ -87,9 +87,9 @@ struct ShaderRun {
   }
 
   bool Dispatch() {
-    simt::DescriptorSetContents set;
+    spirv_exec::DescriptorSetContents set;
     for (std::span<std::byte> b : buffers) {
-      set.bindings.push_back({simt::Descriptor{simt::DescriptorKind::kStorageBuffer, {b.data(), b.size()}}});
+      set.bindings.push_back({spirv_exec::Descriptor{spirv_exec::DescriptorKind::kStorageBuffer, {b.data(), b.size()}}});
     }
     simt::MachineConfig machine;
     machine.warp_width = warp_width;

@@ -51,7 +51,7 @@ TEST(DescriptorStore, DynamicOffsetsMoveTheViewAndStayInsideTheBuffer) {
                                      {ToHandle(&buffer), 32, 64}};
   DescriptorStore store(layout);
   store.WriteBuffers(0, 0, 3, [&](uint32_t i) { return infos[i]; });
-  simt::DescriptorSetContents resolved;
+  spirv_exec::DescriptorSetContents resolved;
   const uint32_t offsets[2] = {64, 208};
   store.Resolve(offsets, &resolved);
   EXPECT_EQ(resolved.bindings[0][0].buffer.data, bytes.data());  // not dynamic: unchanged
@@ -93,9 +93,9 @@ TEST(DescriptorStore, WriteRollsOverIntoTheNextBinding) {
   store.WriteBuffers(0, 0, 3, [&](uint32_t i) { return infos[i]; });
   const auto& c = store.contents();
   ASSERT_EQ(c.bindings.size(), 2u);
-  EXPECT_EQ(c.bindings[0][0].kind, simt::DescriptorKind::kStorageBuffer);
-  EXPECT_EQ(c.bindings[0][1].kind, simt::DescriptorKind::kStorageBuffer);
-  EXPECT_EQ(c.bindings[1][0].kind, simt::DescriptorKind::kStorageBuffer);
+  EXPECT_EQ(c.bindings[0][0].kind, spirv_exec::DescriptorKind::kStorageBuffer);
+  EXPECT_EQ(c.bindings[0][1].kind, spirv_exec::DescriptorKind::kStorageBuffer);
+  EXPECT_EQ(c.bindings[1][0].kind, spirv_exec::DescriptorKind::kStorageBuffer);
 }
 
 TEST(DescriptorStore, NullBufferIsANullDescriptor) {
@@ -103,7 +103,7 @@ TEST(DescriptorStore, NullBufferIsANullDescriptor) {
   DescriptorStore store(layout);
   VkDescriptorBufferInfo info{VK_NULL_HANDLE, 0, VK_WHOLE_SIZE};
   store.WriteBuffers(0, 0, 1, [&](uint32_t) { return info; });
-  EXPECT_EQ(store.contents().bindings[0][0].kind, simt::DescriptorKind::kNone);
+  EXPECT_EQ(store.contents().bindings[0][0].kind, spirv_exec::DescriptorKind::kNone);
 }
 
 TEST(DescriptorStore, CopyCopiesDescriptors) {
@@ -114,8 +114,8 @@ TEST(DescriptorStore, CopyCopiesDescriptors) {
   VkDescriptorBufferInfo info{ToHandle(&buffer), 0, VK_WHOLE_SIZE};
   source.WriteBuffers(3, 0, 1, [&](uint32_t) { return info; });
   target.CopyFrom(source, 3, 0, 3, 0, 1);
-  EXPECT_EQ(target.contents().bindings[3][0].kind, simt::DescriptorKind::kUniformBuffer);
-  EXPECT_EQ(target.contents().bindings[0][0].kind, simt::DescriptorKind::kNone);
+  EXPECT_EQ(target.contents().bindings[3][0].kind, spirv_exec::DescriptorKind::kUniformBuffer);
+  EXPECT_EQ(target.contents().bindings[0][0].kind, spirv_exec::DescriptorKind::kNone);
 }
 
 TEST(DescriptorLayout, DynamicDescriptorsAreOrderedByBinding) {

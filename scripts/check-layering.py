@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""The layering check (docs/architecture.md, "Layers"): every quoted #include of a library's
+sources must point at its own folder or at a layer below it, and simt/ may name no SPIR-V,
+PTX or Vulkan header. Run by ctest (test `layering`) and so by .ci/run; prints each offending
+include as file:line and exits 1.
+
+    scripts/check-layering.py [REPO_ROOT]
+"""
+import pathlib
+import re
+import sys
+
+# Each folder and the folders it may include from, besides itself. Lower layers first.
+LAYERS = {
+    "simt": [],
+    "spirv_exec": ["simt"],
+    "ptx_exec": ["simt"],
+    "graphics": ["simt", "spirv_exec", "ptx_exec"],
+    "vulkan": ["simt", "spirv_exec", "ptx_exec", "graphics"],
+    "tools": ["simt", "spirv_exec", "ptx_exec", "graphics", "vulkan"],
+}
+# System headers a layer may not use either: the machine knows no shading language or API.
+FORBIDDEN_SYSTEM = {
+    "simt": [r"^spirv[-/]", r"^spirv\.h", r"^vulkan/", r"^SPIRV", r"^glslang/", r"^spirv_cross/"],
+    "spirv_exec": [r"^vulkan/"],
+    "ptx_exec": [r"^vulkan/"],
+    "graphics": [r"^vulkan/"],
+}
+INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+SOURCES = (".h", ".hpp", ".cpp", ".cc", ".inc")
+
+
+def check(root: pathlib.Path) -> list[str]:
+    problems = []
+    for layer, allowed in LAYERS.items():
+        folder = root / layer
+        if not folder.is_dir():
+            continue
+        for path in sorted(folder.rglob("*")):
+            if path.suffix not in SOURCES or not path.is_file():
+                continue
+            for number, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
+                match = INCLUDE.match(line)
+                if not match:
+                    continue
+                kind, target = match.groups()
+                where = f"{path.relative_to(root)}:{number}"
+                if kind == '"':
+                    top = target.split("/", 1)[0] if "/" in target else None
+                    if top in LAYERS and top != layer and top not in allowed:
+                        problems.append(f"{where}: {layer}/ includes \"{target}\" from a layer above it")
+                for pattern in FORBIDDEN_SYSTEM.get(layer, []):
+                    if re.search(pattern, target):
+                        problems.append(f"{where}: {layer}/ includes {target}, which it must not know")
+    return problems
+
+
+def main() -> int:
+    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parent.parent)
+    problems = check(root)
+    for p in problems:
+        print(p)
+    if problems:
+        print(f"layering: {len(problems)} include(s) point up the layer list (docs/architecture.md)")
+        return 1
+    print("layering: every include points down the layer list")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

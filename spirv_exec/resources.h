@@ -1,0 +1,53 @@
+// The resources a SPIR-V shader sees, as plain data: descriptor sets of buffer views, push
+// constants and the buffer-device-address map. The Vulkan layer fills these from its own
+// objects; the executor binds them to the Program's roots (compute_runner.cpp), and the
+// machine below sees only root views (simt/resources.h).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "simt/kernel.h"
+#include "simt/resources.h"
+
+namespace vksim::spirv_exec {
+
+enum class DescriptorKind : uint8_t {
+  kNone,  // not written, or written as null (robustness2 nullDescriptor)
+  kStorageBuffer,
+  kUniformBuffer,
+  // Images, samplers and texel buffers arrive with the images issue.
+};
+
+struct Descriptor {
+  DescriptorKind kind = DescriptorKind::kNone;
+  simt::BufferView buffer;
+};
+
+// One descriptor set: bindings[binding][array_element].
+struct DescriptorSetContents {
+  std::vector<std::vector<Descriptor>> bindings;
+
+  const Descriptor* Find(uint32_t binding, uint32_t element) const {
+    if (binding >= bindings.size() || element >= bindings[binding].size()) return nullptr;
+    return &bindings[binding][element];
+  }
+};
+
+inline constexpr uint32_t kMaxBoundDescriptorSets = 8;
+// The most elements one descriptor array may have (the pointer encoding's element bits,
+// simt/kernel.h); the ICD advertises it as the per-stage buffer descriptor limits.
+inline constexpr uint32_t kMaxDescriptorArrayElements = simt::kMaxRootElements;
+inline constexpr uint32_t kMaxPushConstantsSize = 256;
+
+// Everything bound for one dispatch or draw.
+struct BoundResources {
+  std::array<const DescriptorSetContents*, kMaxBoundDescriptorSets> sets{};  // null: not bound
+  std::span<const std::byte> push_constants;
+  const simt::DeviceAddressMap* addresses = nullptr;  // null: no buffer device addresses
+};
+
+}  // namespace vksim::spirv_exec
