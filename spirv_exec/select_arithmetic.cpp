@@ -1,4 +1,4 @@
-// Elementwise instructions: the rows of op_table.h, plus conversions, OpSelect, the
+// Elementwise instructions: the rows of simt/op_table.h, plus conversions, OpSelect, the
 // vector/matrix products, bit-field operations and extended arithmetic. Handlers are
 // instantiated per C++ element type; which one runs is chosen here, once, at decode.
 #include <cstring>
@@ -6,13 +6,15 @@
 
 #include <spirv/unified1/spirv.hpp11>
 
-#include "spirv_exec/op_table.h"
+#include "simt/op_table.h"
 #include "spirv_exec/program_builder.h"
 #include "spirv_exec/type_dispatch.h"
 #include "spirv_exec/program_internal.h"
 
 namespace vksim::spirv_exec {
 namespace {
+
+namespace ops = simt::ops;
 
 template <typename T, typename Op, uint32_t kWidth>
 bool UnaryOp(const Instr& in, Warp& w) {
@@ -31,6 +33,9 @@ bool BinaryOp(const Instr& in, Warp& w) {
 // Handlers for the default warp width of 32 lanes get fixed-trip-count loops.
 template <typename Op>
 Handler PickHandler(uint32_t width, uint32_t warp_width) {
+  // The elementwise helpers compute inactive lanes too and keep only the active ones' results.
+  static_assert(!Op::kProperties.side_effects && !Op::kProperties.needs_converged_lanes,
+                "an operation with side effects or cross-lane inputs cannot run through Apply*");
   constexpr ops::Domain d = Op::kDomain;
   auto pick = [&]<typename T>() -> Handler {
     if constexpr (Op::kArity == 1) return warp_width == 32 ? UnaryOp<T, Op, 32> : UnaryOp<T, Op, 0>;
@@ -171,7 +176,7 @@ Handler PickConvert(TypeClass from_cls, bool from_signed, uint32_t from_width, T
 }
 
 bool QuantizeToF16(const Instr& in, Warp& w) {
-  ApplyUnary<float, float>(w, in, [](float a) { return ops::QuantizeToF16Of(a); });
+  ApplyUnary<float, float>(w, in, [](float a) { return simt::QuantizeToF16(a); });
   return true;
 }
 
@@ -358,13 +363,10 @@ bool BitFieldInsert(const Instr& in, Warp& w) {
   const uint32_t* off = w.Reg<uint32_t>(in.c);
   const uint32_t* cnt = w.Reg<uint32_t>(in.aux);
   const uint32_t width = w.width;
-  constexpr uint32_t kBits = sizeof(T) * 8;
   simt::ForEachLane(w.active, [&](uint32_t l) {
-    const uint32_t o = std::min(off[l], kBits), c = std::min(cnt[l], kBits - o);
-    const T mask = c == 0 ? T{0} : static_cast<T>((c >= kBits ? ~T{0} : static_cast<T>((T{1} << c) - 1)) << o);
     for (uint32_t k = 0; k < in.n; ++k) {
       const uint32_t i = k * width + l;
-      r[i] = static_cast<T>((base[i] & ~mask) | (static_cast<T>(ins[i] << o) & mask));
+      r[i] = simt::BitFieldInsert<T>(base[i], ins[i], off[l], cnt[l]);
     }
   });
   return true;
@@ -376,20 +378,10 @@ bool BitFieldExtract(const Instr& in, Warp& w) {
   const uint32_t* off = w.Reg<uint32_t>(in.b);
   const uint32_t* cnt = w.Reg<uint32_t>(in.c);
   const uint32_t width = w.width;
-  constexpr uint32_t kBits = sizeof(T) * 8;
-  using S = std::make_signed_t<T>;
   simt::ForEachLane(w.active, [&](uint32_t l) {
-    const uint32_t o = std::min(off[l], kBits), c = std::min(cnt[l], kBits - o);
     for (uint32_t k = 0; k < in.n; ++k) {
       const uint32_t i = k * width + l;
-      if (c == 0) {
-        r[i] = 0;
-        continue;
-      }
-      const T shifted = static_cast<T>(base[i] >> o);
-      T v = c >= kBits ? shifted : static_cast<T>(shifted & static_cast<T>((T{1} << c) - 1));
-      if (kSigned && c < kBits && ((v >> (c - 1)) & 1u)) v = static_cast<T>(v | static_cast<T>(~T{0} << c));
-      r[i] = kSigned ? static_cast<T>(static_cast<S>(v)) : v;
+      r[i] = simt::BitFieldExtract<T, kSigned>(base[i], off[l], cnt[l]);
     }
   });
   return true;
@@ -402,30 +394,14 @@ bool ExtendedOp(const Instr& in, Warp& w) {
   const T* a = w.Reg<T>(in.a);
   const T* b = w.Reg<T>(in.b);
   const uint32_t width = w.width;
-  using U = std::make_unsigned_t<T>;
   simt::ForEachLane(w.active, [&](uint32_t l) {
     for (uint32_t k = 0; k < in.n; ++k) {
       const uint32_t i = k * width + l;
-      if constexpr (kKind == 0) {  // IAddCarry
-        const U s = static_cast<U>(static_cast<U>(a[i]) + static_cast<U>(b[i]));
-        r0[i] = static_cast<T>(s);
-        r1[i] = s < static_cast<U>(a[i]) ? T{1} : T{0};
-      } else if constexpr (kKind == 1) {  // ISubBorrow
-        r0[i] = static_cast<T>(static_cast<U>(a[i]) - static_cast<U>(b[i]));
-        r1[i] = static_cast<U>(a[i]) < static_cast<U>(b[i]) ? T{1} : T{0};
-      } else {  // UMulExtended (T unsigned) / SMulExtended (T signed)
-        if constexpr (sizeof(T) == 8) {
-          using W = std::conditional_t<std::is_signed_v<T>, __int128, unsigned __int128>;
-          const W p = static_cast<W>(a[i]) * static_cast<W>(b[i]);
-          r0[i] = static_cast<T>(p);
-          r1[i] = static_cast<T>(p >> 64);
-        } else {
-          using W = std::conditional_t<std::is_signed_v<T>, int64_t, uint64_t>;
-          const W p = static_cast<W>(a[i]) * static_cast<W>(b[i]);
-          r0[i] = static_cast<T>(p);
-          r1[i] = static_cast<T>(static_cast<uint64_t>(p) >> (sizeof(T) * 8));
-        }
-      }
+      const simt::WidePair<T> v = kKind == 0   ? simt::AddCarry(a[i], b[i])
+                                  : kKind == 1 ? simt::SubBorrow(a[i], b[i])
+                                               : simt::MulExtended(a[i], b[i]);  // T's signedness
+      r0[i] = v.low;
+      r1[i] = v.high;
     }
   });
   return true;
@@ -470,7 +446,7 @@ bool SelectArithmetic(ProgramBuilder& b, const Inst& inst, bool& handled) {
   };
   // Rows of the operation table.
   switch (op) {
-#define VKSIM_CASE(name, domain, arity, is_bool, expr)                                              \
+#define VKSIM_CASE(name, domain, arity, is_bool, properties, expr)                                  \
   case spv::Op::Op##name: {                                                                         \
     const uint32_t operand_type = b.ValueType(inst.word(3));                                        \
     const Type& scalar = types.Scalar(operand_type);                                                \

@@ -102,8 +102,8 @@ T Apply(std::atomic_ref<T> ref, T value, T comparator, AtomicOrders orders) {
       T desired;
       if constexpr (kKind == kFMin) desired = simt::FMin(old, value);
       else if constexpr (kKind == kFMax) desired = simt::FMax(old, value);
-      else if constexpr (kKind == kSMin || kKind == kUMin) desired = value < old ? value : old;
-      else desired = old < value ? value : old;
+      else if constexpr (kKind == kSMin || kKind == kUMin) desired = simt::IMin(old, value);
+      else desired = simt::IMax(old, value);
       const bool unchanged = std::memcmp(&desired, &old, sizeof(T)) == 0;
       if (unchanged && StoreOrder(order) == std::memory_order_relaxed) return old;
       if (ref.compare_exchange_weak(old, desired, order, LoadOrder(order))) return old;

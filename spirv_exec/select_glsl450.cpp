@@ -27,16 +27,10 @@ namespace {
 template <typename T>
 using Eval = double;
 
-inline double RoundEvenExact(double x) {
-  if (!std::isfinite(x) || std::fabs(x) >= 4503599627370496.0) return x;
-  const double r = x - std::remainder(x, 1.0);  // remainder is exact; ties pick the even quotient
-  return r == 0 ? std::copysign(0.0, x) : r;
-}
-
 // ---- Componentwise float functions: F::Apply(double...) -> double ----
 #define VKSIM_GLSL_FLOAT_UNARY(X)                                     \
   X(Round, std::round(a))                                             \
-  X(RoundEven, RoundEvenExact(a))                                     \
+  X(RoundEven, simt::RoundEven(a))                                     \
   X(Trunc, std::trunc(a))                                             \
   X(FAbs, std::fabs(a))                                               \
   X(FSign, a > 0 ? 1.0 : (a < 0 ? -1.0 : a))                          \
@@ -74,7 +68,6 @@ inline double RoundEvenExact(double x) {
 #define VKSIM_GLSL_FLOAT_TERNARY(X)                                   \
   X(FClamp, simt::FClamp(a, b, c))                                    \
   X(NClamp, simt::FClamp(a, b, c))                                    \
-  X(FMix, a * (1.0 - c) + b * c)                                      \
   X(SmoothStep, SmoothStepOf(a, b, c))
 
 inline double SmoothStepOf(double e0, double e1, double x) {
@@ -219,39 +212,27 @@ bool SSignOp(const Instr& in, Warp& w) {
 }
 template <typename T, int kKind>  // 0 min, 1 max
 bool IMinMax(const Instr& in, Warp& w) {
-  ApplyBinary<T, T, T>(w, in, [](T a, T b) { return kKind == 0 ? (b < a ? b : a) : (a < b ? b : a); });
+  ApplyBinary<T, T, T>(w, in, [](T a, T b) { return kKind == 0 ? simt::IMin(a, b) : simt::IMax(a, b); });
   return true;
 }
 template <typename T>
 bool IClamp(const Instr& in, Warp& w) {
-  ApplyTernary<T, T, T, T>(w, in, [](T x, T lo, T hi) {
-    const T t = x < lo ? lo : x;
-    return hi < t ? hi : t;
-  });
+  ApplyTernary<T, T, T, T>(w, in, [](T x, T lo, T hi) { return simt::IClamp(x, lo, hi); });
   return true;
 }
 template <typename T>
 bool FindILsbOp(const Instr& in, Warp& w) {
-  using U = std::make_unsigned_t<T>;
-  ApplyUnary<T, T>(w, in, [](T a) { return a == 0 ? static_cast<T>(-1) : static_cast<T>(std::countr_zero(static_cast<U>(a))); });
+  ApplyUnary<T, T>(w, in, [](T a) { return simt::FindLsb(a); });
   return true;
 }
 template <typename T>
 bool FindUMsbOp(const Instr& in, Warp& w) {
-  using U = std::make_unsigned_t<T>;
-  ApplyUnary<T, T>(w, in, [](T a) {
-    const U u = static_cast<U>(a);
-    return u == 0 ? static_cast<T>(-1) : static_cast<T>(sizeof(T) * 8 - 1 - std::countl_zero(u));
-  });
+  ApplyUnary<T, T>(w, in, [](T a) { return simt::FindUMsb(a); });
   return true;
 }
 template <typename T>
 bool FindSMsbOp(const Instr& in, Warp& w) {
-  using U = std::make_unsigned_t<T>;
-  ApplyUnary<T, T>(w, in, [](T a) {
-    const U u = a < 0 ? static_cast<U>(~static_cast<U>(a)) : static_cast<U>(a);
-    return u == 0 ? static_cast<T>(-1) : static_cast<T>(sizeof(T) * 8 - 1 - std::countl_zero(u));
-  });
+  ApplyUnary<T, T>(w, in, [](T a) { return simt::FindSMsb(a); });
   return true;
 }
 
@@ -478,7 +459,7 @@ inline uint32_t PackComponents(const float* v, int count, int bits, bool snorm) 
   const double scale = snorm ? (1 << (bits - 1)) - 1 : (1 << bits) - 1;
   for (int i = 0; i < count; ++i) {
     const double x = snorm ? simt::FClamp<double>(v[i], -1.0, 1.0) : simt::FClamp<double>(v[i], 0.0, 1.0);
-    const auto q = static_cast<int32_t>(RoundEvenExact(x * scale));
+    const auto q = static_cast<int32_t>(simt::RoundEven(x * scale));
     out |= (static_cast<uint32_t>(q) & ((1u << bits) - 1)) << (i * bits);
   }
   return out;

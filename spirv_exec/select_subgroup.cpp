@@ -216,14 +216,11 @@ constexpr T Highest() {
   else return std::numeric_limits<T>::max();
 }
 
-// Integer sums and products wrap: narrow types are combined in unsigned int (no signed
-// overflow after promotion); floats as themselves.
-template <typename T>
-using Wrapping = std::conditional_t<std::is_integral_v<T> && (sizeof(T) < sizeof(unsigned)), unsigned, T>;
-struct AddOp { template <typename T> static T Identity() { return T(0); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(static_cast<Wrapping<T>>(a) + static_cast<Wrapping<T>>(b)); } };
-struct MulOp { template <typename T> static T Identity() { return T(1); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(static_cast<Wrapping<T>>(a) * static_cast<Wrapping<T>>(b)); } };
-struct MinOp { template <typename T> static T Identity() { return Highest<T>(); } template <typename T> static T Combine(T a, T b) { return b < a ? b : a; } };
-struct MaxOp { template <typename T> static T Identity() { return Lowest<T>(); } template <typename T> static T Combine(T a, T b) { return a < b ? b : a; } };
+// Integer sums and products wrap (simt::Wrapping: narrow types combine in unsigned int).
+struct AddOp { template <typename T> static T Identity() { return T(0); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(simt::Wrap(a) + simt::Wrap(b)); } };
+struct MulOp { template <typename T> static T Identity() { return T(1); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(simt::Wrap(a) * simt::Wrap(b)); } };
+struct MinOp { template <typename T> static T Identity() { return Highest<T>(); } template <typename T> static T Combine(T a, T b) { return simt::IMin(a, b); } };
+struct MaxOp { template <typename T> static T Identity() { return Lowest<T>(); } template <typename T> static T Combine(T a, T b) { return simt::IMax(a, b); } };
 struct FMinOp { template <typename T> static T Identity() { return Highest<T>(); } template <typename T> static T Combine(T a, T b) { return simt::FMin(a, b); } };
 struct FMaxOp { template <typename T> static T Identity() { return Lowest<T>(); } template <typename T> static T Combine(T a, T b) { return simt::FMax(a, b); } };
 struct AndOp { template <typename T> static T Identity() { return static_cast<T>(~T(0)); } template <typename T> static T Combine(T a, T b) { return static_cast<T>(a & b); } };

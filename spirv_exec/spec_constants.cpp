@@ -14,11 +14,13 @@
 
 #include <spirv/unified1/spirv.hpp11>
 
+#include "simt/op_table.h"
 #include "spirv_exec/grammar_tables.h"
-#include "spirv_exec/op_table.h"
 
 namespace vksim::spirv_exec {
 namespace {
+
+namespace ops = simt::ops;
 
 struct TypeInfo {
   spv::Op op = spv::Op::OpNop;
@@ -77,7 +79,7 @@ uint64_t ToBits(T v) {
   return bits;
 }
 
-// One row of op_table.h on scalar bit patterns; false for a width the domain has no type for.
+// One row of simt/op_table.h on scalar bit patterns; false for a width the domain has no type for.
 template <typename Op, uint32_t kWidth>
 uint64_t EvalAt(uint64_t a, uint64_t b) {
   using T = decltype(DomainType<Op::kDomain, kWidth>());
@@ -368,7 +370,7 @@ class Folder {
           if (inner == spv::Op::OpSConvert) r = static_cast<uint64_t>(SignExtend(a, from)) & Mask(to);
           else if (inner == spv::Op::OpUConvert) r = a & Mask(to);
           else if (inner == spv::Op::OpFConvert) r = FConvertBits(a, from, to);
-          else r = ToBits(ops::QuantizeToF16Of(FromBits<float>(a)));
+          else r = ToBits(simt::QuantizeToF16(FromBits<float>(a)));
           result.leaves.push_back(r);
         }
         return {};
@@ -402,7 +404,7 @@ class Folder {
     int arity = 0;
     bool (*eval)(uint32_t, uint64_t, uint64_t, uint64_t&) = nullptr;
     switch (inner) {
-#define VKSIM_SPEC_ROW(name, domain, arity_, is_bool, expr) \
+#define VKSIM_SPEC_ROW(name, domain, arity_, is_bool, properties, expr) \
   case spv::Op::Op##name: arity = arity_; eval = EvalRow<ops::name>; break;
       VKSIM_ELEMENTWISE_OPS(VKSIM_SPEC_ROW)
 #undef VKSIM_SPEC_ROW

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -310,6 +311,138 @@ static_assert(SaturatingAddSigned<uint16_t>(0x7fff, 1) == 0x7fff);
 static_assert((DotProductStep<uint32_t, true, true>(0u, uint8_t{0xfe}, uint8_t{3})) == static_cast<uint32_t>(-6));
 // Not FMax(-0.0f, 0.0f): the signed-zero path calls std::signbit, which is constexpr only from
 // C++23 (GCC folds it anyway, clang 14 refuses).
+
+// ---- Integer helpers moved here from the selectors ----
+
+TEST(ScalarSemantics, NarrowWrappingArithmeticStaysInUnsigned) {
+  // 0xffff * 0xffff overflows int; in Wrapping<uint16_t> (unsigned) it wraps.
+  EXPECT_EQ(static_cast<uint16_t>(Wrap(uint16_t{0xffff}) * Wrap(uint16_t{0xffff})), uint16_t{1});
+  EXPECT_EQ(static_cast<int8_t>(Wrap(int8_t{127}) + Wrap(int8_t{1})), int8_t{-128});
+  EXPECT_EQ(static_cast<int32_t>(Wrap(int32_t{0x7fffffff}) + Wrap(int32_t{1})), Min<int32_t>());
+  EXPECT_EQ(Wrap(1.5f) + Wrap(2.25f), 3.75f);  // floats are their own wrapping type
+}
+
+TEST(ScalarSemantics, IntegerMinMaxFollowTheTypesSignedness) {
+  EXPECT_EQ(IMin<int32_t>(-1, 1), -1);
+  EXPECT_EQ(IMin<uint32_t>(0xffffffffu, 1u), 1u);
+  EXPECT_EQ(IMax<int64_t>(Min<int64_t>(), 0), 0);
+  EXPECT_EQ(IClamp<int32_t>(7, -2, 3), 3);
+  EXPECT_EQ(IClamp<int32_t>(-7, -2, 3), -2);
+}
+
+TEST(ScalarSemantics, BitReverseMirrorsEveryBit) {
+  EXPECT_EQ(BitReverse<uint32_t>(1u), 0x80000000u);
+  EXPECT_EQ(BitReverse<uint8_t>(0x0f), 0xf0);
+  EXPECT_EQ(BitReverse<int16_t>(int16_t{1}), static_cast<int16_t>(0x8000));
+  EXPECT_EQ(BitReverse<uint64_t>(0x00000000000000f1ull), 0x8f00000000000000ull);
+}
+
+TEST(ScalarSemantics, BitFieldsClampOffsetAndCountToTheWidth) {
+  EXPECT_EQ(BitFieldInsert<uint32_t>(0xffffffffu, 0u, 4, 8), 0xfffff00fu);
+  EXPECT_EQ(BitFieldInsert<uint32_t>(0u, 0xffu, 28, 8), 0xf0000000u);  // count clamped to 4
+  EXPECT_EQ(BitFieldInsert<uint32_t>(5u, 0xffu, 40, 8), 5u);           // offset past the width
+  EXPECT_EQ(BitFieldInsert<uint32_t>(0u, 0x12345678u, 0, 32), 0x12345678u);
+  EXPECT_EQ((BitFieldExtract<uint32_t, false>(0xabcd1234u, 16, 8)), 0xcdu);
+  EXPECT_EQ((BitFieldExtract<int32_t, true>(0x00000080, 4, 4)), -8);   // 0b1000 sign-extended
+  EXPECT_EQ((BitFieldExtract<int32_t, false>(0x00000080, 4, 4)), 8);
+  EXPECT_EQ((BitFieldExtract<uint32_t, false>(0xffffffffu, 3, 0)), 0u);
+  EXPECT_EQ((BitFieldExtract<uint64_t, false>(0x8000000000000000ull, 63, 8)), 1u);
+}
+
+TEST(ScalarSemantics, ExtendedArithmeticKeepsCarryBorrowAndHighHalf) {
+  EXPECT_EQ(AddCarry<uint32_t>(0xffffffffu, 2u).low, 1u);
+  EXPECT_EQ(AddCarry<uint32_t>(0xffffffffu, 2u).high, 1u);
+  EXPECT_EQ(AddCarry<uint32_t>(1u, 2u).high, 0u);
+  EXPECT_EQ(SubBorrow<uint32_t>(1u, 2u).low, 0xffffffffu);
+  EXPECT_EQ(SubBorrow<uint32_t>(1u, 2u).high, 1u);
+  EXPECT_EQ(MulExtended<uint32_t>(0xffffffffu, 0xffffffffu).high, 0xfffffffeu);
+  EXPECT_EQ(MulExtended<uint32_t>(0xffffffffu, 0xffffffffu).low, 1u);
+  EXPECT_EQ(MulExtended<int32_t>(-1, 1).high, -1);
+  EXPECT_EQ(MulExtended<int32_t>(-1, 1).low, -1);
+  EXPECT_EQ(MulExtended<uint64_t>(uint64_t{1} << 63, 4).high, 2u);
+  EXPECT_EQ(MulExtended<int64_t>(Min<int64_t>(), 2).high, -1);
+}
+
+TEST(ScalarSemantics, FindBitsGiveMinusOneWhenThereIsNone) {
+  EXPECT_EQ(FindLsb<int32_t>(0), -1);
+  EXPECT_EQ(FindLsb<int32_t>(8), 3);
+  EXPECT_EQ(FindUMsb<uint32_t>(0u), 0xffffffffu);
+  EXPECT_EQ(FindUMsb<uint32_t>(0x80000000u), 31u);
+  EXPECT_EQ(FindSMsb<int32_t>(-1), -1);
+  EXPECT_EQ(FindSMsb<int32_t>(-2), 0);
+  EXPECT_EQ(FindSMsb<int32_t>(0x10), 4);
+}
+
+TEST(ScalarSemantics, FRemFollowsTheDividendAndFModTheDivisor) {
+  EXPECT_EQ(FRem(-7.0f, 3.0f), -1.0f);
+  EXPECT_EQ(FMod(-7.0f, 3.0f), 2.0f);
+  EXPECT_EQ(FMod(7.0, -3.0), -2.0);
+  EXPECT_EQ(static_cast<float>(FMod(static_cast<_Float16>(-7.0f), static_cast<_Float16>(3.0f))), 2.0f);
+}
+
+TEST(ScalarSemantics, RoundEvenBreaksTiesTowardEven) {
+  EXPECT_EQ(RoundEven(2.5), 2.0);
+  EXPECT_EQ(RoundEven(3.5), 4.0);
+  EXPECT_EQ(RoundEven(-0.5), 0.0);
+  EXPECT_TRUE(std::signbit(RoundEven(-0.5)));
+  EXPECT_EQ(RoundEven(4503599627370497.0), 4503599627370497.0);
+}
+
+// ---- Rounding modes ----
+
+float Bits(uint32_t b) { return std::bit_cast<float>(b); }
+
+TEST(ScalarSemantics, DirectedRoundingOfSums) {
+  const float tiny = std::ldexp(1.0f, -30);
+  EXPECT_EQ(AddRounded(1.0f, tiny, RoundingMode::kNearestEven), 1.0f);
+  EXPECT_EQ(AddRounded(1.0f, tiny, RoundingMode::kTowardZero), 1.0f);
+  EXPECT_EQ(AddRounded(1.0f, tiny, RoundingMode::kDown), 1.0f);
+  EXPECT_EQ(AddRounded(1.0f, tiny, RoundingMode::kUp), std::nextafter(1.0f, 2.0f));
+  EXPECT_EQ(AddRounded(-1.0f, -tiny, RoundingMode::kTowardZero), -1.0f);
+  EXPECT_EQ(AddRounded(-1.0f, -tiny, RoundingMode::kDown), -std::nextafter(1.0f, 2.0f));
+  EXPECT_EQ(AddRounded(-1.0f, -tiny, RoundingMode::kUp), -1.0f);
+  EXPECT_EQ(SubRounded(1.0f, tiny, RoundingMode::kTowardZero), std::nextafter(1.0f, 0.0f));
+  EXPECT_EQ(SubRounded(1.0f, tiny, RoundingMode::kNearestEven), 1.0f);
+  EXPECT_EQ(AddRounded(1.0f, 2.0f, RoundingMode::kUp), 3.0f);  // exact: no adjustment
+}
+
+TEST(ScalarSemantics, DirectedRoundingOfProductsQuotientsAndRoots) {
+  const float a = std::nextafter(1.0f, 2.0f);  // 1 + 2^-23: a*a = 1 + 2^-22 + 2^-46
+  EXPECT_EQ(MulRounded(a, a, RoundingMode::kNearestEven), 1.0f + std::ldexp(1.0f, -22));
+  EXPECT_EQ(MulRounded(a, a, RoundingMode::kUp), std::nextafter(1.0f + std::ldexp(1.0f, -22), 2.0f));
+  EXPECT_EQ(MulRounded(a, a, RoundingMode::kTowardZero), 1.0f + std::ldexp(1.0f, -22));
+  EXPECT_EQ(MulRounded(-a, a, RoundingMode::kDown), -std::nextafter(1.0f + std::ldexp(1.0f, -22), 2.0f));
+  // 1/3 = 0x3eaaaaaa.aaa...: nearest rounds up to ...ab.
+  EXPECT_EQ(DivRounded(1.0f, 3.0f, RoundingMode::kNearestEven), Bits(0x3eaaaaabu));
+  EXPECT_EQ(DivRounded(1.0f, 3.0f, RoundingMode::kTowardZero), Bits(0x3eaaaaaau));
+  EXPECT_EQ(DivRounded(1.0f, 3.0f, RoundingMode::kDown), Bits(0x3eaaaaaau));
+  EXPECT_EQ(DivRounded(1.0f, 3.0f, RoundingMode::kUp), Bits(0x3eaaaaabu));
+  EXPECT_EQ(DivRounded(1.0f, -3.0f, RoundingMode::kDown), -Bits(0x3eaaaaabu));
+  EXPECT_EQ(DivRounded(1.0f, -3.0f, RoundingMode::kUp), -Bits(0x3eaaaaaau));
+  // sqrt(2) = 1.41421356237...: float 0x3fb504f3 (1.41421353...) is just below it.
+  EXPECT_EQ(SqrtRounded(2.0f, RoundingMode::kNearestEven), Bits(0x3fb504f3u));
+  EXPECT_EQ(SqrtRounded(2.0f, RoundingMode::kDown), Bits(0x3fb504f3u));
+  EXPECT_EQ(SqrtRounded(2.0f, RoundingMode::kTowardZero), Bits(0x3fb504f3u));
+  EXPECT_EQ(SqrtRounded(2.0f, RoundingMode::kUp), Bits(0x3fb504f4u));
+  EXPECT_EQ(SqrtRounded(4.0f, RoundingMode::kDown), 2.0f);
+}
+
+TEST(ScalarSemantics, DirectedRoundingAtOverflowAndConversions) {
+  const float max = Max<float>();
+  EXPECT_TRUE(std::isinf(MulRounded(max, 2.0f, RoundingMode::kNearestEven)));
+  EXPECT_EQ(MulRounded(max, 2.0f, RoundingMode::kTowardZero), max);
+  EXPECT_EQ(MulRounded(max, 2.0f, RoundingMode::kDown), max);
+  EXPECT_TRUE(std::isinf(MulRounded(max, 2.0f, RoundingMode::kUp)));
+  EXPECT_EQ(MulRounded(-max, 2.0f, RoundingMode::kUp), -max);
+  EXPECT_TRUE(std::isinf(DivRounded(1.0f, 0.0f, RoundingMode::kTowardZero)));  // exact infinity
+  EXPECT_TRUE(std::isnan(AddRounded(kNanF, 1.0f, RoundingMode::kUp)));
+  const double third = 1.0 / 3.0;
+  EXPECT_EQ(ToFloatRounded(third, RoundingMode::kNearestEven), Bits(0x3eaaaaabu));
+  EXPECT_EQ(ToFloatRounded(third, RoundingMode::kTowardZero), Bits(0x3eaaaaaau));
+  EXPECT_EQ(ToFloatRounded(-third, RoundingMode::kDown), -Bits(0x3eaaaaabu));
+  EXPECT_EQ(ToFloatRounded(1e300, RoundingMode::kTowardZero), max);
+  EXPECT_EQ(ToFloatRounded(0.5, RoundingMode::kUp), 0.5f);
+}
 
 }  // namespace
 }  // namespace vksim::simt
