@@ -379,6 +379,7 @@ bool Store(const Instr& in, Warp& w) {
   for (uint32_t l = 0; l < w.width; ++l) {
     if (!simt::LaneIsSet(w.active, l)) continue;
     const uint64_t base = LaneBase(w, m, l);
+    if (!simt::LaneMayStore(w, base, l)) continue;  // the may-store mask (simt/warp.h)
     for (uint32_t e = 0; e < m.count; ++e) {
       std::byte* host = simt::LaneAddress(w, base + uint64_t{e} * m.element_bytes, l, m.element_bytes, true);
       if (host == nullptr) continue;  // robust access: dropped
@@ -429,7 +430,8 @@ bool Atomic(const Instr& in, Warp& w) {
   for (uint32_t l = 0; l < w.width; ++l) {
     if (!simt::LaneIsSet(w.active, l)) continue;
     const uint64_t address = LaneBase(w, a.memory, l);
-    std::byte* host = simt::LaneAddress(w, address, l, sizeof(T), true);
+    // Lanes that may not store make no atomic access (simt/warp.h); their result is 0.
+    std::byte* host = simt::LaneMayStore(w, address, l) ? simt::LaneAddress(w, address, l, sizeof(T), true) : nullptr;
     T old = 0;
     if (host != nullptr && reinterpret_cast<uintptr_t>(host) % sizeof(T) == 0) {
       const T b = *w.Reg<T>(a.b + static_cast<uint32_t>(l * sizeof(T)));

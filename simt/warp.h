@@ -137,12 +137,17 @@ inline std::byte* LaneAddress(const Warp& w, uint64_t p, uint32_t lane, uint64_t
 // invocation memory (a helper's local variables work as any lane's), never shared memory.
 // The one rule for stores and atomics; handlers take their fast paths only when it returns
 // every launched lane.
+// The same rule for one lane and its pointer (executors that walk lanes one by one).
+inline bool LaneMayStore(const Warp& w, uint64_t pointer, uint32_t lane) {
+  if (LaneIsSet(w.may_store, lane)) return true;
+  const uint64_t root = pointer >> kRootShift;
+  return root < w.root_count && w.roots[root].lane_stride != 0;
+}
 inline LaneMask StoringLanes(const Warp& w, const uint64_t* ptr) {
   if (w.may_store == w.launched) return w.active;
   LaneMask lanes = w.active & w.may_store;
   ForEachLane(w.active & ~w.may_store, [&](uint32_t l) {
-    const uint64_t root = ptr[l] >> kRootShift;
-    if (root < w.root_count && w.roots[root].lane_stride != 0) lanes |= LaneMask{1} << l;
+    if (LaneMayStore(w, ptr[l], l)) lanes |= LaneMask{1} << l;
   });
   return lanes;
 }
