@@ -24,7 +24,10 @@ FORBIDDEN_SYSTEM = {
     "simt": [r"^spirv[-/]", r"^spirv\.h", r"^vulkan/", r"^SPIRV", r"^glslang/", r"^spirv_cross/"],
     "spirv_exec": [r"^vulkan/"],
     "ptx_exec": [r"^vulkan/"],
-    "graphics": [r"^vulkan/"],
+    # graphics/ implements Vulkan's formats and fixed-function rules keyed by the API's own enums
+    # (VkFormat, vulkan_format_traits.hpp): the headers' plain types are allowed there, the ICD's
+    # objects (the project's vulkan/ folder, a quoted include) are not.
+    "graphics": [r"^vulkan/vulkan\.h", r"^vulkan/vk_icd", r"^vulkan/vk_layer"],
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 SOURCES = (".h", ".hpp", ".cpp", ".cc", ".inc")
