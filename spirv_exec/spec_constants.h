@@ -7,7 +7,7 @@
 // which (2023.1) folds only 32-bit integer arithmetic and skips OpUndef members, 8-, 16- and
 // 64-bit operands, SConvert/UConvert/FConvert and QuantizeToF16. Every opcode the SPIR-V
 // specification allows in OpSpecConstantOp for shaders is evaluated, at every width, with the
-// scalar semantics the interpreter's own handlers use (op_table.h, simt/scalar_semantics.h),
+// scalar semantics the interpreter's own handlers use (simt/op_table.h, simt/scalar_semantics.h),
 // so a folded expression and the same operation at run time give the same bits.
 #pragma once
 
