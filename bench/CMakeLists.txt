@@ -3,6 +3,9 @@
 # docs/performance.md records (issue 5). It is an ordinary Vulkan program: it links the system
 # loader and nothing of vksim's. micro/ (Google Benchmark of the interpreter's hot paths) has its
 # own CMakeLists.txt.
+# Tests, benchmarks and fuzz targets sit above every layer and share helpers by their
+# repository paths (tests/support/..., fuzz/...).
+include_directories(${PROJECT_SOURCE_DIR})
 find_package(CLI11 CONFIG QUIET)
 if(NOT CLI11_FOUND)
   find_path(VKSIM_CLI11_INCLUDE_DIR CLI/CLI.hpp)

@@ -29,3 +29,15 @@ function(vksim_set_default_options target)
     target_link_options(${target} PRIVATE -fsanitize=${VKSIM_SANITIZE})
   endif()
 endfunction()
+
+# Each library exposes only its own folder (docs/architecture.md, "Layers"): the build tree's
+# include/<folder>/<folder> is a link to the source folder, and only that include directory is
+# public. So `#include "simt/warp.h"` resolves only in targets that link the library owning
+# simt/ (directly or through a dependency), and an include pointing up the layer list fails to
+# compile, besides being reported by scripts/check-layering.py.
+function(vksim_expose_folder target folder)
+  set(dir ${PROJECT_BINARY_DIR}/include/${folder})
+  file(MAKE_DIRECTORY ${dir})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${dir}/${folder} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${dir})
+endfunction()

@@ -6,6 +6,9 @@
 # fuzz/run.sh does all of that, seeds the corpora with the repository's compiled shaders and
 # runs each target for a while. Inputs that once crashed live in tests/robustness/ and run
 # in the ordinary test suite (vksim_fuzz_inputs below is linked there too, without libFuzzer).
+# Tests, benchmarks and fuzz targets sit above every layer and share helpers by their
+# repository paths (tests/support/..., fuzz/...).
+include_directories(${PROJECT_SOURCE_DIR})
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VKSIM_BUILD_FUZZERS needs clang (CC=clang-15 CXX=clang++-15)")
 endif()

@@ -7,7 +7,8 @@ add_library(vksim_graphics STATIC
   image_access.cpp
   sampling.cpp
   texel_conversion.cpp)
-target_include_directories(vksim_graphics PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
+vksim_expose_folder(vksim_graphics graphics)
+target_include_directories(vksim_graphics PUBLIC ${VKSIM_VULKAN_INCLUDE_DIR})
 # vulkan_format_traits.hpp pulls in vulkan.hpp; only its format functions are used, no dispatch.
 target_compile_definitions(vksim_graphics PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1
                                                   VULKAN_HPP_NO_EXCEPTIONS)

@@ -7,7 +7,7 @@ add_library(vksim_ptx_exec STATIC
   lexer.cpp
   parser.cpp
   program.cpp)
-target_include_directories(vksim_ptx_exec PUBLIC ${PROJECT_SOURCE_DIR})
+vksim_expose_folder(vksim_ptx_exec ptx_exec)
 target_link_libraries(vksim_ptx_exec PUBLIC vksim_simt)
 vksim_set_default_options(vksim_ptx_exec)
 # Results must not depend on the compiler fusing multiplies and adds.

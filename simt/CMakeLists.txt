@@ -6,7 +6,7 @@ add_library(vksim_simt STATIC
   machine_config.cpp
   scalar_semantics.cpp
   workgroup_runner.cpp)
-target_include_directories(vksim_simt PUBLIC ${PROJECT_SOURCE_DIR})
+vksim_expose_folder(vksim_simt simt)
 target_link_libraries(vksim_simt PUBLIC TBB::tbb Threads::Threads)
 vksim_set_default_options(vksim_simt)
 # Results must not depend on the compiler fusing multiplies and adds.

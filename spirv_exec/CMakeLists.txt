@@ -33,7 +33,8 @@ add_library(vksim_spirv_exec STATIC
   spec_constants.cpp
   stage_runner.cpp
   types.cpp)
-target_include_directories(vksim_spirv_exec PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+vksim_expose_folder(vksim_spirv_exec spirv_exec)
+target_include_directories(vksim_spirv_exec PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vksim_spirv_exec PUBLIC vksim_simt PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)
 vksim_set_default_options(vksim_spirv_exec)
 # Results must not depend on the compiler fusing multiplies and adds.

@@ -8,6 +8,9 @@
 #   e2e/         whole programs through the system Vulkan loader
 # Folders written by other engineers are added only once they exist, so the suite configures
 # at every step of the project's growth.
+# Tests, benchmarks and fuzz targets sit above every layer and share helpers by their
+# repository paths (tests/support/..., fuzz/...).
+include_directories(${PROJECT_SOURCE_DIR})
 include(GoogleTest)
 
 add_subdirectory(simt)

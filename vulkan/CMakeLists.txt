@@ -45,7 +45,8 @@ add_library(vksim_vulkan OBJECT
   sync.cpp
   transfer_commands.cpp
   unimplemented.cpp)
-target_include_directories(vksim_vulkan PUBLIC ${PROJECT_SOURCE_DIR} ${VKSIM_VULKAN_INCLUDE_DIR})
+vksim_expose_folder(vksim_vulkan vulkan)
+target_include_directories(vksim_vulkan PUBLIC ${VKSIM_VULKAN_INCLUDE_DIR})
 target_compile_definitions(vksim_vulkan PUBLIC VK_NO_PROTOTYPES)
 target_link_libraries(vksim_vulkan PUBLIC vksim_graphics vksim_spirv_exec vksim_ptx_exec vksim_simt
                       Threads::Threads)
