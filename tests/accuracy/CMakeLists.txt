@@ -31,7 +31,7 @@ add_executable(vksim_accuracy_tests accuracy_test.cpp stability_test.cpp)
 target_link_libraries(vksim_accuracy_tests PRIVATE vksim_accuracy_suite GTest::gtest_main)
 vksim_set_default_options(vksim_accuracy_tests)
 # The timeout only guards against a hang: EveryOperationWithinItsBounds takes ~40 s on an idle
-# 2-core machine and passed 120 s once with both cores shared by four builds.
+# 2-core machine and ran past 120 s once with both cores shared by four builds.
 gtest_discover_tests(vksim_accuracy_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # Regenerates docs/accuracy.md: `cmake --build <dir> --target vksim_accuracy_markdown`.
