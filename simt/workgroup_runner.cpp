@@ -122,6 +122,33 @@ std::string BudgetReport(const DispatchContext& ctx, bool workgroup) {
          " warp instructions (set VKSIM_INSTRUCTION_BUDGET to raise it): an endless loop?";
 }
 
+// A warp at the start of the entry point with the lanes (the lowest ones of the warp) and
+// may-store mask given, its watchdog limit, and the kernel's invocation-memory initializers
+// copied into each launched lane of `arena`.
+void LaunchWarp(const DispatchContext& ctx, Warp& w, LaneMask launched, LaneMask may_store, uint64_t limit,
+                WarpId id, std::byte* arena) {
+  const Kernel& p = *ctx.program;
+  const uint32_t lanes = static_cast<uint32_t>(std::bit_width(launched));
+  w.launched = launched;
+  w.lanes = lanes;
+  w.active = launched;
+  w.may_store = may_store;
+  w.exited = 0;
+  w.pc = p.entry_pc;
+  w.state = WarpState::kRunning;
+  w.pending.clear();
+  w.frames.clear();
+  w.pending_base = 0;
+  w.instructions = 0;
+  w.lane_instructions = 0;
+  w.instruction_limit = limit;
+  w.id = id;
+  w.dispatch_groups = ctx.total_groups;
+  for (const auto& [offset, bytes] : p.invocation_initializers) {
+    for (uint32_t l = 0; l < lanes; ++l) std::memcpy(arena + size_t{l} * p.invocation_bytes + offset, bytes.data(), bytes.size());
+  }
+}
+
 bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
   const Kernel& p = *ctx.program;
   const uint32_t width = p.width;
@@ -142,25 +169,8 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
     Warp& w = ws.warps[k];
     const uint64_t first = uint64_t{k} * width;
     const uint32_t lanes = static_cast<uint32_t>(std::min<uint64_t>(width, invocations - first));
-    w.launched = FullMask(lanes);
-    w.lanes = lanes;
-    w.active = w.launched;
-    w.may_store = w.launched;
-    w.exited = 0;
-    w.pc = p.entry_pc;
-    w.state = WarpState::kRunning;
-    w.pending.clear();
-    w.frames.clear();
-    w.pending_base = 0;
-    w.instructions = 0;
-    w.lane_instructions = 0;
-    w.instruction_limit = limit;
-    w.id = WarpId{group, k};
     std::byte* arena = ws.invocation_arena.get() + arena_per_warp * k;
-    for (const auto& [offset, bytes] : p.invocation_initializers) {
-      for (uint32_t l = 0; l < lanes; ++l) std::memcpy(arena + size_t{l} * p.invocation_bytes + offset, bytes.data(), bytes.size());
-    }
-    w.dispatch_groups = ctx.total_groups;
+    LaunchWarp(ctx, w, FullMask(lanes), FullMask(lanes), limit, WarpId{group, k}, arena);
     if (p.builtins_in_memory) FillBuiltins(ctx, w, arena);
   }
   bool faulted = false;
@@ -245,27 +255,11 @@ bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, const WarpLaunch& 
     return false;
   }
   const uint64_t used = ctx.instructions.load(std::memory_order_relaxed);
-  w.launched = desc.launched;
-  w.lanes = lanes;
-  w.active = w.launched;
-  w.may_store = desc.may_store & w.launched;
-  w.exited = 0;
-  w.pc = p.entry_pc;
-  w.state = WarpState::kRunning;
-  w.pending.clear();
-  w.frames.clear();
-  w.pending_base = 0;
-  w.instructions = 0;
-  w.lane_instructions = 0;
-  w.instruction_limit = used >= ctx.budget ? 0 : ctx.budget - used;
-  w.id = WarpId{Dim3{index, 0, 0}, 0};
-  w.dispatch_groups = ctx.total_groups;
   std::byte* arena = ws.invocation_arena.get();
   const size_t lane_bytes = p.invocation_bytes;
   if (lane_bytes > 0) std::memset(arena, 0, lane_bytes * width);  // outputs start at zero
-  for (const auto& [offset, bytes] : p.invocation_initializers) {
-    for (uint32_t l = 0; l < lanes; ++l) std::memcpy(arena + l * lane_bytes + offset, bytes.data(), bytes.size());
-  }
+  LaunchWarp(ctx, w, desc.launched, desc.may_store & desc.launched, used >= ctx.budget ? 0 : ctx.budget - used,
+             WarpId{Dim3{index, 0, 0}, 0}, arena);
   uint64_t base = 0;
   for (const InvocationSlot& slot : launch.inputs) {
     for (uint32_t l = 0; l < lanes; ++l) {

@@ -24,16 +24,20 @@
 
 namespace vksim::simt {
 
-struct GridLaunch {
+// What every launch names: the kernel, the memory it binds, and who watches it run.
+struct LaunchBase {
   const Kernel* kernel = nullptr;
-  // One view per kernel root (kernel->roots): what the launch binds to descriptor and
-  // push-constant roots; entries of other roots are ignored (the machine places them).
+  // One view per kernel root (kernel->roots): what the launch binds to binding and parameter
+  // roots; entries of other roots are ignored (the machine places them).
   std::vector<RootView> bound_roots;
   const DeviceAddressMap* addresses = nullptr;  // null: no buffer device addresses
-  Dim3 base_group{0, 0, 0};
-  Dim3 group_count{1, 1, 1};
   Observer* observer = nullptr;            // null: unobserved, no cost
   const MachineConfig* machine = nullptr;  // null: DefaultMachineConfig()
+};
+
+struct GridLaunch : LaunchBase {
+  Dim3 base_group{0, 0, 0};
+  Dim3 group_count{1, 1, 1};
 };
 
 struct GridResult {
@@ -61,15 +65,10 @@ struct WarpInvocations {
   LaneMask kept = 0;  // out: lanes that may still store at the end (not demoted, not killed)
 };
 
-struct WarpLaunch {
-  const Kernel* kernel = nullptr;  // warps_per_workgroup must be 1
-  std::vector<RootView> bound_roots;  // as GridLaunch::bound_roots
-  const DeviceAddressMap* addresses = nullptr;
+struct WarpLaunch : LaunchBase {  // kernel->warps_per_workgroup must be 1
   std::span<const InvocationSlot> inputs;
   std::span<const InvocationSlot> outputs;
   std::span<WarpInvocations> warps;
-  Observer* observer = nullptr;
-  const MachineConfig* machine = nullptr;
 };
 
 GridResult RunWarps(const WarpLaunch& launch);

@@ -84,42 +84,38 @@ DispatchResult RunStage(const StageLaunch& launch) {
     return result;
   }
   const Program& p = *launch.program;
+  const BoundRoots bound = BindRoots(p, launch.resources);
+  auto bind = [&](simt::LaunchBase& base) {
+    base.kernel = &p;
+    base.bound_roots = bound.views;
+    base.addresses = launch.resources.addresses;
+    base.observer = launch.observer;
+    base.machine = launch.machine;
+  };
+  simt::GridResult run;
   if (p.info.stage == ShaderStage::kCompute) {
     simt::GridLaunch grid;
-    grid.kernel = &p;
-    const BoundRoots bound = BindRoots(p, launch.resources);
-    grid.bound_roots = bound.views;
-    grid.addresses = launch.resources.addresses;
+    bind(grid);
     grid.base_group = launch.base_group;
     grid.group_count = launch.group_count;
-    grid.observer = launch.observer;
-    grid.machine = launch.machine;
-    const simt::GridResult run = simt::RunGrid(grid);
-    result.fault = run.fault;
-    result.stats.warp_instructions = run.warp_instructions;
-    result.stats.lane_instructions = run.lane_instructions;
-    result.stats.peak_workgroup_warp_instructions = run.peak_workgroup_warp_instructions;
+    run = simt::RunGrid(grid);
     result.stats.warps_per_workgroup = p.warps_per_workgroup;
     result.stats.invocations = launch.group_count.Volume() * p.info.workgroup_size.Volume();
-    return result;
+  } else {
+    const std::vector<simt::InvocationSlot> inputs = MachineSlots(p.info.inputs);
+    const std::vector<simt::InvocationSlot> outputs = MachineSlots(p.info.outputs);
+    simt::WarpLaunch warps;
+    bind(warps);
+    warps.inputs = inputs;
+    warps.outputs = outputs;
+    warps.warps = launch.warps;
+    run = simt::RunWarps(warps);
+    for (const StageWarp& w : launch.warps) result.stats.invocations += simt::LaneCount(w.launched);
   }
-  const std::vector<simt::InvocationSlot> inputs = MachineSlots(p.info.inputs);
-  const std::vector<simt::InvocationSlot> outputs = MachineSlots(p.info.outputs);
-  simt::WarpLaunch warps;
-  warps.kernel = &p;
-  const BoundRoots bound = BindRoots(p, launch.resources);
-  warps.bound_roots = bound.views;
-  warps.addresses = launch.resources.addresses;
-  warps.inputs = inputs;
-  warps.outputs = outputs;
-  warps.warps = launch.warps;
-  warps.observer = launch.observer;
-  warps.machine = launch.machine;
-  const simt::GridResult run = simt::RunWarps(warps);
   result.fault = run.fault;
   result.stats.warp_instructions = run.warp_instructions;
   result.stats.lane_instructions = run.lane_instructions;
-  for (const StageWarp& w : launch.warps) result.stats.invocations += simt::LaneCount(w.launched);
+  result.stats.peak_workgroup_warp_instructions = run.peak_workgroup_warp_instructions;
   return result;
 }
 
