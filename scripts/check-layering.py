@@ -33,8 +33,25 @@ INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 SOURCES = (".h", ".hpp", ".cpp", ".cc", ".inc")
 
 
-def check(root: pathlib.Path) -> list[str]:
+# Top-level folders that are not layers: apps, tests and data above every layer, or no code.
+NOT_LAYERS = {"tests", "bench", "fuzz", "samples", "shaders", "cmake", "scripts", "docs", "build"}
+
+
+def unlisted_folders(root: pathlib.Path) -> list[str]:
+    """A new library folder must say where it sits: one with sources, neither a layer nor
+    named in NOT_LAYERS (nor hidden, nor a build tree), is reported."""
     problems = []
+    for folder in sorted(p for p in root.iterdir() if p.is_dir()):
+        name = folder.name
+        if name in LAYERS or name in NOT_LAYERS or name.startswith((".", "build")):
+            continue
+        if (folder / "CMakeLists.txt").exists() and any(q.suffix in SOURCES for q in folder.rglob("*")):
+            problems.append(f"{name}/: a library folder missing from LAYERS in scripts/check-layering.py")
+    return problems
+
+
+def check(root: pathlib.Path) -> list[str]:
+    problems = unlisted_folders(root)
     for layer, allowed in LAYERS.items():
         folder = root / layer
         if not folder.is_dir():
@@ -64,7 +81,7 @@ def main() -> int:
     for p in problems:
         print(p)
     if problems:
-        print(f"layering: {len(problems)} include(s) point up the layer list (docs/architecture.md)")
+        print(f"layering: {len(problems)} problem(s): includes up the layer list or unlisted library folders (docs/architecture.md)")
         return 1
     print("layering: every include points down the layer list")
     return 0

@@ -24,6 +24,11 @@ add_test(NAME layering.detects_upward_include
                  ${CMAKE_CURRENT_SOURCE_DIR}/layering/upward_include)
 set_tests_properties(layering.detects_upward_include PROPERTIES
                      PASS_REGULAR_EXPRESSION "simt/upward.h:4: simt/ includes \"spirv_exec/program.h\" from a layer above it")
+add_test(NAME layering.detects_unlisted_folder
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layering.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layering/unlisted_folder)
+set_tests_properties(layering.detects_unlisted_folder PROPERTIES
+                     PASS_REGULAR_EXPRESSION "newlib/: a library folder missing from LAYERS")
 foreach(folder IN ITEMS spirv_exec ptx_exec vulkan cases robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
