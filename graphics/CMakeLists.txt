@@ -1,12 +1,22 @@
-# graphics: texel formats (the one format table), ASTC decoding, and (to come) sampling and the
-# fixed-function pipeline. Knows nothing of vulkan/ (the ICD translates Vulkan state into plain
+# graphics: texel formats (the one format table), ASTC decoding, sampling, and the fixed-function
+# stages of the graphics pipeline (assembly, clipping, viewport, rasterizer, interpolation, depth,
+# blend, tiles). Knows nothing of vulkan/ (the ICD translates Vulkan state into plain
 # structs); uses the Vulkan headers only for VkFormat numbering and the registry's format traits.
 add_library(vksim_graphics STATIC
   astc_decoder.cpp
+  blend.cpp
+  clipping.cpp
+  depth.cpp
   format.cpp
   image_access.cpp
+  interpolation.cpp
+  primitive_assembly.cpp
+  rasterizer.cpp
   sampling.cpp
-  texel_conversion.cpp)
+  texel_conversion.cpp
+  tiles.cpp
+  triangle_setup.cpp
+  viewport.cpp)
 vksim_expose_folder(vksim_graphics graphics)
 target_include_directories(vksim_graphics PUBLIC ${VKSIM_VULKAN_INCLUDE_DIR})
 # vulkan_format_traits.hpp pulls in vulkan.hpp; only its format functions are used, no dispatch.

@@ -1,6 +1,6 @@
 # The test suite. Folders mirror the sources; each is one set of ctest tests:
 #   simt/        unit tests of the simt machine's contracts (lane masks, scalar semantics)
-#   graphics/    texel conversions, the format table, ASTC decoding
+#   graphics/    texel conversions, the format table, ASTC decoding, fixed-function stages
 #   spirv_exec/  decoder and instruction semantics            (when that folder exists)
 #   ptx_exec/    PTX parser, decoder and semantics; ptxas on the CUDA kernels' PTX
 #   vulkan/      the ICD's handle plumbing                    (when that folder exists)

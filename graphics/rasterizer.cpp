@@ -1,0 +1,134 @@
+// Fixed-point triangle setup and coverage (see rasterizer.h).
+#include "graphics/rasterizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vksim::graphics {
+
+int64_t SnapToSubpixel(double window_coordinate) {
+  constexpr double kLimit = (kGuardBandPixels + 1) * kSubpixelScale;
+  const double scaled = std::clamp(window_coordinate * kSubpixelScale, -kLimit, kLimit);
+  return static_cast<int64_t>(std::nearbyint(scaled));
+}
+
+int64_t SnappedCrossProduct(const FixedPoint* corners, uint32_t count) {
+  int64_t sum = 0;
+  for (uint32_t i = 0; i < count; ++i) {
+    const FixedPoint& p = corners[i];
+    const FixedPoint& q = corners[(i + 1) % count];
+    sum += p.x * q.y - q.x * p.y;
+  }
+  return sum;
+}
+
+namespace {
+
+// Floor division for a positive divisor.
+int64_t FloorDiv(int64_t value, int64_t divisor) {
+  const int64_t q = value / divisor;
+  return (value % divisor != 0 && value < 0) ? q - 1 : q;
+}
+
+EdgeFunction MakeEdge(const FixedPoint& from, const FixedPoint& to) {
+  const int64_t dx = to.x - from.x, dy = to.y - from.y;
+  EdgeFunction e;
+  e.a = -dy;
+  e.b = dx;
+  e.c = dy * from.x - dx * from.y;
+  const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+  e.bias = top_left ? 0 : -1;
+  return e;
+}
+
+}  // namespace
+
+SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices, CullMode cull,
+                                     FrontFace front_face, const PixelRect& clip_rect,
+                                     SetupTriangle& out) {
+  for (size_t i = 0; i < 3; ++i) {
+    out.vertex[i] = FixedPoint{SnapToSubpixel(vertices[i].x), SnapToSubpixel(vertices[i].y)};
+  }
+  const FixedPoint* v = out.vertex.data();
+  // cross = (v1 - v0) x (v2 - v0): positive when clockwise on screen (the spec's a < 0).
+  const int64_t cross =
+      (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
+  if (cross == 0) return SetupOutcome::kDegenerate;
+  const bool counter_clockwise = cross < 0;
+  out.front_facing = counter_clockwise == (front_face == FrontFace::kCounterClockwise);
+  switch (cull) {
+    case CullMode::kNone:
+      break;
+    case CullMode::kFront:
+      if (out.front_facing) return SetupOutcome::kCulled;
+      break;
+    case CullMode::kBack:
+      if (!out.front_facing) return SetupOutcome::kCulled;
+      break;
+    case CullMode::kFrontAndBack:
+      return SetupOutcome::kCulled;
+  }
+  // Orient every edge so the interior is positive: walk the corners in the order that makes the
+  // cross product positive.
+  for (size_t i = 0; i < 3; ++i) {
+    const FixedPoint& a = v[(i + 1) % 3];
+    const FixedPoint& b = v[(i + 2) % 3];
+    out.edge[i] = cross > 0 ? MakeEdge(a, b) : MakeEdge(b, a);
+  }
+  out.double_area = cross > 0 ? cross : -cross;
+  const int64_t min_x = std::min({v[0].x, v[1].x, v[2].x}),
+                max_x = std::max({v[0].x, v[1].x, v[2].x});
+  const int64_t min_y = std::min({v[0].y, v[1].y, v[2].y}),
+                max_y = std::max({v[0].y, v[1].y, v[2].y});
+  // Pixel p's centre p * 256 + 128 lies in [min, max] for p in [ceil((min-128)/256),
+  // floor((max-128)/256)].
+  const int64_t half = kSubpixelScale / 2;
+  PixelRect box;
+  box.x0 = static_cast<int32_t>(-FloorDiv(-(min_x - half), kSubpixelScale));
+  box.y0 = static_cast<int32_t>(-FloorDiv(-(min_y - half), kSubpixelScale));
+  box.x1 = static_cast<int32_t>(FloorDiv(max_x - half, kSubpixelScale) + 1);
+  box.y1 = static_cast<int32_t>(FloorDiv(max_y - half, kSubpixelScale) + 1);
+  out.bounds = Intersect(box, clip_rect);
+  if (out.bounds.Empty()) return SetupOutcome::kNoPixels;
+  return SetupOutcome::kVisible;
+}
+
+RegionCoverage ClassifyRegion(const SetupTriangle& triangle, const PixelRect& region) {
+  const int64_t xs[2] = {PixelCentre(region.x0), PixelCentre(region.x1 - 1)};
+  const int64_t ys[2] = {PixelCentre(region.y0), PixelCentre(region.y1 - 1)};
+  bool all_inside = true;
+  for (const EdgeFunction& e : triangle.edge) {
+    int inside_corners = 0;
+    for (int64_t y : ys) {
+      for (int64_t x : xs) inside_corners += e.Inside(e.Evaluate(x, y)) ? 1 : 0;
+    }
+    if (inside_corners == 0) return RegionCoverage::kNone;
+    if (inside_corners != 4) all_inside = false;
+  }
+  return all_inside ? RegionCoverage::kFull : RegionCoverage::kPartial;
+}
+
+void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool region_fully_covered,
+                std::vector<Quad>& out) {
+  const int32_t qx0 = region.x0 & ~1, qy0 = region.y0 & ~1;
+  const std::array<EdgeFunction, 3>& edge = triangle.edge;
+  for (int32_t qy = qy0; qy < region.y1; qy += 2) {
+    for (int32_t qx = qx0; qx < region.x1; qx += 2) {
+      uint8_t coverage = 0;
+      for (int bit = 0; bit < 4; ++bit) {
+        const int32_t px = qx + (bit & 1), py = qy + (bit >> 1);
+        if (!region.Contains(px, py)) continue;
+        bool inside = region_fully_covered;
+        if (!inside) {
+          const int64_t x = PixelCentre(px), y = PixelCentre(py);
+          inside = edge[0].Inside(edge[0].Evaluate(x, y)) &&
+                   edge[1].Inside(edge[1].Evaluate(x, y)) && edge[2].Inside(edge[2].Evaluate(x, y));
+        }
+        if (inside) coverage = static_cast<uint8_t>(coverage | (1u << bit));
+      }
+      if (coverage != 0) out.push_back(Quad{qx, qy, coverage});
+    }
+  }
+}
+
+}  // namespace vksim::graphics
