@@ -4,9 +4,11 @@
 # structs); uses the Vulkan headers only for VkFormat numbering and the registry's format traits.
 add_library(vksim_graphics STATIC
   astc_decoder.cpp
+  attachments.cpp
   blend.cpp
   clipping.cpp
   depth.cpp
+  draw.cpp
   format.cpp
   image_access.cpp
   interpolation.cpp

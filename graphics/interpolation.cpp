@@ -37,6 +37,7 @@ Barycentrics BarycentricsAt(const SetupTriangle& triangle, const TriangleInterpo
   for (size_t i = 0; i < 3; ++i) {
     const double qi = q[i] / q_sum;
     b.z += l[i] * interpolants.z[i];
+    b.inv_w += l[i] * interpolants.inv_w[i];
     for (size_t k = 0; k < 3; ++k) {
       b.perspective[k] += qi * interpolants.clip_weight[i][k];
       b.linear[k] += l[i] * interpolants.screen_weight[i][k];

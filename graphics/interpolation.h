@@ -44,6 +44,7 @@ struct Barycentrics {
   std::array<double, 3> perspective{};  // of the primitive's original vertices
   std::array<double, 3> linear{};       // window-space (NoPerspective)
   double z = 0;                         // interpolated window depth
+  double inv_w = 0;                     // 1 / w_c, linear in window space (FragCoord.w)
 };
 
 // Barycentrics at sub-pixel point (x, y) (also outside the triangle, for helper pixels).

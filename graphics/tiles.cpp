@@ -58,7 +58,8 @@ std::vector<std::vector<uint32_t>> BinTriangles(const TileGrid& grid,
 
 void RunTiles(const TileGrid& grid, std::span<const RasterTriangle> triangles,
               const std::vector<std::vector<uint32_t>>& bins, uint32_t max_threads,
-              bool skip_whole_tiles, const QuadSink& sink, TileCounters& counters) {
+              bool skip_whole_tiles, const QuadSink& sink, TileCounters& counters,
+              const TileDone& tile_done) {
   std::atomic<uint64_t> empty{0}, pairs{0}, rejected{0}, covered{0}, quads{0}, pixels{0};
   auto run_tile = [&](uint32_t tile) {
     const std::vector<uint32_t>& bin = bins[tile];
@@ -95,6 +96,7 @@ void RunTiles(const TileGrid& grid, std::span<const RasterTriangle> triangles,
         local_pixels += static_cast<uint64_t>(std::popcount(q.coverage));
       sink(tile, triangle, tile_quads);
     }
+    if (tile_done) tile_done(tile);
     pairs.fetch_add(bin.size(), std::memory_order_relaxed);
     rejected.fetch_add(local_rejected, std::memory_order_relaxed);
     covered.fetch_add(local_covered, std::memory_order_relaxed);

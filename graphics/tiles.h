@@ -52,11 +52,15 @@ struct TileCounters {
 using QuadSink =
     std::function<void(uint32_t tile, const RasterTriangle& triangle, std::span<const Quad> quads)>;
 
+// Called once after the last triangle of every non-empty tile, on the thread that ran the tile.
+using TileDone = std::function<void(uint32_t tile)>;
+
 // Runs the tile loop over at most `max_threads` host threads (0: as many as TBB offers).
 // `skip_whole_tiles` = false tests every pixel even where a whole tile is covered or rejected
 // (the result is the same; the switch exists to prove that).
 void RunTiles(const TileGrid& grid, std::span<const RasterTriangle> triangles,
               const std::vector<std::vector<uint32_t>>& bins, uint32_t max_threads,
-              bool skip_whole_tiles, const QuadSink& sink, TileCounters& counters);
+              bool skip_whole_tiles, const QuadSink& sink, TileCounters& counters,
+              const TileDone& tile_done = {});
 
 }  // namespace vksim::graphics

@@ -2,8 +2,10 @@
 # fixed-function stages (each against an independent CPU reference).
 add_executable(vksim_graphics_test
   astc_decoder_test.cpp
+  attachments_test.cpp
   clipping_test.cpp
   depth_blend_test.cpp
+  draw_test.cpp
   format_test.cpp
   image_access_test.cpp
   interpolation_test.cpp

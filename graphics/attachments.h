@@ -1,0 +1,53 @@
+// Per-fragment operations on attachments in memory (Vulkan spec, "Fragment Operations" and
+// "Framebuffer Operations"): the depth test and write against a depth attachment, and blending,
+// write masks and format conversion into a color attachment. Attachments are SubresourceViews
+// (image_access.h), so the rasterizer reads and writes texels the way transfers and shader image
+// instructions do, through the one format table.
+//
+// Color: a fragment output is four 32-bit words, read as the attachment's texel class (floats
+// for UNORM/SNORM/SRGB/float formats, unsigned or signed integers for UINT/SINT). Float-class
+// attachments blend in linear space (an SRGB attachment's value decodes to linear and the
+// result encodes back, spec "Blending" with sRGB), with the clamps of blend.h for fixed point;
+// integer attachments are never blended. Components the write mask clears keep the attachment's
+// value. The conversion to the texel (rounding, clamping, sRGB encode) is EncodeTexel's.
+// Depth: depth.h converts and compares; the attachment's depth representation comes from its
+// format (D16/X8_D24/D24S8 unorm, D32 float).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "graphics/blend.h"
+#include "graphics/depth.h"
+#include "graphics/image_access.h"
+
+namespace vksim::graphics {
+
+struct ColorTarget {
+  SubresourceView view;
+  uint32_t layer = 0;  // the z of the view that this rendering writes
+  AttachmentBlendState blend;
+};
+
+// Whether a color format can be blended (float class: UNORM, SNORM, SRGB, float formats).
+bool IsBlendable(const FormatInfo& format);
+BlendClamp BlendClampOf(const FormatInfo& format);
+
+// Writes one fragment's output (and its second output, for dual-source factors) at (x, y).
+void WriteColorFragment(const ColorTarget& target, uint32_t x, uint32_t y,
+                        const std::array<uint32_t, 4>& output,
+                        const std::array<uint32_t, 4>& output1, const Color& blend_constants);
+
+struct DepthTarget {
+  SubresourceView view;
+  uint32_t layer = 0;
+  DepthState state;
+};
+
+DepthRepresentation DepthRepresentationOf(const FormatInfo& format);
+
+// The depth test of a fragment of window depth `z` at (x, y), with its write when it passes.
+// Returns whether the fragment passed.
+bool TestAndWriteDepth(const DepthTarget& target, uint32_t x, uint32_t y, double z);
+
+}  // namespace vksim::graphics
