@@ -26,3 +26,9 @@ target_compile_definitions(vksim_graphics PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYN
                                                   VULKAN_HPP_NO_EXCEPTIONS)
 target_link_libraries(vksim_graphics PUBLIC vksim_simt PRIVATE astcenc::astcenc)
 vksim_set_default_options(vksim_graphics)
+
+# The programmable stages on the stage-runner seam (shader_stages.h): a library of its own, so
+# that the fixed-function library above stays free of the SPIR-V executor.
+add_library(vksim_graphics_shading STATIC shader_stages.cpp)
+target_link_libraries(vksim_graphics_shading PUBLIC vksim_graphics vksim_spirv_exec)
+vksim_set_default_options(vksim_graphics_shading)

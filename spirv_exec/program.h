@@ -73,6 +73,10 @@ struct InterfaceSlot {
   uint32_t offset = 0;      // in the per-invocation memory
   uint32_t bytes = 0;       // the value's size in memory (a vec4 of float: 16)
   std::string name;         // for reports
+  // Fragment Location inputs: the Flat / NoPerspective decorations (how the rasterizer
+  // interpolates them; neither: perspective-correct).
+  bool flat = false;
+  bool no_perspective = false;
 };
 
 struct ProgramInfo {

@@ -436,6 +436,8 @@ bool ProgramBuilder::AddInterfaceSlots(const EntryPoint& entry, uint32_t id, uin
   slot.offset = static_cast<uint32_t>(root.offset);
   slot.bytes = static_cast<uint32_t>(root.size);
   slot.name = module_.NameOf(id);
+  slot.flat = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Flat)) != nullptr;
+  slot.no_perspective = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::NoPerspective)) != nullptr;
   slots.push_back(slot);
   return true;
 }

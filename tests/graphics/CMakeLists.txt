@@ -12,8 +12,19 @@ add_executable(vksim_graphics_test
   primitive_assembly_test.cpp
   rasterizer_test.cpp
   sampling_test.cpp
+  shader_stages_test.cpp
   texel_conversion_test.cpp
   tiles_test.cpp)
-target_link_libraries(vksim_graphics_test PRIVATE vksim_graphics astcenc::astcenc GTest::gtest_main)
+target_link_libraries(vksim_graphics_test PRIVATE vksim_graphics vksim_graphics_shading astcenc::astcenc
+                                                  GTest::gtest_main)
+vksim_add_shaders(vksim_graphics_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
+  SOURCES
+    shaders/thesis_triangle.frag
+    shaders/thesis_triangle.vert
+    shaders/varyings.frag
+    shaders/varyings.vert)
+add_dependencies(vksim_graphics_test vksim_graphics_test_shaders)
+target_compile_definitions(vksim_graphics_test PRIVATE
+                           VKSIM_GRAPHICS_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 vksim_set_default_options(vksim_graphics_test)
 gtest_discover_tests(vksim_graphics_test DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,246 @@
+// Vertex and fragment stages on the stage-runner seam (see shader_stages.h).
+#include "graphics/shader_stages.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+namespace vksim::graphics {
+
+namespace {
+
+using spirv_exec::InterfaceBuiltin;
+using spirv_exec::InterfaceSlot;
+
+uint32_t WarpWidth(const spirv_exec::Program& program) {
+  return spirv_exec::GetProgramInfo(program).warp_width;
+}
+
+// One warp's interface values, slot-major as the seam lays them out.
+class WarpInterface {
+ public:
+  WarpInterface(const std::vector<InterfaceSlot>& slots, uint32_t width)
+      : slots_(slots),
+        width_(width),
+        bytes_(spirv_exec::InterfaceOffset(slots, slots.size(), width)) {}
+  std::byte* At(size_t slot, uint32_t lane) {
+    return bytes_.data() + spirv_exec::InterfaceOffset(slots_, slot, width_) +
+           size_t{lane} * slots_[slot].bytes;
+  }
+  std::byte* data() { return bytes_.data(); }
+  void Clear() { std::fill(bytes_.begin(), bytes_.end(), std::byte{0}); }
+
+ private:
+  const std::vector<InterfaceSlot>& slots_;
+  uint32_t width_;
+  std::vector<std::byte> bytes_;
+};
+
+void CopyFloats(const std::byte* from, uint32_t bytes, float* to, size_t capacity) {
+  std::memcpy(to, from, std::min<size_t>(bytes, capacity * sizeof(float)));
+}
+
+}  // namespace
+
+uint32_t VertexOutputWords(const spirv_exec::Program& program) {
+  uint32_t words = 0;
+  for (const InterfaceSlot& s : spirv_exec::GetProgramInfo(program).outputs) {
+    if (s.builtin != InterfaceBuiltin::kNone) continue;
+    words = std::max(words, 4 * s.location + s.component + (s.bytes + 3) / 4);
+  }
+  return words;
+}
+
+spirv_exec::DispatchResult RunVertexStage(const VertexStageLaunch& launch, ShadedVertices& out) {
+  const spirv_exec::ProgramInfo& info = spirv_exec::GetProgramInfo(*launch.program);
+  const uint32_t width = WarpWidth(*launch.program);
+  const uint32_t count = static_cast<uint32_t>(launch.vertex_index.size());
+  out.words_per_vertex = VertexOutputWords(*launch.program);
+  out.clip.assign(count, ClipVertex{});
+  out.words.assign(size_t{count} * out.words_per_vertex, 0);
+  const uint32_t warp_count = (count + width - 1) / width;
+  std::vector<WarpInterface> inputs, outputs;
+  inputs.reserve(warp_count);
+  outputs.reserve(warp_count);
+  std::vector<spirv_exec::StageWarp> warps(warp_count);
+  for (uint32_t w = 0; w < warp_count; ++w) {
+    inputs.emplace_back(info.inputs, width);
+    outputs.emplace_back(info.outputs, width);
+    const uint32_t lanes = std::min(width, count - w * width);
+    for (uint32_t l = 0; l < lanes; ++l) {
+      const uint32_t v = w * width + l;
+      for (size_t s = 0; s < info.inputs.size(); ++s) {
+        const InterfaceSlot& slot = info.inputs[s];
+        std::byte* at = inputs[w].At(s, l);
+        switch (slot.builtin) {
+          case InterfaceBuiltin::kVertexIndex:
+            std::memcpy(at, &launch.vertex_index[v], 4);
+            break;
+          case InterfaceBuiltin::kInstanceIndex:
+            std::memcpy(at, &launch.instance_index, 4);
+            break;
+          case InterfaceBuiltin::kNone:
+            launch.fetch(v, slot, at);
+            break;
+          default:
+            break;  // no other vertex inputs exist (the program builder refuses them)
+        }
+      }
+    }
+    warps[w].launched = simt::FullMask(lanes);
+    warps[w].may_store = warps[w].launched;
+    warps[w].inputs = inputs[w].data();
+    warps[w].outputs = outputs[w].data();
+  }
+  spirv_exec::StageLaunch stage;
+  stage.program = launch.program;
+  stage.resources = launch.resources;
+  stage.warps = warps;
+  stage.machine = launch.machine;
+  spirv_exec::DispatchResult result = spirv_exec::RunStage(stage);
+  if (result.fault) return result;
+  for (uint32_t w = 0; w < warp_count; ++w) {
+    const uint32_t lanes = std::min(width, count - w * width);
+    for (uint32_t l = 0; l < lanes; ++l) {
+      const uint32_t v = w * width + l;
+      ClipVertex& clip = out.clip[v];
+      for (size_t s = 0; s < info.outputs.size(); ++s) {
+        const InterfaceSlot& slot = info.outputs[s];
+        const std::byte* at = outputs[w].At(s, l);
+        switch (slot.builtin) {
+          case InterfaceBuiltin::kPosition:
+            CopyFloats(at, slot.bytes, clip.position.data(), 4);
+            break;
+          case InterfaceBuiltin::kClipDistance:
+            CopyFloats(at, slot.bytes, clip.clip_distance.data(), kMaxClipDistances);
+            break;
+          case InterfaceBuiltin::kCullDistance:
+            CopyFloats(at, slot.bytes, clip.cull_distance.data(), kMaxCullDistances);
+            break;
+          case InterfaceBuiltin::kNone:
+            std::memcpy(out.words.data() + size_t{v} * out.words_per_vertex + 4 * slot.location +
+                            slot.component,
+                        at, slot.bytes);
+            break;
+          default:
+            break;  // PointSize: points are not rasterized yet
+        }
+      }
+    }
+  }
+  return result;
+}
+
+std::vector<VaryingSource> FragmentVaryings(const spirv_exec::Program& program) {
+  std::vector<VaryingSource> varyings;
+  for (const InterfaceSlot& s : spirv_exec::GetProgramInfo(program).inputs) {
+    if (s.builtin != InterfaceBuiltin::kNone) continue;
+    const InterpolationMode mode = s.flat             ? InterpolationMode::kFlat
+                                   : s.no_perspective ? InterpolationMode::kNoPerspective
+                                                      : InterpolationMode::kSmooth;
+    for (uint32_t k = 0; k < (s.bytes + 3) / 4; ++k)
+      varyings.push_back(VaryingSource{4 * s.location + s.component + k, mode});
+  }
+  return varyings;
+}
+
+SeamFragmentStage::SeamFragmentStage(const spirv_exec::Program& program,
+                                     spirv_exec::BoundResources resources,
+                                     const simt::MachineConfig* machine)
+    : program_(program),
+      info_(spirv_exec::GetProgramInfo(program)),
+      resources_(resources),
+      machine_(machine) {
+  for (const InterfaceSlot& s : info_.outputs) {
+    if (s.builtin == InterfaceBuiltin::kFragDepth) frag_depth_ = &s;
+  }
+}
+
+bool SeamFragmentStage::Shade(FragmentBatch& batch) {
+  const uint32_t width = info_.warp_width;
+  const uint32_t lanes_total = batch.LaneCount();
+  const uint32_t warp_count = (lanes_total + width - 1) / width;
+  std::vector<WarpInterface> inputs, outputs;
+  inputs.reserve(warp_count);
+  outputs.reserve(warp_count);
+  std::vector<spirv_exec::StageWarp> warps(warp_count);
+  const uint32_t covered = batch.CoveredMask();
+  for (uint32_t w = 0; w < warp_count; ++w) {
+    inputs.emplace_back(info_.inputs, width);
+    outputs.emplace_back(info_.outputs, width);
+    const uint32_t first = w * width, lanes = std::min(width, lanes_total - first);
+    for (uint32_t l = 0; l < lanes; ++l) {
+      const uint32_t lane = first + l;
+      const FragmentLane& fragment = batch.lane[lane];
+      uint32_t varying = 0;
+      for (size_t s = 0; s < info_.inputs.size(); ++s) {
+        const InterfaceSlot& slot = info_.inputs[s];
+        std::byte* at = inputs[w].At(s, l);
+        switch (slot.builtin) {
+          case InterfaceBuiltin::kFragCoord:
+            std::memcpy(at, fragment.frag_coord.data(), std::min<size_t>(slot.bytes, 16));
+            break;
+          case InterfaceBuiltin::kFrontFacing: {
+            const uint32_t front = fragment.front_facing ? 1 : 0;
+            std::memcpy(at, &front, std::min<size_t>(slot.bytes, 4));
+            break;
+          }
+          case InterfaceBuiltin::kNone: {
+            const uint32_t words = (slot.bytes + 3) / 4;
+            std::memcpy(at, batch.varyings.data() + size_t{lane} * batch.varying_count + varying,
+                        slot.bytes);
+            varying += words;
+            break;
+          }
+          default:
+            break;  // PointCoord: points are not rasterized yet
+        }
+      }
+    }
+    warps[w].launched = simt::FullMask(lanes);
+    const uint32_t covered_here = (covered >> first) & (lanes == 32 ? ~0u : (1u << lanes) - 1);
+    warps[w].may_store = covered_here;
+    warps[w].inputs = inputs[w].data();
+    warps[w].outputs = outputs[w].data();
+  }
+  spirv_exec::StageLaunch stage;
+  stage.program = &program_;
+  stage.resources = resources_;
+  stage.warps = warps;
+  stage.machine = machine_;
+  const spirv_exec::DispatchResult result = spirv_exec::RunStage(stage);
+  if (result.fault) {
+    std::lock_guard lock(fault_mutex_);
+    if (fault_.empty()) fault_ = result.fault.Describe();
+    return false;
+  }
+  uint32_t kept = 0;
+  for (uint32_t w = 0; w < warp_count; ++w) {
+    const uint32_t first = w * width, lanes = std::min(width, lanes_total - first);
+    kept |= static_cast<uint32_t>(warps[w].kept) << first;
+    for (uint32_t l = 0; l < lanes; ++l) {
+      const uint32_t lane = first + l;
+      for (size_t s = 0; s < info_.outputs.size(); ++s) {
+        const InterfaceSlot& slot = info_.outputs[s];
+        const std::byte* at = outputs[w].At(s, l);
+        if (slot.builtin == InterfaceBuiltin::kFragDepth) {
+          std::memcpy(&batch.frag_depth[lane], at, 4);
+        } else if (slot.builtin == InterfaceBuiltin::kNone && slot.location < batch.color_count) {
+          std::array<uint32_t, 4>& color =
+              batch.color[size_t{lane} * batch.color_count + slot.location];
+          std::memcpy(color.data() + slot.component, at,
+                      std::min<size_t>(slot.bytes, 4 * (4 - slot.component)));
+        }
+      }
+    }
+  }
+  batch.kept &= kept;
+  return true;
+}
+
+std::string SeamFragmentStage::FaultReport() const {
+  std::lock_guard lock(fault_mutex_);
+  return fault_;
+}
+
+}  // namespace vksim::graphics
