@@ -18,6 +18,7 @@ add_library(vksim_graphics STATIC
   texel_conversion.cpp
   tiles.cpp
   triangle_setup.cpp
+  vertex_input.cpp
   viewport.cpp)
 vksim_expose_folder(vksim_graphics graphics)
 target_include_directories(vksim_graphics PUBLIC ${VKSIM_VULKAN_INCLUDE_DIR})

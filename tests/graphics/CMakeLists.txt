@@ -14,7 +14,8 @@ add_executable(vksim_graphics_test
   sampling_test.cpp
   shader_stages_test.cpp
   texel_conversion_test.cpp
-  tiles_test.cpp)
+  tiles_test.cpp
+  vertex_input_test.cpp)
 target_link_libraries(vksim_graphics_test PRIVATE vksim_graphics vksim_graphics_shading astcenc::astcenc
                                                   GTest::gtest_main)
 vksim_add_shaders(vksim_graphics_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
