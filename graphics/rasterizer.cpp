@@ -6,6 +6,20 @@
 
 namespace vksim::graphics {
 
+bool IsCulled(CullMode cull, bool front_facing) {
+  switch (cull) {
+    case CullMode::kNone:
+      return false;
+    case CullMode::kFront:
+      return front_facing;
+    case CullMode::kBack:
+      return !front_facing;
+    case CullMode::kFrontAndBack:
+      return true;
+  }
+  return false;
+}
+
 int64_t SnapToSubpixel(double window_coordinate) {
   constexpr double kLimit = (kGuardBandPixels + 1) * kSubpixelScale;
   const double scaled = std::clamp(window_coordinate * kSubpixelScale, -kLimit, kLimit);
@@ -56,18 +70,7 @@ SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices
   if (cross == 0) return SetupOutcome::kDegenerate;
   const bool counter_clockwise = cross < 0;
   out.front_facing = counter_clockwise == (front_face == FrontFace::kCounterClockwise);
-  switch (cull) {
-    case CullMode::kNone:
-      break;
-    case CullMode::kFront:
-      if (out.front_facing) return SetupOutcome::kCulled;
-      break;
-    case CullMode::kBack:
-      if (!out.front_facing) return SetupOutcome::kCulled;
-      break;
-    case CullMode::kFrontAndBack:
-      return SetupOutcome::kCulled;
-  }
+  if (IsCulled(cull, out.front_facing)) return SetupOutcome::kCulled;
   // Orient every edge so the interior is positive: walk the corners in the order that makes the
   // cross product positive.
   for (size_t i = 0; i < 3; ++i) {

@@ -31,6 +31,9 @@ inline constexpr int64_t kSubpixelScale = int64_t{1} << kSubpixelBits;
 enum class CullMode : uint8_t { kNone, kFront, kBack, kFrontAndBack };
 enum class FrontFace : uint8_t { kCounterClockwise, kClockwise };
 
+// Whether `cull` discards a primitive of this facing.
+bool IsCulled(CullMode cull, bool front_facing);
+
 struct FixedPoint {
   int64_t x = 0, y = 0;  // 1/256 pixel
 };

@@ -7,24 +7,6 @@ PixelRect ClipRectangle(const RasterState& state) {
   return Intersect(Intersect(ViewportPixels(state.viewport), state.scissor), state.render_area);
 }
 
-namespace {
-
-bool FacingCulled(CullMode cull, bool front_facing) {
-  switch (cull) {
-    case CullMode::kNone:
-      return false;
-    case CullMode::kFront:
-      return front_facing;
-    case CullMode::kBack:
-      return !front_facing;
-    case CullMode::kFrontAndBack:
-      return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 void SetUpTriangles(const RasterState& state, std::span<const ClipVertex> vertices,
                     std::span<const Primitive> primitives, std::vector<RasterTriangle>& out,
                     SetupCounters& counters) {
@@ -74,7 +56,7 @@ void SetUpTriangles(const RasterState& state, std::span<const ClipVertex> vertic
       continue;
     }
     const bool front_facing = (outline < 0) == (state.front_face == FrontFace::kCounterClockwise);
-    if (FacingCulled(state.cull, front_facing)) {
+    if (IsCulled(state.cull, front_facing)) {
       ++counters.face_culled;
       continue;
     }
