@@ -4,6 +4,7 @@ add_library(vksim_simt STATIC
   fault.cpp
   grid_scheduler.cpp
   machine_config.cpp
+  register_allocation.cpp
   scalar_semantics.cpp
   workgroup_runner.cpp)
 vksim_expose_folder(vksim_simt simt)

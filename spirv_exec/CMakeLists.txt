@@ -22,6 +22,7 @@ add_library(vksim_spirv_exec STATIC
   optimizer_guards.cpp
   program.cpp
   program_builder.cpp
+  program_builder_registers.cpp
   select_arithmetic.cpp
   select_atomic.cpp
   select_composite.cpp

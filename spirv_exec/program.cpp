@@ -8,6 +8,7 @@
 #include <spirv-tools/optimizer.hpp>
 #include <spirv/unified1/spirv.hpp11>
 
+#include "simt/register_allocation.h"
 #include "spirv_exec/module.h"
 #include "spirv_exec/optimizer_guards.h"
 #include "spirv_exec/program_builder.h"
@@ -154,7 +155,7 @@ BuildResult BuildProgram(std::span<const uint32_t> words, std::string_view entry
   program->precision = options.precision;
   program->name = options.name;
   program->info.stage = stage;
-  ProgramBuilder builder(module, types, *program);
+  ProgramBuilder builder(module, types, *program, simt::ReuseRegistersByDefault());
   if (!builder.Build(*entry)) {
     result.error = builder.error();
     return result;

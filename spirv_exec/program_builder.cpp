@@ -1,4 +1,4 @@
-// Module -> Program: register allocation, constants, variables and their memory roots, block
+// Module -> Program: constants, variables and their memory roots, block
 // order, control flow, and instruction selection through the per-family selectors.
 //
 // Block order (used by the warp scheduler, warp.h): a reverse post-order of each function's
@@ -28,32 +28,6 @@ namespace {
 constexpr uint32_t kRegAlign = 32;
 
 uint32_t AlignUp(uint32_t v, uint32_t a) { return (v + a - 1) / a * a; }
-
-bool IsTerminator(spv::Op op) {
-  switch (op) {
-    case spv::Op::OpBranch: case spv::Op::OpBranchConditional: case spv::Op::OpSwitch:
-    case spv::Op::OpReturn: case spv::Op::OpReturnValue: case spv::Op::OpKill:
-    case spv::Op::OpTerminateInvocation: case spv::Op::OpUnreachable:
-      return true;
-    default:
-      return false;
-  }
-}
-
-std::vector<uint32_t> Successors(const Block& block) {
-  const Inst& t = block.body.back();
-  switch (static_cast<spv::Op>(t.opcode())) {
-    case spv::Op::OpBranch: return {t.word(1)};
-    case spv::Op::OpBranchConditional: return {t.word(2), t.word(3)};
-    case spv::Op::OpSwitch: {
-      std::vector<uint32_t> s{t.word(2)};
-      for (uint32_t i = 4; i < t.in.count; i += 2) s.push_back(t.word(i));
-      // wider selectors carry 2-word literals: handled by the caller re-reading the table
-      return s;
-    }
-    default: return {};
-  }
-}
 
 simt::MemorySpace SpaceOf(uint32_t storage) {
   switch (static_cast<spv::StorageClass>(storage)) {
@@ -638,32 +612,6 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
   return true;
 }
 
-// An extracted part used only in its own block can be read in place: the source is not
-// written again before the block ends (SSA values change only when their own instruction
-// runs, and phi copies happen at the block's end), so the result aliases the source's leaves.
-bool ProgramBuilder::AliasExtract(const Inst& inst) {
-  uint32_t type = ValueType(inst.word(3));
-  uint32_t prefix = 0;
-  for (uint32_t i = 4; i < inst.in.count; ++i) {
-    const Type& t = types_.Get(type);
-    const uint32_t index = inst.word(i);
-    if (t.cls == TypeClass::kStruct) {
-      if (index >= t.members.size()) return false;
-      for (uint32_t m = 0; m < index; ++m) prefix += types_.Get(t.members[m]).regs.lane_bytes();
-      type = t.members[index];
-    } else if (t.cls == TypeClass::kVector || t.cls == TypeClass::kMatrix || t.cls == TypeClass::kArray) {
-      if (index >= t.count) return false;
-      prefix += index * types_.Get(t.element).regs.lane_bytes();
-      type = t.element;
-    } else {
-      return false;
-    }
-  }
-  regs_[inst.word(2)] = regs_[inst.word(3)] + prefix * width();
-  aliases_.insert(inst.word(2));
-  return true;
-}
-
 bool ProgramBuilder::CollectFunctions(uint32_t entry_function) {
   std::set<uint32_t> on_stack, done;
   std::function<bool(uint32_t)> visit = [&](uint32_t id) -> bool {
@@ -694,6 +642,7 @@ bool ProgramBuilder::CollectFunctions(uint32_t entry_function) {
   for (uint32_t i = 0; i < reachable_functions_.size(); ++i) function_index_[reachable_functions_[i]] = i;
   program_.functions.resize(reachable_functions_.size());
   block_pcs_.resize(reachable_functions_.size());
+  block_orders_.resize(reachable_functions_.size());
   return true;
 }
 
@@ -796,61 +745,16 @@ bool ProgramBuilder::EmitFunction(const Function& fn, uint32_t function_index) {
     error_ = "function " + module_.NameOf(fn.id) + " has no body";
     return false;
   }
-  std::unordered_map<uint32_t, uint32_t> block_index;
-  for (uint32_t i = 0; i < fn.blocks.size(); ++i) block_index[fn.blocks[i].label] = i;
-  // Successors, plus continue -> merge for loops (see the file comment).
+  // The order AllocateFunctionRegisters computed (and numbered positions by).
+  const BlockOrder& bo = block_orders_[function_index];
+  const auto& block_index = bo.block_index;
+  const auto& order = bo.order;
   const auto n = static_cast<uint32_t>(fn.blocks.size());
-  std::vector<std::vector<uint32_t>> succ(n);
-  for (uint32_t i = 0; i < n; ++i) {
-    const Block& b = fn.blocks[i];
-    if (b.body.empty() || !IsTerminator(static_cast<spv::Op>(b.body.back().opcode()))) {
-      error_ = "block " + module_.NameOf(b.label) + " has no terminator";
-      return false;
-    }
-    for (uint32_t s : Successors(b)) {
-      auto it = block_index.find(s);
-      if (it != block_index.end()) succ[i].push_back(it->second);
-    }
-    if (b.is_loop_header) {
-      auto c = block_index.find(b.continue_target);
-      auto m = block_index.find(b.merge);
-      if (c != block_index.end() && m != block_index.end() && c->second != i) succ[c->second].push_back(m->second);
-      if (m != block_index.end()) succ[i].push_back(m->second);
-    } else if (b.merge != 0) {
-      auto m = block_index.find(b.merge);
-      if (m != block_index.end()) succ[i].push_back(m->second);
-    }
-  }
-  // Iterative DFS post-order from the entry block.
-  std::vector<uint32_t> post;
-  std::vector<uint8_t> state(n, 0);  // 0 new, 1 on stack, 2 done
-  std::vector<std::pair<uint32_t, uint32_t>> stack{{0, 0}};
-  state[0] = 1;
-  while (!stack.empty()) {
-    auto& [node, next] = stack.back();
-    if (next < succ[node].size()) {
-      const uint32_t s = succ[node][next++];
-      if (state[s] == 0) {
-        state[s] = 1;
-        stack.emplace_back(s, 0);
-      }
-      continue;
-    }
-    state[node] = 2;
-    post.push_back(node);
-    stack.pop_back();
-  }
-  std::vector<uint32_t> order(n, 0);
-  std::vector<uint32_t> emit_order(post.rbegin(), post.rend());
-  for (uint32_t i = 0; i < n; ++i) {
-    if (state[i] == 0) emit_order.push_back(i);  // unreachable: last
-  }
-  for (uint32_t i = 0; i < n; ++i) order[emit_order[i]] = i;
 
   FunctionInfo& info = program_.functions[function_index];
   info.entry_pc = static_cast<uint32_t>(program_.code.size());
   block_pcs_[function_index].assign(n, 0);
-  for (uint32_t bi : emit_order) {
+  for (uint32_t bi : bo.emit_order) {
     const Block& block = fn.blocks[bi];
     block_pcs_[function_index][bi] = static_cast<uint32_t>(program_.code.size());
     const size_t start = program_.code.size();
@@ -960,35 +864,6 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
   return Unsupported(inst);
 }
 
-// Values every use of which is in the block that defines them, and never in a phi. Any word of
-// an instruction that equals an id counts as a use, so literals can only make the answer more
-// cautious.
-void ProgramBuilder::FindLocalValues(const Function& fn, std::unordered_set<uint32_t>& local) const {
-  std::unordered_map<uint32_t, uint32_t> def_block;
-  std::unordered_set<uint32_t> escapes;
-  for (uint32_t bi = 0; bi < fn.blocks.size(); ++bi) {
-    for (const Inst& inst : fn.blocks[bi].body) {
-      const grammar::InstructionInfo* info = grammar::FindInstruction(inst.opcode());
-      if (info != nullptr && info->has_result && info->has_result_type) def_block[inst.word(2)] = bi;
-    }
-  }
-  for (uint32_t bi = 0; bi < fn.blocks.size(); ++bi) {
-    for (const Inst& inst : fn.blocks[bi].body) {
-      const bool phi = static_cast<spv::Op>(inst.opcode()) == spv::Op::OpPhi;
-      const grammar::InstructionInfo* info = grammar::FindInstruction(inst.opcode());
-      const uint32_t first = (info != nullptr && info->has_result && info->has_result_type) ? 3 : 1;
-      for (uint32_t i = first; i < inst.in.count; ++i) {
-        const uint32_t id = inst.word(i);
-        auto def = def_block.find(id);
-        if (def != def_block.end() && (phi || def->second != bi)) escapes.insert(id);
-      }
-    }
-  }
-  for (const auto& [id, block] : def_block) {
-    if (!escapes.count(id)) local.insert(id);
-  }
-}
-
 bool ProgramBuilder::IsFoldingGuard(const Inst& inst) const {
   if (static_cast<spv::Op>(inst.opcode()) != spv::Op::OpExtInst || inst.in.count != 6) return false;
   const auto set = module_.ext_inst_sets.find(inst.word(3));
@@ -1004,72 +879,14 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
   if (!AllocateConstants()) return false;
   if (!AllocateVariables(entry)) return false;
   if (!CollectFunctions(entry.function)) return false;
-  // Registers for every SSA value and parameter of every reachable function.
-  for (uint32_t fid : reachable_functions_) {
-    const Function& fn = *module_.FindFunction(fid);
-    std::unordered_set<uint32_t> local;
-    FindLocalValues(fn, local);
-    for (size_t i = 0; i < fn.params.size(); ++i) {
-      value_types_[fn.params[i]] = fn.param_types[i];
-      regs_[fn.params[i]] = AllocateRegister(fn.param_types[i]);
-    }
-    for (const Block& block : fn.blocks) {
-      for (const Inst& inst : block.body) {
-        const grammar::InstructionInfo* info = grammar::FindInstruction(inst.opcode());
-        if (info == nullptr || !info->has_result || !info->has_result_type) continue;
-        const uint32_t id = inst.word(2), type = inst.word(1);
-        if (id >= module_.bound || !types_.IsType(type)) continue;
-        value_types_[id] = type;
-        if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpVariable) continue;  // placed by SelectMemory
-        if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpCompositeExtract && local.count(id) &&
-            HasReg(inst.word(3)) && AliasExtract(inst)) {
-          continue;  // shares the source's register: nothing to copy
-        }
-        if (IsFoldingGuard(inst) && local.count(id) && HasReg(inst.word(5))) {
-          regs_[id] = regs_[inst.word(5)];  // the guard is its operand (optimizer_guards.h)
-          aliases_.insert(id);
-          continue;
-        }
-        if (!types_.Get(type).HasRegisterForm()) return Fail(inst, types_.RegisterLimitMessage(type));
-        regs_[id] = AllocateRegister(type);
-        // A pointer, wherever it came from (phi, select, call, load: variable pointers), has
-        // its root read per lane; instructions that know more (access chains) refine this.
-        if (types_.Get(type).cls == TypeClass::kPointer) pointers_[id] = DynamicPointer(type);
-      }
-    }
+  // The register file (program_builder_registers.cpp): constants first, then each function's
+  // values by liveness, then the selectors' temporaries.
+  if (!PlaceFunctionConstants()) return false;
+  program_.constant_image.resize(next_reg_, std::byte{0});
+  for (uint32_t i = 0; i < reachable_functions_.size(); ++i) {
+    if (!AllocateFunctionRegisters(*module_.FindFunction(reachable_functions_[i]), i)) return false;
   }
   if (!error_.empty()) return false;  // e.g. a value past the register limit
-  // Function variables (any function: no recursion, so one static copy each) are roots in
-  // the per-lane arena; their addresses are constants.
-  for (uint32_t fid : reachable_functions_) {
-    const Function& fn = *module_.FindFunction(fid);
-    for (const Block& block : fn.blocks) {
-      for (const Inst& inst : block.body) {
-        if (static_cast<spv::Op>(inst.opcode()) != spv::Op::OpVariable) continue;
-        const uint32_t type = inst.word(1), id = inst.word(2);
-        const uint32_t pointee = types_.Get(type).element;
-        RootInfo root;
-        root.kind = RootKind::kInvocation;
-        root.space = simt::MemorySpace::kInvocation;
-        const uint64_t align = std::max<uint32_t>(types_.MemAlign(pointee), 8);
-        program_.invocation_bytes = (program_.invocation_bytes + align - 1) / align * align;
-        root.offset = program_.invocation_bytes;
-        root.size = types_.MemSize(pointee);
-        program_.invocation_bytes += root.size;
-        const uint32_t r = AddRoot(root);
-        regs_[id] = AllocateRegister(type);
-        program_.constant_image.resize(next_reg_, std::byte{0});
-        const uint64_t value = uint64_t{r} << kRootShift;
-        for (uint32_t l = 0; l < width(); ++l) std::memcpy(program_.constant_image.data() + regs_[id] + l * 8, &value, 8);
-        PointerInfo info;
-        info.pointee = pointee;
-        info.storage = static_cast<uint32_t>(spv::StorageClass::Function);
-        info.space = simt::MemorySpace::kInvocation;
-        info.root = r;
-        pointers_[id] = info;
-      }
-    }
-  }
   // Each lane's slice of the arena starts 16-byte aligned, so 8-byte and vector accesses into
   // function and private variables are aligned in every lane.
   program_.invocation_bytes = (program_.invocation_bytes + 15) / 16 * 16;

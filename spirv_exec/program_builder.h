@@ -37,8 +37,8 @@ struct PointerInfo {
 
 class ProgramBuilder {
  public:
-  ProgramBuilder(const Module& module, const TypeTable& types, Program& program)
-      : module_(module), types_(types), program_(program) {}
+  ProgramBuilder(const Module& module, const TypeTable& types, Program& program, bool reuse_registers = true)
+      : module_(module), types_(types), program_(program), reuse_registers_(reuse_registers) {}
 
   const Module& module() const { return module_; }
   const TypeTable& types() const { return types_; }
@@ -91,6 +91,19 @@ class ProgramBuilder {
   bool InitializerBytes(uint32_t pointee, uint32_t init, std::vector<std::byte>& bytes);
   bool CollectFunctions(uint32_t entry_function);
   bool EmitFunction(const Function& fn, uint32_t function_index);
+  // The order blocks are emitted in (program_builder.cpp, "Block order"), per function.
+  struct BlockOrder {
+    std::unordered_map<uint32_t, uint32_t> block_index;  // label -> index in Function::blocks
+    std::vector<std::vector<uint32_t>> successors;       // per block index: CFG edges + continue->merge
+    std::vector<uint32_t> emit_order;                    // block indices, first emitted first
+    std::vector<uint32_t> order;                         // block index -> rank in emit_order
+  };
+  std::vector<uint32_t> Successors(const Block& block) const;
+  bool ComputeBlockOrder(const Function& fn, BlockOrder& order);
+  // program_builder_registers.cpp: the register file's constant part, and each function's values.
+  bool PlaceFunctionConstants();
+  bool AllocateFunctionRegisters(const Function& fn, uint32_t function_index);
+  bool ExtractAliasPrefix(const Inst& inst, uint32_t& prefix) const;
   bool EmitInstruction(const Inst& inst);
   bool EmitTerminator(const Function& fn, const Block& block, const Inst& inst, uint32_t block_length,
                        const std::unordered_map<uint32_t, uint32_t>& block_index,
@@ -118,10 +131,11 @@ class ProgramBuilder {
   std::unordered_map<uint32_t, const Inst*> phi_defs_;  // phi result -> instruction
   std::unordered_set<uint32_t> aliases_;
   void FindLocalValues(const Function& fn, std::unordered_set<uint32_t>& local) const;
-  bool AliasExtract(const Inst& inst);
   struct PendingEdge { uint32_t edge; uint32_t function; uint32_t block; };
   std::vector<PendingEdge> edge_fixups_;
   std::vector<std::vector<uint32_t>> block_pcs_;  // per function index, per block index
+  std::vector<BlockOrder> block_orders_;          // per function index
+  bool reuse_registers_ = true;
   uint32_t next_reg_ = 0;
   uint32_t scratch_bytes_ = 0;
 };

@@ -345,9 +345,9 @@ bool ArrayLengthHandler(const Instr& in, Warp& w) {
   auto length = [&](uint64_t size) {
     return size > in.b ? static_cast<uint32_t>(std::min<uint64_t>((size - in.b) / in.c, 0xffffffffu)) : 0u;
   };
-  if (in.aux != 0) {  // the same binding for every lane: one value, written to all lanes
+  if (in.aux != 0) {  // the same binding for every lane: one value, written to the active lanes
     const uint32_t value = length(w.roots[in.aux].size);
-    for (uint32_t l = 0; l < w.width; ++l) r[l] = value;
+    simt::ForEachLane(w.active, [&](uint32_t l) { r[l] = value; });
     return true;
   }
   simt::ForEachLane(w.active, [&](uint32_t l) {
@@ -358,26 +358,35 @@ bool ArrayLengthHandler(const Instr& in, Warp& w) {
   return true;
 }
 
-// Loads of builtin inputs compute the values (the same every time for a lane, so every lane
-// may be written, active or not). aux: simt::Builtin, b: first component, n: components.
+// Loads of builtin inputs compute the values. Only active lanes are written, as by every
+// handler: an inactive lane's register slot may hold another value it still needs
+// (simt/register_allocation.h). aux: simt::Builtin, b: first component, n: components.
 bool BuiltinLoadHandler(const Instr& in, Warp& w) {
   const Program& p = ProgramOf(w);
   const simt::BuiltinContext ctx{p.info.workgroup_size, w.id.workgroup, w.dispatch_groups, w.id.warp,
                            p.warps_per_workgroup, w.width};
   const auto builtin = static_cast<simt::Builtin>(in.aux);
   const uint32_t width = w.width;
+  const bool all = w.AllActive();
+  uint8_t sel[simt::kMaxWarpWidth];
+  if (!all) ExpandMask(w.active, width, sel);
   uint32_t* r = w.Reg<uint32_t>(in.r);
   for (uint32_t k = 0; k < in.n; ++k) {
     const uint32_t c = in.b + k;
-    uint32_t* out = r + k * width;
+    uint32_t fresh[simt::kMaxWarpWidth];
+    uint32_t* out = all ? r + k * width : fresh;
     const bool linear_x = c == 0 && ctx.workgroup_size.y == 1 && ctx.workgroup_size.z == 1;
     if (linear_x && (builtin == simt::Builtin::kGlobalInvocationId || builtin == simt::Builtin::kLocalInvocationId)) {
       // 1-D workgroups: consecutive ids, the case worth a loop the compiler vectorizes.
       const uint32_t base = simt::BuiltinValue(builtin, 0, ctx, 0);
       for (uint32_t l = 0; l < width; ++l) out[l] = base + l;
-      continue;
+    } else {
+      for (uint32_t l = 0; l < width; ++l) out[l] = simt::BuiltinValue(builtin, c, ctx, l);
     }
-    for (uint32_t l = 0; l < width; ++l) out[l] = simt::BuiltinValue(builtin, c, ctx, l);
+    if (!all) {
+      uint32_t* __restrict dst = r + k * width;
+      for (uint32_t l = 0; l < width; ++l) dst[l] = Blend<uint32_t>(sel[l], fresh[l], dst[l]);
+    }
   }
   return true;
 }

@@ -141,7 +141,10 @@ bool Permute(const Instr& in, Warp& w) {
       case kQuadSwap: s = l ^ (operand[first] == 0 ? 1u : operand[first] == 1 ? 2u : 3u); break;
       default: break;
     }
-    source[l] = s < width ? s : l;  // out of range: undefined by the spec; vksim keeps its own value
+    // An inactive or out-of-range source is undefined by the spec: vksim gives the lane its own
+    // value. (An inactive lane's register slot may hold another value by now: register slots
+    // are shared by liveness, simt/register_allocation.h.)
+    source[l] = s < width && simt::LaneIsSet(w.active, s) ? s : l;
   });
   // Read every source before writing (the result may be read by later lanes only via copies).
   std::byte tmp[simt::kMaxWarpWidth * 8];

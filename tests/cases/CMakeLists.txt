@@ -83,3 +83,21 @@ foreach(family IN LISTS families)
       ENVIRONMENT "VK_DRIVER_FILES=${VKSIM_CASES_DRIVER}")
   endif()
 endforeach()
+
+# Register slots shared by liveness must not change a single bit of any result: the suite (less
+# large_grid, a million workgroups) runs with VKSIM_REGISTER_REUSE on and off and the buffers are
+# compared byte for byte (compare_runs.cmake), at narrow and wide warps.
+set(VKSIM_CASES_REUSE_WARP_SIZES "4;8;32" CACHE STRING "Warp widths the register-reuse comparison runs at")
+if(warp_sizes)
+  foreach(warp IN LISTS VKSIM_CASES_REUSE_WARP_SIZES)
+    add_test(NAME cases.register_reuse.warp${warp}
+             COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:vksim_case_runner>
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/register_reuse/warp${warp}
+                     -DFILTER=-large_grid.* -DMIN_TESTS=500
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_runs.cmake)
+    set_tests_properties(cases.register_reuse.warp${warp} PROPERTIES
+      LABELS "cases"
+      TIMEOUT 1200
+      ENVIRONMENT "VK_DRIVER_FILES=${VKSIM_CASES_DRIVER};VKSIM_WARP_SIZE=${warp}")
+  endforeach()
+endif()

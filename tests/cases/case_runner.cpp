@@ -10,6 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -442,6 +443,24 @@ const char* DriverName(Driver driver) {
   return "?";
 }
 
+// VKSIM_CASES_DUMP=<folder>: every buffer each test's dispatch left, byte for byte, in
+// <folder>/<family>.<case>.bin, so that two runs (say with VKSIM_REGISTER_REUSE on and off) can
+// be compared for bit-identical results (compare_runs.cmake). Cases whose buffers hold device
+// addresses are left out: those are host addresses, different in every run.
+void DumpBuffers(const Case& c, const std::vector<void*>& mapped) {
+  const char* folder = std::getenv("VKSIM_CASES_DUMP");
+  if (folder == nullptr || *folder == '\0' || !c.address_patches.empty()) return;
+  const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  for (char& ch : name) {
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '_') ch = '_';
+  }
+  std::ofstream out(fs::path(folder) / (name + ".bin"), std::ios::binary);
+  for (size_t i = 0; i < c.buffers.size() && i < mapped.size(); ++i) {
+    out.write(static_cast<const char*>(mapped[i]), static_cast<std::streamsize>(c.buffers[i].size));
+  }
+}
+
 void CaseTest::TestBody() {
   ASSERT_NE(g_device, nullptr);
   ASSERT_EQ(g_device->setup_error, "");
@@ -639,6 +658,7 @@ void CaseTest::Run(const std::vector<uint32_t>& words, Resources& r, std::vector
   submit.pCommandBuffers = &r.command_buffer;
   VK_CHECK(vkQueueSubmit(g_device->queue, 1, &submit, r.fence));
   VK_CHECK(vkWaitForFences(dev, 1, &r.fence, VK_TRUE, UINT64_MAX));
+  DumpBuffers(c, mapped);
 
   // Compare every applicable expectation block.
   const uint32_t sg = g_device->subgroup_size;

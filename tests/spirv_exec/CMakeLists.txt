@@ -22,10 +22,18 @@ vksim_add_shaders(vksim_spirv_exec_test_shaders_vk11 OUTPUT_DIR ${CMAKE_CURRENT_
   SOURCES
     shaders/stage_fragment.frag)
 
-add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp observer_test.cpp stage_runner_test.cpp)
+add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp observer_test.cpp register_file_test.cpp
+  stage_runner_test.cpp)
 target_link_libraries(vksim_spirv_exec_tests PRIVATE vksim_spirv_exec GTest::gtest_main)
-target_compile_definitions(vksim_spirv_exec_tests PRIVATE VKSIM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
-add_dependencies(vksim_spirv_exec_tests vksim_spirv_exec_test_shaders vksim_spirv_exec_test_shaders_vk11)
+target_compile_definitions(vksim_spirv_exec_tests PRIVATE VKSIM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders"
+  VKSIM_SAMPLE_SHADER_DIR="${VKSIM_SHADER_DIR}" VKSIM_BENCH_SHADER_DIR="${CMAKE_BINARY_DIR}/bench/shaders"
+  VKSIM_VULKAN_TEST_SHADER_DIR="${CMAKE_BINARY_DIR}/tests/vulkan/shaders")
+# register_file_test reads every shader the repository compiles (the benchmarks' when built).
+add_dependencies(vksim_spirv_exec_tests vksim_spirv_exec_test_shaders vksim_spirv_exec_test_shaders_vk11
+  vksim_sample_shaders vksim_vulkan_test_shaders)
+if(VKSIM_BUILD_BENCH)
+  add_dependencies(vksim_spirv_exec_tests vksim_bench_shaders)
+endif()
 vksim_set_default_options(vksim_spirv_exec_tests)
 include(GoogleTest)
 gtest_discover_tests(vksim_spirv_exec_tests DISCOVERY_TIMEOUT 60)

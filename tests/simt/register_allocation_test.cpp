@@ -1,0 +1,190 @@
+// Register allocation by liveness (simt/register_allocation.h) on hand-made CFGs: values in
+// the two arms of an if share a slot, loop-carried values stay live through the whole loop, a
+// value read after a loop keeps its slot inside it, and a property test runs random paths
+// through random CFGs as a scalar thread would and checks that every read finds the value
+// last written, which fails for any allocation that lets two live values share.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "simt/register_allocation.h"
+
+namespace vksim::simt {
+namespace {
+
+AllocationValue Value(std::vector<uint32_t> defs, std::vector<uint32_t> uses, uint32_t bytes = 128) {
+  AllocationValue v;
+  v.bytes = bytes;
+  v.alignment = 32;
+  v.defs = std::move(defs);
+  v.uses = std::move(uses);
+  return v;
+}
+
+bool Overlap(const RegisterAllocation& a, const RegisterAllocationProblem& p, size_t x, size_t y) {
+  const uint32_t x_end = a.offsets[x] + p.values[x].bytes, y_end = a.offsets[y] + p.values[y].bytes;
+  return a.offsets[x] < y_end && a.offsets[y] < x_end;
+}
+
+// entry [0,2) -> then [2,4) | else [4,6) -> merge [6,8)
+RegisterAllocationProblem IfElse() {
+  RegisterAllocationProblem p;
+  p.blocks = {{0, 2, {1, 2}}, {2, 4, {3}}, {4, 6, {3}}, {6, 8, {}}};
+  p.base = 64;
+  return p;
+}
+
+TEST(RegisterAllocation, ValuesOfTheTwoArmsOfAnIfShareASlot) {
+  RegisterAllocationProblem p = IfElse();
+  p.values = {Value({2}, {3}), Value({4}, {5}), Value({0}, {7})};
+  const RegisterAllocation a = AllocateRegisters(p);
+  EXPECT_EQ(a.offsets[0], a.offsets[1]);
+  EXPECT_FALSE(Overlap(a, p, 0, 2));
+  EXPECT_FALSE(Overlap(a, p, 1, 2));
+  EXPECT_EQ(a.end, 64u + 2 * 128u);
+}
+
+TEST(RegisterAllocation, AValueLiveIntoOneArmKeepsItsSlotInTheOther) {
+  // Defined in the entry, read only in the else arm, which comes after the then arm: the then
+  // arm's value must not take its slot.
+  RegisterAllocationProblem p = IfElse();
+  p.values = {Value({0}, {5}), Value({2}, {3})};
+  const RegisterAllocation a = AllocateRegisters(p);
+  EXPECT_FALSE(Overlap(a, p, 0, 1));
+}
+
+TEST(RegisterAllocation, AResultNeverSharesWithAnOperandOfItsOwnInstruction) {
+  RegisterAllocationProblem p;
+  p.blocks = {{0, 3, {}}};
+  p.values = {Value({0}, {1}), Value({1}, {2})};  // value 1 = f(value 0) at position 1
+  const RegisterAllocation a = AllocateRegisters(p);
+  EXPECT_FALSE(Overlap(a, p, 0, 1));
+}
+
+TEST(RegisterAllocation, SlotsAreReusedOnlyBySameSizedValues) {
+  RegisterAllocationProblem p;
+  p.blocks = {{0, 4, {}}};
+  p.values = {Value({0}, {1}, 128), Value({2}, {3}, 256)};
+  const RegisterAllocation a = AllocateRegisters(p);
+  EXPECT_FALSE(Overlap(a, p, 0, 1));
+}
+
+// entry [0,2) -> header [2,4) -> body [4,6) -> header (back edge); header -> exit [6,8)
+RegisterAllocationProblem Loop() {
+  RegisterAllocationProblem p;
+  p.blocks = {{0, 2, {1}}, {2, 4, {2, 3}}, {4, 6, {1}}, {6, 8, {}}};
+  return p;
+}
+
+TEST(RegisterAllocation, AValueReadInTheLoopHeaderStaysLiveThroughTheBody) {
+  // Read only at the header (position 3), defined before the loop: the back edge brings every
+  // iteration to that read, so the body's temporary may not take its slot. A def-to-last-use
+  // range without the dataflow would end at 3 and let them share.
+  RegisterAllocationProblem p = Loop();
+  p.values = {Value({0}, {3}), Value({4}, {5})};
+  const std::vector<LiveRange> ranges = ComputeLiveRanges(p);
+  EXPECT_EQ(ranges[0].first, 0u);
+  EXPECT_GE(ranges[0].last, 5u);
+  const RegisterAllocation a = AllocateRegisters(p);
+  EXPECT_FALSE(Overlap(a, p, 0, 1));
+}
+
+TEST(RegisterAllocation, ALoopCarriedValueStaysLiveThroughTheLoop) {
+  // A phi: written at the entry's terminator (1) and the body's (5), read at the header (2) and
+  // in the body (4). The body's temporary, defined at 4 and read at 5, overlaps it.
+  RegisterAllocationProblem p = Loop();
+  p.values = {Value({1, 5}, {2, 4}), Value({4}, {5})};
+  const std::vector<LiveRange> ranges = ComputeLiveRanges(p);
+  EXPECT_EQ(ranges[0].first, 1u);
+  EXPECT_EQ(ranges[0].last, 5u);
+  const RegisterAllocation a = AllocateRegisters(p);
+  EXPECT_FALSE(Overlap(a, p, 0, 1));
+}
+
+TEST(RegisterAllocation, AValueReadAfterALoopIsNotReusedInsideIt) {
+  RegisterAllocationProblem p = Loop();
+  p.values = {Value({0}, {7}), Value({4}, {5}), Value({2}, {3})};
+  const RegisterAllocation a = AllocateRegisters(p);
+  EXPECT_FALSE(Overlap(a, p, 0, 1));
+  EXPECT_FALSE(Overlap(a, p, 0, 2));
+  EXPECT_EQ(a.offsets[1], a.offsets[2]);  // header and body temporaries do not overlap
+}
+
+TEST(RegisterAllocation, ReuseOffGivesEveryValueItsOwnSlot) {
+  RegisterAllocationProblem p = IfElse();
+  p.values = {Value({2}, {3}), Value({4}, {5}), Value({0}, {7})};
+  p.reuse = false;
+  const RegisterAllocation a = AllocateRegisters(p);
+  EXPECT_FALSE(Overlap(a, p, 0, 1));
+  EXPECT_FALSE(Overlap(a, p, 0, 2));
+  EXPECT_FALSE(Overlap(a, p, 1, 2));
+}
+
+// Random CFGs and values with several defs each (PTX-like registers), run along random paths as
+// one lane would: every read of a value written earlier on the path must find that write in its
+// slot. Slots are checked byte by byte, so values of different sizes are covered too.
+TEST(RegisterAllocation, RandomPathsReadWhatTheyWrote) {
+  std::mt19937 rng(12345);
+  int shared_slots = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    RegisterAllocationProblem p;
+    const uint32_t blocks = 1 + rng() % 8;
+    uint32_t position = 0;
+    for (uint32_t b = 0; b < blocks; ++b) {
+      const uint32_t length = 1 + rng() % 4;
+      AllocationBlock block{position, position + length, {}};
+      const uint32_t successors = rng() % 3;
+      for (uint32_t s = 0; s < successors; ++s) block.successors.push_back(rng() % blocks);
+      p.blocks.push_back(block);
+      position += length;
+    }
+    const uint32_t values = 1 + rng() % 12;
+    for (uint32_t v = 0; v < values; ++v) {
+      AllocationValue value = Value({}, {}, 32u * (1 + rng() % 2));
+      const uint32_t defs = 1 + rng() % 2, uses = rng() % 4;
+      for (uint32_t d = 0; d < defs; ++d) value.defs.push_back(rng() % position);
+      for (uint32_t u = 0; u < uses; ++u) value.uses.push_back(rng() % position);
+      p.values.push_back(value);
+    }
+    const RegisterAllocation a = AllocateRegisters(p);
+    for (uint32_t x = 0; x < values; ++x) {
+      for (uint32_t y = x + 1; y < values; ++y) shared_slots += Overlap(a, p, x, y) ? 1 : 0;
+    }
+    // Bytes of the file: (value, write number) of the last write.
+    std::vector<std::pair<int, int>> file(a.end, {-1, -1});
+    std::vector<int> last_write(values, -1);
+    std::vector<std::vector<uint32_t>> defs_at(position), uses_at(position);
+    for (uint32_t v = 0; v < values; ++v) {
+      for (uint32_t d : p.values[v].defs) defs_at[d].push_back(v);
+      for (uint32_t u : p.values[v].uses) uses_at[u].push_back(v);
+    }
+    uint32_t block = 0;
+    int writes = 0;
+    for (int step = 0; step < 40; ++step) {
+      for (uint32_t pos = p.blocks[block].begin; pos < p.blocks[block].end; ++pos) {
+        for (uint32_t v : uses_at[pos]) {
+          if (last_write[v] < 0) continue;  // read before any write: undefined, not checked
+          for (uint32_t byte = a.offsets[v]; byte < a.offsets[v] + p.values[v].bytes; ++byte) {
+            ASSERT_EQ(file[byte], std::make_pair(static_cast<int>(v), last_write[v]))
+                << "trial " << trial << ": value " << v << " clobbered at position " << pos;
+          }
+        }
+        for (uint32_t v : defs_at[pos]) {
+          last_write[v] = writes++;
+          for (uint32_t byte = a.offsets[v]; byte < a.offsets[v] + p.values[v].bytes; ++byte) {
+            file[byte] = {static_cast<int>(v), last_write[v]};
+          }
+        }
+      }
+      const auto& successors = p.blocks[block].successors;
+      if (successors.empty()) break;
+      block = successors[rng() % successors.size()];
+    }
+  }
+  EXPECT_GT(shared_slots, 100);  // the property was checked on allocations that do share
+}
+
+}  // namespace
+}  // namespace vksim::simt
