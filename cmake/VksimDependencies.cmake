@@ -28,6 +28,13 @@ find_path(VKSIM_SPIRV_GRAMMAR_DIR spirv.core.grammar.json PATH_SUFFIXES spirv/un
           PATHS /usr/include /usr/share/include)
 vksim_require(VKSIM_SPIRV_GRAMMAR_DIR spirv-headers "the SPIR-V grammar files (SPIRV-Headers)")
 
+# The SPIR-V -> PTX translator reads modules' resource interface with SPIRV-Cross' reflection
+# (spirv_to_ptx/spirv_module.cpp), its C++ core library from the C API's development package.
+find_path(VKSIM_SPIRV_CROSS_INCLUDE_DIR spirv_cross.hpp PATH_SUFFIXES spirv_cross)
+find_library(VKSIM_SPIRV_CROSS_CORE NAMES libspirv-cross-core.a spirv-cross-core)
+vksim_require(VKSIM_SPIRV_CROSS_CORE libspirv-cross-c-shared-dev "SPIRV-Cross (its core library)")
+vksim_require(VKSIM_SPIRV_CROSS_INCLUDE_DIR libspirv-cross-c-shared-dev "SPIRV-Cross' headers")
+
 # ASTC textures are decoded by ARM's reference codec (graphics/astc_decoder.cpp).
 find_package(astcenc CONFIG QUIET)
 vksim_require(astcenc_FOUND libastcenc-dev "ARM's ASTC codec (astcenc)")

@@ -44,7 +44,17 @@ const DescriptorStore* BoundSet::store() const {
 void DispatchCommand::Run(ExecutionContext& context, const ComputeBinding& binding,
                           simt::Dim3 base, simt::Dim3 count) {
   if (count.Volume() == 0) return;
-  if (binding.ptx != nullptr) return RunPtxDispatch(context, binding, base, count);
+  if (binding.ptx != nullptr && (binding.program == nullptr || binding.ptx->mode == ExecutorMode::kPtx)) {
+    return RunPtxDispatch(context, binding, base, count);  // a PTX module, or VKSIM_EXECUTOR=ptx
+  }
+  if (binding.ptx != nullptr) {
+    return RunDispatchBothWays(context, binding, base, count, [&] { RunSpirv(context, binding, base, count); });
+  }
+  RunSpirv(context, binding, base, count);
+}
+
+void DispatchCommand::RunSpirv(ExecutionContext& context, const ComputeBinding& binding, simt::Dim3 base,
+                               simt::Dim3 count) {
   spirv_exec::DispatchRequest request;
   request.program = binding.program.get();
   std::array<spirv_exec::DescriptorSetContents, spirv_exec::kMaxBoundDescriptorSets> resolved;

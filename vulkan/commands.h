@@ -76,6 +76,8 @@ class DispatchCommand final : public Command {
   friend class DispatchIndirectCommand;
   static void Run(ExecutionContext& context, const ComputeBinding& binding, simt::Dim3 base,
                   simt::Dim3 count);
+  static void RunSpirv(ExecutionContext& context, const ComputeBinding& binding, simt::Dim3 base,
+                       simt::Dim3 count);
   ComputeBinding binding_;
   simt::Dim3 base_, count_;
 };

@@ -294,7 +294,13 @@ VkResult CreateComputePipeline(Device* device, PipelineCache* cache,
     }
     cache->Remember(key);
   }
-  VkResult result = CreateObject<Pipeline>(allocator, out, std::move(built.program), name);
+  // VKSIM_EXECUTOR=ptx/both: the same entry point through SPIR-V -> PTX -> the PTX executor.
+  std::shared_ptr<const PtxPipelineProgram> ptx;
+  if (const ExecutorMode mode = ExecutorModeFromEnvironment(); mode != ExecutorMode::kSpirv) {
+    ptx = CreateTranslatedPtxProgram(device, *module, info, options.warp_width, mode);
+    if (ptx == nullptr) return VK_ERROR_UNKNOWN;
+  }
+  VkResult result = CreateObject<Pipeline>(allocator, out, std::move(built.program), std::move(ptx), name);
   if (result == VK_SUCCESS) {
     const auto* feedback = FindInChain<VkPipelineCreationFeedbackCreateInfo>(
         info.pNext, VK_STRUCTURE_TYPE_PIPELINE_CREATION_FEEDBACK_CREATE_INFO);

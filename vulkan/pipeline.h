@@ -41,6 +41,11 @@ class Pipeline {
   Pipeline(std::shared_ptr<const PtxPipelineProgram> ptx, std::string name)
       : ptx_(std::move(ptx)), name_(std::move(name)) {}
 
+  // A SPIR-V pipeline that also runs on the PTX path (VKSIM_EXECUTOR=ptx or both).
+  Pipeline(std::shared_ptr<const spirv_exec::Program> program, std::shared_ptr<const PtxPipelineProgram> ptx,
+           std::string name)
+      : program_(std::move(program)), ptx_(std::move(ptx)), name_(std::move(name)) {}
+
   const std::shared_ptr<const spirv_exec::Program>& program() const { return program_; }
   const std::shared_ptr<const PtxPipelineProgram>& ptx() const { return ptx_; }
   const spirv_exec::ProgramInfo& info() const { return spirv_exec::GetProgramInfo(*program_); }

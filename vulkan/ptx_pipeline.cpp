@@ -3,10 +3,15 @@
 // the push constants and runs the kernel on the PTX executor.
 #include "vulkan/ptx_pipeline.h"
 
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <string_view>
 
+#include "spirv_to_ptx/translate.h"
 #include "vulkan/commands.h"
 #include "vulkan/debug.h"
 #include "vulkan/descriptor.h"
@@ -100,11 +105,12 @@ VkResult CreatePtxComputePipeline(Device* device, const ShaderModule& module,
     const ptx_exec::PtxParameterInfo& parameter = program.parameters[i];
     PtxPipelineProgram::Parameter mapped;
     mapped.bytes = parameter.bytes;
+    mapped.kind = PtxPipelineProgram::Parameter::Kind::kPushConstants;
     const DescriptorBinding* binding =
         set0 != nullptr ? set0->Find(static_cast<uint32_t>(i)) : nullptr;
     if (parameter.is_pointer_sized && binding != nullptr &&
         KindOf(binding->type) != spirv_exec::DescriptorKind::kNone) {
-      mapped.is_buffer = true;
+      mapped.kind = PtxPipelineProgram::Parameter::Kind::kBuffer;
       mapped.binding = static_cast<uint32_t>(i);
     } else {
       const uint32_t alignment = parameter.bytes >= 8 ? 8 : parameter.bytes >= 4 ? 4 : parameter.bytes;
@@ -125,39 +131,118 @@ VkResult CreatePtxComputePipeline(Device* device, const ShaderModule& module,
   return CreateObject<Pipeline>(allocator, out, std::move(ptx), name);
 }
 
+ExecutorMode ExecutorModeFromEnvironment() {
+  static const ExecutorMode mode = [] {
+    const char* value = std::getenv("VKSIM_EXECUTOR");
+    if (value == nullptr || *value == '\0' || std::string_view(value) == "spirv") return ExecutorMode::kSpirv;
+    if (std::string_view(value) == "ptx") return ExecutorMode::kPtx;
+    if (std::string_view(value) == "both") return ExecutorMode::kBoth;
+    std::fprintf(stderr, "vksim: ignoring VKSIM_EXECUTOR=%s (use spirv, ptx or both)\n", value);
+    return ExecutorMode::kSpirv;
+  }();
+  return mode;
+}
+
+std::shared_ptr<const PtxPipelineProgram> CreateTranslatedPtxProgram(
+    Device* device, const ShaderModule& module, const VkComputePipelineCreateInfo& info,
+    uint32_t warp_width, ExecutorMode mode) {
+  const VkPipelineShaderStageCreateInfo& stage = info.stage;
+  const std::string name = module.name() + ":" + stage.pName;
+  const auto fail = [&](const std::string& why) -> std::shared_ptr<const PtxPipelineProgram> {
+    Report(device, MessageKind::kPipelineBuild,
+           "vkCreateComputePipelines: VKSIM_EXECUTOR=" + std::string(mode == ExecutorMode::kBoth ? "both" : "ptx") +
+               ": cannot run " + name + " on the PTX path: " + why,
+           ObjectOf(VK_OBJECT_TYPE_SHADER_MODULE, stage.module));
+    return nullptr;
+  };
+  std::vector<spirv_to_ptx::SpecializationValue> constants;
+  if (const VkSpecializationInfo* spec = stage.pSpecializationInfo) {
+    const auto* data = static_cast<const std::byte*>(spec->pData);
+    for (uint32_t i = 0; i < spec->mapEntryCount; ++i) {
+      const VkSpecializationMapEntry& e = spec->pMapEntries[i];
+      constants.push_back({e.constantID, std::vector<std::byte>(data + e.offset, data + e.offset + e.size)});
+    }
+  }
+  spirv_to_ptx::TranslateOptions translate_options;
+  translate_options.warp_width = warp_width;
+  const spirv_to_ptx::Translation translated =
+      spirv_to_ptx::TranslateCompute(module.words(), stage.pName, constants, translate_options);
+  if (translated.ptx.empty()) return fail("the translator refuses it: " + translated.error);
+  ptx_exec::PtxProgramOptions options;
+  options.warp_width = warp_width;
+  options.name = module.name();
+  options.block_size = simt::Dim3{translated.block_size[0], translated.block_size[1], translated.block_size[2]};
+  ptx_exec::PtxBuildResult built = ptx_exec::BuildPtxProgram(translated.ptx, translated.kernel_name, options);
+  if (built.program == nullptr) return fail("the PTX executor refuses its translation: " + built.error);
+  auto ptx = std::make_shared<PtxPipelineProgram>();
+  ptx->program = built.program;
+  ptx->mode = mode;
+  ptx->ptx_text = translated.ptx;
+  for (const spirv_to_ptx::KernelParameter& p : translated.parameters) {
+    PtxPipelineProgram::Parameter mapped;
+    mapped.set = p.set;
+    mapped.binding = p.binding;
+    mapped.element = p.element;
+    mapped.bytes = p.bytes;
+    switch (p.kind) {
+      case spirv_to_ptx::KernelParameter::Kind::kBuffer: mapped.kind = PtxPipelineProgram::Parameter::Kind::kBuffer; break;
+      case spirv_to_ptx::KernelParameter::Kind::kBufferBytes: mapped.kind = PtxPipelineProgram::Parameter::Kind::kBufferBytes; break;
+      case spirv_to_ptx::KernelParameter::Kind::kPushConstants: mapped.kind = PtxPipelineProgram::Parameter::Kind::kPushConstants; break;
+    }
+    ptx->parameters.push_back(mapped);
+  }
+  return ptx;
+}
+
+std::vector<ptx_exec::PtxArgument> PtxArguments(const PtxPipelineProgram& ptx, const ComputeBinding& binding) {
+  std::array<spirv_exec::DescriptorSetContents, spirv_exec::kMaxBoundDescriptorSets> resolved;
+  std::array<const spirv_exec::DescriptorSetContents*, spirv_exec::kMaxBoundDescriptorSets> sets{};
+  for (uint32_t i = 0; i < spirv_exec::kMaxBoundDescriptorSets; ++i) {
+    const DescriptorStore* store = binding.sets[i].store();
+    if (store == nullptr) continue;
+    if (binding.sets[i].dynamic_offsets.empty()) {
+      sets[i] = &store->contents();
+    } else {
+      store->Resolve(binding.sets[i].dynamic_offsets, &resolved[i]);
+      sets[i] = &resolved[i];
+    }
+  }
+  std::vector<ptx_exec::PtxArgument> arguments;
+  for (const PtxPipelineProgram::Parameter& parameter : ptx.parameters) {
+    const spirv_exec::DescriptorSetContents* set = parameter.set < sets.size() ? sets[parameter.set] : nullptr;
+    const spirv_exec::Descriptor* d = set != nullptr ? set->Find(parameter.binding, parameter.element) : nullptr;
+    switch (parameter.kind) {
+      case PtxPipelineProgram::Parameter::Kind::kBuffer:
+        // An unbound or null descriptor is an empty buffer: every access is out of range.
+        arguments.push_back(d != nullptr ? ptx_exec::PtxArgument::Buffer(d->buffer.data, d->buffer.size)
+                                         : ptx_exec::PtxArgument::Buffer(nullptr, 0));
+        break;
+      case PtxPipelineProgram::Parameter::Kind::kBufferBytes:
+        arguments.push_back(ptx_exec::PtxArgument::U64(d != nullptr ? d->buffer.size : 0));
+        break;
+      case PtxPipelineProgram::Parameter::Kind::kPushConstants: {
+        ptx_exec::PtxArgument value;
+        value.value.assign(parameter.bytes, std::byte{0});
+        if (parameter.push_offset < binding.push_constants.size()) {
+          const size_t n = std::min<size_t>(parameter.bytes, binding.push_constants.size() - parameter.push_offset);
+          std::memcpy(value.value.data(), binding.push_constants.data() + parameter.push_offset, n);
+        }
+        arguments.push_back(std::move(value));
+        break;
+      }
+    }
+  }
+  return arguments;
+}
+
 void RunPtxDispatch(ExecutionContext& context, const ComputeBinding& binding, simt::Dim3 base,
                     simt::Dim3 count) {
   const PtxPipelineProgram& ptx = *binding.ptx;
-  const DescriptorStore* store = binding.sets[0].store();
-  spirv_exec::DescriptorSetContents resolved;
-  const spirv_exec::DescriptorSetContents* set0 = nullptr;
-  if (store != nullptr) {
-    if (binding.sets[0].dynamic_offsets.empty()) {
-      set0 = &store->contents();
-    } else {
-      store->Resolve(binding.sets[0].dynamic_offsets, &resolved);
-      set0 = &resolved;
-    }
-  }
   ptx_exec::PtxLaunch launch;
   launch.program = ptx.program.get();
   launch.grid = count;
   launch.base_block = base;
-  for (const PtxPipelineProgram::Parameter& parameter : ptx.parameters) {
-    if (parameter.is_buffer) {
-      const spirv_exec::Descriptor* d = set0 != nullptr ? set0->Find(parameter.binding, 0) : nullptr;
-      // An unbound or null descriptor is an empty buffer: every access is out of range.
-      launch.arguments.push_back(d != nullptr ? ptx_exec::PtxArgument::Buffer(d->buffer.data, d->buffer.size)
-                                              : ptx_exec::PtxArgument::Buffer(nullptr, 0));
-    } else {
-      ptx_exec::PtxArgument value;
-      value.value.assign(parameter.bytes, std::byte{0});
-      if (parameter.push_offset + parameter.bytes <= binding.push_constants.size()) {
-        std::memcpy(value.value.data(), binding.push_constants.data() + parameter.push_offset, parameter.bytes);
-      }
-      launch.arguments.push_back(std::move(value));
-    }
-  }
+  launch.arguments = PtxArguments(ptx, binding);
   const ptx_exec::PtxLaunchResult result = ptx_exec::RunPtxKernel(launch);
   if (!result.error.empty()) {
     context.device->Lose("vkCmdDispatch of " + binding.pipeline_name + ": " + result.error);
