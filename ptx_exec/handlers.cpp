@@ -266,6 +266,19 @@ bool ConvertToFloat(const Instr& in, Warp& w) {
   simt::ApplyUnary<To, From>(w, in, [](From a) { return static_cast<To>(a); });
   return true;
 }
+// cvt.rni/.rzi/.rmi/.rpi.fN.fN: round to an integral value in the same format (PTX ISA 9.7.9.21;
+// exact, so no result rounding is involved; NaN stays NaN, -0 stays -0).
+template <typename T, Rounding kRound>
+bool RoundToIntegralHandler(const Instr& in, Warp& w) {
+  simt::ApplyUnary<T, T>(w, in, [](T a) {
+    if constexpr (kRound == Rounding::kRni) return std::nearbyint(a);
+    if constexpr (kRound == Rounding::kRmi) return std::floor(a);
+    if constexpr (kRound == Rounding::kRpi) return std::ceil(a);
+    return std::trunc(a);
+  });
+  return true;
+}
+
 // cvt.rzi/.rni/.rmi/.rpi to an integer: round, then saturate (NaN -> 0), simt's rule.
 template <typename To, typename From, Rounding kRound>
 bool ConvertToInteger(const Instr& in, Warp& w) {
@@ -752,6 +765,16 @@ simt::Handler PickConvert(ScalarType to, ScalarType from, const DecodedInstructi
   }
   // Float to float: widening is exact; narrowing rounds to nearest even.
   if (inst.sat) return nullptr;
+  if (to == from && (to == ScalarType::kF32 || to == ScalarType::kF64)) {
+    const bool f32 = to == ScalarType::kF32;
+    switch (inst.rounding) {
+      case Rounding::kRni: return f32 ? &RoundToIntegralHandler<float, Rounding::kRni> : &RoundToIntegralHandler<double, Rounding::kRni>;
+      case Rounding::kRzi: return f32 ? &RoundToIntegralHandler<float, Rounding::kRzi> : &RoundToIntegralHandler<double, Rounding::kRzi>;
+      case Rounding::kRmi: return f32 ? &RoundToIntegralHandler<float, Rounding::kRmi> : &RoundToIntegralHandler<double, Rounding::kRmi>;
+      case Rounding::kRpi: return f32 ? &RoundToIntegralHandler<float, Rounding::kRpi> : &RoundToIntegralHandler<double, Rounding::kRpi>;
+      default: return nullptr;
+    }
+  }
   if (to == ScalarType::kF64 && from == ScalarType::kF32) return &ConvertToFloat<double, float>;
   if (to == ScalarType::kF32 && from == ScalarType::kF64 &&
       (inst.rounding == Rounding::kRn || inst.rounding == Rounding::kNone)) {

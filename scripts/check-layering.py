@@ -15,15 +15,19 @@ LAYERS = {
     "simt": [],
     "spirv_exec": ["simt"],
     "ptx_exec": ["simt"],
+    # The translator reads SPIR-V with code of its own and writes PTX text: it may include
+    # neither executor, so that the two paths check each other (docs/ptx.md).
+    "spirv_to_ptx": [],
     "graphics": ["simt", "spirv_exec", "ptx_exec"],
-    "vulkan": ["simt", "spirv_exec", "ptx_exec", "graphics"],
-    "tools": ["simt", "spirv_exec", "ptx_exec", "graphics", "vulkan"],
+    "vulkan": ["simt", "spirv_exec", "ptx_exec", "spirv_to_ptx", "graphics"],
+    "tools": ["simt", "spirv_exec", "ptx_exec", "spirv_to_ptx", "graphics", "vulkan"],
 }
 # System headers a layer may not use either: the machine knows no shading language or API.
 FORBIDDEN_SYSTEM = {
     "simt": [r"^spirv[-/]", r"^spirv\.h", r"^vulkan/", r"^SPIRV", r"^glslang/", r"^spirv_cross/"],
     "spirv_exec": [r"^vulkan/"],
     "ptx_exec": [r"^vulkan/"],
+    "spirv_to_ptx": [r"^vulkan/"],
     # graphics/ implements Vulkan's formats and fixed-function rules keyed by the API's own enums
     # (VkFormat, vulkan_format_traits.hpp): the headers' plain types are allowed there, the ICD's
     # objects (the project's vulkan/ folder, a quoted include) are not.

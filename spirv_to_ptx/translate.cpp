@@ -123,9 +123,9 @@ RegClass Translator::ClassOf(uint32_t scalar_type) const {
     case SpirvType::Kind::kBool: return RegClass::kPred;
     case SpirvType::Kind::kPointer: return RegClass::kB64;
     case SpirvType::Kind::kInt:
-      if (t.width == 32) return RegClass::kB32;
+      if (t.width == 8 || t.width == 16 || t.width == 32) return RegClass::kB32;
       if (t.width == 64) return RegClass::kB64;
-      Refuse(std::to_string(t.width) + "-bit integers are not translated yet");
+      Refuse(std::to_string(t.width) + "-bit integers are not translated");
     case SpirvType::Kind::kFloat:
       if (t.width == 32) return RegClass::kF32;
       if (t.width == 64) return RegClass::kF64;
@@ -149,11 +149,41 @@ uint32_t Translator::ScalarWidth(uint32_t scalar_type) const {
   return t.width;
 }
 
+bool Translator::IsNarrowInt(uint32_t scalar_type) const {
+  const SpirvType& t = Type(scalar_type);
+  return t.kind == SpirvType::Kind::kInt && t.width < 32;
+}
+
+uint32_t Translator::RegisterWidth(uint32_t scalar_type) const {
+  return IsNarrowInt(scalar_type) ? 32 : ScalarWidth(scalar_type);
+}
+
+std::string Translator::Wrap(uint32_t scalar_type, const std::string& reg) {
+  if (!IsNarrowInt(scalar_type)) return reg;
+  const uint32_t mask = (1u << ScalarWidth(scalar_type)) - 1;
+  const std::string out = NewReg(RegClass::kB32);
+  Emit("and.b32 " + out + ", " + reg + ", " + std::to_string(mask));
+  return out;
+}
+
+std::string Translator::SignExtend(uint32_t scalar_type, const std::string& reg) {
+  if (!IsNarrowInt(scalar_type)) return reg;
+  const std::string out = NewReg(RegClass::kB32);
+  Emit("bfe.s32 " + out + ", " + reg + ", 0, " + std::to_string(ScalarWidth(scalar_type)));
+  return out;
+}
+
+std::string Translator::MemoryType(uint32_t scalar_type) const {
+  const SpirvType& t = Type(scalar_type);
+  if (t.kind == SpirvType::Kind::kFloat) return FloatType(scalar_type);
+  return ".u" + std::to_string(ScalarWidth(scalar_type));
+}
+
 std::string Translator::IntType(uint32_t scalar_type, bool is_signed) const {
-  return (is_signed ? ".s" : ".u") + std::to_string(ScalarWidth(scalar_type));
+  return (is_signed ? ".s" : ".u") + std::to_string(RegisterWidth(scalar_type));
 }
 std::string Translator::BitType(uint32_t scalar_type) const {
-  return ".b" + std::to_string(ScalarWidth(scalar_type));
+  return ".b" + std::to_string(RegisterWidth(scalar_type));
 }
 std::string Translator::FloatType(uint32_t scalar_type) const {
   return ".f" + std::to_string(ScalarWidth(scalar_type));
@@ -177,6 +207,7 @@ std::string Translator::ImmediateBits(uint32_t scalar_type, uint64_t bits) const
 
 std::string Translator::ConstantReg(uint32_t scalar_type, uint64_t bits) {
   const RegClass c = ClassOf(scalar_type);
+  if (IsNarrowInt(scalar_type)) bits &= (uint64_t{1} << ScalarWidth(scalar_type)) - 1;
   const std::string key = std::to_string(static_cast<int>(c)) + ":" + std::to_string(bits);
   auto it = constant_regs_.find(key);
   if (it != constant_regs_.end()) return it->second;
@@ -506,8 +537,7 @@ void Translator::LoadInto(const Pointer& p, uint32_t type, uint64_t, std::vector
     case SpirvType::Kind::kFloat: {
       const RegClass c = ClassOf(type);
       const std::string reg = NewReg(c);
-      const std::string ptx_type = t.kind == SpirvType::Kind::kFloat ? FloatType(type) : IntType(type, false);
-      Emit(std::string("ld") + SpaceName(p.space) + ptx_type + " " + reg + ", " + Address(p, 0));
+      Emit(std::string("ld") + SpaceName(p.space) + MemoryType(type) + " " + reg + ", " + Address(p, 0));
       out->push_back(reg);
       return;
     }
@@ -544,8 +574,7 @@ void Translator::StoreFrom(const Pointer& p, uint32_t type, uint64_t, const std:
     case SpirvType::Kind::kInt:
     case SpirvType::Kind::kFloat: {
       (void)ClassOf(type);
-      const std::string ptx_type = t.kind == SpirvType::Kind::kFloat ? FloatType(type) : IntType(type, false);
-      Emit(std::string("st") + SpaceName(p.space) + ptx_type + " " + Address(p, 0) + ", " + in[(*next)++]);
+      Emit(std::string("st") + SpaceName(p.space) + MemoryType(type) + " " + Address(p, 0) + ", " + in[(*next)++]);
       return;
     }
     case SpirvType::Kind::kPointer:
@@ -902,9 +931,10 @@ Value Translator::LoadBuiltin(const SpirvInstruction& inst, spv::BuiltIn builtin
                          : builtin == spv::BuiltInSubgroupLeMask ? "%lanemask_le"
                                                                  : "%lanemask_lt";
       if (options_.warp_width != 32) Refuse(inst, "subgroup masks need 32-lane warps");
+      // A uvec4 whose words past the first are 0 (32 lanes); a component load picks one.
       v.scalars.push_back(Special(name));
       const uint32_t word = Type(inst.type_id).kind == SpirvType::Kind::kVector ? Type(inst.type_id).element : inst.type_id;
-      for (int i = 1; i < 4 && Type(inst.type_id).kind == SpirvType::Kind::kVector; ++i) v.scalars.push_back(ConstantReg(word, 0));
+      for (int i = 1; i < 4; ++i) v.scalars.push_back(ConstantReg(word, 0));
       break;
     }
     default:
@@ -1172,6 +1202,7 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
       } else if (Type(inst.type_id).kind == SpirvType::Kind::kPointer) {
         Refuse(inst, "pointers loaded from memory are not translated");
       } else {
+        (void)ScalarTypes(inst.type_id);  // refuses values too large for registers
         LoadInto(p, inst.type_id, 0, &v.scalars);
       }
       Set(inst.result_id, std::move(v));
@@ -1188,6 +1219,7 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
     case spv::OpCopyMemory: {
       const Pointer to = *Get(inst.Operand(0)).pointer;
       const Pointer from = *Get(inst.Operand(1)).pointer;
+      (void)ScalarTypes(from.pointee);  // copied through registers: refuses what does not fit
       std::vector<std::string> scalars;
       LoadInto(from, from.pointee, 0, &scalars);
       size_t next = 0;
@@ -1276,6 +1308,11 @@ Translation Translator::Run() {
   } catch (const Untranslatable& e) {
     Translation failed;
     failed.error = e.what();
+    return failed;
+  } catch (const std::exception& e) {  // a malformed module the reader did not catch
+    Translation failed;
+    failed.error = std::string("internal error while translating") +
+                   (current_ != nullptr ? std::string(" ") + OpcodeName(current_->opcode) : std::string()) + ": " + e.what();
     return failed;
   }
   result_.kernel_name = Identifier(entry_);

@@ -100,16 +100,21 @@ std::vector<std::string> Translator::Binary(
 bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
   const uint32_t result_scalar = Type(inst.type_id).kind == SpirvType::Kind::kVector ? Type(inst.type_id).element
                                                                                      : inst.type_id;
-  auto w = [&](uint32_t t) { return std::to_string(ScalarWidth(t)); };
+  auto w = [&](uint32_t t) { return std::to_string(RegisterWidth(t)); };
+  // Narrow integers: signed operations see sign-extended operands; results that can leave the
+  // type's width are wrapped back (translator.h).
   auto binary = [&](const std::string& name, bool is_signed, bool is_float) {
     return Binary(inst, inst.Operand(0), inst.Operand(1), [&, name, is_signed, is_float](uint32_t t, const std::string& a, const std::string& b) {
       const std::string type = is_float ? FloatType(t) : IntType(t, is_signed);
-      return Op2(ClassOf(t), name + type, a, b);
+      if (is_float || !IsNarrowInt(t)) return Op2(ClassOf(t), name + type, a, b);
+      const std::string x = is_signed ? SignExtend(t, a) : a, y = is_signed ? SignExtend(t, b) : b;
+      return Wrap(t, Op2(ClassOf(t), name + type, x, y));
     });
   };
   auto compare = [&](const std::string& cmp, char kind) {
     return Binary(inst, inst.Operand(0), inst.Operand(1), [&, cmp, kind](uint32_t t, const std::string& a, const std::string& b) {
       const std::string type = kind == 'f' ? FloatType(t) : kind == 's' ? IntType(t, true) : IntType(t, false);
+      if (kind == 's') return Op2(RegClass::kPred, "setp." + cmp + type, SignExtend(t, a), SignExtend(t, b));
       return Op2(RegClass::kPred, "setp." + cmp + type, a, b);
     });
   };
@@ -130,16 +135,17 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
         // rem follows the dividend's sign; add the divisor when the signs differ (and r != 0).
         const RegClass c = ClassOf(t);
         const std::string s = IntType(t, true);
-        const std::string r = Op2(c, "rem" + s, a, b);
-        const std::string x = Op2(c, "xor.b" + w(t), r, b);
+        const std::string sa = SignExtend(t, a), sb = SignExtend(t, b);
+        const std::string r = Op2(c, "rem" + s, sa, sb);
+        const std::string x = Op2(c, "xor.b" + w(t), r, sb);
         const std::string differ = Op2(RegClass::kPred, "setp.lt" + s, x, ConstantReg(t, 0));
         const std::string nonzero = Op2(RegClass::kPred, "setp.ne" + s, r, ConstantReg(t, 0));
         const std::string fix = Op2(RegClass::kPred, "and.pred", differ, nonzero);
-        const std::string sum = Op2(c, "add" + s, r, b);
-        return Select(c, fix, sum, r);
+        const std::string sum = Op2(c, "add" + s, r, sb);
+        return Wrap(t, Select(c, fix, sum, r));
       });
       break;
-    case spv::OpSNegate: out = unary([&](uint32_t t, const std::string& a) { return Op1(ClassOf(t), "neg" + IntType(t, true), a); }); break;
+    case spv::OpSNegate: out = unary([&](uint32_t t, const std::string& a) { return Wrap(t, Op1(ClassOf(t), "neg" + IntType(t, true), a)); }); break;
     case spv::OpFNegate: out = unary([&](uint32_t t, const std::string& a) { return Op1(ClassOf(t), "neg" + FloatType(t), a); }); break;
     case spv::OpFAdd: out = binary("add.rn", false, true); break;
     case spv::OpFSub: out = binary("sub.rn", false, true); break;
@@ -164,7 +170,12 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
       out = Binary(inst, inst.Operand(0), inst.Operand(1), [&, name](uint32_t t, const std::string& a, const std::string& b) {
         std::string amount = b;
         if (Is64(b)) amount = Op1(RegClass::kB32, "cvt.u32.u64", Op2(RegClass::kB64, "min.u64", b, "64"));
-        return Op2(ClassOf(t), name + w(t), a, amount);
+        if (!IsNarrowInt(t)) return Op2(ClassOf(t), name + w(t), a, amount);
+        if (inst.opcode == spv::OpShiftRightLogical) {  // past the width: 0, as at 32 bits
+          return Op2(ClassOf(t), name + w(t), a, amount);
+        }
+        const std::string value = inst.opcode == spv::OpShiftRightArithmetic ? SignExtend(t, a) : a;
+        return Wrap(t, Op2(ClassOf(t), name + w(t), value, amount));
       });
       break;
     }
@@ -177,7 +188,7 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
       });
       break;
     }
-    case spv::OpNot: out = unary([&](uint32_t t, const std::string& a) { return Op1(ClassOf(t), "not.b" + w(t), a); }); break;
+    case spv::OpNot: out = unary([&](uint32_t t, const std::string& a) { return Wrap(t, Op1(ClassOf(t), "not.b" + w(t), a)); }); break;
     case spv::OpBitCount:
       out = unary([&](uint32_t t, const std::string& a) {
         std::string count = Op1(RegClass::kB32, "popc.b" + w(t), a);
@@ -185,7 +196,13 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
         return count;
       });
       break;
-    case spv::OpBitReverse: out = unary([&](uint32_t t, const std::string& a) { return Op1(ClassOf(t), "brev.b" + w(t), a); }); break;
+    case spv::OpBitReverse:
+      out = unary([&](uint32_t t, const std::string& a) {
+        const std::string reversed = Op1(ClassOf(t), "brev.b" + w(t), a);
+        if (!IsNarrowInt(t)) return reversed;
+        return Op2(RegClass::kB32, "shr.u32", reversed, std::to_string(32 - ScalarWidth(t)));
+      });
+      break;
     case spv::OpBitFieldInsert:
     case spv::OpBitFieldSExtract:
     case spv::OpBitFieldUExtract: {
@@ -205,10 +222,10 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
         if (insert) {
           const std::string reg = NewReg(c);
           Emit("bfi.b" + w(types[i]) + " " + reg + ", " + inserted[i] + ", " + base[i] + ", " + offset + ", " + count);
-          out.push_back(reg);
+          out.push_back(Wrap(types[i], reg));
         } else {
-          out.push_back(Op3(c, std::string("bfe") + (inst.opcode == spv::OpBitFieldSExtract ? ".s" : ".u") + w(types[i]),
-                            base[i], offset, count));
+          out.push_back(Wrap(types[i], Op3(c, std::string("bfe") + (inst.opcode == spv::OpBitFieldSExtract ? ".s" : ".u") + w(types[i]),
+                                           base[i], offset, count)));
         }
       }
       break;
@@ -292,6 +309,79 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
       out.push_back(Op2(RegClass::kPred, inst.opcode == spv::OpPtrEqual ? "setp.eq.u64" : "setp.ne.u64", pa, pb));
       break;
     }
+    case spv::OpSDot: case spv::OpUDot: case spv::OpSUDot:
+    case spv::OpSDotAccSat: case spv::OpUDotAccSat: case spv::OpSUDotAccSat: {
+      // Integer dot products (SPIR-V 1.6): components widened to the result's width (sign- or
+      // zero-extended), products and their sum wrap at that width (simt/scalar_semantics.h's
+      // rule); only the accumulation of the AccSat forms saturates.
+      const bool accumulate = inst.opcode == spv::OpSDotAccSat || inst.opcode == spv::OpUDotAccSat ||
+                              inst.opcode == spv::OpSUDotAccSat;
+      const bool a_signed = inst.opcode == spv::OpSDot || inst.opcode == spv::OpSDotAccSat ||
+                            inst.opcode == spv::OpSUDot || inst.opcode == spv::OpSUDotAccSat;
+      const bool b_signed = inst.opcode == spv::OpSDot || inst.opcode == spv::OpSDotAccSat;
+      const bool result_signed = a_signed;
+      const uint32_t rt = inst.type_id;
+      const uint32_t rw = ScalarWidth(rt);
+      const bool wide = rw == 64;
+      const RegClass c = ClassOf(rt);
+      auto components = [&](uint32_t operand, bool is_signed) {
+        const uint32_t type = module_.result_types.at(inst.Operand(operand));
+        const std::vector<std::string> regs = Get(inst.Operand(operand)).scalars;
+        std::vector<std::string> out_regs;
+        if (Type(type).kind != SpirvType::Kind::kVector) {  // PackedVectorFormat4x8Bit
+          for (int i = 0; i < 4; ++i) {
+            const std::string field = Op3(RegClass::kB32, is_signed ? "bfe.s32" : "bfe.u32", regs.at(0),
+                                          std::to_string(8 * i), "8");
+            out_regs.push_back(wide ? Op1(RegClass::kB64, is_signed ? "cvt.s64.s32" : "cvt.u64.u32", field) : field);
+          }
+          return out_regs;
+        }
+        const uint32_t element = Type(type).element;
+        for (const std::string& r : regs) {
+          std::string v = is_signed ? SignExtend(element, r) : r;
+          if (wide && ScalarWidth(element) < 64) v = Op1(RegClass::kB64, is_signed ? "cvt.s64.s32" : "cvt.u64.u32", v);
+          out_regs.push_back(v);
+        }
+        return out_regs;
+      };
+      const std::vector<std::string> a = components(0, a_signed), b = components(1, b_signed);
+      const char* mul = wide ? "mul.lo.s64" : "mul.lo.s32";
+      const char* add = wide ? "add.s64" : "add.s32";
+      std::string sum = Op2(c, mul, a[0], b[0]);
+      for (size_t i = 1; i < a.size(); ++i) sum = Op2(c, add, sum, Op2(c, mul, a[i], b[i]));
+      sum = Wrap(rt, sum);
+      if (accumulate) {
+        const std::string acc = Get(inst.Operand(2)).scalars.at(0);
+        if (IsNarrowInt(rt)) {  // exact at 32 bits, then clamped to the width
+          const std::string x = result_signed ? SignExtend(rt, sum) : sum;
+          const std::string y = result_signed ? SignExtend(rt, acc) : acc;
+          std::string total = Op2(c, "add.s32", x, y);
+          if (result_signed) {
+            const int64_t high = (int64_t{1} << (rw - 1)) - 1;
+            total = Op2(c, "max.s32", Op2(c, "min.s32", total, std::to_string(high)), std::to_string(-high - 1));
+          } else {
+            total = Op2(c, "min.u32", total, std::to_string((1u << rw) - 1));
+          }
+          sum = Wrap(rt, total);
+        } else if (result_signed && !wide) {
+          sum = Op2(c, "add.sat.s32", sum, acc);
+        } else if (result_signed) {
+          const std::string total = Op2(c, "add.s64", sum, acc);
+          const std::string overflow_bits = Op2(c, "and.b64", Op2(c, "xor.b64", sum, total), Op2(c, "xor.b64", acc, total));
+          const std::string overflow = Op2(RegClass::kPred, "setp.lt.s64", overflow_bits, "0");
+          const std::string negative = Op2(RegClass::kPred, "setp.lt.s64", acc, "0");
+          const std::string limit = Select(c, negative, ConstantReg(rt, 0x8000000000000000ull), ConstantReg(rt, 0x7fffffffffffffffull));
+          sum = Select(c, overflow, limit, total);
+        } else {
+          const std::string type = wide ? ".u64" : ".u32";
+          const std::string total = Op2(c, std::string("add") + type, sum, acc);
+          const std::string wrapped = Op2(RegClass::kPred, std::string("setp.lt") + type, total, acc);
+          sum = Select(c, wrapped, ConstantReg(rt, ~uint64_t{0}), total);
+        }
+      }
+      out.push_back(sum);
+      break;
+    }
     case spv::OpIAddCarry:
     case spv::OpISubBorrow:
     case spv::OpUMulExtended:
@@ -306,17 +396,24 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
         const RegClass c = ClassOf(t);
         switch (inst.opcode) {
           case spv::OpIAddCarry: {
-            const std::string sum = Op2(c, "add" + IntType(t, false), a[i], b[i]);
+            const std::string sum = Wrap(t, Op2(c, "add" + IntType(t, false), a[i], b[i]));
             low.push_back(sum);
             high.push_back(BoolToInt(Op2(RegClass::kPred, "setp.lt" + IntType(t, false), sum, a[i]), t));
             break;
           }
           case spv::OpISubBorrow:
-            low.push_back(Op2(c, "sub" + IntType(t, false), a[i], b[i]));
+            low.push_back(Wrap(t, Op2(c, "sub" + IntType(t, false), a[i], b[i])));
             high.push_back(BoolToInt(Op2(RegClass::kPred, "setp.lt" + IntType(t, false), a[i], b[i]), t));
             break;
           default: {
             const bool is_signed = inst.opcode == spv::OpSMulExtended;
+            if (IsNarrowInt(t)) {  // the whole product fits 32 bits
+              const std::string x = is_signed ? SignExtend(t, a[i]) : a[i], y = is_signed ? SignExtend(t, b[i]) : b[i];
+              const std::string product = Op2(c, "mul.lo.s32", x, y);
+              low.push_back(Wrap(t, product));
+              high.push_back(Wrap(t, Op2(c, is_signed ? "shr.s32" : "shr.u32", product, std::to_string(ScalarWidth(t)))));
+              break;
+            }
             low.push_back(Op2(c, "mul.lo" + IntType(t, is_signed), a[i], b[i]));
             high.push_back(Op2(c, "mul.hi" + IntType(t, is_signed), a[i], b[i]));
             break;
@@ -520,86 +617,124 @@ bool Translator::TranslateConversion(const SpirvInstruction& inst) {
     return false;
   }
   const std::vector<uint32_t> to_types = ScalarTypes(inst.type_id);
-  auto convert = [&](const std::function<std::string(uint32_t, uint32_t)>& suffix) {
-    const uint32_t from_type = module_.result_types.at(inst.Operand(0));
-    const std::vector<uint32_t> from = ScalarTypes(from_type);
-    const std::vector<std::string> a = Get(inst.Operand(0)).scalars;
-    std::vector<std::string> out;
-    for (size_t i = 0; i < a.size(); ++i) {
-      const std::string s = suffix(to_types[i], from[i]);
-      if (s.empty()) {
-        out.push_back(a[i]);
-      } else {
-        out.push_back(Op1(ClassOf(to_types[i]), "cvt" + s, a[i]));
-      }
-    }
-    return out;
-  };
   std::vector<std::string> out;
+  const uint32_t from_type = module_.result_types.at(inst.Operand(0));
+  const std::vector<uint32_t> from = ScalarTypes(from_type);
+  const std::vector<std::string> a = inst.opcode == spv::OpBitcast ? std::vector<std::string>{} : Get(inst.Operand(0)).scalars;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const uint32_t to = to_types[i], src = from[i];
+    const RegClass tc = ClassOf(to);
+    const uint32_t to_width = ScalarWidth(to), from_width = ScalarWidth(src);
+    std::string r;
+    switch (inst.opcode) {
+      case spv::OpConvertFToU:
+      case spv::OpConvertFToS: {
+        // Round toward zero; NaN gives 0 and out-of-range values saturate to the type's limits
+        // (cvt's rule at 32 and 64 bits; clamped here for 8 and 16).
+        const bool is_signed = inst.opcode == spv::OpConvertFToS;
+        r = Op1(tc, "cvt.rzi" + IntType(to, is_signed) + FloatType(src), a[i]);
+        if (IsNarrowInt(to)) {
+          if (is_signed) {
+            const int64_t high = (int64_t{1} << (to_width - 1)) - 1;
+            r = Op2(tc, "max.s32", Op2(tc, "min.s32", r, std::to_string(high)), std::to_string(-high - 1));
+            r = Wrap(to, r);
+          } else {
+            r = Op2(tc, "min.u32", r, std::to_string((1u << to_width) - 1));
+          }
+        }
+        break;
+      }
+      case spv::OpConvertSToF:
+        r = Op1(tc, "cvt.rn" + FloatType(to) + IntType(src, true), SignExtend(src, a[i]));
+        break;
+      case spv::OpConvertUToF:
+        r = Op1(tc, "cvt.rn" + FloatType(to) + IntType(src, false), a[i]);
+        break;
+      case spv::OpUConvert:
+      case spv::OpSConvert: {
+        const bool is_signed = inst.opcode == spv::OpSConvert;
+        std::string v = is_signed ? SignExtend(src, a[i]) : a[i];
+        if (to_width == 64 && from_width < 64) {
+          r = Op1(tc, std::string("cvt") + (is_signed ? ".s64.s32" : ".u64.u32"), v);
+        } else if (to_width < 64 && from_width == 64) {
+          r = Wrap(to, Op1(tc, "cvt.u32.u64", v));
+        } else if (to_width == from_width) {
+          r = a[i];
+        } else {
+          r = Wrap(to, v);  // between 8, 16 and 32 bits, all in 32-bit registers
+        }
+        break;
+      }
+      case spv::OpFConvert:
+        if (to_width == from_width) {
+          r = a[i];
+        } else {
+          r = Op1(tc, std::string("cvt") + (to_width < from_width ? ".rn" : "") + FloatType(to) + FloatType(src), a[i]);
+        }
+        break;
+      default:
+        break;
+    }
+    out.push_back(r);
+  }
   switch (inst.opcode) {
     case spv::OpConvertFToU:
-    case spv::OpConvertFToS: {
-      const bool is_signed = inst.opcode == spv::OpConvertFToS;
-      out = convert([&](uint32_t to, uint32_t from) { return ".rzi" + IntType(to, is_signed) + FloatType(from); });
-      break;
-    }
+    case spv::OpConvertFToS:
     case spv::OpConvertSToF:
-    case spv::OpConvertUToF: {
-      const bool is_signed = inst.opcode == spv::OpConvertSToF;
-      out = convert([&](uint32_t to, uint32_t from) { return ".rn" + FloatType(to) + IntType(from, is_signed); });
-      break;
-    }
+    case spv::OpConvertUToF:
     case spv::OpUConvert:
-    case spv::OpSConvert: {
-      const bool is_signed = inst.opcode == spv::OpSConvert;
-      out = convert([&](uint32_t to, uint32_t from) {
-        if (ScalarWidth(to) == ScalarWidth(from)) return std::string();
-        return IntType(to, is_signed) + IntType(from, is_signed);
-      });
-      break;
-    }
+    case spv::OpSConvert:
     case spv::OpFConvert:
-      out = convert([&](uint32_t to, uint32_t from) {
-        if (ScalarWidth(to) == ScalarWidth(from)) return std::string();
-        return std::string(ScalarWidth(to) < ScalarWidth(from) ? ".rn" : "") + FloatType(to) + FloatType(from);
-      });
       break;
     case spv::OpBitcast: {
-      const uint32_t from_type = module_.result_types.at(inst.Operand(0));
       const Value source = Get(inst.Operand(0));
       if (source.pointer || Type(inst.type_id).kind == SpirvType::Kind::kPointer) Refuse(inst, "bitcasts of pointers are not translated");
-      const std::vector<uint32_t> from = ScalarTypes(from_type);
-      // Work in 32-bit words: split 64-bit scalars, then regroup into the result's scalars.
-      std::vector<std::string> words;
+      // Bits as a list of (integer register, width) pieces, low first, regrouped into the result.
+      struct Piece {
+        std::string reg;
+        uint32_t width;
+      };
+      std::vector<Piece> pieces;
       for (size_t i = 0; i < from.size(); ++i) {
-        std::string s = source.scalars[i];
+        std::string bits = source.scalars[i];
         const RegClass c = ClassOf(from[i]);
-        if (c == RegClass::kF32) s = Op1(RegClass::kB32, "mov.b32", s);
-        if (c == RegClass::kF64) s = Op1(RegClass::kB64, "mov.b64", s);
-        if (c == RegClass::kB64 || c == RegClass::kF64) {
-          if (from.size() == 1 && to_types.size() == 1) {
-            words.push_back(s);  // one 64-bit scalar to another
-            continue;
-          }
-          words.push_back(SplitLow(s));
-          words.push_back(SplitHigh(s));
-        } else {
-          words.push_back(s);
-        }
+        if (c == RegClass::kF32) bits = Op1(RegClass::kB32, "mov.b32", bits);
+        if (c == RegClass::kF64) bits = Op1(RegClass::kB64, "mov.b64", bits);
+        pieces.push_back({bits, ScalarWidth(from[i])});
       }
       size_t next = 0;
+      uint32_t used = 0;  // bits of pieces[next] already taken
       for (uint32_t t : to_types) {
-        const RegClass c = ClassOf(t);
-        std::string s;
-        if ((c == RegClass::kB64 || c == RegClass::kF64) && words.size() != 1) {
-          s = Join64(words.at(next), words.at(next + 1));
-          next += 2;
-        } else {
-          s = words.at(next++);
+        const uint32_t width = ScalarWidth(t);
+        const bool wide = width == 64;
+        std::string acc;
+        uint32_t filled = 0;
+        while (filled < width) {
+          const Piece& p = pieces.at(next);
+          const uint32_t take = std::min(width - filled, p.width - used);
+          std::string part = p.reg;
+          const bool part_wide = p.width == 64;
+          if (used != 0) part = Op2(part_wide ? RegClass::kB64 : RegClass::kB32, part_wide ? "shr.u64" : "shr.u32", part, std::to_string(used));
+          if (part_wide && !wide) part = Op1(RegClass::kB32, "cvt.u32.u64", part);
+          if (!part_wide && wide) part = Op1(RegClass::kB64, "cvt.u64.u32", part);
+          if (take < (wide ? 64u : 32u) && !(take == p.width && used == 0 && !part_wide)) {
+            const uint64_t mask = (uint64_t{1} << take) - 1;
+            part = Op2(wide ? RegClass::kB64 : RegClass::kB32, wide ? "and.b64" : "and.b32", part,
+                       wide ? std::to_string(mask) : std::to_string(static_cast<uint32_t>(mask)));
+          }
+          if (filled != 0) part = Op2(wide ? RegClass::kB64 : RegClass::kB32, wide ? "shl.b64" : "shl.b32", part, std::to_string(filled));
+          acc = acc.empty() ? part : Op2(wide ? RegClass::kB64 : RegClass::kB32, wide ? "or.b64" : "or.b32", acc, part);
+          filled += take;
+          used += take;
+          if (used == p.width) {
+            ++next;
+            used = 0;
+          }
         }
-        if (c == RegClass::kF32) s = Op1(RegClass::kF32, "mov.b32", s);
-        if (c == RegClass::kF64) s = Op1(RegClass::kF64, "mov.b64", s);
-        out.push_back(s);
+        const RegClass c = ClassOf(t);
+        if (c == RegClass::kF32) acc = Op1(RegClass::kF32, "mov.b32", acc);
+        if (c == RegClass::kF64) acc = Op1(RegClass::kF64, "mov.b64", acc);
+        out.push_back(acc);
       }
       break;
     }

@@ -77,12 +77,14 @@ void Translator::TranslateGlsl(const SpirvInstruction& inst) {
     std::vector<std::vector<std::string>> a;
     for (size_t i = 0; i < n; ++i) a.push_back(arg(i));
     each([&](size_t i) {
-      const std::string type = IntType(types[i], is_signed);
+      const uint32_t t_i = types[i];
+      const std::string type = IntType(t_i, is_signed);
+      auto x = [&](size_t j) { return is_signed ? SignExtend(t_i, a[j][i]) : a[j][i]; };
       if (std::string(name) == "clamp") {
-        return Op2(ClassOf(types[i]), "min" + type, Op2(ClassOf(types[i]), "max" + type, a[0][i], a[1][i]), a[2][i]);
+        return Wrap(t_i, Op2(ClassOf(t_i), "min" + type, Op2(ClassOf(t_i), "max" + type, x(0), x(1)), x(2)));
       }
-      if (n == 1) return Op1(ClassOf(types[i]), std::string(name) + type, a[0][i]);
-      return Op2(ClassOf(types[i]), std::string(name) + type, a[0][i], a[1][i]);
+      if (n == 1) return Wrap(t_i, Op1(ClassOf(t_i), std::string(name) + type, x(0)));
+      return Wrap(t_i, Op2(ClassOf(t_i), std::string(name) + type, x(0), x(1)));
     });
   };
   switch (op) {
@@ -121,6 +123,9 @@ void Translator::TranslateGlsl(const SpirvInstruction& inst) {
       each([&](size_t i) {
         const std::string s = IntType(types[i], true);
         const RegClass ic = ClassOf(types[i]);
+        if (IsNarrowInt(types[i])) {
+          return Wrap(types[i], Op2(ic, "min.s32", Op2(ic, "max.s32", SignExtend(types[i], x[i]), "-1"), "1"));
+        }
         return Op2(ic, "min" + s, Op2(ic, "max" + s, x[i], ConstantReg(types[i], ~uint64_t{0})), ConstantReg(types[i], 1));
       });
       break;
@@ -287,16 +292,73 @@ void Translator::TranslateGlsl(const SpirvInstruction& inst) {
       each([&](size_t i) { return Select(c, total, k(0.0), sub(mul(eta, i_[i]), mul(scale, n[i]))); });
       break;
     }
-    case GLSLstd450FindILsb: {
+    case GLSLstd450FindILsb:
+    case GLSLstd450FindSMsb:
+    case GLSLstd450FindUMsb: {
+      // bfind gives 0xffffffff (-1) for no bit found; 64-bit values widen the result again.
       const auto x = arg(0);
+      const uint32_t source = ScalarTypes(arg_type(0)).at(0);
+      const bool wide = ScalarWidth(source) == 64;
+      const std::string w = wide ? "64" : "32";
+      const RegClass vc = wide ? RegClass::kB64 : RegClass::kB32;
       each([&](size_t i) {
-        const std::string lowest = Op2(RegClass::kB32, "and.b32", x[i], Op1(RegClass::kB32, "neg.s32", x[i]));
-        return Op1(RegClass::kB32, "bfind.u32", lowest);  // 0xffffffff (-1) for 0
+        std::string value = x[i];
+        const char* find = "bfind.u";
+        if (op == GLSLstd450FindILsb) {
+          value = Op2(vc, "and.b" + w, value, Op1(vc, "neg.s" + w, value));  // the lowest set bit
+        } else if (op == GLSLstd450FindSMsb) {
+          value = SignExtend(source, value);
+          find = "bfind.s";
+        }
+        std::string r = Op1(RegClass::kB32, find + w, value);
+        if (ScalarWidth(types[i]) == 64) r = Op1(RegClass::kB64, "cvt.s64.s32", r);
+        return r;
       });
       break;
     }
-    case GLSLstd450FindSMsb: { const auto x = arg(0); each([&](size_t i) { return Op1(RegClass::kB32, "bfind.s32", x[i]); }); break; }
-    case GLSLstd450FindUMsb: { const auto x = arg(0); each([&](size_t i) { return Op1(RegClass::kB32, "bfind.u32", x[i]); }); break; }
+    case GLSLstd450Determinant:
+    case GLSLstd450MatrixInverse: {
+      // Cofactor expansion along the first column (the GLSL spec leaves the formula open); the
+      // inverse is the adjugate divided by the determinant.
+      const uint32_t matrix_type = arg_type(0);
+      const uint32_t n = Type(matrix_type).count;
+      const auto m = arg(0);  // column-major: element (column c, row r) is m[c * n + r]
+      std::function<std::string(const std::vector<uint32_t>&, const std::vector<uint32_t>&)> det =
+          [&](const std::vector<uint32_t>& columns, const std::vector<uint32_t>& rows) -> std::string {
+        if (columns.size() == 1) return m[columns[0] * n + rows[0]];
+        std::string sum;
+        for (size_t i = 0; i < rows.size(); ++i) {
+          std::vector<uint32_t> other_columns(columns.begin() + 1, columns.end()), other_rows;
+          for (size_t j = 0; j < rows.size(); ++j) {
+            if (j != i) other_rows.push_back(rows[j]);
+          }
+          const std::string term = mul(m[columns[0] * n + rows[i]], det(other_columns, other_rows));
+          sum = sum.empty() ? term : (i % 2 == 0 ? add(sum, term) : sub(sum, term));
+        }
+        return sum;
+      };
+      std::vector<uint32_t> all(n);
+      for (uint32_t i = 0; i < n; ++i) all[i] = i;
+      const std::string d = det(all, all);
+      if (op == GLSLstd450Determinant) {
+        out.push_back(d);
+        break;
+      }
+      for (uint32_t column = 0; column < n; ++column) {
+        for (uint32_t row = 0; row < n; ++row) {
+          // inverse(column, row) = (-1)^(c+r) * minor(delete column `row`, row `column`) / det
+          std::vector<uint32_t> columns, rows;
+          for (uint32_t i = 0; i < n; ++i) {
+            if (i != row) columns.push_back(i);
+            if (i != column) rows.push_back(i);
+          }
+          std::string cofactor = n == 1 ? k(1.0) : det(columns, rows);
+          if ((column + row) % 2 == 1) cofactor = neg(cofactor);
+          out.push_back(div(cofactor, d));
+        }
+      }
+      break;
+    }
     case GLSLstd450PackDouble2x32: {
       const auto x = arg(0);
       out.push_back(Op1(RegClass::kF64, "mov.b64", Join64(x[0], x[1])));

@@ -64,9 +64,11 @@ bool Translator::TranslateAtomic(const SpirvInstruction& inst) {
   const Pointer p = *Get(inst.Operand(0)).pointer;
   if (p.space != Space::kGlobal && p.space != Space::kShared) Refuse(inst, "atomics outside buffers and workgroup memory");
   const uint32_t t = inst.type_id;
+  if (IsNarrowInt(t)) Refuse(inst, "8- and 16-bit atomics have no PTX instruction");
   const RegClass c = ClassOf(t);
   const bool is_float = Type(t).kind == SpirvType::Kind::kFloat;
-  const std::string type = is_float ? FloatType(t) : bits ? BitType(t) : IntType(t, is_signed);
+  // exch and cas move bits (.b32/.b64 also for floats); add is typed.
+  const std::string type = bits ? BitType(t) : is_float ? FloatType(t) : IntType(t, is_signed);
   std::string value;
   if (inst.opcode == spv::OpAtomicIIncrement || inst.opcode == spv::OpAtomicIDecrement) {
     value = ConstantReg(t, inst.opcode == spv::OpAtomicIIncrement ? 1 : ~uint64_t{0});
@@ -297,9 +299,11 @@ bool Translator::TranslateSubgroup(const SpirvInstruction& inst) {
         const bool logical = c == RegClass::kPred;
         // Logical operations run on 0/1 words.
         const RegClass work = logical ? RegClass::kB32 : c;
-        const std::string x = logical ? Op3(RegClass::kB32, "selp.u32", "1", "0", value[s]) : value[s];
+        const bool signed_order = op == spv::OpGroupNonUniformSMin || op == spv::OpGroupNonUniformSMax;
+        const std::string x = logical ? Op3(RegClass::kB32, "selp.u32", "1", "0", value[s])
+                              : signed_order ? SignExtend(t, value[s]) : value[s];
         const bool is_float = c == RegClass::kF32 || c == RegClass::kF64;
-        const std::string w = std::to_string(logical ? 32 : ScalarWidth(t));
+        const std::string w = std::to_string(logical ? 32 : RegisterWidth(t));
         std::string combine;
         uint64_t identity = 0;
         double float_identity = 0;
@@ -327,6 +331,8 @@ bool Translator::TranslateSubgroup(const SpirvInstruction& inst) {
           start = FloatConst(t, float_identity);
         } else if (logical) {
           start = Mov(RegClass::kB32, std::to_string(identity));
+        } else if (IsNarrowInt(t)) {
+          start = Mov(RegClass::kB32, std::to_string(static_cast<uint32_t>(identity)));  // unwrapped
         } else {
           start = ConstantReg(t, identity);
         }
@@ -349,7 +355,7 @@ bool Translator::TranslateSubgroup(const SpirvInstruction& inst) {
         Emit("add.u32 " + i + ", " + i + ", 1");
         const std::string again = Op2(RegClass::kPred, "setp.lt.u32", i, width);
         Emit("@" + again + " bra " + loop);
-        v.scalars.push_back(logical ? Op2(RegClass::kPred, "setp.ne.u32", acc, "0") : acc);
+        v.scalars.push_back(logical ? Op2(RegClass::kPred, "setp.ne.u32", acc, "0") : Wrap(t, acc));
       }
       break;
     }

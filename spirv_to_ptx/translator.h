@@ -82,6 +82,14 @@ class Translator {
   std::string BitType(uint32_t scalar_type) const;                   // ".b32"
   std::string FloatType(uint32_t scalar_type) const;                 // ".f32"
   uint32_t ScalarWidth(uint32_t scalar_type) const;
+  // 8- and 16-bit integers live zero-extended in 32-bit registers: arithmetic runs at 32 bits,
+  // Wrap truncates a result back to the type's width, SignExtend widens an operand for signed
+  // operations (comparisons, division, shifts right, conversions).
+  bool IsNarrowInt(uint32_t scalar_type) const;
+  uint32_t RegisterWidth(uint32_t scalar_type) const;  // 32 for narrow integers
+  std::string Wrap(uint32_t scalar_type, const std::string& reg);
+  std::string SignExtend(uint32_t scalar_type, const std::string& reg);
+  std::string MemoryType(uint32_t scalar_type) const;  // ".u8", ".u32", ".f32" for ld/st
   void CheckScalar(const SpirvInstruction& inst, uint32_t scalar_type) const;
 
   // --- values ---

@@ -3,6 +3,7 @@
 #   graphics/    texel conversions, the format table, ASTC decoding, fixed-function stages
 #   spirv_exec/  decoder and instruction semantics            (when that folder exists)
 #   ptx_exec/    PTX parser, decoder and semantics; ptxas on the CUDA kernels' PTX
+#   spirv_to_ptx/ the SPIR-V -> PTX translator; ptxas on every kernel it writes
 #   vulkan/      the ICD's handle plumbing                    (when that folder exists)
 #   cases/       data-driven shader cases                     (when that folder exists)
 #   e2e/         whole programs through the system Vulkan loader
@@ -29,10 +30,21 @@ add_test(NAME layering.detects_unlisted_folder
                  ${CMAKE_CURRENT_SOURCE_DIR}/layering/unlisted_folder)
 set_tests_properties(layering.detects_unlisted_folder PROPERTIES
                      PASS_REGULAR_EXPRESSION "newlib/: a library folder missing from LAYERS")
-foreach(folder IN ITEMS spirv_exec ptx_exec vulkan cases robustness)
+foreach(folder IN ITEMS spirv_exec ptx_exec spirv_to_ptx vulkan cases robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()
 endforeach()
 add_subdirectory(e2e)
+
+# After the dual-path suite (cases.*.ptx, e2e.sample.*.both) has run, ptxas must accept every
+# kernel the ICD translated for it (tests/spirv_to_ptx/ptxas_check.sh).
+get_property(dual_path_tests GLOBAL PROPERTY VKSIM_DUAL_PATH_TESTS)
+if(VKSIM_PTXAS AND dual_path_tests)
+  add_test(NAME spirv_to_ptx.ptxas_accepts_dual_path_suite
+           COMMAND ${VKSIM_PTXAS_CHECK} $<TARGET_FILE:vksim-spirv-to-ptx> ${VKSIM_PTXAS}
+                   ${CMAKE_CURRENT_BINARY_DIR}/spirv_to_ptx/suite ${VKSIM_PTX_DUMP_DIR})
+  set_tests_properties(spirv_to_ptx.ptxas_accepts_dual_path_suite PROPERTIES
+                       TIMEOUT 1800 DEPENDS "${dual_path_tests}")
+endif()
 add_subdirectory(accuracy)  # TEMPORARY (accuracy engineer): the lead wires this

@@ -4,10 +4,15 @@
 // out the same. The first difference - set, binding, element, byte offset, the word each path
 // left there, the shader - goes to the debug messengers and stderr and loses the device, so
 // the application's next wait fails with VK_ERROR_DEVICE_LOST. The application sees the SPIR-V
-// path's results. Floats are compared bit for bit: both executors round basic operations
+// path's results. VKSIM_PTX_RECORD_DIR=<dir> also writes each dispatch as a launch record (the
+// kernel, grid, block, every argument, each buffer's bytes before and after the SPIR-V path),
+// which tests/ptx_exec/run_on_nvidia.sh --suite replays on a real GPU. Floats are compared bit for bit: both executors round basic operations
 // correctly, so only functions with approximate PTX instructions (sin, exp ...) can differ.
 #include <cstdio>
+#include <atomic>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -38,6 +43,59 @@ std::string Word(const std::byte* bytes, uint64_t size, uint64_t offset) {
   return text;
 }
 
+void WriteBytes(const std::string& path, const std::byte* data, uint64_t size) {
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+}
+
+// One launch record: <n>.ptx, <n>.launch (one line per fact, arguments in parameter order) and
+// <n>.<i>.in / <n>.<i>.spirv for buffer argument i. Dispatches reaching more than 64 MiB are
+// not recorded (a line on stderr says so).
+void Record(const char* dir, const PtxPipelineProgram& ptx, const ComputeBinding& binding, simt::Dim3 base,
+            simt::Dim3 count, const std::vector<ptx_exec::PtxArgument>& arguments,
+            const std::vector<Snapshot>& snapshots) {
+  static std::atomic<uint32_t> next{0};
+  uint64_t total = 0;
+  for (const Snapshot& s : snapshots) total += s.size;
+  if (total > (uint64_t{64} << 20) || base.x != 0 || base.y != 0 || base.z != 0) {
+    std::fprintf(stderr, "vksim: VKSIM_PTX_RECORD_DIR: %s not recorded (over 64 MiB of buffers, or a base group)\n",
+                 binding.pipeline_name.c_str());
+    return;
+  }
+  const std::string stem = std::string(dir) + "/" + std::to_string(next.fetch_add(1));
+  std::ofstream(stem + ".ptx") << ptx.ptx_text;
+  std::ofstream launch(stem + ".launch");
+  const ptx_exec::PtxProgramInfo& info = ptx_exec::GetPtxProgramInfo(*ptx.program);
+  launch << "pipeline " << binding.pipeline_name << "\n";
+  launch << "kernel " << info.entry_point << "\n";
+  launch << "grid " << count.x << " " << count.y << " " << count.z << "\n";
+  launch << "block " << info.block_size.x << " " << info.block_size.y << " " << info.block_size.z << "\n";
+  for (size_t i = 0; i < arguments.size(); ++i) {
+    const ptx_exec::PtxArgument& a = arguments[i];
+    if (!a.is_buffer) {
+      launch << "value";
+      char hex[4];
+      for (std::byte b : a.value) {
+        std::snprintf(hex, sizeof(hex), " %02x", static_cast<unsigned>(b));
+        launch << hex;
+      }
+      launch << "\n";
+      continue;
+    }
+    const Snapshot* snapshot = nullptr;
+    for (const Snapshot& s : snapshots) {
+      if (s.data == a.buffer.data && s.size == a.buffer.size) snapshot = &s;
+    }
+    const std::string name = stem + "." + std::to_string(i);
+    if (snapshot == nullptr) {
+      launch << "buffer 0\n";  // unbound: an empty buffer
+      continue;
+    }
+    WriteBytes(name + ".in", snapshot->before.data(), snapshot->size);
+    WriteBytes(name + ".spirv", snapshot->spirv.data(), snapshot->size);
+    launch << "buffer " << snapshot->size << " " << name.substr(name.rfind('/') + 1) << "\n";
+  }
+}
+
 }  // namespace
 
 void RunDispatchBothWays(ExecutionContext& context, const ComputeBinding& binding, simt::Dim3 base,
@@ -62,6 +120,9 @@ void RunDispatchBothWays(ExecutionContext& context, const ComputeBinding& bindin
   if (context.device->lost()) return;
   for (Snapshot& s : snapshots) s.spirv.assign(s.data, s.data + s.size);
   for (Snapshot& s : snapshots) std::memcpy(s.data, s.before.data(), s.size);
+  if (const char* dir = std::getenv("VKSIM_PTX_RECORD_DIR"); dir != nullptr && *dir != '\0') {
+    Record(dir, ptx, binding, base, count, arguments, snapshots);
+  }
 
   ptx_exec::PtxLaunch launch;
   launch.program = ptx.program.get();

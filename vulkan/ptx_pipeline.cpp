@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <string_view>
 
@@ -168,6 +169,12 @@ std::shared_ptr<const PtxPipelineProgram> CreateTranslatedPtxProgram(
   const spirv_to_ptx::Translation translated =
       spirv_to_ptx::TranslateCompute(module.words(), stage.pName, constants, translate_options);
   if (translated.ptx.empty()) return fail("the translator refuses it: " + translated.error);
+  // VKSIM_PTX_DUMP_DIR: every translated kernel is also written there (for ptxas, a real GPU).
+  if (const char* dump = std::getenv("VKSIM_PTX_DUMP_DIR"); dump != nullptr && *dump != '\0') {
+    char file[64];
+    std::snprintf(file, sizeof(file), "/%016llx_", static_cast<unsigned long long>(module.hash()));
+    std::ofstream(std::string(dump) + file + translated.kernel_name + ".ptx") << translated.ptx;
+  }
   ptx_exec::PtxProgramOptions options;
   options.warp_width = warp_width;
   options.name = module.name();

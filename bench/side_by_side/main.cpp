@@ -68,6 +68,7 @@ struct Options {
 struct Driver {
   std::string name;
   std::string manifest;  // empty for the host loop
+  std::vector<std::pair<std::string, std::string>> environment;  // added to the child's
 };
 
 // ---- child ----------------------------------------------------------------------------------
@@ -200,8 +201,11 @@ void ReadStats(const std::string& path, ChildRecord& record) {
 }
 
 std::vector<Driver> ResolveDrivers(const Options& options) {
-  std::vector<Driver> drivers = {{"vksim", VKSIM_BENCH_VKSIM_MANIFEST},
-                                 {"lavapipe", kLavapipeManifest}};
+  // vksim-ptx: vksim running every pipeline through SPIR-V -> PTX -> the PTX executor
+  // (VKSIM_EXECUTOR=ptx, docs/ptx.md), the PTX path's time next to the SPIR-V path's.
+  std::vector<Driver> drivers = {{"vksim", VKSIM_BENCH_VKSIM_MANIFEST, {}},
+                                 {"vksim-ptx", VKSIM_BENCH_VKSIM_MANIFEST, {{"VKSIM_EXECUTOR", "ptx"}}},
+                                 {"lavapipe", kLavapipeManifest, {}}};
   for (const std::string& override_text : options.driver_overrides) {
     const size_t equals = override_text.find('=');
     if (equals == std::string::npos || equals == 0) {
@@ -216,7 +220,7 @@ std::vector<Driver> ResolveDrivers(const Options& options) {
     } else if (found != drivers.end()) {
       found->manifest = manifest;
     } else {
-      drivers.push_back({name, manifest});
+      drivers.push_back({name, manifest, {}});
     }
   }
   return drivers;
@@ -250,7 +254,7 @@ int RunParent(const Options& options) {
     for (const std::string& workload : workloads) {
       for (unsigned threads : thread_counts) {
         for (const Driver& driver : drivers) jobs.push_back({workload, driver, threads});
-        if (workload == "vector_add") jobs.push_back({workload, {kHostLoop, ""}, threads});
+        if (workload == "vector_add") jobs.push_back({workload, {kHostLoop, "", {}}, threads});
       }
     }
   }
@@ -280,13 +284,14 @@ int RunParent(const Options& options) {
       const std::string threads = std::to_string(job.threads);
       // Same thread count for every driver; no on-disk shader cache, so that lavapipe's first
       // result includes its LLVM compile as a new pipeline does.
-      const std::vector<std::pair<std::string, std::string>> environment = {
+      std::vector<std::pair<std::string, std::string>> environment = {
           {"VK_DRIVER_FILES", job.driver.manifest},
           {"VK_ICD_FILENAMES", job.driver.manifest},
           {"VKSIM_THREADS", threads},
           {"LP_NUM_THREADS", threads},
           {"MESA_SHADER_CACHE_DISABLE", "true"},
           {"VKSIM_STATS_FILE", stats_file}};
+      environment.insert(environment.end(), job.driver.environment.begin(), job.driver.environment.end());
       const ChildOutcome outcome = RunChild(self, arguments, environment, options.timeout_s);
       record = ParseChild(outcome, options.timeout_s);
       ReadStats(stats_file, record);

@@ -66,6 +66,16 @@ foreach(family IN LISTS families)
         TIMEOUT 300
         ENVIRONMENT "VK_DRIVER_FILES=${VKSIM_CASES_DRIVER};VKSIM_WARP_SIZE=${warp}")
     endforeach()
+    # The dual-path suite (issue 15): the case through SPIR-V -> PTX -> the PTX executor, at
+    # the PTX path's warp width, against the same expectations; ptx_path_known.txt lists the
+    # cases it cannot run yet, with the reason.
+    add_test(NAME cases.${family}.ptx
+             COMMAND vksim_case_runner --gtest_filter=${family}.* --gtest_brief=1)
+    set_tests_properties(cases.${family}.ptx PROPERTIES
+      LABELS "cases;dual_path"
+      TIMEOUT 600
+      ENVIRONMENT "VK_DRIVER_FILES=${VKSIM_CASES_DRIVER};VKSIM_WARP_SIZE=32;VKSIM_EXECUTOR=ptx;VKSIM_CASES_PTX_KNOWN=${CMAKE_CURRENT_SOURCE_DIR}/ptx_path_known.txt;VKSIM_PTX_DUMP_DIR=${VKSIM_PTX_DUMP_DIR}")
+    set_property(GLOBAL APPEND PROPERTY VKSIM_DUAL_PATH_TESTS cases.${family}.ptx)
     if(family IN_LIST VKSIM_CASES_BOTH_PRECISIONS)
       add_test(NAME cases.${family}.fast
                COMMAND vksim_case_runner --gtest_filter=${family}.* --gtest_brief=1)

@@ -422,6 +422,36 @@ struct Resources {
   }
 };
 
+// The dual-path suite (VKSIM_EXECUTOR=ptx, tests/cases/ptx_path_known.txt): cases the PTX path
+// cannot run yet, "<family>.<case> refused: <reason>" (pipeline creation must fail: when it
+// succeeds, the entry is stale and the test fails) or "<family>.<case> differs: <reason>"
+// (skipped with the reason). Empty unless VKSIM_CASES_PTX_KNOWN names the list.
+struct PtxKnown {
+  bool refused = false;
+  std::string reason;
+};
+const std::map<std::string, PtxKnown>& PtxKnownCases() {
+  static const std::map<std::string, PtxKnown> known = [] {
+    std::map<std::string, PtxKnown> out;
+    const char* path = std::getenv("VKSIM_CASES_PTX_KNOWN");
+    if (path == nullptr || *path == '\0') return out;
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      const size_t space = line.find(' ');
+      const size_t colon = line.find(':', space);
+      if (space == std::string::npos || colon == std::string::npos) continue;
+      PtxKnown k;
+      k.refused = line.compare(space + 1, colon - space - 1, "refused") == 0;
+      k.reason = line.substr(std::min(line.size(), colon + 2));
+      out[line.substr(0, space)] = k;
+    }
+    return out;
+  }();
+  return known;
+}
+
 class CaseTest : public testing::Test {
  public:
   CaseTest(std::shared_ptr<const Case> test_case, std::optional<Dim3> shape)
@@ -602,7 +632,16 @@ void CaseTest::Run(const std::vector<uint32_t>& words, Resources& r, std::vector
   pipeline_info.stage.pName = c.entry_point.c_str();
   pipeline_info.stage.pSpecializationInfo = spec_entries.empty() ? nullptr : &spec_info;
   pipeline_info.layout = r.pipeline_layout;
-  VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &r.pipeline));
+  const VkResult created = vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &r.pipeline);
+  if (auto known = PtxKnownCases().find(c.family + "." + c.name); known != PtxKnownCases().end()) {
+    if (known->second.refused) {
+      ASSERT_NE(created, VK_SUCCESS) << "listed as refused by the PTX path (" << known->second.reason
+                                     << ") but its pipeline was created: remove it from the list";
+      GTEST_SKIP() << "the PTX path refuses it: " << known->second.reason;
+    }
+    GTEST_SKIP() << "the PTX path differs: " << known->second.reason;
+  }
+  VK_CHECK(created);
 
   std::vector<VkDescriptorPoolSize> pool_sizes = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16},
                                                   {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 16}};

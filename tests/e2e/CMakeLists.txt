@@ -49,6 +49,16 @@ foreach(sample IN LISTS VKSIM_SAMPLES)
   vksim_e2e_test(e2e.sample.${sample}.warp64_one_thread COMMAND $<TARGET_FILE:${sample}> ${small}
                  ENVIRONMENT VKSIM_WARP_SIZE=64 VKSIM_THREADS=1)
 endforeach()
+# The dual-path suite (issue 15): every sample's dispatches run on both paths, SPIR-V and
+# SPIR-V -> PTX -> the PTX executor, which must leave every buffer byte for byte the same
+# (VKSIM_EXECUTOR=both loses the device at the first difference). Only vksim has the PTX path.
+if(VKSIM_E2E_DRIVER STREQUAL "${CMAKE_BINARY_DIR}/vksim_icd.json")
+  foreach(sample IN LISTS VKSIM_SAMPLES)
+    vksim_e2e_test(e2e.sample.${sample}.both COMMAND $<TARGET_FILE:${sample}> ${e2e_small_args_${sample}}
+                   ENVIRONMENT VKSIM_EXECUTOR=both VKSIM_PTX_DUMP_DIR=${VKSIM_PTX_DUMP_DIR})
+    set_property(GLOBAL APPEND PROPERTY VKSIM_DUAL_PATH_TESTS e2e.sample.${sample}.both)
+  endforeach()
+endif()
 
 # vulkaninfo lists the device, and its full report has no error lines.
 set(check_vulkaninfo ${CMAKE_CURRENT_SOURCE_DIR}/check_vulkaninfo.cmake)

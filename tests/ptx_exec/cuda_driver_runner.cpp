@@ -7,11 +7,20 @@
 //
 //   ptx-cuda-runner PTX_DIR         prints one line per PTX file: "<file> OK" or "<file> FAIL ..."
 //                                   and exits non-zero when any file fails
+//   ptx-cuda-runner --suite DIR     replays the launch records vksim wrote under
+//                                   VKSIM_EXECUTOR=both VKSIM_PTX_RECORD_DIR=DIR (the translator's
+//                                   kernel, its grid and arguments, each buffer before and after
+//                                   the SPIR-V path) and compares the GPU's buffers with the
+//                                   SPIR-V path's: "<n> <pipeline> agree" or "... DIFFERS ..."
 #include <dlfcn.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <iterator>
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -131,11 +140,110 @@ std::string Run(const std::string& ptx, const vksim::ptx_workloads::Workload& w)
   return problem;
 }
 
+std::vector<char> ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Replays one launch record (vulkan/dual_path.cpp writes them); "" when the GPU agrees.
+std::string Replay(const std::filesystem::path& launch_path, std::string* pipeline) {
+  const std::string dir = launch_path.parent_path().string();
+  std::ifstream launch(launch_path);
+  std::string line, kernel;
+  unsigned grid[3] = {1, 1, 1}, block[3] = {1, 1, 1};
+  struct Argument {
+    bool is_buffer = false;
+    std::vector<char> bytes, spirv;
+    CUdeviceptr pointer = 0;
+  };
+  std::vector<Argument> arguments;
+  while (std::getline(launch, line)) {
+    std::istringstream words(line);
+    std::string what;
+    words >> what;
+    if (what == "pipeline") std::getline(words >> std::ws, *pipeline);
+    if (what == "kernel") words >> kernel;
+    if (what == "grid") words >> grid[0] >> grid[1] >> grid[2];
+    if (what == "block") words >> block[0] >> block[1] >> block[2];
+    if (what == "value") {
+      Argument a;
+      unsigned byte = 0;
+      while (words >> std::hex >> byte) a.bytes.push_back(static_cast<char>(byte));
+      arguments.push_back(a);
+    }
+    if (what == "buffer") {
+      Argument a;
+      a.is_buffer = true;
+      size_t size = 0;
+      std::string name;
+      words >> size >> name;
+      if (size != 0) {
+        a.bytes = ReadBytes(dir + "/" + name + ".in");
+        a.spirv = ReadBytes(dir + "/" + name + ".spirv");
+      }
+      arguments.push_back(a);
+    }
+  }
+  const std::vector<char> ptx = [&] {
+    std::vector<char> text = ReadBytes(launch_path.parent_path() / (launch_path.stem().string() + ".ptx"));
+    text.push_back('\0');
+    return text;
+  }();
+  CUmodule module = nullptr;
+  CUresult r = driver.cuModuleLoadDataEx(&module, ptx.data(), 0, nullptr, nullptr);
+  if (r != 0) return "cuModuleLoadDataEx: " + ErrorText(r);
+  CUfunction function = nullptr;
+  r = driver.cuModuleGetFunction(&function, module, kernel.c_str());
+  if (r != 0) return "cuModuleGetFunction(" + kernel + "): " + ErrorText(r);
+  std::vector<void*> parameters;
+  for (Argument& a : arguments) {
+    if (a.is_buffer) {
+      if (!a.bytes.empty()) {
+        driver.cuMemAlloc(&a.pointer, a.bytes.size());
+        driver.cuMemcpyHtoD(a.pointer, a.bytes.data(), a.bytes.size());
+      }
+      parameters.push_back(&a.pointer);
+    } else {
+      parameters.push_back(a.bytes.data());
+    }
+  }
+  r = driver.cuLaunchKernel(function, grid[0], grid[1], grid[2], block[0], block[1], block[2], 0, nullptr,
+                            parameters.data(), nullptr);
+  if (r == 0) r = driver.cuCtxSynchronize();
+  std::string problem = r != 0 ? "launch: " + ErrorText(r) : "";
+  size_t differing = 0;
+  for (size_t i = 0; i < arguments.size() && r == 0; ++i) {
+    Argument& a = arguments[i];
+    if (!a.is_buffer || a.bytes.empty()) continue;
+    std::vector<char> got(a.bytes.size());
+    driver.cuMemcpyDtoH(got.data(), a.pointer, got.size());
+    for (size_t w = 0; w + 4 <= got.size(); w += 4) {
+      uint32_t gpu = 0, spirv = 0;
+      std::memcpy(&gpu, got.data() + w, 4);
+      std::memcpy(&spirv, a.spirv.data() + w, 4);
+      if (gpu == spirv) continue;
+      if (differing++ == 0) {
+        char text[160];
+        std::snprintf(text, sizeof(text), "first: argument %zu byte %zu: GPU 0x%08x, SPIR-V path 0x%08x", i, w,
+                      gpu, spirv);
+        problem = text;
+      }
+    }
+  }
+  if (differing != 0) problem = "DIFFERS in " + std::to_string(differing) + " words; " + problem;
+  for (Argument& a : arguments) {
+    if (a.pointer != 0) driver.cuMemFree(a.pointer);
+  }
+  driver.cuModuleUnload(module);
+  return problem;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s PTX_DIR\n", argv[0]);
+  const bool suite = argc == 3 && std::string(argv[1]) == "--suite";
+  if (argc != 2 && !suite) {
+    std::fprintf(stderr, "usage: %s PTX_DIR | --suite RECORD_DIR\n", argv[0]);
     return 2;
   }
   driver = LoadDriver();
@@ -155,6 +263,21 @@ int main(int argc, char** argv) {
   driver.cuCtxSetCurrent(context);
 
   int failures = 0;
+  if (suite) {
+    std::vector<std::filesystem::path> launches;
+    for (const auto& entry : std::filesystem::directory_iterator(argv[2])) {
+      if (entry.path().extension() == ".launch") launches.push_back(entry.path());
+    }
+    std::sort(launches.begin(), launches.end());
+    for (const auto& launch : launches) {
+      std::string pipeline;
+      const std::string problem = Replay(launch, &pipeline);
+      std::printf("%s %s %s\n", launch.stem().c_str(), pipeline.c_str(), problem.empty() ? "agree" : problem.c_str());
+      failures += problem.empty() ? 0 : 1;
+    }
+    std::printf("%zu launches, %d disagree or fail\n", launches.size(), failures);
+    return failures == 0 ? 0 : 1;
+  }
   for (const auto& workload : vksim::ptx_workloads::AllWorkloads()) {
     for (const char* compiler : {"nvcc", "clang"}) {
       const std::string file = workload.kernel + "." + compiler + ".ptx";

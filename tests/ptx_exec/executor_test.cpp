@@ -262,6 +262,43 @@ TEST(PtxExecutor, ApproximateFunctionsAreWithinTheirBounds) {
   }
 }
 
+TEST(PtxExecutor, RoundingToIntegralFloats) {
+  // cvt.rmi/.rpi/.rzi/.rni.f32.f32 of (tid - 16) * 0.75: floor, ceil, trunc, nearest even,
+  // packed as four signed bytes of the results.
+  const std::vector<uint32_t> out = RunOneWarp(std::string(R"(
+  mov.u32 %r1, %tid.x;
+  sub.s32 %r1, %r1, 16;
+  cvt.rn.f32.s32 %f1, %r1;
+  mul.f32 %f1, %f1, 0f3F400000;
+  cvt.rmi.f32.f32 %f2, %f1;
+  cvt.rpi.f32.f32 %f3, %f1;
+  cvt.rzi.f32.f32 %f4, %f1;
+  cvt.rni.f32.f32 %f5, %f1;
+  cvt.rzi.s32.f32 %r3, %f2;
+  cvt.rzi.s32.f32 %r4, %f3;
+  cvt.rzi.s32.f32 %r5, %f4;
+  cvt.rzi.s32.f32 %r6, %f5;
+  and.b32 %r3, %r3, 255;
+  and.b32 %r4, %r4, 255;
+  and.b32 %r5, %r5, 255;
+  and.b32 %r6, %r6, 255;
+  shl.b32 %r4, %r4, 8;
+  shl.b32 %r5, %r5, 16;
+  shl.b32 %r6, %r6, 24;
+  or.b32 %r2, %r3, %r4;
+  or.b32 %r2, %r2, %r5;
+  or.b32 %r2, %r2, %r6;
+)") + kStoreR2);
+  ASSERT_EQ(out.size(), 32u);
+  for (int l = 0; l < 32; ++l) {
+    const float x = static_cast<float>(l - 16) * 0.75f;
+    const auto byte = [](float v) { return static_cast<uint32_t>(static_cast<int32_t>(v)) & 0xffu; };
+    const uint32_t expected = byte(std::floor(x)) | byte(std::ceil(x)) << 8 | byte(std::trunc(x)) << 16 |
+                              byte(std::nearbyint(x)) << 24;
+    EXPECT_EQ(out[l], expected) << "lane " << l << " x " << x;
+  }
+}
+
 TEST(PtxExecutor, UnsupportedInstructionsAreRefusedByName) {
   std::string error;
   RunOneWarp("  lop3.b32 %r1, %r2, %r3, %r4, 0x96;\n  ret;", &error);
