@@ -25,3 +25,15 @@ if(VKSIM_PTXAS)
 else()
   message(STATUS "ptxas not found: the translator's PTX is not assembled in the tests")
 endif()
+
+# VKSIM_EXECUTOR=both reports the first byte where the paths disagree (buffer, offset, both
+# words) and loses the device: a shader whose result SPIR-V leaves undefined, so the two paths
+# differ (both_mode/report/shuffle_out_of_range.case, run by the case runner).
+if(TARGET vksim_case_runner OR EXISTS ${PROJECT_SOURCE_DIR}/tests/cases/case_runner.cpp)
+  add_test(NAME spirv_to_ptx.both_mode_reports_the_first_difference
+           COMMAND vksim_case_runner --gtest_filter=report.*)
+  set_tests_properties(spirv_to_ptx.both_mode_reports_the_first_difference PROPERTIES
+    ENVIRONMENT "VK_DRIVER_FILES=${CMAKE_BINARY_DIR}/vksim_icd.json;VKSIM_WARP_SIZE=32;VKSIM_EXECUTOR=both;VKSIM_CASES_DIR=${CMAKE_CURRENT_SOURCE_DIR}/both_mode"
+    PASS_REGULAR_EXPRESSION "device lost: VKSIM_EXECUTOR=both: vkCmdDispatch 1x1x1 of [^:]+:main: the SPIR-V and PTX paths disagree: set 0 binding 0 differs at byte 0: SPIR-V wrote 0x00000064 \\(u32 100[^)]*\\), PTX wrote 0x0000006c \\(u32 108"
+    TIMEOUT 120)
+endif()
