@@ -1,7 +1,8 @@
 # graphics: texel formats (the one format table), ASTC decoding, sampling, and the fixed-function
 # stages of the graphics pipeline (assembly, clipping, viewport, rasterizer, interpolation, depth,
-# blend, tiles). Knows nothing of vulkan/ (the ICD translates Vulkan state into plain
-# structs); uses the Vulkan headers only for VkFormat numbering and the registry's format traits.
+# blend, tiles). Knows nothing of Vulkan (the ICD translates Vulkan state into plain
+# structs, and VkFormat into graphics::FormatId: vulkan/format_map.h); the registry's format
+# traits come from format_traits.inc, generated from vk.xml by generate_format_traits.py.
 add_library(vksim_graphics STATIC
   astc_decoder.cpp
   attachments.cpp
@@ -21,10 +22,6 @@ add_library(vksim_graphics STATIC
   vertex_input.cpp
   viewport.cpp)
 vksim_expose_folder(vksim_graphics graphics)
-target_include_directories(vksim_graphics PUBLIC ${VKSIM_VULKAN_INCLUDE_DIR})
-# vulkan_format_traits.hpp pulls in vulkan.hpp; only its format functions are used, no dispatch.
-target_compile_definitions(vksim_graphics PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1
-                                                  VULKAN_HPP_NO_EXCEPTIONS)
 target_link_libraries(vksim_graphics PUBLIC vksim_simt PRIVATE astcenc::astcenc)
 vksim_set_default_options(vksim_graphics)
 

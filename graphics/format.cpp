@@ -1,4 +1,4 @@
-// The format table (format.h), built once from Khronos' vulkan_format_traits.hpp, and the
+// The format table (format.h), built once from the registry's traits (format_traits.inc), and the
 // per-channel decode and encode of texels through the spec's conversions (texel_conversion.h).
 #include "graphics/format.h"
 
@@ -6,59 +6,46 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <string_view>
 #include <vector>
-
-#include <vulkan/vulkan_format_traits.hpp>
 
 #include "graphics/texel_conversion.h"
 
 namespace vksim::graphics {
 namespace {
 
-// Every format vksim supports. Adding one here is all the table needs, unless it stores depth
-// or stencil (see BuildInfo's special cases).
-#define VKSIM_NORM_SCALED_INT(F, base) \
-  F(base##_UNORM) F(base##_SNORM) F(base##_USCALED) F(base##_SSCALED) F(base##_UINT) F(base##_SINT)
-#define VKSIM_8BIT(F, base) VKSIM_NORM_SCALED_INT(F, base) F(base##_SRGB)
-#define VKSIM_16BIT(F, base) VKSIM_NORM_SCALED_INT(F, base) F(base##_SFLOAT)
-#define VKSIM_WIDE(F, base) F(base##_UINT) F(base##_SINT) F(base##_SFLOAT)
-#define VKSIM_ASTC(F, size) F(ASTC_##size##_UNORM_BLOCK) F(ASTC_##size##_SRGB_BLOCK)
-#define VKSIM_FORMATS(F)                                                                        \
-  F(R4G4_UNORM_PACK8) F(R4G4B4A4_UNORM_PACK16) F(B4G4R4A4_UNORM_PACK16) F(R5G6B5_UNORM_PACK16) \
-  F(B5G6R5_UNORM_PACK16) F(R5G5B5A1_UNORM_PACK16) F(B5G5R5A1_UNORM_PACK16)                     \
-  F(A1R5G5B5_UNORM_PACK16)                                                                     \
-  VKSIM_8BIT(F, R8) VKSIM_8BIT(F, R8G8) VKSIM_8BIT(F, R8G8B8) VKSIM_8BIT(F, B8G8R8)            \
-  VKSIM_8BIT(F, R8G8B8A8) VKSIM_8BIT(F, B8G8R8A8)                                              \
-  F(A8B8G8R8_UNORM_PACK32) F(A8B8G8R8_SNORM_PACK32) F(A8B8G8R8_USCALED_PACK32)                 \
-  F(A8B8G8R8_SSCALED_PACK32) F(A8B8G8R8_UINT_PACK32) F(A8B8G8R8_SINT_PACK32)                   \
-  F(A8B8G8R8_SRGB_PACK32)                                                                      \
-  F(A2R10G10B10_UNORM_PACK32) F(A2R10G10B10_SNORM_PACK32) F(A2R10G10B10_USCALED_PACK32)        \
-  F(A2R10G10B10_SSCALED_PACK32) F(A2R10G10B10_UINT_PACK32) F(A2R10G10B10_SINT_PACK32)          \
-  F(A2B10G10R10_UNORM_PACK32) F(A2B10G10R10_SNORM_PACK32) F(A2B10G10R10_USCALED_PACK32)        \
-  F(A2B10G10R10_SSCALED_PACK32) F(A2B10G10R10_UINT_PACK32) F(A2B10G10R10_SINT_PACK32)          \
-  VKSIM_16BIT(F, R16) VKSIM_16BIT(F, R16G16) VKSIM_16BIT(F, R16G16B16)                         \
-  VKSIM_16BIT(F, R16G16B16A16)                                                                 \
-  VKSIM_WIDE(F, R32) VKSIM_WIDE(F, R32G32) VKSIM_WIDE(F, R32G32B32) VKSIM_WIDE(F, R32G32B32A32) \
-  VKSIM_WIDE(F, R64) VKSIM_WIDE(F, R64G64) VKSIM_WIDE(F, R64G64B64) VKSIM_WIDE(F, R64G64B64A64) \
-  F(B10G11R11_UFLOAT_PACK32) F(E5B9G9R9_UFLOAT_PACK32)                                         \
-  F(D16_UNORM) F(X8_D24_UNORM_PACK32) F(D32_SFLOAT) F(S8_UINT) F(D24_UNORM_S8_UINT)            \
-  F(D32_SFLOAT_S8_UINT)                                                                        \
-  VKSIM_ASTC(F, 4x4) VKSIM_ASTC(F, 5x4) VKSIM_ASTC(F, 5x5) VKSIM_ASTC(F, 6x5)                  \
-  VKSIM_ASTC(F, 6x6) VKSIM_ASTC(F, 8x5) VKSIM_ASTC(F, 8x6) VKSIM_ASTC(F, 8x8)                  \
-  VKSIM_ASTC(F, 10x5) VKSIM_ASTC(F, 10x6) VKSIM_ASTC(F, 10x8) VKSIM_ASTC(F, 10x10)             \
-  VKSIM_ASTC(F, 12x10) VKSIM_ASTC(F, 12x12)
-
-struct NamedFormat {
-  VkFormat format;
-  const char* name;
+// One component as the registry describes it (format_traits.inc).
+struct RegistryComponent {
+  const char* name;     // "R", "G", "B", "A", "D", "S"
+  const char* numeric;  // "UNORM", "SRGB", ...
+  uint8_t bits;         // 0 for compressed formats
 };
-#define VKSIM_NAMED(suffix) NamedFormat{VK_FORMAT_##suffix, "VK_FORMAT_" #suffix},
-constexpr NamedFormat kNamedFormats[] = {VKSIM_FORMATS(VKSIM_NAMED)};
-#undef VKSIM_NAMED
 
-// Core formats only: every supported VkFormat is below this, so lookup is one array index.
-constexpr size_t kCoreFormatCount = VK_FORMAT_ASTC_12x12_SRGB_BLOCK + 1;
+// One format as the registry describes it (format_traits.inc).
+struct RegistryFormat {
+  FormatId id;
+  const char* name;
+  const char* compatibility;
+  uint8_t block_bytes;
+  uint8_t block_width;
+  uint8_t block_height;
+  uint8_t packed_bits;  // 0 unless a _PACKnn format
+  const char* storage_format;
+  std::array<RegistryComponent, 4> components;
+  uint8_t component_count;
+};
+
+#define VKSIM_COMPONENT(component, numeric, bits) RegistryComponent{#component, #numeric, bits}
+#define VKSIM_REGISTRY_ROW(format, compatibility, bytes, width, height, packed, storage, ...)  \
+  RegistryFormat{FormatId::k##format, #format, compatibility, bytes, width, height, packed,    \
+                 storage,                                                                       \
+                 {__VA_ARGS__},                                                         \
+                 static_cast<uint8_t>(std::initializer_list<RegistryComponent>{__VA_ARGS__}.size())},
+constexpr RegistryFormat kRegistryFormats[] = {VKSIM_FORMAT_TRAITS(VKSIM_REGISTRY_ROW)};
+#undef VKSIM_REGISTRY_ROW
+#undef VKSIM_COMPONENT
+static_assert(std::size(kRegistryFormats) == kFormatCount);
 
 Component ComponentNamed(std::string_view name) {
   if (name == "R") return Component::kR;
@@ -109,31 +96,29 @@ size_t IndexOf(Component c) {
   return 0;
 }
 
-FormatInfo BuildInfo(const NamedFormat& named) {
-  const auto vf = static_cast<vk::Format>(named.format);
+FormatInfo BuildInfo(const RegistryFormat& registry) {
   FormatInfo info{};
-  info.format = named.format;
-  info.name = named.name;
-  info.compatibility = vk::compatibilityClass(vf);
-  info.texel_bytes = vk::blockSize(vf);
-  info.block_width = vk::blockExtent(vf)[0];
-  info.block_height = vk::blockExtent(vf)[1];
-  info.packed = vk::packed(vf) != 0;
-  info.encoding = vk::isCompressed(vf) ? Encoding::kAstc : Encoding::kChannels;
-  if (named.format == VK_FORMAT_E5B9G9R9_UFLOAT_PACK32) info.encoding = Encoding::kSharedExponent;
-  info.channel_count = vk::componentCount(vf);
-  unsigned total_bits = 0;
-  for (uint8_t i = 0; i < info.channel_count; ++i) total_bits += vk::componentBits(vf, i);
-  unsigned next_offset = info.packed ? vk::packed(vf) : 0;
+  info.id = registry.id;
+  info.name = registry.name;
+  info.compatibility = registry.compatibility;
+  info.texel_bytes = registry.block_bytes;
+  info.block_width = registry.block_width;
+  info.block_height = registry.block_height;
+  info.packed = registry.packed_bits != 0;
+  info.storage_format = registry.storage_format;
+  info.encoding = info.compressed() ? Encoding::kAstc : Encoding::kChannels;
+  if (registry.id == FormatId::kE5B9G9R9_UFLOAT_PACK32) info.encoding = Encoding::kSharedExponent;
+  info.channel_count = registry.component_count;
+  unsigned next_offset = registry.packed_bits;
   for (uint8_t i = 0; i < info.channel_count; ++i) {
     Channel& ch = info.channels[i];
-    ch.component = ComponentNamed(vk::componentName(vf, i));
-    ch.numeric = NumericNamed(vk::componentNumericFormat(vf, i));
+    ch.component = ComponentNamed(registry.components[i].name);
+    ch.numeric = NumericNamed(registry.components[i].numeric);
     // sRGB formats encode only R, G and B; alpha is linear (spec, "sRGB formats").
     if (ch.numeric == NumericFormat::kSrgb && ch.component == Component::kA) {
       ch.numeric = NumericFormat::kUnorm;
     }
-    ch.bit_width = vk::componentBits(vf, i);
+    ch.bit_width = registry.components[i].bits;
     if (info.packed) {
       next_offset -= ch.bit_width;
       ch.bit_offset = static_cast<uint8_t>(next_offset);
@@ -146,29 +131,22 @@ FormatInfo BuildInfo(const NamedFormat& named) {
   if (info.compressed()) info.aspects = kAspectColor;
   // What the registry leaves to the implementation (format.h): X8_D24 keeps depth in the low
   // 24 bits, D32_SFLOAT_S8_UINT takes 8 bytes so that texels stay 4-byte aligned.
-  if (named.format == VK_FORMAT_X8_D24_UNORM_PACK32) info.channels[0].bit_offset = 0;
-  if (named.format == VK_FORMAT_E5B9G9R9_UFLOAT_PACK32) {
+  if (registry.id == FormatId::kX8_D24_UNORM_PACK32) info.channels[0].bit_offset = 0;
+  if (registry.id == FormatId::kE5B9G9R9_UFLOAT_PACK32) {
     // Traits list B, G, R from the top; the stored mantissas are R 0-8, G 9-17, B 18-26.
     info.channel_count = 3;
     info.channels[0] = {Component::kR, NumericFormat::kUfloat, 0, 9};
     info.channels[1] = {Component::kG, NumericFormat::kUfloat, 9, 9};
     info.channels[2] = {Component::kB, NumericFormat::kUfloat, 18, 9};
   }
-  if (named.format == VK_FORMAT_D32_SFLOAT_S8_UINT) info.texel_bytes = 8;
+  if (registry.id == FormatId::kD32_SFLOAT_S8_UINT) info.texel_bytes = 8;
   return info;
 }
 
 struct Table {
   std::vector<FormatInfo> formats;
-  std::array<int16_t, kCoreFormatCount> index_of{};
   Table() {
-    index_of.fill(-1);
-    for (const NamedFormat& named : kNamedFormats) formats.push_back(BuildInfo(named));
-    std::sort(formats.begin(), formats.end(),
-              [](const FormatInfo& a, const FormatInfo& b) { return a.format < b.format; });
-    for (size_t i = 0; i < formats.size(); ++i) {
-      index_of[static_cast<size_t>(formats[i].format)] = static_cast<int16_t>(i);
-    }
+    for (const RegistryFormat& registry : kRegistryFormats) formats.push_back(BuildInfo(registry));
   }
 };
 
@@ -283,11 +261,8 @@ bool FormatInfo::all_channels(NumericFormat numeric) const {
   return true;
 }
 
-const FormatInfo* LookUpFormat(VkFormat format) {
-  const Table& table = TheTable();
-  if (format < 0 || static_cast<size_t>(format) >= kCoreFormatCount) return nullptr;
-  const int16_t index = table.index_of[static_cast<size_t>(format)];
-  return index < 0 ? nullptr : &table.formats[static_cast<size_t>(index)];
+const FormatInfo& LookUpFormat(FormatId format) {
+  return TheTable().formats[static_cast<size_t>(format)];
 }
 
 std::span<const FormatInfo> SupportedFormats() { return TheTable().formats; }
@@ -332,9 +307,9 @@ void EncodeTexel(const FormatInfo& format, const Texel& value, std::byte* texel,
 
 const FormatInfo& CopyFormatOfAspect(const FormatInfo& format, uint32_t aspect) {
   if (!(format.has_depth() && format.has_stencil())) return format;
-  if (aspect == kAspectStencil) return *LookUpFormat(VK_FORMAT_S8_UINT);
-  return format.format == VK_FORMAT_D24_UNORM_S8_UINT ? *LookUpFormat(VK_FORMAT_X8_D24_UNORM_PACK32)
-                                                      : *LookUpFormat(VK_FORMAT_D32_SFLOAT);
+  if (aspect == kAspectStencil) return LookUpFormat(FormatId::kS8_UINT);
+  return format.id == FormatId::kD24_UNORM_S8_UINT ? LookUpFormat(FormatId::kX8_D24_UNORM_PACK32)
+                                                   : LookUpFormat(FormatId::kD32_SFLOAT);
 }
 
 bool FormatsCompatible(const FormatInfo& a, const FormatInfo& b) {

@@ -28,10 +28,8 @@ FORBIDDEN_SYSTEM = {
     "spirv_exec": [r"^vulkan/"],
     "ptx_exec": [r"^vulkan/"],
     "spirv_to_ptx": [r"^vulkan/"],
-    # graphics/ implements Vulkan's formats and fixed-function rules keyed by the API's own enums
-    # (VkFormat, vulkan_format_traits.hpp): the headers' plain types are allowed there, the ICD's
-    # objects (the project's vulkan/ folder, a quoted include) are not.
-    "graphics": [r"^vulkan/vulkan\.h", r"^vulkan/vk_icd", r"^vulkan/vk_layer"],
+    # graphics/ knows no Vulkan: formats are graphics::FormatId (vulkan/format_map.h maps them).
+    "graphics": [r"^vulkan/", r"^vulkan_"],
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 SOURCES = (".h", ".hpp", ".cpp", ".cc", ".inc")

@@ -30,6 +30,11 @@ add_test(NAME layering.detects_unlisted_folder
                  ${CMAKE_CURRENT_SOURCE_DIR}/layering/unlisted_folder)
 set_tests_properties(layering.detects_unlisted_folder PROPERTIES
                      PASS_REGULAR_EXPRESSION "newlib/: a library folder missing from LAYERS")
+add_test(NAME layering.detects_vulkan_in_graphics
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layering.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layering/graphics_uses_vulkan)
+set_tests_properties(layering.detects_vulkan_in_graphics PROPERTIES
+                     PASS_REGULAR_EXPRESSION "graphics/uses_vulkan.h:4: graphics/ includes vulkan/vulkan_core.h, which it must not know")
 foreach(folder IN ITEMS spirv_exec ptx_exec spirv_to_ptx vulkan cases robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})

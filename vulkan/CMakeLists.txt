@@ -30,6 +30,7 @@ add_library(vksim_vulkan OBJECT
   device.cpp
   dual_path.cpp
   entry_points.cpp
+  format_map.cpp
   format_properties.cpp
   image.cpp
   instance.cpp

@@ -64,7 +64,7 @@ VkFormatFeatureFlags Narrow(VkFormatFeatureFlags2 features) {
 
 void FillFormatProperties(VkFormat vk_format, VkFormatProperties* out,
                           VkFormatProperties3* out3) {
-  const graphics::FormatInfo* format = graphics::LookUpFormat(vk_format);
+  const graphics::FormatInfo* format = FormatOf(vk_format);
   VkFormatFeatureFlags2 linear = 0, optimal = 0;
   if (format != nullptr) {
     linear = ImageFormatFeatures(*format, VK_IMAGE_TILING_LINEAR);
@@ -87,7 +87,7 @@ VkResult ImageFormatLimits(VkFormat vk_format, VkImageType type, VkImageTiling t
                            VkImageUsageFlags usage, VkImageCreateFlags flags,
                            VkImageFormatProperties* out) {
   *out = {};
-  const graphics::FormatInfo* format = graphics::LookUpFormat(vk_format);
+  const graphics::FormatInfo* format = FormatOf(vk_format);
   if (format == nullptr) return VK_ERROR_FORMAT_NOT_SUPPORTED;
   const VkFormatFeatureFlags2 features = ImageFormatFeatures(*format, tiling);
   if (features == 0 || (usage & ~UsagesAllowedBy(features)) != 0) return VK_ERROR_FORMAT_NOT_SUPPORTED;

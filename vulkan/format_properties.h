@@ -5,7 +5,7 @@
 // image instructions and graphics, so those feature bits stay off until then.
 #pragma once
 
-#include "graphics/format.h"
+#include "vulkan/format_map.h"
 #include "vulkan/object.h"
 
 namespace vksim::icd {

@@ -25,11 +25,6 @@ VkDeviceSize AlignUp(VkDeviceSize value, VkDeviceSize alignment) {
 
 uint32_t Blocks(uint32_t texels, uint32_t block) { return (texels + block - 1) / block; }
 
-std::string FormatName(VkFormat format) {
-  const graphics::FormatInfo* info = graphics::LookUpFormat(format);
-  return info != nullptr ? info->name : "VkFormat " + std::to_string(format);
-}
-
 }  // namespace
 
 std::string Image::Validate(const VkImageCreateInfo& info) {
@@ -119,7 +114,7 @@ bool AspectsValid(const graphics::FormatInfo& format, VkImageAspectFlags mask) {
 std::string ResolveRange(const Image& image, VkImageSubresourceRange* range) {
   if (!AspectsValid(image.format(), range->aspectMask)) {
     return "VUID-VkImageSubresourceRange-aspectMask: the aspect mask names aspects " +
-           std::string(image.format().name) + " does not have";
+           FormatName(image.format()) + " does not have";
   }
   if (range->baseMipLevel >= image.mip_levels()) {
     return "VUID-VkImageSubresourceRange-baseMipLevel-01486: baseMipLevel must be less than the "
@@ -148,7 +143,7 @@ std::string ResolveRange(const Image& image, VkImageSubresourceRange* range) {
 std::string ImageView::Validate(const VkImageViewCreateInfo& info) {
   const Image* image = FromHandle<Image>(info.image);
   if (image == nullptr) return "VUID-VkImageViewCreateInfo-image-parameter: image must be valid";
-  const graphics::FormatInfo* format = graphics::LookUpFormat(info.format);
+  const graphics::FormatInfo* format = FormatOf(info.format);
   if (format == nullptr) {
     return "VUID-VkImageViewCreateInfo-format: " + FormatName(info.format) + " is not supported";
   }
@@ -159,8 +154,8 @@ std::string ImageView::Validate(const VkImageViewCreateInfo& info) {
     }
     if (!graphics::FormatsCompatible(*format, image->format()) || format->has_depth() ||
         format->has_stencil()) {
-      return "VUID-VkImageViewCreateInfo-image-01761: " + std::string(format->name) +
-             " is not in the compatibility class of " + image->format().name;
+      return "VUID-VkImageViewCreateInfo-image-01761: " + FormatName(*format) +
+             " is not in the compatibility class of " + FormatName(image->format());
     }
   }
   bool type_fits = false;
@@ -269,7 +264,7 @@ VkResult CheckImage(const Device* device, const VkImageCreateInfo& info,
     Report(device, MessageKind::kInvalidUsage, "vkCreateImage: " + why);
     return VK_ERROR_VALIDATION_FAILED_EXT;
   }
-  const graphics::FormatInfo* format = graphics::LookUpFormat(info.format);
+  const graphics::FormatInfo* format = FormatOf(info.format);
   VkImageFormatProperties limits{};
   if (format == nullptr || ImageFormatLimits(info.format, info.imageType, info.tiling, info.usage,
                                              info.flags, &limits) != VK_SUCCESS) {
@@ -376,7 +371,7 @@ VkResult vkCreateImageView(VkDevice device, const VkImageViewCreateInfo* pCreate
     return VK_ERROR_VALIDATION_FAILED_EXT;
   }
   return CreateObject<ImageView>(pAllocator, pView, *pCreateInfo,
-                                 *graphics::LookUpFormat(pCreateInfo->format));
+                                 *FormatOf(pCreateInfo->format));
 }
 
 void vkDestroyImageView(VkDevice, VkImageView view, const VkAllocationCallbacks* pAllocator) {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "graphics/format.h"
+#include "vulkan/format_map.h"
 #include "graphics/image_access.h"
 #include "vulkan/object.h"
 

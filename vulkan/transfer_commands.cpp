@@ -51,7 +51,7 @@ std::string CheckImageRegion(const Image& image, const VkImageSubresourceLayers&
   const FormatInfo& format = image.format();
   if (!AspectsValid(format, sub.aspectMask)) {
     return "VUID-VkImageSubresourceLayers-aspectMask: the aspect mask names aspects " +
-           std::string(format.name) + " does not have";
+           FormatName(format) + " does not have";
   }
   if (sub.mipLevel >= image.mip_levels()) {
     return "VUID-vkCmdCopyImage-srcSubresource-07967: mipLevel must be less than the image's mipLevels";
@@ -185,7 +185,7 @@ void CopyBufferToImageCommand::Execute(ExecutionContext&) const {
 
 std::string CopyBufferToImageCommand::Describe() const {
   return std::string(to_image_ ? "vkCmdCopyBufferToImage(" : "vkCmdCopyImageToBuffer(") +
-         image_->format().name + ", " + Plural(regions_.size(), "region") + ")";
+         FormatName(image_->format()) + ", " + Plural(regions_.size(), "region") + ")";
 }
 
 void CopyImageCommand::Execute(ExecutionContext&) const {
@@ -221,7 +221,7 @@ void CopyImageCommand::Execute(ExecutionContext&) const {
 }
 
 std::string CopyImageCommand::Describe() const {
-  return std::string("vkCmdCopyImage(") + src_->format().name + " -> " + dst_->format().name + ", " +
+  return std::string("vkCmdCopyImage(") + FormatName(src_->format()) + " -> " + FormatName(dst_->format()) + ", " +
          Plural(regions_.size(), "region") + ")";
 }
 
@@ -248,7 +248,7 @@ void BlitImageCommand::Execute(ExecutionContext&) const {
 }
 
 std::string BlitImageCommand::Describe() const {
-  return std::string("vkCmdBlitImage(") + src_->format().name + " -> " + dst_->format().name + ", " +
+  return std::string("vkCmdBlitImage(") + FormatName(src_->format()) + " -> " + FormatName(dst_->format()) + ", " +
          Plural(regions_.size(), "region") +
          (filter_ == graphics::BlitFilter::kLinear ? ", linear)" : ", nearest)");
 }
@@ -274,7 +274,7 @@ void ClearImageCommand::Execute(ExecutionContext&) const {
 }
 
 std::string ClearImageCommand::Describe() const {
-  return std::string(name_) + "(" + image_->format().name + ", " + Plural(ranges_.size(), "range") + ")";
+  return std::string(name_) + "(" + FormatName(image_->format()) + ", " + Plural(ranges_.size(), "range") + ")";
 }
 
 namespace {

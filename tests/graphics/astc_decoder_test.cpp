@@ -31,7 +31,7 @@ std::array<std::byte, 16> VoidExtentBlock(uint16_t r, uint16_t g, uint16_t b, ui
 double Float16Of(double value) { return HalfBitsToFloat(FloatToHalfBits(value)); }
 
 TEST(AstcDecoderTest, VoidExtentBlocksDecodeToTheirUnorm16ColorInFloat16) {
-  const FormatInfo& format = *LookUpFormat(VK_FORMAT_ASTC_6x5_UNORM_BLOCK);
+  const FormatInfo& format = LookUpFormat(FormatId::kASTC_6x5_UNORM_BLOCK);
   const auto block = VoidExtentBlock(0xFFFF, 0x0000, 0x8000, 0x4000);
   std::vector<Texel> texels(30);
   ASSERT_TRUE(DecodeAstcBlock(format, block.data(), texels));
@@ -46,7 +46,7 @@ TEST(AstcDecoderTest, VoidExtentBlocksDecodeToTheirUnorm16ColorInFloat16) {
 
 TEST(AstcDecoderTest, SrgbBlocksDecodeToLinear) {
   // In sRGB mode the ASTC spec takes the top 8 bits of each UNORM16 color as the sRGB value.
-  const FormatInfo& format = *LookUpFormat(VK_FORMAT_ASTC_4x4_SRGB_BLOCK);
+  const FormatInfo& format = LookUpFormat(FormatId::kASTC_4x4_SRGB_BLOCK);
   const auto block = VoidExtentBlock((188 << 8) | 0xC0, 0xFFFF, 0, 0x8000);
   std::vector<Texel> texels(16);
   ASSERT_TRUE(DecodeAstcBlock(format, block.data(), texels));
@@ -58,16 +58,16 @@ TEST(AstcDecoderTest, SrgbBlocksDecodeToLinear) {
 
 TEST(AstcDecoderTest, ReservedBlocksDecodeToTheErrorColor) {
   std::array<std::byte, 16> reserved{};  // block mode 0 is reserved
-  const FormatInfo& format = *LookUpFormat(VK_FORMAT_ASTC_4x4_UNORM_BLOCK);
+  const FormatInfo& format = LookUpFormat(FormatId::kASTC_4x4_UNORM_BLOCK);
   std::vector<Texel> texels(16);
   ASSERT_TRUE(DecodeAstcBlock(format, reserved.data(), texels));
   EXPECT_EQ(texels[0].f, (std::array<double, 4>{1, 0, 1, 1}));
 }
 
-class AstcEveryBlockSizeTest : public ::testing::TestWithParam<VkFormat> {};
+class AstcEveryBlockSizeTest : public ::testing::TestWithParam<FormatId> {};
 
 TEST_P(AstcEveryBlockSizeTest, BlocksMatchAstcencsWholeImageDecode) {
-  const FormatInfo& format = *LookUpFormat(GetParam());
+  const FormatInfo& format = LookUpFormat(GetParam());
   const bool srgb = format.is_srgb();
   const unsigned bw = format.block_width, bh = format.block_height;
   const unsigned blocks_x = 2, blocks_y = 2, width = bw * blocks_x, height = bh * blocks_y;
@@ -127,17 +127,17 @@ TEST_P(AstcEveryBlockSizeTest, BlocksMatchAstcencsWholeImageDecode) {
   EXPECT_LT(total_error / (width * height), 0.1);  // loose: 2 bpp at 12x12 blocks
 }
 
-std::vector<VkFormat> AstcFormats() {
-  std::vector<VkFormat> formats;
+std::vector<FormatId> AstcFormats() {
+  std::vector<FormatId> formats;
   for (const FormatInfo& f : SupportedFormats()) {
-    if (f.encoding == Encoding::kAstc) formats.push_back(f.format);
+    if (f.encoding == Encoding::kAstc) formats.push_back(f.id);
   }
   return formats;
 }
 
 INSTANTIATE_TEST_SUITE_P(AllLdr, AstcEveryBlockSizeTest, ::testing::ValuesIn(AstcFormats()),
                          [](const auto& param_info) {
-                           return std::string(LookUpFormat(param_info.param)->name + 10);
+                           return std::string(LookUpFormat(param_info.param).name);
                          });
 
 }  // namespace

@@ -17,8 +17,8 @@ namespace {
 struct Storage {
   std::vector<std::byte> bytes;
   SubresourceView view;
-  explicit Storage(VkFormat format, uint32_t w = 4, uint32_t h = 4) {
-    view.format = LookUpFormat(format);
+  explicit Storage(FormatId format, uint32_t w = 4, uint32_t h = 4) {
+    view.format = &LookUpFormat(format);
     EXPECT_NE(view.format, nullptr);
     view.width = w;
     view.height = h;
@@ -58,7 +58,7 @@ AttachmentBlendState AlphaBlend() {
 }
 
 TEST(AttachmentsTest, UnormBlendRoundsToNearest) {
-  Storage s(VK_FORMAT_R8G8B8A8_UNORM);
+  Storage s(FormatId::kR8G8B8A8_UNORM);
   s.Set<uint32_t>(1, 2, 0xff0000ffu);  // A = 255, B = 0, G = 0, R = 255
   const ColorTarget target{s.view, 0, AlphaBlend()};
   WriteColorFragment(target, 1, 2, Floats(0, 1, 2.0f, 0.25f), {}, {});
@@ -79,7 +79,7 @@ double LinearToSrgb(double l) {
 }
 
 TEST(AttachmentsTest, SrgbBlendsInLinearSpace) {
-  Storage s(VK_FORMAT_R8G8B8A8_SRGB);
+  Storage s(FormatId::kR8G8B8A8_SRGB);
   s.Set<uint32_t>(0, 0, 0xff808080u);
   const ColorTarget target{s.view, 0, AlphaBlend()};
   WriteColorFragment(target, 0, 0, Floats(1, 0, 0.5f, 0.5f), {}, {});
@@ -97,7 +97,7 @@ TEST(AttachmentsTest, SrgbBlendsInLinearSpace) {
 }
 
 TEST(AttachmentsTest, FloatAttachmentsAreNotClampedAndMasksKeepComponents) {
-  Storage s(VK_FORMAT_R32G32B32A32_SFLOAT);
+  Storage s(FormatId::kR32G32B32A32_SFLOAT);
   AttachmentBlendState blend;
   blend.blend_enable = true;
   blend.src_color = blend.src_alpha = BlendFactor::kConstantColor;
@@ -114,13 +114,13 @@ TEST(AttachmentsTest, FloatAttachmentsAreNotClampedAndMasksKeepComponents) {
 }
 
 TEST(AttachmentsTest, IntegerAttachmentsTakeTheBitsUnblended) {
-  Storage u(VK_FORMAT_R32G32_UINT);
+  Storage u(FormatId::kR32G32_UINT);
   AttachmentBlendState blend = AlphaBlend();  // ignored: integer formats never blend
   blend.write_mask = kWriteG;
   u.Set<std::array<uint32_t, 2>>(0, 1, {7, 8});
   WriteColorFragment(ColorTarget{u.view, 0, blend}, 0, 1, {0xdeadbeefu, 0xfeedfaceu, 1, 2}, {}, {});
   EXPECT_EQ((u.At<std::array<uint32_t, 2>>(0, 1)), (std::array<uint32_t, 2>{7, 0xfeedfaceu}));
-  Storage i(VK_FORMAT_R8_SINT);
+  Storage i(FormatId::kR8_SINT);
   blend.write_mask = kWriteAll;
   WriteColorFragment(ColorTarget{i.view, 0, blend}, 2, 0, {static_cast<uint32_t>(-5), 0, 0, 0}, {},
                      {});
@@ -129,7 +129,7 @@ TEST(AttachmentsTest, IntegerAttachmentsTakeTheBitsUnblended) {
                      {}, {});
   EXPECT_EQ(i.At<int8_t>(2, 0), -128);  // saturates (EncodeTexel's integer rule)
   EXPECT_FALSE(IsBlendable(*i.view.format));
-  EXPECT_TRUE(IsBlendable(*LookUpFormat(VK_FORMAT_R8G8B8A8_SRGB)));
+  EXPECT_TRUE(IsBlendable(LookUpFormat(FormatId::kR8G8B8A8_SRGB)));
 }
 
 TEST(AttachmentsTest, DepthTestAndWriteOnEachRepresentation) {
@@ -137,7 +137,7 @@ TEST(AttachmentsTest, DepthTestAndWriteOnEachRepresentation) {
   less.test_enable = less.write_enable = true;
   less.compare_op = CompareOp::kLess;
   {
-    Storage d(VK_FORMAT_D16_UNORM);
+    Storage d(FormatId::kD16_UNORM);
     d.Set<uint16_t>(1, 1, 40000);
     const DepthTarget target{d.view, 0, less};
     EXPECT_FALSE(TestAndWriteDepth(target, 1, 1, 0.7));  // 0.7 * 65535 = 45874.5 -> 45875 > 40000
@@ -146,7 +146,7 @@ TEST(AttachmentsTest, DepthTestAndWriteOnEachRepresentation) {
     EXPECT_EQ(d.At<uint16_t>(1, 1), static_cast<uint16_t>(std::lround(0.5 * 65535)));
   }
   {
-    Storage d(VK_FORMAT_D32_SFLOAT);
+    Storage d(FormatId::kD32_SFLOAT);
     d.Set<float>(0, 0, 0.25f);
     DepthState equal = less;
     equal.compare_op = CompareOp::kEqual;
@@ -156,7 +156,7 @@ TEST(AttachmentsTest, DepthTestAndWriteOnEachRepresentation) {
     EXPECT_EQ(d.At<float>(0, 0), 0.1f);
   }
   {
-    Storage d(VK_FORMAT_D24_UNORM_S8_UINT);
+    Storage d(FormatId::kD24_UNORM_S8_UINT);
     d.Set<uint32_t>(2, 3, 0xab000000u | 0xffffffu);  // stencil 0xab, depth 1.0
     EXPECT_TRUE(TestAndWriteDepth(DepthTarget{d.view, 0, less}, 2, 3, 0.5));
     const uint32_t texel = d.At<uint32_t>(2, 3);
@@ -166,7 +166,7 @@ TEST(AttachmentsTest, DepthTestAndWriteOnEachRepresentation) {
   }
   {
     // Test disabled: passes, writes nothing.
-    Storage d(VK_FORMAT_D32_SFLOAT);
+    Storage d(FormatId::kD32_SFLOAT);
     DepthState off = less;
     off.test_enable = false;
     EXPECT_TRUE(TestAndWriteDepth(DepthTarget{d.view, 0, off}, 0, 0, 0.5));

@@ -20,8 +20,8 @@ namespace {
 struct Attachment {
   std::vector<std::byte> bytes;
   SubresourceView view;
-  Attachment(VkFormat format, uint32_t w, uint32_t h) {
-    view.format = LookUpFormat(format);
+  Attachment(FormatId format, uint32_t w, uint32_t h) {
+    view.format = &LookUpFormat(format);
     view.width = w;
     view.height = h;
     view.depth = 1;
@@ -94,16 +94,16 @@ const std::vector<VaryingSource> kColorVaryings{{0, InterpolationMode::kSmooth},
                                                 {3, InterpolationMode::kSmooth}};
 
 struct Rendered {
-  Attachment color{VK_FORMAT_R8G8B8A8_UNORM, 0, 0};
-  Attachment depth{VK_FORMAT_D32_SFLOAT, 0, 0};
+  Attachment color{FormatId::kR8G8B8A8_UNORM, 0, 0};
+  Attachment depth{FormatId::kD32_SFLOAT, 0, 0};
   DrawCounters counters;
 };
 
 Rendered Render(const Scene& scene, int32_t w, int32_t h, FragmentStage& stage, DrawOptions options,
                 const std::vector<VaryingSource>& varyings = kColorVaryings) {
   Rendered r{
-      Attachment(VK_FORMAT_R8G8B8A8_UNORM, static_cast<uint32_t>(w), static_cast<uint32_t>(h)),
-      Attachment(VK_FORMAT_D32_SFLOAT, static_cast<uint32_t>(w), static_cast<uint32_t>(h)),
+      Attachment(FormatId::kR8G8B8A8_UNORM, static_cast<uint32_t>(w), static_cast<uint32_t>(h)),
+      Attachment(FormatId::kD32_SFLOAT, static_cast<uint32_t>(w), static_cast<uint32_t>(h)),
       {}};
   std::vector<float> ones(static_cast<size_t>(w * h), 1.0f);
   std::memcpy(r.depth.bytes.data(), ones.data(), ones.size() * sizeof(float));
@@ -214,7 +214,7 @@ TEST(DrawTest, AFaultStopsTheDraw) {
     bool WritesDepth() const override { return false; }
   } stage;
   const Scene scene = RandomScene(4, 10);
-  Attachment color(VK_FORMAT_R8G8B8A8_UNORM, 32, 32);
+  Attachment color(FormatId::kR8G8B8A8_UNORM, 32, 32);
   DrawInput input;
   input.raster.viewport = Viewport{0, 0, 32, 32, 0, 1};
   input.raster.scissor = input.raster.render_area = PixelRect{0, 0, 32, 32};

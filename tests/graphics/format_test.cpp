@@ -14,11 +14,7 @@
 namespace vksim::graphics {
 namespace {
 
-const FormatInfo& Info(VkFormat format) {
-  const FormatInfo* info = LookUpFormat(format);
-  EXPECT_NE(info, nullptr) << format;
-  return *info;
-}
+const FormatInfo& Info(FormatId format) { return LookUpFormat(format); }
 
 template <typename T>
 std::vector<std::byte> Bytes(T value) {
@@ -28,49 +24,44 @@ std::vector<std::byte> Bytes(T value) {
 }
 
 TEST(FormatTableTest, ListsEveryAdvertisedFamily) {
+  // Which VkFormats are (not) supported is vulkan/format_map's test; here: the ids are dense.
   EXPECT_EQ(SupportedFormats().size(), 157u);
-  for (VkFormat f : {VK_FORMAT_R8_UNORM, VK_FORMAT_R64G64B64A64_SFLOAT, VK_FORMAT_D24_UNORM_S8_UINT,
-                     VK_FORMAT_ASTC_12x12_SRGB_BLOCK, VK_FORMAT_E5B9G9R9_UFLOAT_PACK32}) {
-    EXPECT_NE(LookUpFormat(f), nullptr) << f;
+  EXPECT_EQ(kFormatCount, 157u);
+  for (size_t i = 0; i < SupportedFormats().size(); ++i) {
+    EXPECT_EQ(SupportedFormats()[i].id, static_cast<FormatId>(i)) << SupportedFormats()[i].name;
   }
-  // Not supported: BC (no exact decoder), ETC2/EAC, multi-planar, D16_UNORM_S8_UINT.
-  for (VkFormat f : {VK_FORMAT_BC1_RGB_UNORM_BLOCK, VK_FORMAT_BC7_SRGB_BLOCK,
-                     VK_FORMAT_ETC2_R8G8B8_UNORM_BLOCK, VK_FORMAT_G8_B8R8_2PLANE_420_UNORM,
-                     VK_FORMAT_D16_UNORM_S8_UINT, VK_FORMAT_UNDEFINED}) {
-    EXPECT_EQ(LookUpFormat(f), nullptr) << f;
-  }
-  EXPECT_STREQ(Info(VK_FORMAT_R8G8B8A8_SRGB).name, "VK_FORMAT_R8G8B8A8_SRGB");
+  EXPECT_STREQ(Info(FormatId::kR8G8B8A8_SRGB).name, "R8G8B8A8_SRGB");
 }
 
 TEST(FormatTableTest, SizesAndBlocks) {
-  EXPECT_EQ(Info(VK_FORMAT_R8G8B8_UNORM).texel_bytes, 3);
-  EXPECT_EQ(Info(VK_FORMAT_R64G64B64A64_UINT).texel_bytes, 32);
-  EXPECT_EQ(Info(VK_FORMAT_D32_SFLOAT_S8_UINT).texel_bytes, 8);
-  EXPECT_EQ(Info(VK_FORMAT_X8_D24_UNORM_PACK32).texel_bytes, 4);
-  const FormatInfo& astc = Info(VK_FORMAT_ASTC_10x6_UNORM_BLOCK);
+  EXPECT_EQ(Info(FormatId::kR8G8B8_UNORM).texel_bytes, 3);
+  EXPECT_EQ(Info(FormatId::kR64G64B64A64_UINT).texel_bytes, 32);
+  EXPECT_EQ(Info(FormatId::kD32_SFLOAT_S8_UINT).texel_bytes, 8);
+  EXPECT_EQ(Info(FormatId::kX8_D24_UNORM_PACK32).texel_bytes, 4);
+  const FormatInfo& astc = Info(FormatId::kASTC_10x6_UNORM_BLOCK);
   EXPECT_EQ(astc.texel_bytes, 16);
   EXPECT_EQ(astc.block_width, 10);
   EXPECT_EQ(astc.block_height, 6);
   EXPECT_TRUE(astc.compressed());
-  EXPECT_TRUE(Info(VK_FORMAT_ASTC_4x4_SRGB_BLOCK).is_srgb());
-  EXPECT_FALSE(Info(VK_FORMAT_ASTC_4x4_UNORM_BLOCK).is_srgb());
+  EXPECT_TRUE(Info(FormatId::kASTC_4x4_SRGB_BLOCK).is_srgb());
+  EXPECT_FALSE(Info(FormatId::kASTC_4x4_UNORM_BLOCK).is_srgb());
 }
 
 TEST(FormatLayoutTest, NonPackedChannelsFollowNameOrderInMemory) {
   std::byte texel[4] = {std::byte{0xFF}, std::byte{0x00}, std::byte{0x80}, std::byte{0x33}};
-  Texel rgba = DecodeTexel(Info(VK_FORMAT_R8G8B8A8_UNORM), texel, kAspectColor);
+  Texel rgba = DecodeTexel(Info(FormatId::kR8G8B8A8_UNORM), texel, kAspectColor);
   EXPECT_EQ(rgba.f[0], 1.0);
   EXPECT_EQ(rgba.f[1], 0.0);
   EXPECT_EQ(rgba.f[2], 128 / 255.0);
   EXPECT_EQ(rgba.f[3], 0x33 / 255.0);
-  Texel bgra = DecodeTexel(Info(VK_FORMAT_B8G8R8A8_UNORM), texel, kAspectColor);
+  Texel bgra = DecodeTexel(Info(FormatId::kB8G8R8A8_UNORM), texel, kAspectColor);
   EXPECT_EQ(bgra.f[2], 1.0);  // B first in memory
   EXPECT_EQ(bgra.f[0], 128 / 255.0);
-  Texel r8 = DecodeTexel(Info(VK_FORMAT_R8_SINT), texel, kAspectColor);
+  Texel r8 = DecodeTexel(Info(FormatId::kR8_SINT), texel, kAspectColor);
   EXPECT_EQ(static_cast<int64_t>(r8.i[0]), -1);
   EXPECT_EQ(r8.i[1], 0u);  // missing components read (0, 0, 0, 1)
   EXPECT_EQ(r8.i[3], 1u);
-  Texel rg = DecodeTexel(Info(VK_FORMAT_R8G8_SNORM), texel, kAspectColor);
+  Texel rg = DecodeTexel(Info(FormatId::kR8G8_SNORM), texel, kAspectColor);
   EXPECT_EQ(rg.f[0], -1 / 127.0);
   EXPECT_EQ(rg.f[3], 1.0);
 }
@@ -79,32 +70,32 @@ TEST(FormatLayoutTest, PackedChannelsFollowNameOrderFromTheTopBit) {
   // A2B10G10R10: R in bits 0-9, G 10-19, B 20-29, A 30-31.
   const uint32_t word = 0x3FFu | (0x200u << 10) | (0u << 20) | (2u << 30);
   auto bytes = Bytes(word);
-  Texel t = DecodeTexel(Info(VK_FORMAT_A2B10G10R10_UNORM_PACK32), bytes.data(), kAspectColor);
+  Texel t = DecodeTexel(Info(FormatId::kA2B10G10R10_UNORM_PACK32), bytes.data(), kAspectColor);
   EXPECT_EQ(t.f[0], 1.0);
   EXPECT_EQ(t.f[1], 512 / 1023.0);
   EXPECT_EQ(t.f[2], 0.0);
   EXPECT_EQ(t.f[3], 2 / 3.0);
-  Texel argb = DecodeTexel(Info(VK_FORMAT_A2R10G10B10_UINT_PACK32), bytes.data(), kAspectColor);
+  Texel argb = DecodeTexel(Info(FormatId::kA2R10G10B10_UINT_PACK32), bytes.data(), kAspectColor);
   EXPECT_EQ(argb.i[2], 0x3FFu);  // B in the low bits
   // R5G6B5: R in bits 11-15, G 5-10, B 0-4.
   auto bytes565 = Bytes(static_cast<uint16_t>((31u << 11) | (1u << 5) | 0u));
-  Texel c565 = DecodeTexel(Info(VK_FORMAT_R5G6B5_UNORM_PACK16), bytes565.data(), kAspectColor);
+  Texel c565 = DecodeTexel(Info(FormatId::kR5G6B5_UNORM_PACK16), bytes565.data(), kAspectColor);
   EXPECT_EQ(c565.f[0], 1.0);
   EXPECT_EQ(c565.f[1], 1 / 63.0);
   EXPECT_EQ(c565.f[2], 0.0);
   // A1R5G5B5: A is bit 15.
   auto bytes1555 = Bytes(static_cast<uint16_t>(0x8000u | 31u));
-  Texel c1555 = DecodeTexel(Info(VK_FORMAT_A1R5G5B5_UNORM_PACK16), bytes1555.data(), kAspectColor);
+  Texel c1555 = DecodeTexel(Info(FormatId::kA1R5G5B5_UNORM_PACK16), bytes1555.data(), kAspectColor);
   EXPECT_EQ(c1555.f[3], 1.0);
   EXPECT_EQ(c1555.f[2], 1.0);
   EXPECT_EQ(c1555.f[0], 0.0);
   // R4G4: R in bits 4-7.
   std::byte r4g4[1] = {std::byte{0xF0}};
-  EXPECT_EQ(DecodeTexel(Info(VK_FORMAT_R4G4_UNORM_PACK8), r4g4, kAspectColor).f[0], 1.0);
+  EXPECT_EQ(DecodeTexel(Info(FormatId::kR4G4_UNORM_PACK8), r4g4, kAspectColor).f[0], 1.0);
   // B10G11R11: R in bits 0-10, G 11-21, B 22-31 (spec's format description).
   const uint32_t rgb = (15u << 6) | ((14u << 6) << 11) | ((16u << 5) << 22);
   auto bytes111110 = Bytes(rgb);
-  Texel f = DecodeTexel(Info(VK_FORMAT_B10G11R11_UFLOAT_PACK32), bytes111110.data(), kAspectColor);
+  Texel f = DecodeTexel(Info(FormatId::kB10G11R11_UFLOAT_PACK32), bytes111110.data(), kAspectColor);
   EXPECT_EQ(f.f[0], 1.0);
   EXPECT_EQ(f.f[1], 0.5);
   EXPECT_EQ(f.f[2], 2.0);
@@ -113,14 +104,14 @@ TEST(FormatLayoutTest, PackedChannelsFollowNameOrderFromTheTopBit) {
 
 TEST(FormatLayoutTest, SrgbAlphaIsLinear) {
   std::byte texel[4] = {std::byte{188}, std::byte{0}, std::byte{255}, std::byte{188}};
-  Texel t = DecodeTexel(Info(VK_FORMAT_R8G8B8A8_SRGB), texel, kAspectColor);
+  Texel t = DecodeTexel(Info(FormatId::kR8G8B8A8_SRGB), texel, kAspectColor);
   EXPECT_DOUBLE_EQ(t.f[0], SrgbToLinear(188 / 255.0));
   EXPECT_EQ(t.f[2], 1.0);
   EXPECT_EQ(t.f[3], 188 / 255.0);
 }
 
 TEST(FormatLayoutTest, DepthAndStencilAspectsAreSeparate) {
-  const FormatInfo& d24s8 = Info(VK_FORMAT_D24_UNORM_S8_UINT);
+  const FormatInfo& d24s8 = Info(FormatId::kD24_UNORM_S8_UINT);
   EXPECT_EQ(d24s8.aspects, kAspectDepth | kAspectStencil);
   auto bytes = Bytes(0xAB000000u | 0x7FFFFFu);
   Texel depth = DecodeTexel(d24s8, bytes.data(), kAspectDepth);
@@ -142,28 +133,28 @@ TEST(FormatLayoutTest, DepthAndStencilAspectsAreSeparate) {
   // X8_D24: depth in the low 24 bits, the top byte untouched.
   auto x8 = Bytes(0xCD000000u);
   d.f[0] = 0.5;
-  EncodeTexel(Info(VK_FORMAT_X8_D24_UNORM_PACK32), d, x8.data(), kAspectDepth);
+  EncodeTexel(Info(FormatId::kX8_D24_UNORM_PACK32), d, x8.data(), kAspectDepth);
   std::memcpy(&word, x8.data(), 4);
   EXPECT_EQ(word, 0xCD000000u | 0x800000u);
   // Buffer copies of one aspect use the spec's layouts.
-  EXPECT_EQ(CopyFormatOfAspect(d24s8, kAspectDepth).format, VK_FORMAT_X8_D24_UNORM_PACK32);
-  EXPECT_EQ(CopyFormatOfAspect(d24s8, kAspectStencil).format, VK_FORMAT_S8_UINT);
-  EXPECT_EQ(CopyFormatOfAspect(Info(VK_FORMAT_D32_SFLOAT_S8_UINT), kAspectDepth).format,
-            VK_FORMAT_D32_SFLOAT);
-  EXPECT_EQ(CopyFormatOfAspect(Info(VK_FORMAT_D16_UNORM), kAspectDepth).format, VK_FORMAT_D16_UNORM);
+  EXPECT_EQ(CopyFormatOfAspect(d24s8, kAspectDepth).id, FormatId::kX8_D24_UNORM_PACK32);
+  EXPECT_EQ(CopyFormatOfAspect(d24s8, kAspectStencil).id, FormatId::kS8_UINT);
+  EXPECT_EQ(CopyFormatOfAspect(Info(FormatId::kD32_SFLOAT_S8_UINT), kAspectDepth).id,
+            FormatId::kD32_SFLOAT);
+  EXPECT_EQ(CopyFormatOfAspect(Info(FormatId::kD16_UNORM), kAspectDepth).id, FormatId::kD16_UNORM);
 }
 
 TEST(FormatLayoutTest, IntegerWritesSaturateFloatWritesRound) {
   std::byte texel[8] = {};
   Texel v;
   v.i = {300, static_cast<uint64_t>(-5), 0, 1};
-  EncodeTexel(Info(VK_FORMAT_R8G8_SINT), v, texel, kAspectColor);
+  EncodeTexel(Info(FormatId::kR8G8_SINT), v, texel, kAspectColor);
   EXPECT_EQ(std::to_integer<int>(texel[0]), 127);
   EXPECT_EQ(static_cast<int8_t>(std::to_integer<uint8_t>(texel[1])), -5);
-  EncodeTexel(Info(VK_FORMAT_R8_UINT), v, texel, kAspectColor);
+  EncodeTexel(Info(FormatId::kR8_UINT), v, texel, kAspectColor);
   EXPECT_EQ(std::to_integer<int>(texel[0]), 255);
   v.f = {0.25, -2.0, 2.0, 0.5};
-  EncodeTexel(Info(VK_FORMAT_R8G8B8A8_UNORM), v, texel, kAspectColor);
+  EncodeTexel(Info(FormatId::kR8G8B8A8_UNORM), v, texel, kAspectColor);
   EXPECT_EQ(std::to_integer<int>(texel[0]), 64);   // 63.75 rounds to 64
   EXPECT_EQ(std::to_integer<int>(texel[1]), 0);
   EXPECT_EQ(std::to_integer<int>(texel[2]), 255);
@@ -203,12 +194,12 @@ TEST(FormatRoundTripTest, EveryFormatDecodesAndEncodesConsistently) {
 }
 
 TEST(FormatCompatibilityTest, ClassesComeFromTheRegistry) {
-  EXPECT_TRUE(FormatsCompatible(Info(VK_FORMAT_R8G8B8A8_UNORM), Info(VK_FORMAT_R32_UINT)));
-  EXPECT_TRUE(FormatsCompatible(Info(VK_FORMAT_R8G8B8A8_SRGB), Info(VK_FORMAT_B10G11R11_UFLOAT_PACK32)));
-  EXPECT_FALSE(FormatsCompatible(Info(VK_FORMAT_R8G8B8A8_UNORM), Info(VK_FORMAT_R16_UINT)));
-  EXPECT_FALSE(FormatsCompatible(Info(VK_FORMAT_D32_SFLOAT), Info(VK_FORMAT_R32_SFLOAT)));
-  EXPECT_TRUE(FormatsCompatible(Info(VK_FORMAT_ASTC_5x5_UNORM_BLOCK), Info(VK_FORMAT_ASTC_5x5_SRGB_BLOCK)));
-  EXPECT_FALSE(FormatsCompatible(Info(VK_FORMAT_ASTC_5x5_UNORM_BLOCK), Info(VK_FORMAT_ASTC_6x5_UNORM_BLOCK)));
+  EXPECT_TRUE(FormatsCompatible(Info(FormatId::kR8G8B8A8_UNORM), Info(FormatId::kR32_UINT)));
+  EXPECT_TRUE(FormatsCompatible(Info(FormatId::kR8G8B8A8_SRGB), Info(FormatId::kB10G11R11_UFLOAT_PACK32)));
+  EXPECT_FALSE(FormatsCompatible(Info(FormatId::kR8G8B8A8_UNORM), Info(FormatId::kR16_UINT)));
+  EXPECT_FALSE(FormatsCompatible(Info(FormatId::kD32_SFLOAT), Info(FormatId::kR32_SFLOAT)));
+  EXPECT_TRUE(FormatsCompatible(Info(FormatId::kASTC_5x5_UNORM_BLOCK), Info(FormatId::kASTC_5x5_SRGB_BLOCK)));
+  EXPECT_FALSE(FormatsCompatible(Info(FormatId::kASTC_5x5_UNORM_BLOCK), Info(FormatId::kASTC_6x5_UNORM_BLOCK)));
 }
 
 }  // namespace

@@ -16,8 +16,8 @@ namespace {
 struct TestImage {
   std::vector<std::byte> bytes;
   SubresourceView view;
-  TestImage(VkFormat format, uint32_t width, uint32_t height) {
-    const FormatInfo* info = LookUpFormat(format);
+  TestImage(FormatId format, uint32_t width, uint32_t height) {
+    const FormatInfo* info = &LookUpFormat(format);
     const uint32_t bw = (width + info->block_width - 1) / info->block_width;
     const uint32_t bh = (height + info->block_height - 1) / info->block_height;
     bytes.resize(size_t{bw} * bh * info->texel_bytes);
@@ -40,7 +40,7 @@ double Reference(int sw, int sh, double u, double v, int c, bool linear) {
 
 TEST(BlitTest, ScaledFlippedFormatConvertingMatchesTheSpecsMapping) {
   const int sw = 16, sh = 12, dw = 7, dh = 5;
-  TestImage src(VK_FORMAT_R8G8B8A8_UNORM, sw, sh);
+  TestImage src(FormatId::kR8G8B8A8_UNORM, sw, sh);
   for (int j = 0; j < sh; ++j) {
     for (int i = 0; i < sw; ++i) {
       Texel t;
@@ -49,7 +49,7 @@ TEST(BlitTest, ScaledFlippedFormatConvertingMatchesTheSpecsMapping) {
     }
   }
   for (bool linear : {false, true}) {
-    TestImage dst(VK_FORMAT_R32G32B32A32_SFLOAT, dw, dh);
+    TestImage dst(FormatId::kR32G32B32A32_SFLOAT, dw, dh);
     // Source (1, 0)-(15, 11) onto destination (7, 0)-(0, 5): scaled down and flipped in x.
     BlitRegion(src.view, {1, 0, 0}, {15, 11, 1}, dst.view, {dw, 0, 0}, {0, dh, 1}, kAspectColor,
                linear ? BlitFilter::kLinear : BlitFilter::kNearest);
@@ -68,17 +68,17 @@ TEST(BlitTest, ScaledFlippedFormatConvertingMatchesTheSpecsMapping) {
 }
 
 TEST(BlitTest, SrgbSourcesAreFilteredInLinearSpace) {
-  TestImage src(VK_FORMAT_R8_SRGB, 2, 1);
+  TestImage src(FormatId::kR8_SRGB, 2, 1);
   src.bytes[0] = std::byte{0};
   src.bytes[1] = std::byte{255};
-  TestImage dst(VK_FORMAT_R32_SFLOAT, 1, 1);
+  TestImage dst(FormatId::kR32_SFLOAT, 1, 1);
   BlitRegion(src.view, {0, 0, 0}, {2, 1, 1}, dst.view, {0, 0, 0}, {1, 1, 1}, kAspectColor,
              BlitFilter::kLinear);
   EXPECT_NEAR(ReadTexel(dst.view, 0, 0, 0, kAspectColor).f[0], 0.5, 1e-6);  // not sRGB 0.5
 }
 
 TEST(ImageAccessTest, CompressedTexelsComeFromTheirBlock) {
-  TestImage image(VK_FORMAT_ASTC_4x4_UNORM_BLOCK, 8, 4);
+  TestImage image(FormatId::kASTC_4x4_UNORM_BLOCK, 8, 4);
   // Two void-extent blocks: black, then white.
   const uint64_t header = 0xFFFFFFFFFFFFFDFCull, white = ~uint64_t{0};
   std::memcpy(image.bytes.data(), &header, 8);

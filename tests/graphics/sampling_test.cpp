@@ -18,9 +18,9 @@ struct TestTexture {
   SampledImage image;
   // Levels of `format`, level l of size max(1, w >> l) x max(1, h >> l), texel (i, j) of level l
   // encoded from value(l, i, j).
-  TestTexture(VkFormat format, uint32_t w, uint32_t h, uint32_t levels,
+  TestTexture(FormatId format, uint32_t w, uint32_t h, uint32_t levels,
               const std::function<Texel(uint32_t, uint32_t, uint32_t)>& value) {
-    image.format = LookUpFormat(format);
+    image.format = &LookUpFormat(format);
     image.aspect = image.format->has_depth() ? kAspectDepth : kAspectColor;
     image.level_count = levels;
     storage.resize(levels);
@@ -75,10 +75,10 @@ double TentReference(const std::function<double(int, int)>& f, int w, int h, dou
 TEST(FilterTest, NearestAndLinearMatchTheReferenceForEachFormatClass) {
   const int w = 5, h = 3;
   // k / 255 is exact in UNORM8 and UNORM16 (k * 257 / 65535); float32 stores its rounding.
-  for (VkFormat format : {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R8_UNORM, VK_FORMAT_R16_UNORM}) {
+  for (FormatId format : {FormatId::kR32_SFLOAT, FormatId::kR8_UNORM, FormatId::kR16_UNORM}) {
     auto f = [format](int i, int j) {
       const double v = ((i * 37 + j * 91) % 255) / 255.0;
-      return format == VK_FORMAT_R32_SFLOAT ? static_cast<double>(static_cast<float>(v)) : v;
+      return format == FormatId::kR32_SFLOAT ? static_cast<double>(static_cast<float>(v)) : v;
     };
     TestTexture tex(format, w, h, 1, [&](uint32_t, uint32_t i, uint32_t j) { return Value(f(int(i), int(j))); });
     SamplerState s;
@@ -93,14 +93,14 @@ TEST(FilterTest, NearestAndLinearMatchTheReferenceForEachFormatClass) {
         EXPECT_NEAR(Sample(s, tex.image, at, 0).f[0], f(ni, nj), 1e-12);
         s.mag_filter = Filter::kLinear;
         EXPECT_NEAR(Sample(s, tex.image, at, 0).f[0], TentReference(f, w, h, sx * w, ty * h), 1e-9)
-            << format << " " << sx << "," << ty;
+            << LookUpFormat(format).name << " " << sx << "," << ty;
       }
     }
   }
 }
 
 TEST(FilterTest, SrgbIsFilteredAfterConversionToLinear) {
-  TestTexture tex(VK_FORMAT_R8G8B8A8_SRGB, 2, 1, 1, [](uint32_t, uint32_t i, uint32_t) {
+  TestTexture tex(FormatId::kR8G8B8A8_SRGB, 2, 1, 1, [](uint32_t, uint32_t i, uint32_t) {
     Texel t;
     t.f = {i == 0 ? 0.0 : 1.0, 0.2, 0.2, i == 0 ? 0.0 : 1.0};
     return t;
@@ -116,7 +116,7 @@ TEST(FilterTest, SrgbIsFilteredAfterConversionToLinear) {
 }
 
 TEST(FilterTest, BorderColorsReplaceTexelsOutside) {
-  TestTexture tex(VK_FORMAT_R8G8B8A8_UNORM, 2, 2, 1, [](uint32_t, uint32_t, uint32_t) { return Value(0.5); });
+  TestTexture tex(FormatId::kR8G8B8A8_UNORM, 2, 2, 1, [](uint32_t, uint32_t, uint32_t) { return Value(0.5); });
   SamplerState s;
   s.address = {AddressMode::kClampToBorder, AddressMode::kClampToBorder, AddressMode::kClampToBorder};
   SampleCoordinates at;
@@ -135,7 +135,7 @@ TEST(FilterTest, BorderColorsReplaceTexelsOutside) {
 }
 
 TEST(LodTest, LevelSelectionBiasAndClampsFollowTheSpec) {
-  TestTexture tex(VK_FORMAT_R32_SFLOAT, 8, 8, 4, [](uint32_t l, uint32_t, uint32_t) { return Value(l * 10.0); });
+  TestTexture tex(FormatId::kR32_SFLOAT, 8, 8, 4, [](uint32_t l, uint32_t, uint32_t) { return Value(l * 10.0); });
   SamplerState s;
   SampleCoordinates at;
   at.coord = {0.3, 0.6, 0};
@@ -168,7 +168,7 @@ TEST(LodTest, LevelSelectionBiasAndClampsFollowTheSpec) {
 }
 
 TEST(LodTest, MagnificationAndMinificationPickTheirFilters) {
-  TestTexture tex(VK_FORMAT_R32_SFLOAT, 2, 1, 1, [](uint32_t, uint32_t i, uint32_t) { return Value(i); });
+  TestTexture tex(FormatId::kR32_SFLOAT, 2, 1, 1, [](uint32_t, uint32_t i, uint32_t) { return Value(i); });
   SamplerState s;
   s.mag_filter = Filter::kLinear;
   s.min_filter = Filter::kNearest;
@@ -180,7 +180,7 @@ TEST(LodTest, MagnificationAndMinificationPickTheirFilters) {
 }
 
 TEST(CoordinateTest, UnnormalizedCoordinatesAndOffsets) {
-  TestTexture tex(VK_FORMAT_R32_SFLOAT, 6, 2, 1, [](uint32_t, uint32_t i, uint32_t j) { return Value(i + 10.0 * j); });
+  TestTexture tex(FormatId::kR32_SFLOAT, 6, 2, 1, [](uint32_t, uint32_t i, uint32_t j) { return Value(i + 10.0 * j); });
   SamplerState s;
   s.unnormalized = true;
   s.address = {AddressMode::kClampToEdge, AddressMode::kClampToEdge, AddressMode::kClampToEdge};
@@ -198,7 +198,7 @@ TEST(CoordinateTest, UnnormalizedCoordinatesAndOffsets) {
 TEST(DepthCompareTest, ComparesEachTexelThenFilters) {
   // D16 texels 0.2 0.4 / 0.6 0.8; reference 0.5 with LESS passes where 0.5 < texel.
   const double d[2][2] = {{0.2, 0.4}, {0.6, 0.8}};
-  TestTexture tex(VK_FORMAT_D16_UNORM, 2, 2, 1, [&](uint32_t, uint32_t i, uint32_t j) { return Value(d[j][i]); });
+  TestTexture tex(FormatId::kD16_UNORM, 2, 2, 1, [&](uint32_t, uint32_t i, uint32_t j) { return Value(d[j][i]); });
   SamplerState s;
   s.compare_enable = true;
   s.compare_op = CompareOp::kLess;
@@ -221,7 +221,7 @@ TEST(DepthCompareTest, ComparesEachTexelThenFilters) {
 }
 
 TEST(GatherTest, ReturnsTheFootprintInSpecOrder) {
-  TestTexture tex(VK_FORMAT_R8G8_UINT, 2, 2, 1, [](uint32_t, uint32_t i, uint32_t j) {
+  TestTexture tex(FormatId::kR8G8_UINT, 2, 2, 1, [](uint32_t, uint32_t i, uint32_t j) {
     Texel t;
     t.i = {i + 2 * j, 7, 0, 1};
     return t;
@@ -236,7 +236,7 @@ TEST(GatherTest, ReturnsTheFootprintInSpecOrder) {
 }
 
 TEST(FetchTest, OutOfBoundsReadsZeroAndSwizzlesApply) {
-  TestTexture tex(VK_FORMAT_R8G8B8A8_UNORM, 3, 2, 2, [](uint32_t l, uint32_t i, uint32_t) {
+  TestTexture tex(FormatId::kR8G8B8A8_UNORM, 3, 2, 2, [](uint32_t l, uint32_t i, uint32_t) {
     Texel t;
     t.f = {i / 255.0, 1.0, 0.0, l == 0 ? 1.0 : 0.5};
     return t;

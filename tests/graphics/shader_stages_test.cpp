@@ -32,7 +32,7 @@ struct Image {
   std::vector<std::byte> bytes;
   SubresourceView view;
   Image(uint32_t w, uint32_t h, uint32_t clear) {
-    view.format = LookUpFormat(VK_FORMAT_R8G8B8A8_UNORM);
+    view.format = &LookUpFormat(FormatId::kR8G8B8A8_UNORM);
     view.width = w;
     view.height = h;
     view.depth = 1;

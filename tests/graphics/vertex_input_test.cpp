@@ -31,27 +31,27 @@ TEST(VertexInputTest, FormatsDecodeByTheSpecsConversions) {
   const uint32_t packed = (0x200u) | (0x1ffu << 10) | (0u << 20) | (1u << 30);
   std::memcpy(buffer.data() + 24, &packed, 4);
   VertexBinding binding{buffer.data(), buffer.size(), 0, false, 1};
-  auto fetch = [&](VkFormat format, uint32_t offset) {
-    return FetchAttribute(VertexAttribute{0, 0, LookUpFormat(format), offset}, binding, 0);
+  auto fetch = [&](FormatId format, uint32_t offset) {
+    return FetchAttribute(VertexAttribute{0, 0, &LookUpFormat(format), offset}, binding, 0);
   };
-  const auto f3 = fetch(VK_FORMAT_R32G32B32_SFLOAT, 0);
+  const auto f3 = fetch(FormatId::kR32G32B32_SFLOAT, 0);
   EXPECT_EQ(F(f3[0]), 1.5f);
   EXPECT_EQ(F(f3[1]), -2.0f);
   EXPECT_EQ(F(f3[2]), 0.25f);
   EXPECT_EQ(F(f3[3]), 1.0f);  // missing alpha
-  const auto unorm = fetch(VK_FORMAT_R8G8B8A8_UNORM, 12);
+  const auto unorm = fetch(FormatId::kR8G8B8A8_UNORM, 12);
   EXPECT_EQ(F(unorm[1]), 51.0f / 255.0f);
   EXPECT_EQ(F(unorm[2]), 1.0f);
   EXPECT_FLOAT_EQ(F(unorm[3]), 128.0f / 255.0f);
-  const auto sscaled = fetch(VK_FORMAT_R16G16_SSCALED, 16);
+  const auto sscaled = fetch(FormatId::kR16G16_SSCALED, 16);
   EXPECT_EQ(F(sscaled[0]), -300.0f);
   EXPECT_EQ(F(sscaled[1]), 7.0f);
   EXPECT_EQ(F(sscaled[2]), 0.0f);
-  const auto uints = fetch(VK_FORMAT_R8G8_UINT, 20);
+  const auto uints = fetch(FormatId::kR8G8_UINT, 20);
   EXPECT_EQ(uints[0], 200u);
   EXPECT_EQ(uints[1], 3u);
   EXPECT_EQ(uints[3], 1u);  // integer formats fill alpha with integer 1
-  const auto snorm = fetch(VK_FORMAT_A2B10G10R10_SNORM_PACK32, 24);
+  const auto snorm = fetch(FormatId::kA2B10G10R10_SNORM_PACK32, 24);
   EXPECT_EQ(F(snorm[0]), -1.0f);  // max(-512 / 511, -1)
   EXPECT_EQ(F(snorm[1]), 1.0f);
   EXPECT_EQ(F(snorm[3]), 1.0f);
@@ -61,7 +61,7 @@ TEST(VertexInputTest, ElementsStridesInstancesAndBounds) {
   std::vector<float> values{10, 11, 12, 13, 14, 15, 16, 17};
   const std::byte* data = reinterpret_cast<const std::byte*>(values.data());
   VertexBinding per_vertex{data, 32, 8, false, 1};
-  const VertexAttribute second{0, 0, LookUpFormat(VK_FORMAT_R32_SFLOAT), 4};
+  const VertexAttribute second{0, 0, &LookUpFormat(FormatId::kR32_SFLOAT), 4};
   EXPECT_EQ(F(FetchAttribute(second, per_vertex, AttributeElement(per_vertex, 2, 0, 0))[0]), 15.0f);
   VertexBinding per_instance{data, 32, 4, true, 2};
   EXPECT_EQ(AttributeElement(per_instance, 99, 5, 1), 1u + 5 / 2);
@@ -75,7 +75,7 @@ TEST(VertexInputTest, ElementsStridesInstancesAndBounds) {
   EXPECT_EQ(F(FetchAttribute(second, per_vertex, uint64_t{1} << 40)[0]), 0.0f);  // no overflow
   // A bound range shorter than one attribute.
   EXPECT_EQ(F(FetchAttribute(second, VertexBinding{data, 6, 8, false, 1}, 0)[0]), 0.0f);
-  EXPECT_EQ(FetchAttribute(VertexAttribute{0, 0, LookUpFormat(VK_FORMAT_R32_UINT), 0},
+  EXPECT_EQ(FetchAttribute(VertexAttribute{0, 0, &LookUpFormat(FormatId::kR32_UINT), 0},
                            VertexBinding{}, 0)[3],
             1u);
 }

@@ -1,5 +1,6 @@
 # Tests of the ICD (vulkan/). Three executables:
-#   vksim_vulkan_unit_test     internals: handles, proc tables, descriptors, caches, queries
+#   vksim_vulkan_unit_test     internals: handles, proc tables, descriptors, caches, queries,
+#                              the VkFormat <-> graphics format table
 #   vksim_vulkan_loader_test   through the real loader, no shader execution needed;
 #                              core_features_test.cpp: the mandatory Vulkan 1.0-1.3 features
 #   vksim_vulkan_compute_test  through the loader, dispatching shaders (needs spirv_exec);
@@ -10,8 +11,11 @@
 # The loader tests also run with VK_LAYER_KHRONOS_validation, which must stay silent.
 include(GoogleTest)
 
-add_executable(vksim_vulkan_unit_test handle_test.cpp descriptor_test.cpp)
+add_executable(vksim_vulkan_unit_test handle_test.cpp descriptor_test.cpp format_map_test.cpp)
 target_link_libraries(vksim_vulkan_unit_test PRIVATE vksim_vulkan GTest::gtest_main)
+# format_map_test compares with vulkan_format_traits.hpp, which pulls in vulkan.hpp (no dispatch).
+target_compile_definitions(vksim_vulkan_unit_test PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1
+                                                          VULKAN_HPP_NO_EXCEPTIONS)
 target_compile_definitions(vksim_vulkan_unit_test PRIVATE
                            VKSIM_CORE_COMMAND_LIST="${VKSIM_CORE_COMMAND_LIST}")
 add_dependencies(vksim_vulkan_unit_test vksim_core_command_list)
