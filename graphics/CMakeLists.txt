@@ -17,6 +17,7 @@ add_library(vksim_graphics STATIC
   rasterizer.cpp
   sampling.cpp
   texel_conversion.cpp
+  texture_unit.cpp
   tiles.cpp
   triangle_setup.cpp
   vertex_input.cpp

@@ -28,6 +28,7 @@ add_library(vksim_spirv_exec STATIC
   select_composite.cpp
   select_fragment.cpp
   select_glsl450.cpp
+  select_image.cpp
   select_integer_dot.cpp
   select_memory.cpp
   select_subgroup.cpp

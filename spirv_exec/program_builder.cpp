@@ -591,10 +591,51 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
         if (!AddInterfaceSlots(entry, id, ptr.element, root, program_.info.outputs)) return false;
         break;
       }
-      case spv::StorageClass::UniformConstant:
-        // Images and samplers arrive with the images issue; unused ones are harmless.
-        place_pointer(id, type, 0);
+      case spv::StorageClass::UniformConstant: {
+        // Images, samplers and sampled images (or arrays of them): one root per binding whose
+        // view is the descriptor itself; OpLoad reads the texture unit's objects from it
+        // (select_image.cpp). Other opaque globals are refused where they are used.
+        uint32_t element_type = ptr.element;
+        uint32_t count = 1;  // 0: runtime-sized
+        bool arrayed = false;
+        if (types_.Get(element_type).cls == TypeClass::kArray ||
+            types_.Get(element_type).cls == TypeClass::kRuntimeArray) {
+          count = types_.Get(element_type).cls == TypeClass::kArray ? types_.Get(element_type).count : 0;
+          element_type = types_.Get(element_type).element;
+          arrayed = true;
+          if (count > kMaxDescriptorArrayElements) {
+            error_ = "descriptor array " + module_.NameOf(id) + " has " + std::to_string(count) +
+                     " elements; vksim allows " + std::to_string(kMaxDescriptorArrayElements);
+            return false;
+          }
+        }
+        const std::optional<DescriptorKind> kind = ImageDescriptorKind(types_, element_type);
+        if (!kind) {
+          place_pointer(id, type, 0);
+          break;
+        }
+        const Decoration* set = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::DescriptorSet));
+        const Decoration* binding = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Binding));
+        root.kind = arrayed ? RootKind::kBindingArray : RootKind::kBinding;
+        root.space = simt::MemorySpace::kConstant;
+        root.set = set ? set->args[0] : 0;
+        root.binding = binding ? binding->args[0] : 0;
+        root.element = arrayed ? count : 0;
+        root.writable = false;
+        const uint32_t r = AddRoot(root);
+        info.space = root.space;
+        info.root = arrayed ? 0 : r;
+        info.arrayed = arrayed;
+        place_pointer(id, type, r);
+        ResourceUse use;
+        use.set = root.set;
+        use.binding = root.binding;
+        use.array_size = count;
+        use.kind = *kind;
+        use.written = *kind == DescriptorKind::kStorageImage || *kind == DescriptorKind::kStorageTexelBuffer;
+        program_.info.resources.push_back(use);
         break;
+      }
       default:
         error_ = "variable " + module_.NameOf(id) + " has an unsupported storage class " + std::to_string(storage);
         return false;
@@ -857,7 +898,7 @@ bool ProgramBuilder::EmitInstruction(const Inst& inst) {
   }
   bool handled = false;
   for (auto* select : {SelectArithmetic, SelectComposite, SelectMemory, SelectAtomic, SelectGlsl450, SelectSubgroup,
-                        SelectIntegerDot, SelectFragment}) {
+                        SelectIntegerDot, SelectFragment, SelectImage}) {
     if (!select(*this, inst, handled)) return false;
     if (handled) return error_.empty();
   }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -150,6 +151,12 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectSubgroup(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectIntegerDot(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectFragment(ProgramBuilder& b, const Inst& inst, bool& handled);
+
+// Images (select_image.cpp): the descriptor kind a UniformConstant variable of type `type`
+// binds (none when it is no image, sampler or sampled image), and OpLoad of such a variable.
+std::optional<DescriptorKind> ImageDescriptorKind(const TypeTable& types, uint32_t type);
+bool EmitImageLoad(ProgramBuilder& b, const Inst& inst);
+bool SelectImage(ProgramBuilder& b, const Inst& inst, bool& handled);
 
 // A store of register `src` through pointer `ptr_id` for the active lanes (select_memory.cpp),
 // for instructions with a pointer output (GLSL.std.450 Modf, Frexp).

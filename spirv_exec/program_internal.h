@@ -4,6 +4,7 @@
 // by every warp.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -81,6 +82,30 @@ struct AccessChain {
   AccessStep element_step{};
 };
 
+// One image instruction's operands (select_image.cpp): register offsets of its values, or
+// kNoOperand when the instruction does not have that operand.
+struct ImageOperation {
+  static constexpr uint32_t kNoOperand = ~0u;
+  uint32_t image = kNoOperand;       // the image, or the sampled image (leaf 0 image, leaf 1 sampler)
+  uint32_t coord = kNoOperand;
+  uint32_t coord_components = 0;
+  uint32_t dims = 2;                 // coordinates addressing a texel (1, 2 or 3)
+  bool arrayed = false;              // one more coordinate: the array layer
+  bool proj = false;                 // one more coordinate: q, which divides the others
+  uint32_t dref = kNoOperand;
+  uint32_t bias = kNoOperand, lod = kNoOperand, min_lod = kNoOperand;
+  uint32_t grad_x = kNoOperand, grad_y = kNoOperand;
+  uint32_t offset = kNoOperand;      // Offset / ConstOffset (dims ints)
+  std::array<std::array<int32_t, 2>, 4> const_offsets{};  // ConstOffsets (gathers)
+  bool has_const_offsets = false;
+  uint32_t component = kNoOperand;   // gathers: which component
+  uint32_t texel = kNoOperand;       // OpImageWrite: the value
+  uint32_t texel_components = 4;
+  uint32_t result_components = 4;
+  bool implicit_lod = false;         // ImplicitLod: derivatives from the fragment quad (else LOD 0)
+  bool fragment = false;
+};
+
 class Program : public simt::Kernel {
  public:
   ProgramInfo info;
@@ -88,6 +113,7 @@ class Program : public simt::Kernel {
 
   std::vector<MemLayout> mem_layouts;
   std::vector<AccessChain> access_chains;
+  std::vector<ImageOperation> image_ops;
 };
 
 // The SPIR-V Program a warp runs (warps of spirv_exec run only Programs).

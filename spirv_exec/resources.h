@@ -1,5 +1,6 @@
-// The resources a SPIR-V shader sees, as plain data: descriptor sets of buffer views, push
-// constants and the buffer-device-address map. The Vulkan layer fills these from its own
+// The resources a SPIR-V shader sees, as plain data: descriptor sets of buffer views, images and
+// samplers (the texture unit's, simt/texture_unit.h), push constants and the
+// buffer-device-address map. The Vulkan layer fills these from its own
 // objects; the executor binds them to the Program's roots (compute_runner.cpp), and the
 // machine below sees only root views (simt/resources.h).
 #pragma once
@@ -12,6 +13,7 @@
 
 #include "simt/kernel.h"
 #include "simt/resources.h"
+#include "simt/texture_unit.h"
 
 namespace vksim::spirv_exec {
 
@@ -19,12 +21,19 @@ enum class DescriptorKind : uint8_t {
   kNone,  // not written, or written as null (robustness2 nullDescriptor)
   kStorageBuffer,
   kUniformBuffer,
-  // Images, samplers and texel buffers arrive with the images issue.
+  kSampler,
+  kSampledImage,
+  kCombinedImageSampler,
+  kStorageImage,
+  kUniformTexelBuffer,
+  kStorageTexelBuffer,
 };
 
 struct Descriptor {
   DescriptorKind kind = DescriptorKind::kNone;
-  simt::BufferView buffer;
+  simt::BufferView buffer;                       // storage and uniform buffers
+  const simt::ShaderImage* image = nullptr;      // images and texel buffers; null: a null descriptor
+  const simt::ShaderSampler* sampler = nullptr;  // samplers and combined image samplers
 };
 
 // One descriptor set: bindings[binding][array_element].

@@ -113,7 +113,10 @@ T Apply(std::atomic_ref<T> ref, T value, T comparator, AtomicOrders orders) {
 
 // r: result (old value), a: pointer, b: value, c: comparator, n and aux: the host orders (of
 // the instruction and of a failing compare-exchange) as std::memory_order values.
-template <typename T, AtomicKind kKind>
+// kImageTexel: the pointers come from OpImageTexelPointer (select_image.cpp) and are the
+// texels' host addresses, null for a texel outside the image (robustImageAccess: no access,
+// result 0).
+template <typename T, AtomicKind kKind, bool kImageTexel = false>
 bool AtomicHandler(const Instr& in, Warp& w) {
   const uint64_t* ptr = w.Reg<uint64_t>(in.a);
   T* result = w.Reg<T>(in.r);
@@ -123,12 +126,15 @@ bool AtomicHandler(const Instr& in, Warp& w) {
   LaneMask oob = 0;
   // Lanes that may not store (helpers) make no atomic access; their results are zero. Atomic
   // loads change nothing and run for every active lane.
-  const LaneMask lanes = kKind == AtomicKind::kLoad ? w.active : simt::StoringLanes(w, ptr);
+  const LaneMask lanes = kKind == AtomicKind::kLoad ? w.active
+                         : kImageTexel              ? w.active & w.may_store
+                                                    : simt::StoringLanes(w, ptr);
   if (lanes != w.active && kKind != AtomicKind::kStore) {
     simt::ForEachLane(w.active & ~lanes, [&](uint32_t l) { result[l] = T{}; });
   }
   simt::ForEachLane(lanes, [&](uint32_t l) {
-    std::byte* target = LaneAddress(w, ptr[l], l, sizeof(T), kKind != AtomicKind::kLoad);
+    std::byte* target = kImageTexel ? reinterpret_cast<std::byte*>(ptr[l])
+                                    : LaneAddress(w, ptr[l], l, sizeof(T), kKind != AtomicKind::kLoad);
     if (target == nullptr || reinterpret_cast<uintptr_t>(target) % sizeof(T) != 0) {
       oob |= LaneMask{1} << l;
       if constexpr (kKind != AtomicKind::kStore) result[l] = T{};
@@ -153,9 +159,14 @@ bool AtomicHandler(const Instr& in, Warp& w) {
   return true;
 }
 
+// Image texel atomics (kImageTexel) are 32-bit only: R32_UINT / R32_SINT texels.
 template <AtomicKind kKind>
-Handler ForInt(uint32_t width) {
+Handler ForInt(uint32_t width, bool image_texel) {
   constexpr bool kSignedOp = kKind == AtomicKind::kSMin || kKind == AtomicKind::kSMax;
+  if (image_texel) {
+    if (width != 32) return nullptr;
+    return kSignedOp ? AtomicHandler<int32_t, kKind, true> : AtomicHandler<uint32_t, kKind, true>;
+  }
   switch (width) {
     case 32: return kSignedOp ? AtomicHandler<int32_t, kKind> : AtomicHandler<uint32_t, kKind>;
     case 64: return kSignedOp ? AtomicHandler<int64_t, kKind> : AtomicHandler<uint64_t, kKind>;
@@ -164,7 +175,8 @@ Handler ForInt(uint32_t width) {
 }
 
 template <AtomicKind kKind>
-Handler ForFloat(uint32_t width) {
+Handler ForFloat(uint32_t width, bool image_texel) {
+  if (image_texel) return nullptr;  // no float image atomics (shaderImageFloat32Atomics is off)
   switch (width) {
     case 32: return AtomicHandler<float, kKind>;
     case 64: return AtomicHandler<double, kKind>;
@@ -174,7 +186,8 @@ Handler ForFloat(uint32_t width) {
 
 // Loads, stores and exchanges move bits: floats use the integer of the same width.
 template <AtomicKind kKind>
-Handler ForBits(uint32_t width) {
+Handler ForBits(uint32_t width, bool image_texel) {
+  if (image_texel) return width == 32 ? AtomicHandler<uint32_t, kKind, true> : nullptr;
   switch (width) {
     case 32: return AtomicHandler<uint32_t, kKind>;
     case 64: return AtomicHandler<uint64_t, kKind>;
@@ -260,26 +273,29 @@ bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled) {
   };
   const Type& t = types.Get(result_type);
   const uint32_t width = t.width;
+  const PointerInfo* pointer_info = b.Pointer(pointer);
+  const bool image_texel =
+      pointer_info != nullptr && pointer_info->storage == static_cast<uint32_t>(spv::StorageClass::Image);
   using enum AtomicKind;
   switch (op) {
-    case spv::Op::OpAtomicLoad: return emit(ForBits<kLoad>(width), 0, 0);
-    case spv::Op::OpAtomicStore: return emit(ForBits<kStore>(width), 4, 0);
-    case spv::Op::OpAtomicExchange: return emit(ForBits<kExchange>(width), 6, 0);
-    case spv::Op::OpAtomicCompareExchange: return emit(ForBits<kCompareExchange>(width), 7, 8);
-    case spv::Op::OpAtomicIIncrement: return emit(ForInt<kIncrement>(width), 0, 0);
-    case spv::Op::OpAtomicIDecrement: return emit(ForInt<kDecrement>(width), 0, 0);
-    case spv::Op::OpAtomicIAdd: return emit(ForInt<kAdd>(width), 6, 0);
-    case spv::Op::OpAtomicISub: return emit(ForInt<kSub>(width), 6, 0);
-    case spv::Op::OpAtomicSMin: return emit(ForInt<kSMin>(width), 6, 0);
-    case spv::Op::OpAtomicUMin: return emit(ForInt<kUMin>(width), 6, 0);
-    case spv::Op::OpAtomicSMax: return emit(ForInt<kSMax>(width), 6, 0);
-    case spv::Op::OpAtomicUMax: return emit(ForInt<kUMax>(width), 6, 0);
-    case spv::Op::OpAtomicAnd: return emit(ForInt<kAnd>(width), 6, 0);
-    case spv::Op::OpAtomicOr: return emit(ForInt<kOr>(width), 6, 0);
-    case spv::Op::OpAtomicXor: return emit(ForInt<kXor>(width), 6, 0);
-    case spv::Op::OpAtomicFAddEXT: return emit(ForFloat<kFAdd>(width), 6, 0);
-    case spv::Op::OpAtomicFMinEXT: return emit(ForFloat<kFMin>(width), 6, 0);
-    case spv::Op::OpAtomicFMaxEXT: return emit(ForFloat<kFMax>(width), 6, 0);
+    case spv::Op::OpAtomicLoad: return emit(ForBits<kLoad>(width, image_texel), 0, 0);
+    case spv::Op::OpAtomicStore: return emit(ForBits<kStore>(width, image_texel), 4, 0);
+    case spv::Op::OpAtomicExchange: return emit(ForBits<kExchange>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicCompareExchange: return emit(ForBits<kCompareExchange>(width, image_texel), 7, 8);
+    case spv::Op::OpAtomicIIncrement: return emit(ForInt<kIncrement>(width, image_texel), 0, 0);
+    case spv::Op::OpAtomicIDecrement: return emit(ForInt<kDecrement>(width, image_texel), 0, 0);
+    case spv::Op::OpAtomicIAdd: return emit(ForInt<kAdd>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicISub: return emit(ForInt<kSub>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicSMin: return emit(ForInt<kSMin>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicUMin: return emit(ForInt<kUMin>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicSMax: return emit(ForInt<kSMax>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicUMax: return emit(ForInt<kUMax>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicAnd: return emit(ForInt<kAnd>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicOr: return emit(ForInt<kOr>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicXor: return emit(ForInt<kXor>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicFAddEXT: return emit(ForFloat<kFAdd>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicFMinEXT: return emit(ForFloat<kFMin>(width, image_texel), 6, 0);
+    case spv::Op::OpAtomicFMaxEXT: return emit(ForFloat<kFMax>(width, image_texel), 6, 0);
     case spv::Op::OpAtomicFlagTestAndSet: case spv::Op::OpAtomicFlagClear:
       return b.Unsupported(inst, "(kernel-only)");
     default:

@@ -707,7 +707,7 @@ bool SelectMemory(ProgramBuilder& b, const Inst& inst, bool& handled) {
       const PointerInfo* p = b.Pointer(inst.word(3));
       if (p == nullptr) return b.Fail(inst, "load through a pointer vksim cannot trace to a variable");
       const TypeClass cls = b.types().Get(inst.word(1)).cls;
-      if (cls == TypeClass::kOpaque) return b.Unsupported(inst, "of an image or sampler (images are not supported yet)");
+      if (cls == TypeClass::kOpaque) return EmitImageLoad(b, inst);
       if (p->builtin != PointerInfo::kNotBuiltin) {
         Instr& in = b.Emit(BuiltinLoadHandler, inst);
         in.r = b.Reg(inst.word(2));

@@ -27,7 +27,13 @@ BoundRoots BindRoots(const Program& p, const BoundResources& resources) {
   auto view_of = [&](const RootInfo& info, uint32_t element) {
     const DescriptorSetContents* set = set_of(info);
     const Descriptor* d = set ? set->Find(info.binding, element) : nullptr;
-    if (d == nullptr || d->kind == DescriptorKind::kNone || d->buffer.data == nullptr) return RootView{};
+    if (d == nullptr || d->kind == DescriptorKind::kNone) return RootView{};
+    if (d->kind != DescriptorKind::kStorageBuffer && d->kind != DescriptorKind::kUniformBuffer) {
+      // Images, samplers, texel buffers: the root's one "byte range" is the descriptor itself,
+      // which OpLoad reads the texture unit's objects from (select_image.cpp).
+      return RootView{reinterpret_cast<std::byte*>(const_cast<Descriptor*>(d)), sizeof(Descriptor), 0, false};
+    }
+    if (d->buffer.data == nullptr) return RootView{};
     return RootView{d->buffer.data, d->buffer.size, 0, info.writable};
   };
   for (size_t r = 0; r < p.roots.size(); ++r) {

@@ -120,7 +120,28 @@ std::string TypeTable::Build(const Module& m) {
       case spv::Op::OpTypeForwardPointer:
         continue;
       case spv::Op::OpTypeFunction: t.cls = TypeClass::kFunction; break;
-      case spv::Op::OpTypeImage: case spv::Op::OpTypeSampler: case spv::Op::OpTypeSampledImage:
+      case spv::Op::OpTypeImage:
+        // A register holds the lane's simt::ShaderImage pointer (select_image.cpp).
+        t.cls = TypeClass::kOpaque;
+        t.opaque = OpaqueKind::kImage;
+        t.image = {inst.word(3), inst.word(4), inst.word(5) != 0, inst.word(6) != 0, inst.word(7),
+                   inst.word(8), inst.word(2)};
+        t.regs.leaf_sizes = {8};
+        t.register_leaves = 1;
+        break;
+      case spv::Op::OpTypeSampler:
+        t.cls = TypeClass::kOpaque;
+        t.opaque = OpaqueKind::kSampler;
+        t.regs.leaf_sizes = {8};  // the lane's simt::ShaderSampler pointer
+        t.register_leaves = 1;
+        break;
+      case spv::Op::OpTypeSampledImage:
+        t.cls = TypeClass::kOpaque;
+        t.opaque = OpaqueKind::kSampledImage;
+        t.element = inst.word(2);
+        t.regs.leaf_sizes = {8, 8};  // image pointer, then sampler pointer
+        t.register_leaves = 2;
+        break;
       case spv::Op::OpTypeOpaque: case spv::Op::OpTypeAccelerationStructureKHR:
         t.cls = TypeClass::kOpaque;
         break;

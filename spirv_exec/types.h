@@ -27,8 +27,25 @@ enum class TypeClass : uint8_t {
   kFunction, kOpaque,
 };
 
+// What an opaque type is: images, samplers and sampled images have register values (the
+// texture unit's objects, select_image.cpp); other opaque types have none.
+enum class OpaqueKind : uint8_t { kOther, kImage, kSampler, kSampledImage };
+
+// OpTypeImage's operands (SPIR-V 3.38.6); `dim` is a spv::Dim.
+struct ImageTypeInfo {
+  uint32_t dim = 0;
+  uint32_t depth = 0;    // 0 no depth, 1 depth, 2 unknown
+  bool arrayed = false;
+  bool multisampled = false;
+  uint32_t sampled = 0;  // 1: used with a sampler, 2: storage (read/write)
+  uint32_t format = 0;   // spv::ImageFormat
+  uint32_t sampled_type = 0;
+};
+
 struct Type {
   TypeClass cls = TypeClass::kOpaque;
+  OpaqueKind opaque = OpaqueKind::kOther;
+  ImageTypeInfo image;       // kImage (kSampledImage: `element` is the image type)
   uint32_t width = 0;        // bits: int, float
   bool is_signed = false;
   uint32_t element = 0;      // vector/matrix/array element, pointer pointee

@@ -23,6 +23,7 @@ add_custom_target(vksim_core_command_list DEPENDS ${VKSIM_CORE_COMMAND_LIST})
 add_library(vksim_vulkan OBJECT
   ${VKSIM_VULKAN_GENERATED}/unimplemented_commands.cpp
   buffer.cpp
+  buffer_view.cpp
   command_buffer.cpp
   commands.cpp
   debug.cpp

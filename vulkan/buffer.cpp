@@ -1,7 +1,6 @@
 // Buffers and their memory requirements and binding (Vulkan spec, "Resource Creation"). A
 // buffer's contents live in the memory it is bound to; vksim adds no storage of its own. Buffer
-// views (texel buffers) do not exist yet: their creation fails with VK_ERROR_FEATURE_NOT_PRESENT
-// and a message, instead of handing out objects that do nothing. Images are in image.cpp.
+// views (texel buffers) are buffer_view.cpp's, images image.cpp's.
 #include "vulkan/buffer.h"
 
 #include <algorithm>
@@ -95,18 +94,6 @@ VkDeviceAddress vkGetBufferDeviceAddress(VkDevice, const VkBufferDeviceAddressIn
 
 uint64_t vkGetBufferOpaqueCaptureAddress(VkDevice, const VkBufferDeviceAddressInfo*) {
   return 0;  // bufferDeviceAddressCaptureReplay is not supported: no address can be replayed
-}
-
-VkResult vkCreateBufferView(VkDevice device, const VkBufferViewCreateInfo*,
-                            const VkAllocationCallbacks*, VkBufferView* pView) {
-  Report(FromHandle<Device>(device), MessageKind::kUnsupported,
-         "texel buffer views are not supported yet (images issue)");
-  *pView = VK_NULL_HANDLE;
-  return VK_ERROR_FEATURE_NOT_PRESENT;
-}
-
-void vkDestroyBufferView(VkDevice, VkBufferView, const VkAllocationCallbacks*) {
-  // Creation always fails, so the only valid handle here is VK_NULL_HANDLE.
 }
 
 }  // namespace vksim::icd

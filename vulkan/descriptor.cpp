@@ -1,7 +1,8 @@
 // Descriptor set layouts, pools, sets, updates (writes and copies), update templates
 // (Vulkan spec, "Resource Descriptors"). vksim supports storage and uniform buffers, plain and
-// dynamic, and inline uniform blocks (bytes kept in the set, see descriptor.h); other descriptor
-// types are accepted in layouts (vkCreateDescriptorSetLayout cannot fail for them) with a
+// dynamic, inline uniform blocks (bytes kept in the set, see descriptor.h), samplers (immutable
+// ones too), sampled, combined and storage images, and uniform and storage texel buffers; input
+// attachments are accepted in layouts (vkCreateDescriptorSetLayout cannot fail for them) with a
 // message, stay unbound, and any pipeline that uses them fails to build.
 // Dynamic descriptors are ordered by binding number, then array element, which is the order of
 // the offsets given to vkCmdBindDescriptorSets.
@@ -12,9 +13,12 @@
 #include <string>
 
 #include "vulkan/buffer.h"
+#include "vulkan/buffer_view.h"
 #include "vulkan/debug.h"
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
+#include "vulkan/image.h"
+#include "vulkan/sampler.h"
 
 namespace vksim::icd {
 
@@ -24,8 +28,28 @@ bool IsDynamic(VkDescriptorType type) {
 }
 
 bool IsBufferDescriptor(VkDescriptorType type) {
+  const spirv_exec::DescriptorKind kind = KindOf(type);
+  return kind == spirv_exec::DescriptorKind::kStorageBuffer ||
+         kind == spirv_exec::DescriptorKind::kUniformBuffer;
+}
+
+bool IsSupportedDescriptor(VkDescriptorType type) {
   return KindOf(type) != spirv_exec::DescriptorKind::kNone;
 }
+
+namespace {
+
+bool TakesImageInfo(VkDescriptorType type) {
+  return type == VK_DESCRIPTOR_TYPE_SAMPLER || type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER ||
+         type == VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE || type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+}
+
+bool TakesTexelBufferView(VkDescriptorType type) {
+  return type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER ||
+         type == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
+}
+
+}  // namespace
 
 spirv_exec::DescriptorKind KindOf(VkDescriptorType type) {
   switch (type) {
@@ -36,6 +60,18 @@ spirv_exec::DescriptorKind KindOf(VkDescriptorType type) {
     case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC:
     case VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK:  // the shader sees a Uniform block
       return spirv_exec::DescriptorKind::kUniformBuffer;
+    case VK_DESCRIPTOR_TYPE_SAMPLER:
+      return spirv_exec::DescriptorKind::kSampler;
+    case VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE:
+      return spirv_exec::DescriptorKind::kSampledImage;
+    case VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER:
+      return spirv_exec::DescriptorKind::kCombinedImageSampler;
+    case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
+      return spirv_exec::DescriptorKind::kStorageImage;
+    case VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER:
+      return spirv_exec::DescriptorKind::kUniformTexelBuffer;
+    case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER:
+      return spirv_exec::DescriptorKind::kStorageTexelBuffer;
     default:
       return spirv_exec::DescriptorKind::kNone;  // a Vulkan enum: every other type is unsupported
   }
@@ -81,6 +117,11 @@ DescriptorStore::DescriptorStore(std::shared_ptr<const DescriptorSetLayoutInfo> 
     }
     contents_.bindings[b.binding].resize(count);
     room_[b.binding].resize(count, 0);
+    for (uint32_t e = 0; e < count && e < b.immutable_samplers.size(); ++e) {
+      spirv_exec::Descriptor& d = contents_.bindings[b.binding][e];
+      d.kind = KindOf(b.type);
+      d.sampler = b.immutable_samplers[e].get();
+    }
   }
   PointInlineDescriptors();
 }
@@ -132,6 +173,33 @@ void DescriptorStore::WriteOne(uint32_t binding, uint32_t element,
   d.kind = KindOf(b->type);
   d.buffer = buffer->View(info.offset, info.range);
   room_[binding][element] = info.offset < buffer->size() ? buffer->size() - info.offset : 0;
+}
+
+void DescriptorStore::WriteOne(uint32_t binding, uint32_t element,
+                               const VkDescriptorImageInfo& info) {
+  const DescriptorBinding* b = layout_->Find(binding);
+  if (b == nullptr || element >= contents_.bindings[binding].size()) return;
+  spirv_exec::Descriptor& d = contents_.bindings[binding][element];
+  d.kind = KindOf(b->type);
+  const bool immutable = element < b->immutable_samplers.size();
+  if ((b->type == VK_DESCRIPTOR_TYPE_SAMPLER || b->type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER) &&
+      !immutable) {
+    const Sampler* sampler = FromHandle<Sampler>(info.sampler);
+    d.sampler = sampler != nullptr ? &sampler->texture() : nullptr;
+  }
+  if (b->type != VK_DESCRIPTOR_TYPE_SAMPLER) {
+    const ImageView* view = FromHandle<ImageView>(info.imageView);
+    d.image = view != nullptr ? &view->texture() : nullptr;  // null: a null descriptor
+  }
+}
+
+void DescriptorStore::WriteOne(uint32_t binding, uint32_t element, VkBufferView view) {
+  const DescriptorBinding* b = layout_->Find(binding);
+  if (b == nullptr || element >= contents_.bindings[binding].size()) return;
+  spirv_exec::Descriptor& d = contents_.bindings[binding][element];
+  d.kind = KindOf(b->type);
+  const BufferView* buffer_view = FromHandle<BufferView>(view);
+  d.image = buffer_view != nullptr ? &buffer_view->texture() : nullptr;  // null: a null descriptor
 }
 
 void DescriptorStore::CopyFrom(const DescriptorStore& source, uint32_t source_binding,
@@ -187,9 +255,17 @@ void ApplyWrite(DescriptorStore& store, const VkWriteDescriptorSet& write) {
     }
     return;
   }
-  if (!IsBufferDescriptor(write.descriptorType)) return;  // cannot be written: no such objects
-  store.WriteBuffers(write.dstBinding, write.dstArrayElement, write.descriptorCount,
-                     [&](uint32_t i) { return write.pBufferInfo[i]; });
+  if (TakesImageInfo(write.descriptorType)) {
+    store.WriteDescriptors(write.dstBinding, write.dstArrayElement, write.descriptorCount,
+                           [&](uint32_t i) { return write.pImageInfo[i]; });
+  } else if (TakesTexelBufferView(write.descriptorType)) {
+    store.WriteDescriptors(write.dstBinding, write.dstArrayElement, write.descriptorCount,
+                           [&](uint32_t i) { return write.pTexelBufferView[i]; });
+  } else if (IsBufferDescriptor(write.descriptorType)) {
+    store.WriteDescriptors(write.dstBinding, write.dstArrayElement, write.descriptorCount,
+                           [&](uint32_t i) { return write.pBufferInfo[i]; });
+  }
+  // Other types cannot be written: vksim has no such descriptors (the layout said so).
 }
 
 void DescriptorUpdateTemplate::Apply(DescriptorStore& store, const void* data) const {
@@ -200,11 +276,25 @@ void DescriptorUpdateTemplate::Apply(DescriptorStore& store, const void* data) c
       store.WriteInline(entry.binding, entry.element, entry.count, bytes + entry.offset);
       continue;
     }
-    if (!IsBufferDescriptor(entry.type)) continue;
-    store.WriteBuffers(entry.binding, entry.element, entry.count, [&](uint32_t i) {
-      return *reinterpret_cast<const VkDescriptorBufferInfo*>(bytes + entry.offset +
-                                                              i * entry.stride);
-    });
+    // Each element is read with memcpy: the application's data need not be aligned.
+    auto element_at = [&]<typename Info>(uint32_t i, Info*) {
+      Info info;
+      std::memcpy(&info, bytes + entry.offset + i * entry.stride, sizeof(info));
+      return info;
+    };
+    if (TakesImageInfo(entry.type)) {
+      store.WriteDescriptors(entry.binding, entry.element, entry.count, [&](uint32_t i) {
+        return element_at(i, static_cast<VkDescriptorImageInfo*>(nullptr));
+      });
+    } else if (TakesTexelBufferView(entry.type)) {
+      store.WriteDescriptors(entry.binding, entry.element, entry.count, [&](uint32_t i) {
+        return element_at(i, static_cast<VkBufferView*>(nullptr));
+      });
+    } else if (IsBufferDescriptor(entry.type)) {
+      store.WriteDescriptors(entry.binding, entry.element, entry.count, [&](uint32_t i) {
+        return element_at(i, static_cast<VkDescriptorBufferInfo*>(nullptr));
+      });
+    }
   }
 }
 
@@ -243,7 +333,7 @@ std::shared_ptr<DescriptorSetLayoutInfo> MakeLayoutInfo(const VkDescriptorSetLay
   int64_t variable_binding = -1;
   for (uint32_t i = 0; i < info.bindingCount; ++i) {
     const auto& b = info.pBindings[i];
-    if (b.descriptorCount > 0 && !IsBufferDescriptor(b.descriptorType) && report_to != nullptr) {
+    if (b.descriptorCount > 0 && !IsSupportedDescriptor(b.descriptorType) && report_to != nullptr) {
       Report(report_to, MessageKind::kUnsupportedNote,
              std::string("descriptor type '") + DescriptorTypeName(b.descriptorType) +
                  "' (binding " + std::to_string(b.binding) +
@@ -253,7 +343,18 @@ std::shared_ptr<DescriptorSetLayoutInfo> MakeLayoutInfo(const VkDescriptorSetLay
         (flags->pBindingFlags[i] & VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT)) {
       variable_binding = b.binding;
     }
-    layout->bindings.push_back({b.binding, b.descriptorType, b.descriptorCount, b.stageFlags, 0});
+    DescriptorBinding binding{b.binding, b.descriptorType, b.descriptorCount, b.stageFlags, 0, {}};
+    const bool takes_samplers = b.descriptorType == VK_DESCRIPTOR_TYPE_SAMPLER ||
+                                b.descriptorType == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    if (takes_samplers && b.pImmutableSamplers != nullptr) {
+      for (uint32_t e = 0; e < b.descriptorCount; ++e) {
+        const Sampler* sampler = FromHandle<Sampler>(b.pImmutableSamplers[e]);
+        binding.immutable_samplers.push_back(
+            sampler != nullptr ? std::make_shared<const graphics::TextureSampler>(sampler->texture())
+                               : nullptr);
+      }
+    }
+    layout->bindings.push_back(std::move(binding));
     layout->binding_slots = std::max(layout->binding_slots, b.binding + 1);
   }
   std::sort(layout->bindings.begin(), layout->bindings.end(),
@@ -288,7 +389,7 @@ void vkGetDescriptorSetLayoutSupport(VkDevice, const VkDescriptorSetLayoutCreate
   bool supported = true;
   for (uint32_t i = 0; i < pCreateInfo->bindingCount; ++i) {
     const auto& b = pCreateInfo->pBindings[i];
-    supported = supported && (b.descriptorCount == 0 || IsBufferDescriptor(b.descriptorType));
+    supported = supported && (b.descriptorCount == 0 || IsSupportedDescriptor(b.descriptorType));
     supported = supported && (b.descriptorType != VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK ||
                               b.descriptorCount <= kMaxInlineUniformBlockSize);
   }

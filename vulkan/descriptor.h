@@ -1,6 +1,7 @@
 // Descriptor set layouts, pools, sets and update templates. A set's contents are kept directly
-// in the executor's shape (spirv_exec::DescriptorSetContents: BufferViews into device memory), so a
-// dispatch hands them over without translation; only dynamic offsets need a resolved copy.
+// in the executor's shape (spirv_exec::DescriptorSetContents: BufferViews into device memory,
+// and the texture unit's images and samplers that image views, buffer views and samplers own),
+// so a dispatch hands them over without translation; only dynamic offsets need a resolved copy.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "graphics/texture_unit.h"
 #include "spirv_exec/resources.h"
 #include "vulkan/object.h"
 
@@ -31,11 +33,17 @@ struct DescriptorBinding {
   uint32_t count = 0;
   VkShaderStageFlags stages = 0;
   uint32_t first_dynamic = 0;  // index of its first element among the set's dynamic offsets
+  // Immutable samplers (pImmutableSamplers), copied so that the layout does not depend on the
+  // VkSampler objects' lifetime; empty when the binding has none.
+  std::vector<std::shared_ptr<const graphics::TextureSampler>> immutable_samplers;
 };
 
 bool IsDynamic(VkDescriptorType type);
-// Descriptors vksim has: storage and uniform buffers (plain, dynamic) and inline uniform blocks.
+// Storage and uniform buffers (plain, dynamic) and inline uniform blocks.
 bool IsBufferDescriptor(VkDescriptorType type);
+// Descriptors vksim has: buffers, inline uniform blocks, samplers, sampled, combined and storage
+// images, uniform and storage texel buffers (not input attachments: no graphics yet).
+bool IsSupportedDescriptor(VkDescriptorType type);
 spirv_exec::DescriptorKind KindOf(VkDescriptorType type);
 const char* DescriptorTypeName(VkDescriptorType type);
 
@@ -84,9 +92,10 @@ class DescriptorStore {
   const spirv_exec::DescriptorSetContents& contents() const { return contents_; }
 
   // Writes `count` consecutive descriptors from (binding, element), rolling over into the next
-  // bindings as vkUpdateDescriptorSets specifies. `info(i)` gives the i-th buffer info.
+  // bindings as vkUpdateDescriptorSets specifies. `info(i)` gives the i-th VkDescriptorBufferInfo
+  // (buffers), VkDescriptorImageInfo (samplers and images) or VkBufferView (texel buffers).
   template <typename InfoAt>
-  void WriteBuffers(uint32_t binding, uint32_t element, uint32_t count, InfoAt&& info);
+  void WriteDescriptors(uint32_t binding, uint32_t element, uint32_t count, InfoAt&& info);
   void CopyFrom(const DescriptorStore& source, uint32_t source_binding, uint32_t source_element,
                 uint32_t binding, uint32_t element, uint32_t count);
   // Writes `size` bytes at byte `offset` of an inline uniform block binding (clamped to it).
@@ -99,6 +108,8 @@ class DescriptorStore {
   // Steps (binding, element) forward by one descriptor, skipping empty bindings.
   bool Advance(uint32_t* binding, uint32_t* element) const;
   void WriteOne(uint32_t binding, uint32_t element, const VkDescriptorBufferInfo& info);
+  void WriteOne(uint32_t binding, uint32_t element, const VkDescriptorImageInfo& info);
+  void WriteOne(uint32_t binding, uint32_t element, VkBufferView view);
   // Points each inline uniform block's descriptor at this store's bytes.
   void PointInlineDescriptors();
 
@@ -166,8 +177,8 @@ class DescriptorUpdateTemplate {
 void ApplyWrite(DescriptorStore& store, const VkWriteDescriptorSet& write);
 
 template <typename InfoAt>
-void DescriptorStore::WriteBuffers(uint32_t binding, uint32_t element, uint32_t count,
-                                   InfoAt&& info) {
+void DescriptorStore::WriteDescriptors(uint32_t binding, uint32_t element, uint32_t count,
+                                       InfoAt&& info) {
   for (uint32_t i = 0; i < count; ++i) {
     if (i > 0 && !Advance(&binding, &element)) return;
     WriteOne(binding, element, info(i));

@@ -5,9 +5,30 @@
 #include <algorithm>
 #include <bit>
 
+#include "spirv_exec/resources.h"
+#include "vulkan/buffer_view.h"
 #include "vulkan/entry_points.h"
 
 namespace vksim::icd {
+
+namespace {
+
+bool IsR32Integer(const graphics::FormatInfo& format) {
+  return format.id == graphics::FormatId::kR32_UINT || format.id == graphics::FormatId::kR32_SINT;
+}
+
+// Shaders read 8/16/32-bit channels; 64-bit ones need Int64ImageEXT, which vksim does not offer.
+bool ShaderAccessible(const graphics::FormatInfo& format) { return format.widest_channel() < 64; }
+
+// Storage images and storage texel buffers: the color formats with a SPIR-V Image Format (the
+// spec's required storage formats and the shaderStorageImageExtendedFormats ones); reads and
+// writes go through the same decode and encode as transfers.
+bool StorageCapable(const graphics::FormatInfo& format) {
+  return ShaderAccessible(format) && *format.storage_format != '\0' && !format.has_depth() &&
+         !format.has_stencil();
+}
+
+}  // namespace
 
 VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, VkImageTiling tiling) {
   const bool depth_stencil = format.has_depth() || format.has_stencil();
@@ -19,9 +40,36 @@ VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, Vk
                                    VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT |
                                    VK_FORMAT_FEATURE_2_BLIT_SRC_BIT;
   if (!format.compressed()) features |= VK_FORMAT_FEATURE_2_BLIT_DST_BIT;
-  // Linear blits filter float-class color (vkCmdBlitImage with VK_FILTER_LINEAR).
-  if (!depth_stencil && format.texel_class(graphics::kAspectColor) == graphics::TexelClass::kFloat) {
+  if (ShaderAccessible(format)) {
+    // graphics/sampling.h reads every format through the format table (ASTC through astcenc).
+    features |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT;
+    if (format.has_depth()) features |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT;
+  }
+  // Linear filtering of float-class color (sampling and vkCmdBlitImage with VK_FILTER_LINEAR)
+  // and of depth (filtered depth values and compare results).
+  const bool float_color =
+      !depth_stencil && format.texel_class(graphics::kAspectColor) == graphics::TexelClass::kFloat;
+  if (float_color || (format.has_depth() && ShaderAccessible(format))) {
     features |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  }
+  if (StorageCapable(format)) {
+    features |= VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_2_STORAGE_READ_WITHOUT_FORMAT_BIT |
+                VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT;
+    if (IsR32Integer(format)) features |= VK_FORMAT_FEATURE_2_STORAGE_IMAGE_ATOMIC_BIT;
+  }
+  return features;
+}
+
+VkFormatFeatureFlags2 BufferFormatFeatures(const graphics::FormatInfo& format) {
+  // Texel buffers: one texel per element, linearly; uncompressed color formats only.
+  if (format.compressed() || format.has_depth() || format.has_stencil() || !ShaderAccessible(format)) {
+    return 0;
+  }
+  VkFormatFeatureFlags2 features = VK_FORMAT_FEATURE_2_UNIFORM_TEXEL_BUFFER_BIT;
+  if (StorageCapable(format)) {
+    features |= VK_FORMAT_FEATURE_2_STORAGE_TEXEL_BUFFER_BIT | VK_FORMAT_FEATURE_2_STORAGE_READ_WITHOUT_FORMAT_BIT |
+                VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT;
+    if (IsR32Integer(format)) features |= VK_FORMAT_FEATURE_2_STORAGE_TEXEL_BUFFER_ATOMIC_BIT;
   }
   return features;
 }
@@ -54,6 +102,20 @@ void FillImageLimits(VkPhysicalDeviceLimits& l) {
   l.storageImageSampleCounts = VK_SAMPLE_COUNT_1_BIT;
   l.optimalBufferCopyOffsetAlignment = 1;
   l.optimalBufferCopyRowPitchAlignment = 1;
+  // Image descriptors: one set's bindings are vectors of the texture unit's pointers, so the
+  // limits are only there to be limits (each array is at most kMaxDescriptorArrayElements).
+  l.maxPerStageDescriptorSamplers = spirv_exec::kMaxDescriptorArrayElements;
+  l.maxPerStageDescriptorSampledImages = spirv_exec::kMaxDescriptorArrayElements;
+  l.maxPerStageDescriptorStorageImages = spirv_exec::kMaxDescriptorArrayElements;
+  l.maxDescriptorSetSamplers = 1u << 16;
+  l.maxDescriptorSetSampledImages = 1u << 16;
+  l.maxDescriptorSetStorageImages = 1u << 16;
+  l.maxTexelBufferElements = kMaxTexelBufferElements;
+  // Offset operands of sampling and gathers (graphics/sampling.h adds them in texel space).
+  l.minTexelOffset = -8;
+  l.maxTexelOffset = 7;
+  l.minTexelGatherOffset = -8;
+  l.maxTexelGatherOffset = 7;
 }
 
 namespace {
@@ -65,17 +127,17 @@ VkFormatFeatureFlags Narrow(VkFormatFeatureFlags2 features) {
 void FillFormatProperties(VkFormat vk_format, VkFormatProperties* out,
                           VkFormatProperties3* out3) {
   const graphics::FormatInfo* format = FormatOf(vk_format);
-  VkFormatFeatureFlags2 linear = 0, optimal = 0;
+  VkFormatFeatureFlags2 linear = 0, optimal = 0, buffer = 0;
   if (format != nullptr) {
     linear = ImageFormatFeatures(*format, VK_IMAGE_TILING_LINEAR);
     optimal = ImageFormatFeatures(*format, VK_IMAGE_TILING_OPTIMAL);
+    buffer = BufferFormatFeatures(*format);  // vertex input comes with graphics
   }
-  // Buffer features (vertex input, texel buffers) stay off: no texel buffers or graphics yet.
-  *out = {Narrow(linear), Narrow(optimal), 0};
+  *out = {Narrow(linear), Narrow(optimal), Narrow(buffer)};
   if (out3 != nullptr) {
     out3->linearTilingFeatures = linear;
     out3->optimalTilingFeatures = optimal;
-    out3->bufferFeatures = 0;
+    out3->bufferFeatures = buffer;
   }
 }
 

@@ -1,8 +1,10 @@
 // What each format supports, derived from the format table (graphics/format.h) and from what
 // vksim can do with it today; and the image limits the format queries and vkCreateImage share.
 // The rule: advertise exactly what works. Images are transfer sources and destinations (copies,
-// blits, clears); sampling, storage images, texel buffers and attachments come with the shader
-// image instructions and graphics, so those feature bits stay off until then.
+// blits, clears), sampled images (every format with channels of at most 32 bits, ASTC included),
+// storage images and storage texel buffers (the color formats with a SPIR-V Image Format, atomics
+// on R32_UINT/R32_SINT) and uniform texel buffers (uncompressed color); attachments and vertex
+// input come with graphics, so those bits stay off until then.
 #pragma once
 
 #include "vulkan/format_map.h"
@@ -21,6 +23,8 @@ inline constexpr float kMaxSamplerLodBias = 15.0f;
 
 // The features of `format` for images of `tiling` (0 for an unsupported format).
 VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, VkImageTiling tiling);
+// The texel-buffer features of `format` (0 when it cannot be one).
+VkFormatFeatureFlags2 BufferFormatFeatures(const graphics::FormatInfo& format);
 // The image usages whose features `features` has.
 VkImageUsageFlags UsagesAllowedBy(VkFormatFeatureFlags2 features);
 // The image create flags vksim supports.

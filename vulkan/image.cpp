@@ -143,6 +143,10 @@ std::string ResolveRange(const Image& image, VkImageSubresourceRange* range) {
 std::string ImageView::Validate(const VkImageViewCreateInfo& info) {
   const Image* image = FromHandle<Image>(info.image);
   if (image == nullptr) return "VUID-VkImageViewCreateInfo-image-parameter: image must be valid";
+  if (image->data() == nullptr) {
+    return "VUID-VkImageViewCreateInfo-image-01020: the image must be bound to memory before a "
+           "view of it is created";
+  }
   const graphics::FormatInfo* format = FormatOf(info.format);
   if (format == nullptr) {
     return "VUID-VkImageViewCreateInfo-format: " + FormatName(info.format) + " is not supported";
@@ -190,6 +194,28 @@ std::string ImageView::Validate(const VkImageViewCreateInfo& info) {
       return "VUID-VkComponentMapping-r-parameter: invalid component swizzle";
     }
   }
+  const VkImageUsageFlags usage = ViewUsage(info);
+  constexpr VkImageUsageFlags kViewUsages =
+      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT |
+      VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+  if ((usage & kViewUsages) == 0) {
+    return "VUID-VkImageViewCreateInfo-image-04441: the image (or VkImageViewUsageCreateInfo) must "
+           "have a sampled, storage or attachment usage";
+  }
+  if ((usage & ~image->usage()) != 0) {
+    return "VUID-VkImageViewUsageCreateInfo-usage: the view's usage must be a subset of the "
+           "image's";
+  }
+  const VkFormatFeatureFlags2 features = ImageFormatFeatures(*format, image->tiling());
+  if ((usage & VK_IMAGE_USAGE_SAMPLED_BIT) && !(features & VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT)) {
+    return "VUID-VkImageViewCreateInfo-usage-02274: " + FormatName(*format) +
+           " has no SAMPLED_IMAGE feature, so a view with sampled usage cannot have it";
+  }
+  if ((usage & VK_IMAGE_USAGE_STORAGE_BIT) && !(features & VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT)) {
+    return "VUID-VkImageViewCreateInfo-usage-02275: " + FormatName(*format) +
+           " has no STORAGE_IMAGE feature, so a view with storage usage cannot have it";
+  }
   VkImageSubresourceRange range = info.subresourceRange;
   if (std::string why = ResolveRange(*image, &range); !why.empty()) return why;
   if ((range.aspectMask & graphics::kAspectColor) && (range.aspectMask & ~graphics::kAspectColor)) {
@@ -211,10 +237,81 @@ std::string ImageView::Validate(const VkImageViewCreateInfo& info) {
   return {};
 }
 
+VkImageUsageFlags ViewUsage(const VkImageViewCreateInfo& info) {
+  const auto* usage = FindInChain<VkImageViewUsageCreateInfo>(
+      info.pNext, VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO);
+  return usage != nullptr ? usage->usage : FromHandle<Image>(info.image)->usage();
+}
+
+namespace {
+
+graphics::Swizzle SwizzleOf(VkComponentSwizzle s, graphics::Swizzle identity) {
+  switch (s) {
+    case VK_COMPONENT_SWIZZLE_ZERO: return graphics::Swizzle::kZero;
+    case VK_COMPONENT_SWIZZLE_ONE: return graphics::Swizzle::kOne;
+    case VK_COMPONENT_SWIZZLE_R: return graphics::Swizzle::kR;
+    case VK_COMPONENT_SWIZZLE_G: return graphics::Swizzle::kG;
+    case VK_COMPONENT_SWIZZLE_B: return graphics::Swizzle::kB;
+    case VK_COMPONENT_SWIZZLE_A: return graphics::Swizzle::kA;
+    default: return identity;  // IDENTITY (Validate refused other values)
+  }
+}
+
+uint32_t DimensionsOf(VkImageViewType type) {
+  switch (type) {
+    case VK_IMAGE_VIEW_TYPE_1D:
+    case VK_IMAGE_VIEW_TYPE_1D_ARRAY:
+      return 1;
+    case VK_IMAGE_VIEW_TYPE_3D:
+      return 3;
+    default:
+      return 2;  // 2D, 2D_ARRAY, CUBE, CUBE_ARRAY (cube faces are 2-D layers)
+  }
+}
+
+// The view as sampling sees it (graphics/sampling.h): level 0 is the view's base level, layer 0
+// its base layer, texels in the view's format.
+graphics::SampledImage SampledImageOf(const Image& image, const graphics::FormatInfo& format,
+                                      const VkImageViewCreateInfo& info,
+                                      const VkImageSubresourceRange& range) {
+  graphics::SampledImage s;
+  s.format = &format;
+  s.aspect = (range.aspectMask & VK_IMAGE_ASPECT_DEPTH_BIT)     ? graphics::kAspectDepth
+             : (range.aspectMask & VK_IMAGE_ASPECT_STENCIL_BIT) ? graphics::kAspectStencil
+                                                                : graphics::kAspectColor;
+  s.dimensions = DimensionsOf(info.viewType);
+  s.level_count = std::min(range.levelCount, graphics::kMaxLevels);
+  s.layer_count = range.layerCount;
+  for (uint32_t l = 0; l < s.level_count; ++l) {
+    s.levels[l] = image.View(range.baseMipLevel + l, range.baseArrayLayer);
+    s.levels[l].format = &format;  // a MUTABLE_FORMAT view reads the same bits as its own format
+  }
+  s.layer_pitch = static_cast<size_t>(image.Layout(0, 0).arrayPitch);
+  s.swizzle = {SwizzleOf(info.components.r, graphics::Swizzle::kR),
+               SwizzleOf(info.components.g, graphics::Swizzle::kG),
+               SwizzleOf(info.components.b, graphics::Swizzle::kB),
+               SwizzleOf(info.components.a, graphics::Swizzle::kA)};
+  return s;
+}
+
+VkImageSubresourceRange Resolved(const Image& image, VkImageSubresourceRange range) {
+  ResolveRange(image, &range);
+  return range;
+}
+
+}  // namespace
+
 ImageView::ImageView(const VkImageViewCreateInfo& info, const graphics::FormatInfo& format)
     : image_(FromHandle<Image>(info.image)), format_(&format), view_type_(info.viewType),
-      components_(info.components), range_(info.subresourceRange) {
-  ResolveRange(*image_, &range_);
+      components_(info.components), range_(Resolved(*image_, info.subresourceRange)),
+      usage_(ViewUsage(info)), texture_(SampledImageOf(*image_, format, info, range_)) {}
+
+bool ImageView::identity_swizzle() const {
+  auto identity = [](VkComponentSwizzle s, VkComponentSwizzle own) {
+    return s == VK_COMPONENT_SWIZZLE_IDENTITY || s == own;
+  };
+  return identity(components_.r, VK_COMPONENT_SWIZZLE_R) && identity(components_.g, VK_COMPONENT_SWIZZLE_G) &&
+         identity(components_.b, VK_COMPONENT_SWIZZLE_B) && identity(components_.a, VK_COMPONENT_SWIZZLE_A);
 }
 
 namespace {
@@ -272,8 +369,8 @@ VkResult CheckImage(const Device* device, const VkImageCreateInfo& info,
            "vkCreateImage: VUID-VkImageCreateInfo-imageCreateMaxMipLevels-02251: " +
                FormatName(info.format) +
                " with this type, tiling, usage and flags is not supported (see "
-               "vkGetPhysicalDeviceImageFormatProperties; sampled, storage and attachment usages "
-               "are not supported yet)");
+               "vkGetPhysicalDeviceImageFormatProperties; attachment usages are not supported "
+               "yet)");
     return VK_ERROR_FEATURE_NOT_PRESENT;
   }
   if (info.extent.width > limits.maxExtent.width || info.extent.height > limits.maxExtent.height ||

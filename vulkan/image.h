@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "vulkan/format_map.h"
 #include "graphics/image_access.h"
+#include "graphics/texture_unit.h"
+#include "vulkan/format_map.h"
 #include "vulkan/object.h"
 
 namespace vksim::icd {
@@ -71,6 +72,12 @@ class ImageView {
   VkImageViewType view_type() const { return view_type_; }
   VkComponentMapping components() const { return components_; }
   VkImageSubresourceRange range() const { return range_; }
+  VkImageUsageFlags usage() const { return usage_; }
+  // What shaders read and write through (descriptors point at it): the view's levels and
+  // layers of the bound memory, in the view's format, aspect and swizzle.
+  const graphics::TextureImage& texture() const { return texture_; }
+  // Whether every swizzle is the identity (storage image descriptors need it).
+  bool identity_swizzle() const;
 
  private:
   const Image* image_;
@@ -78,7 +85,12 @@ class ImageView {
   VkImageViewType view_type_;
   VkComponentMapping components_;
   VkImageSubresourceRange range_;  // with REMAINING counts resolved
+  VkImageUsageFlags usage_;        // the image's, or VkImageViewUsageCreateInfo's
+  graphics::TextureImage texture_;
 };
+
+// The usage of the view `info` creates: VkImageViewUsageCreateInfo's, else its image's.
+VkImageUsageFlags ViewUsage(const VkImageViewCreateInfo& info);
 
 // The aspect bits `mask` names that `format` has; false (with `why`) when it names others.
 bool AspectsValid(const graphics::FormatInfo& format, VkImageAspectFlags mask);

@@ -185,6 +185,15 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   features_.shaderFloat64 = VK_TRUE;
   features_.shaderInt64 = VK_TRUE;
   features_.shaderInt16 = VK_TRUE;
+  // Image instructions (spirv_exec/select_image.cpp) read and write through the view's format,
+  // whatever format the shader declares; descriptor arrays of images are roots indexed per lane.
+  features_.shaderStorageImageExtendedFormats = VK_TRUE;
+  features_.shaderStorageImageReadWithoutFormat = VK_TRUE;
+  features_.shaderStorageImageWriteWithoutFormat = VK_TRUE;
+  features_.shaderSampledImageArrayDynamicIndexing = VK_TRUE;
+  features_.shaderStorageImageArrayDynamicIndexing = VK_TRUE;
+  features_.shaderImageGatherExtended = VK_TRUE;  // Offset (not only ConstOffset) in gathers
+  features_.shaderResourceMinLod = VK_TRUE;       // the MinLod image operand
 
   vulkan11_features_.storageBuffer16BitAccess = VK_TRUE;
   vulkan11_features_.uniformAndStorageBuffer16BitAccess = VK_TRUE;
@@ -235,6 +244,9 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan12_features_.shaderUniformBufferArrayNonUniformIndexing = VK_TRUE;
 
   vulkan13_features_.privateData = VK_TRUE;
+  // Texel accesses outside an image read zero and drop writes (simt/texture_unit.h,
+  // tests/graphics/texture_unit_test.cpp, tests/e2e/image_shaders.cpp).
+  vulkan13_features_.robustImageAccess = VK_TRUE;
   // Inline uniform blocks: bytes kept in the descriptor set (descriptor.h), read by the shader
   // as a Uniform block when a dispatch executes, so updates after binding are seen.
   vulkan13_features_.inlineUniformBlock = VK_TRUE;
@@ -315,6 +327,14 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   p12.maxDescriptorSetUpdateAfterBindUniformBuffersDynamic = l.maxDescriptorSetUniformBuffersDynamic;
   p12.maxDescriptorSetUpdateAfterBindStorageBuffers = l.maxDescriptorSetStorageBuffers;
   p12.maxDescriptorSetUpdateAfterBindStorageBuffersDynamic = l.maxDescriptorSetStorageBuffersDynamic;
+  // The same limits for image descriptors (the UPDATE_AFTER_BIND features for them stay off;
+  // the validation layer checks every pipeline layout against these limits as well).
+  p12.maxPerStageDescriptorUpdateAfterBindSamplers = l.maxPerStageDescriptorSamplers;
+  p12.maxPerStageDescriptorUpdateAfterBindSampledImages = l.maxPerStageDescriptorSampledImages;
+  p12.maxPerStageDescriptorUpdateAfterBindStorageImages = l.maxPerStageDescriptorStorageImages;
+  p12.maxDescriptorSetUpdateAfterBindSamplers = l.maxDescriptorSetSamplers;
+  p12.maxDescriptorSetUpdateAfterBindSampledImages = l.maxDescriptorSetSampledImages;
+  p12.maxDescriptorSetUpdateAfterBindStorageImages = l.maxDescriptorSetStorageImages;
   // Bounds checks use the view a dispatch reads when it starts, whenever the set was updated.
   p12.robustBufferAccessUpdateAfterBind = VK_TRUE;
 

@@ -178,6 +178,12 @@ const char* KindName(spirv_exec::DescriptorKind kind) {
     case spirv_exec::DescriptorKind::kNone: return "unsupported resource";
     case spirv_exec::DescriptorKind::kStorageBuffer: return "storage buffer";
     case spirv_exec::DescriptorKind::kUniformBuffer: return "uniform buffer";
+    case spirv_exec::DescriptorKind::kSampler: return "sampler";
+    case spirv_exec::DescriptorKind::kSampledImage: return "sampled image";
+    case spirv_exec::DescriptorKind::kCombinedImageSampler: return "combined image sampler";
+    case spirv_exec::DescriptorKind::kStorageImage: return "storage image";
+    case spirv_exec::DescriptorKind::kUniformTexelBuffer: return "uniform texel buffer";
+    case spirv_exec::DescriptorKind::kStorageTexelBuffer: return "storage texel buffer";
   }
   return "?";
 }
@@ -197,7 +203,12 @@ std::string CheckAgainstLayout(const spirv_exec::ProgramInfo& info, const Pipeli
                     use.set, use.binding, KindName(use.kind));
       return message;
     }
-    if (KindOf(binding->type) != use.kind) {
+    // A combined image sampler may also be read as its image or its sampler alone (Vulkan spec,
+    // "Shader Resource and Descriptor Type Correspondence").
+    const bool part_of_combined = binding->type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER &&
+                                  (use.kind == spirv_exec::DescriptorKind::kSampledImage ||
+                                   use.kind == spirv_exec::DescriptorKind::kSampler);
+    if (KindOf(binding->type) != use.kind && !part_of_combined) {
       std::snprintf(message, sizeof(message),
                     "set %u binding %u is a %s in the shader but a %s in the pipeline layout",
                     use.set, use.binding, KindName(use.kind), DescriptorTypeName(binding->type));

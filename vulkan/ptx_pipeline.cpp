@@ -110,7 +110,7 @@ VkResult CreatePtxComputePipeline(Device* device, const ShaderModule& module,
     const DescriptorBinding* binding =
         set0 != nullptr ? set0->Find(static_cast<uint32_t>(i)) : nullptr;
     if (parameter.is_pointer_sized && binding != nullptr &&
-        KindOf(binding->type) != spirv_exec::DescriptorKind::kNone) {
+        IsBufferDescriptor(binding->type)) {
       mapped.kind = PtxPipelineProgram::Parameter::Kind::kBuffer;
       mapped.binding = static_cast<uint32_t>(i);
     } else {

@@ -104,7 +104,55 @@ std::string Sampler::Validate(const VkSamplerCreateInfo& info, bool* unsupported
   return {};
 }
 
-Sampler::Sampler(const VkSamplerCreateInfo& info) : state_(info) { state_.pNext = nullptr; }
+graphics::SamplerState SamplerStateOf(const VkSamplerCreateInfo& info) {
+  auto filter = [](VkFilter f) {
+    return f == VK_FILTER_LINEAR ? graphics::Filter::kLinear : graphics::Filter::kNearest;
+  };
+  auto address = [](VkSamplerAddressMode m) {
+    switch (m) {
+      case VK_SAMPLER_ADDRESS_MODE_REPEAT: return graphics::AddressMode::kRepeat;
+      case VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT: return graphics::AddressMode::kMirroredRepeat;
+      case VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE: return graphics::AddressMode::kClampToEdge;
+      case VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER: return graphics::AddressMode::kClampToBorder;
+      case VK_SAMPLER_ADDRESS_MODE_MIRROR_CLAMP_TO_EDGE: return graphics::AddressMode::kMirrorClampToEdge;
+      default: return graphics::AddressMode::kRepeat;  // a Vulkan enum; Validate refused others
+    }
+  };
+  graphics::SamplerState s;
+  s.mag_filter = filter(info.magFilter);
+  s.min_filter = filter(info.minFilter);
+  s.mipmap_mode = info.mipmapMode == VK_SAMPLER_MIPMAP_MODE_LINEAR ? graphics::MipmapMode::kLinear
+                                                                    : graphics::MipmapMode::kNearest;
+  s.address = {address(info.addressModeU), address(info.addressModeV), address(info.addressModeW)};
+  s.mip_lod_bias = info.mipLodBias;
+  s.min_lod = info.minLod;
+  s.max_lod = info.maxLod;
+  s.compare_enable = info.compareEnable == VK_TRUE;
+  // VkCompareOp's values are graphics::CompareOp's order.
+  s.compare_op = static_cast<graphics::CompareOp>(info.compareOp);
+  switch (info.borderColor) {
+    case VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK:
+    case VK_BORDER_COLOR_INT_OPAQUE_BLACK:
+      s.border = graphics::BorderColor::kOpaqueBlack;
+      break;
+    case VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE:
+    case VK_BORDER_COLOR_INT_OPAQUE_WHITE:
+      s.border = graphics::BorderColor::kOpaqueWhite;
+      break;
+    default:
+      s.border = graphics::BorderColor::kTransparentBlack;
+      break;
+  }
+  s.unnormalized = info.unnormalizedCoordinates == VK_TRUE;
+  return s;
+}
+
+static_assert(static_cast<int>(graphics::CompareOp::kAlways) == VK_COMPARE_OP_ALWAYS);
+static_assert(static_cast<int>(graphics::CompareOp::kLessOrEqual) == VK_COMPARE_OP_LESS_OR_EQUAL);
+
+Sampler::Sampler(const VkSamplerCreateInfo& info) : state_(info), texture_(SamplerStateOf(info)) {
+  state_.pNext = nullptr;
+}
 
 VkResult vkCreateSampler(VkDevice device, const VkSamplerCreateInfo* pCreateInfo,
                          const VkAllocationCallbacks* pAllocator, VkSampler* pSampler) {

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "graphics/texture_unit.h"
 #include "vulkan/object.h"
 
 namespace vksim::icd {
@@ -19,9 +20,15 @@ class Sampler {
   explicit Sampler(const VkSamplerCreateInfo& info);
 
   const VkSamplerCreateInfo& state() const { return state_; }  // pNext cleared
+  // What shaders sample with (descriptors point at it).
+  const graphics::TextureSampler& texture() const { return texture_; }
 
  private:
   VkSamplerCreateInfo state_;
+  graphics::TextureSampler texture_;
 };
+
+// The sampling state of a valid VkSamplerCreateInfo.
+graphics::SamplerState SamplerStateOf(const VkSamplerCreateInfo& info);
 
 }  // namespace vksim::icd

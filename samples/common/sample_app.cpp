@@ -233,11 +233,13 @@ Context::Context(const Options& options, const char* app_name, uint32_t* validat
 
   // One set per pipeline, a few pipelines per sample; sized generously rather than per sample.
   const VkDescriptorPoolSize pool_sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 64},
-                                             {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 16}};
+                                             {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 16},
+                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16},
+                                             {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 16}};
   VkDescriptorPoolCreateInfo descriptor_pool_info{};
   descriptor_pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
   descriptor_pool_info.maxSets = 16;
-  descriptor_pool_info.poolSizeCount = 2;
+  descriptor_pool_info.poolSizeCount = 4;
   descriptor_pool_info.pPoolSizes = pool_sizes;
   SAMPLE_CHECK(vkCreateDescriptorPool(device_, &descriptor_pool_info, nullptr, &descriptor_pool_));
 

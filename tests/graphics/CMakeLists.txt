@@ -14,6 +14,7 @@ add_executable(vksim_graphics_test
   sampling_test.cpp
   shader_stages_test.cpp
   texel_conversion_test.cpp
+  texture_unit_test.cpp
   tiles_test.cpp
   vertex_input_test.cpp)
 target_link_libraries(vksim_graphics_test PRIVATE vksim_graphics vksim_graphics_shading astcenc::astcenc

@@ -28,7 +28,7 @@ vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DI
                           shaders/subgroup_uniform_control_flow.comp shaders/inline_uniform.comp
                           shaders/broadcast_dynamic.comp shaders/message_passing_vmm.comp
                           shaders/message_passing_glsl450.comp shaders/spin_lock_vmm.comp
-                          shaders/spin_lock_glsl450.comp shaders/bindless.comp)
+                          shaders/spin_lock_glsl450.comp shaders/bindless.comp shaders/image_ops.comp)
 
 # The features Vulkan 1.0-1.3 make mandatory, from the Khronos profiles file (core_features_test).
 set(mandatory_features ${CMAKE_CURRENT_BINARY_DIR}/generated/mandatory_features.h)
@@ -48,7 +48,8 @@ foreach(name loader compute combined_program stress image memory_model)
   set(target vksim_vulkan_${name}_test)
   add_executable(${target} ${name}_test.cpp)
   if(name STREQUAL "compute")
-    target_sources(${target} PRIVATE compute_features_test.cpp client_features_test.cpp bindless_test.cpp)
+    target_sources(${target} PRIVATE compute_features_test.cpp client_features_test.cpp bindless_test.cpp
+                                     image_shader_test.cpp)
   endif()
   if(name STREQUAL "loader")
     target_sources(${target} PRIVATE core_features_test.cpp ${mandatory_features})

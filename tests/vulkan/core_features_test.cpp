@@ -15,8 +15,7 @@ namespace {
 
 // Mandatory features vksim does not have yet, and what brings them.
 const std::set<std::string> kNotYet = {
-    // Images and graphics (the images and graphics issues).
-    "robustImageAccess",
+    // Graphics (the graphics issue).
     "shaderDemoteToHelperInvocation",
     "dynamicRendering",
     "multiview",

@@ -21,6 +21,23 @@ class ImageTest : public LoaderTest {
     info.usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     return info;
   }
+  // Binds `image` to new memory (views need bound images); the memory lives until TearDown.
+  void BindMemory(VkImage image) {
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device_, image, &req);
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = MemoryType(0);
+    VkDeviceMemory memory;
+    ASSERT_EQ(vkAllocateMemory(device_, &alloc, nullptr, &memory), VK_SUCCESS);
+    ASSERT_EQ(vkBindImageMemory(device_, image, memory, 0), VK_SUCCESS);
+    memories_.push_back(memory);
+  }
+  void TearDown() override {
+    for (VkDeviceMemory m : memories_) vkFreeMemory(device_, m, nullptr);
+    LoaderTest::TearDown();
+  }
+  std::vector<VkDeviceMemory> memories_;
 };
 
 TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
@@ -28,12 +45,25 @@ TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R8G8B8A8_SRGB, &props);
   EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_DST_BIT);
   EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT);
-  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);  // not yet
-  EXPECT_EQ(props.bufferFeatures, 0u);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);  // no SPIR-V format
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT);  // no graphics
+  EXPECT_EQ(props.bufferFeatures, VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT);
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_ASTC_8x5_SRGB_BLOCK, &props);
   EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_SRC_BIT);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);
   EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT);
   EXPECT_EQ(props.linearTilingFeatures, 0u);
+  EXPECT_EQ(props.bufferFeatures, 0u);
+  vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R8G8B8A8_UINT, &props);
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+  vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_D32_SFLOAT, &props);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);
+  vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R64_UINT, &props);
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);  // no Int64ImageEXT
+  EXPECT_EQ(props.bufferFeatures, 0u);
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_BC1_RGB_UNORM_BLOCK, &props);
   EXPECT_EQ(props.optimalTilingFeatures, 0u);  // BC is not supported
   VkImageFormatProperties limits;
@@ -46,7 +76,63 @@ TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
   EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8_UNORM, VK_IMAGE_TYPE_2D,
                                                      VK_IMAGE_TILING_OPTIMAL, VK_IMAGE_USAGE_SAMPLED_BIT, 0,
                                                      &limits),
+            VK_SUCCESS);
+  EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8G8B8_UNORM, VK_IMAGE_TYPE_2D,
+                                                     VK_IMAGE_TILING_OPTIMAL, VK_IMAGE_USAGE_STORAGE_BIT, 0,
+                                                     &limits),
             VK_ERROR_FORMAT_NOT_SUPPORTED);
+  EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8_UNORM, VK_IMAGE_TYPE_2D,
+                                                     VK_IMAGE_TILING_OPTIMAL,
+                                                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0, &limits),
+            VK_ERROR_FORMAT_NOT_SUPPORTED);
+}
+
+// The spec's "Required Format Support" tables for what vksim advertises today (sampling,
+// storage, texel buffers; attachments and vertex input come with graphics).
+TEST_F(ImageTest, RequiredFormatFeaturesAreAdvertised) {
+  const VkFormat storage_required[] = {
+      VK_FORMAT_R8G8B8A8_UNORM,      VK_FORMAT_R8G8B8A8_SNORM,       VK_FORMAT_R8G8B8A8_UINT,
+      VK_FORMAT_R8G8B8A8_SINT,       VK_FORMAT_R16G16B16A16_UINT,    VK_FORMAT_R16G16B16A16_SINT,
+      VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32_UINT,             VK_FORMAT_R32_SINT,
+      VK_FORMAT_R32_SFLOAT,          VK_FORMAT_R32G32_UINT,          VK_FORMAT_R32G32_SINT,
+      VK_FORMAT_R32G32_SFLOAT,       VK_FORMAT_R32G32B32A32_UINT,    VK_FORMAT_R32G32B32A32_SINT,
+      VK_FORMAT_R32G32B32A32_SFLOAT};
+  for (VkFormat f : storage_required) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(physical_, f, &props);
+    EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT) << f;
+    EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT) << f;
+    EXPECT_TRUE(props.bufferFeatures & VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT) << f;
+    EXPECT_TRUE(props.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT) << f;
+  }
+  for (VkFormat f : {VK_FORMAT_R32_UINT, VK_FORMAT_R32_SINT}) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(physical_, f, &props);
+    EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_ATOMIC_BIT) << f;
+    EXPECT_TRUE(props.bufferFeatures & VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_ATOMIC_BIT) << f;
+  }
+  // Sampled with linear filtering: float color formats the spec lists.
+  for (VkFormat f : {VK_FORMAT_R8_UNORM, VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_B8G8R8A8_UNORM,
+                     VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_B10G11R11_UFLOAT_PACK32,
+                     VK_FORMAT_E5B9G9R9_UFLOAT_PACK32, VK_FORMAT_R5G6B5_UNORM_PACK16}) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(physical_, f, &props);
+    EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) << f;
+  }
+  VkPhysicalDeviceProperties device;
+  vkGetPhysicalDeviceProperties(physical_, &device);
+  if (std::string(device.deviceName).find("vksim") != std::string::npos) {
+    // vksim also filters ASTC (decoded by astcenc) and depth linearly (not required).
+    for (VkFormat f : {VK_FORMAT_ASTC_4x4_UNORM_BLOCK, VK_FORMAT_D16_UNORM}) {
+      VkFormatProperties props;
+      vkGetPhysicalDeviceFormatProperties(physical_, f, &props);
+      EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) << f;
+    }
+  }
+  VkFormatProperties3 props3{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3};
+  VkFormatProperties2 props2{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_2, &props3};
+  vkGetPhysicalDeviceFormatProperties2(physical_, VK_FORMAT_D32_SFLOAT, &props2);
+  EXPECT_TRUE(props3.optimalTilingFeatures & VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT);
 }
 
 TEST_F(ImageTest, LayoutsAndRequirementsCoverEverySubresource) {
@@ -70,13 +156,12 @@ TEST_F(ImageTest, LayoutsAndRequirementsCoverEverySubresource) {
 }
 
 TEST_F(ImageTest, MutableFormatViewsNeedACompatibleClass) {
-  // A view needs a sampled, storage or attachment usage, none of which vksim supports yet, so
-  // the validation layer rightly calls every view invalid for now.
-  if (ValidationRequested()) GTEST_SKIP() << "no image usage allows views yet";
   VkImageCreateInfo info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 5);
   info.flags = VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT;
+  info.usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
   VkImage image;
   ASSERT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_SUCCESS);
+  BindMemory(image);
   VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   view_info.image = image;
   view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -87,6 +172,10 @@ TEST_F(ImageTest, MutableFormatViewsNeedACompatibleClass) {
   VkImageView view;
   ASSERT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_SUCCESS);
   vkDestroyImageView(device_, view, nullptr);
+  if (ValidationRequested()) {
+    vkDestroyImage(device_, image, nullptr);
+    return;  // the layer reports the invalid views below itself
+  }
   view_info.format = VK_FORMAT_R16_UINT;  // 16-bit class
   EXPECT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_ERROR_VALIDATION_FAILED_EXT);
   EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "VUID-VkImageViewCreateInfo-image-01761"));
@@ -94,6 +183,38 @@ TEST_F(ImageTest, MutableFormatViewsNeedACompatibleClass) {
   view_info.subresourceRange.baseMipLevel = 5;
   EXPECT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_ERROR_VALIDATION_FAILED_EXT);
   EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "baseMipLevel-01486"));
+  vkDestroyImage(device_, image, nullptr);
+}
+
+// Views for shaders: a sampled view needs a format that can be sampled, a storage view one that
+// can be stored (checked against the view's format, which MUTABLE_FORMAT may change).
+TEST_F(ImageTest, ShaderViewsNeedTheirFormatFeatures) {
+  VkImageCreateInfo info = Info2D(VK_FORMAT_R32_UINT, 8, 1);
+  info.flags = VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT | VK_IMAGE_CREATE_EXTENDED_USAGE_BIT;
+  info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+  VkImage image;
+  ASSERT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_SUCCESS);
+  BindMemory(image);
+  VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view_info.image = image;
+  view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view_info.format = VK_FORMAT_R32_UINT;
+  view_info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  VkImageView view;
+  ASSERT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_SUCCESS);
+  vkDestroyImageView(device_, view, nullptr);
+  // B8G8R8A8_SRGB can be sampled, not stored: a sampled-only view of it is fine.
+  VkImageViewUsageCreateInfo usage{VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO};
+  usage.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+  view_info.pNext = &usage;
+  view_info.format = VK_FORMAT_B8G8R8A8_SRGB;
+  ASSERT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_SUCCESS);
+  vkDestroyImageView(device_, view, nullptr);
+  if (!ValidationRequested()) {  // the layer reports these itself
+    view_info.pNext = nullptr;
+    EXPECT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_ERROR_VALIDATION_FAILED_EXT);
+    EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "VUID-VkImageViewCreateInfo-usage-02275"));
+  }
   vkDestroyImage(device_, image, nullptr);
 }
 
@@ -108,9 +229,9 @@ TEST_F(ImageTest, InvalidImagesAreRefusedByRule) {
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_VALIDATION_FAILED_EXT);
   EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "imageType-00954"));
   info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
-  info.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "sampled, storage and attachment usages"));
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "attachment usages are not supported yet"));
   info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
   info.samples = VK_SAMPLE_COUNT_4_BIT;
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);

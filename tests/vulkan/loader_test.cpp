@@ -55,12 +55,12 @@ TEST_F(Vulkan, FeatureChainsSayWhatWorks) {
   EXPECT_TRUE(features.features.shaderInt64);
   VkFormatProperties format;
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R8G8B8A8_UNORM, &format);
-  // Transfers only: no sampled or storage images, texel buffers or attachments yet.
+  // Transfers, sampled and storage images, texel buffers; no attachments or vertex input yet.
   EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_DST_BIT, 0u);
-  EXPECT_EQ(format.optimalTilingFeatures & (VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
-                                            VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT |
-                                            VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT), 0u);
-  EXPECT_EQ(format.bufferFeatures, 0u);
+  EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT, 0u);
+  EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT, 0u);
+  EXPECT_EQ(format.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT, 0u);
+  EXPECT_EQ(format.bufferFeatures & VK_FORMAT_FEATURE_VERTEX_BUFFER_BIT, 0u);
 }
 
 // Applications ask for core-promoted extensions by name whatever the API version (issue 10,
@@ -224,7 +224,7 @@ TEST_F(Vulkan, AllocationBeyondTheHeapFailsCleanly) {
   vkFreeMemory(device_, second, nullptr);
 }
 
-TEST_F(Vulkan, StorageImagesAreRefusedOutLoud) {
+TEST_F(Vulkan, AttachmentImagesAreRefusedOutLoud) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = VK_FORMAT_R8G8B8A8_UNORM;
@@ -232,7 +232,7 @@ TEST_F(Vulkan, StorageImagesAreRefusedOutLoud) {
   info.mipLevels = 1;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
-  info.usage = VK_IMAGE_USAGE_STORAGE_BIT;
+  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;  // no graphics yet
   VkImage image = VK_NULL_HANDLE;
   if (ValidationRequested()) GTEST_SKIP() << "invalid usage by design (no format supports it)";
   // VK_EXT_debug_report callbacks hear the driver too (the loader forwards their creation).
@@ -266,7 +266,7 @@ TEST_F(Vulkan, StorageImagesAreRefusedOutLoud) {
   EXPECT_EQ(heard.messages[0].rfind("vksim: vksim: vkCreateImage: VUID-VkImageCreateInfo-"
                                     "imageCreateMaxMipLevels-02251: VK_FORMAT_R8G8B8A8_UNORM", 0),
             0u);
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "sampled, storage and attachment usages"));
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "attachment usages are not supported yet"));
 }
 
 TEST_F(Vulkan, FillUpdateCopyRecordedOnceSubmittedTwice) {
