@@ -49,6 +49,16 @@ vksim_require(VKSIM_VULKAN_PROFILES libvulkan-dev "the Khronos profiles (VP_KHR_
 pkg_check_modules(VULKAN_LOADER QUIET IMPORTED_TARGET vulkan)
 vksim_require(VULKAN_LOADER_FOUND libvulkan-dev "the Vulkan loader (libvulkan.so)")
 
+# The trace tool (tools/): JSON output, the command line, GLSL renderings and GLSL compilation.
+find_package(nlohmann_json CONFIG QUIET)
+vksim_require(nlohmann_json_FOUND nlohmann-json3-dev "nlohmann/json")
+find_package(CLI11 CONFIG QUIET)
+vksim_require(CLI11_FOUND libcli11-dev "CLI11")
+pkg_check_modules(SPIRV_CROSS_C QUIET IMPORTED_TARGET spirv-cross-c-shared)
+vksim_require(SPIRV_CROSS_C_FOUND libspirv-cross-c-shared-dev "SPIRV-Cross's C API")
+find_package(glslang CONFIG QUIET)
+vksim_require(glslang_FOUND glslang-dev "the glslang library")
+
 find_program(GLSLANG_VALIDATOR glslangValidator)
 vksim_require(GLSLANG_VALIDATOR glslang-tools "glslangValidator")
 find_program(SPIRV_VAL spirv-val)

@@ -19,8 +19,9 @@ LAYERS = {
     # neither executor, so that the two paths check each other (docs/ptx.md).
     "spirv_to_ptx": [],
     "graphics": ["simt", "spirv_exec", "ptx_exec"],
-    "vulkan": ["simt", "spirv_exec", "ptx_exec", "spirv_to_ptx", "graphics"],
-    "tools": ["simt", "spirv_exec", "ptx_exec", "spirv_to_ptx", "graphics", "vulkan"],
+    "trace": ["simt", "spirv_exec", "ptx_exec"],
+    "vulkan": ["simt", "spirv_exec", "ptx_exec", "spirv_to_ptx", "graphics", "trace"],
+    "tools": ["simt", "spirv_exec", "ptx_exec", "spirv_to_ptx", "graphics", "trace", "vulkan"],
 }
 # System headers a layer may not use either: the machine knows no shading language or API.
 FORBIDDEN_SYSTEM = {
@@ -28,6 +29,7 @@ FORBIDDEN_SYSTEM = {
     "spirv_exec": [r"^vulkan/"],
     "ptx_exec": [r"^vulkan/"],
     "spirv_to_ptx": [r"^vulkan/"],
+    "trace": [r"^vulkan/"],
     # graphics/ knows no Vulkan: formats are graphics::FormatId (vulkan/format_map.h maps them).
     "graphics": [r"^vulkan/", r"^vulkan_"],
 }

@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config python3 git
-  spirv-headers spirv-tools spirv-cross glslang-tools glslang-dev
+  spirv-headers spirv-tools spirv-cross libspirv-cross-c-shared-dev glslang-tools glslang-dev
   libvulkan-dev vulkan-tools vulkan-validationlayers mesa-vulkan-drivers
   libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev libstb-dev
   libcli11-dev nlohmann-json3-dev libmpfr-dev libastcenc-dev libspirv-cross-c-shared-dev

@@ -5,6 +5,7 @@ add_library(vksim_simt STATIC
   grid_scheduler.cpp
   machine_config.cpp
   register_allocation.cpp
+  observer.cpp
   scalar_semantics.cpp
   workgroup_runner.cpp)
 vksim_expose_folder(vksim_simt simt)

@@ -22,9 +22,10 @@ void Schedule(Warp& w, uint32_t order, uint32_t pc, LaneMask mask) {
   while (i > w.pending_base && p[i - 1].order < order) --i;
   if (i > w.pending_base && p[i - 1].order == order) {
     p[i - 1].mask |= mask;
+    p[i - 1].joined = true;
     return;
   }
-  p.insert(p.begin() + static_cast<std::ptrdiff_t>(i), PendingEntry{order, pc, mask});
+  p.insert(p.begin() + static_cast<std::ptrdiff_t>(i), PendingEntry{order, pc, mask, false});
 }
 
 // Picks the next group of lanes to run; returns false when the warp has nothing left to run.
@@ -33,9 +34,7 @@ bool Resume(Warp& w) {
     if (w.pending.size() > w.pending_base) {
       const PendingEntry e = w.pending.back();
       w.pending.pop_back();
-      if (w.observer != nullptr && (e.mask & ~w.active) != 0 && w.active != 0) {
-        w.observer->OnReconvergence(w.id, e.pc, e.mask);
-      }
+      if (w.observer != nullptr && e.joined) w.observer->OnReconvergence(w.id, e.pc, e.mask);
       w.active = e.mask;
       w.pc = e.pc;
       return true;
@@ -126,9 +125,12 @@ bool TakeEdge(Warp& w, const Edge& e) {
 }
 
 bool Split(Warp& w, const Instr& in, const Edge& taken, const Edge& other, LaneMask t) {
-  if (w.observer != nullptr) w.observer->OnDivergence(w.id, w.pc - 1, w.active, t);
   (void)in;
   const LaneMask f = w.active & ~t;
+  if (w.observer != nullptr) {
+    const LaneMask paths[2] = {t, f};
+    w.observer->OnDivergence(w.id, w.pc - 1, w.active, paths);
+  }
   CopyPhis(w, taken, t);
   CopyPhis(w, other, f);
   Schedule(w, taken.target_order, taken.target_pc, t);
@@ -205,12 +207,22 @@ void RunWarp(Warp& w) {
       if (!in.run(in, w)) return;
     }
   }
+  Observer& observer = *w.observer;
+  const bool registers = observer.WantsRegisters();
+  observer.OnWarpResume(w.id);
   for (;;) {
-    const Instr& in = code[w.pc];
-    w.observer->OnInstruction(w.id, w.pc, w.active);
+    const uint32_t pc = w.pc;
+    const LaneMask active = w.active;
+    const Instr& in = code[pc];
+    observer.OnInstruction(w.id, pc, active);
     ++w.pc;
-    if (!in.run(in, w)) return;
+    const bool more = in.run(in, w);
+    if (registers) observer.OnRegisters(w.id, pc, active, w.regs);
+    if (!more) break;
   }
+  observer.OnWarpPause(w.id, w.state == WarpState::kFaulted    ? WarpPause::kFault
+                             : w.state == WarpState::kAtBarrier ? WarpPause::kBarrier
+                                                                : WarpPause::kDone);
 }
 
 namespace handlers {
@@ -257,7 +269,11 @@ bool Switch(const Instr& in, Warp& w) {
     groups[group_count++] = Group{e, LaneMask{1} << l};
   });
   if (group_count == 1) return TakeEdge(w, p.edges[groups[0].edge]);
-  if (w.observer != nullptr) w.observer->OnDivergence(w.id, w.pc - 1, w.active, groups[0].mask);
+  if (w.observer != nullptr) {
+    LaneMask paths[kMaxWarpWidth];
+    for (uint32_t g = 0; g < group_count; ++g) paths[g] = groups[g].mask;
+    w.observer->OnDivergence(w.id, w.pc - 1, w.active, std::span<const LaneMask>(paths, group_count));
+  }
   for (uint32_t g = 0; g < group_count; ++g) {
     const Edge& e = p.edges[groups[g].edge];
     CopyPhis(w, e, groups[g].mask);

@@ -144,10 +144,16 @@ struct BuiltinInput {
   uint64_t offset = 0;   // in the per-lane invocation arena
 };
 
+inline constexpr uint32_t kNoResultRegister = ~uint32_t{0};
+
 struct SourceRef {
   uint32_t word_offset = 0;  // the source instruction (SPIR-V: word offset)
   uint32_t opcode = 0;
   std::string text;  // disassembled
+  // Where the source instruction's result lives once it ran (for traces): its register offset
+  // and RegLayout index, or kNoResultRegister.
+  uint32_t result_register = kNoResultRegister;
+  uint32_t result_layout = 0;
 };
 
 class Kernel {

@@ -1,8 +1,19 @@
 // The observer seam: what the SIMT machine reports as it runs, for the trace tool, statistics
 // and the consistency checker. Executors call these only when an observer is attached, behind
-// one predictable branch, so an unobserved run pays nothing measurable.
+// one predictable branch, so an unobserved run pays nothing measurable. Instruction indices
+// and roots are the executor's (spirv_exec/introspection.h describes a SPIR-V Program's).
+//
+// The events one warp sees, in order: OnWarpResume, then per instruction OnInstruction, the
+// instruction's own events (OnMemoryAccess, OnBarrier, OnDivergence, OnReconvergence at the
+// instruction the lanes go to) and OnRegisters (for observers that want them), until
+// OnWarpPause. A launch opens with OnLaunchBegin and closes with OnLaunchEnd, on the thread that
+// called the launch, before and after every other event of it. Each workgroup (or independent
+// warp) runs between OnWorkgroupBegin and OnWorkgroupEnd on one host thread, its events in
+// order; different workgroups run at the same time on different threads, so an observer must
+// accept calls from several threads at once.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -26,29 +37,69 @@ enum class MemorySpace : uint8_t {
 };
 
 struct WarpId {
-  Dim3 workgroup;   // id of the workgroup
+  Dim3 workgroup;   // id of the workgroup (RunWarps: {warp index, 0, 0})
   uint32_t warp;    // index of the warp inside its workgroup
 };
 
+// The root a memory access went through when its lanes did not all use the same one.
+inline constexpr uint32_t kMixedRoots = ~uint32_t{0};
+
 struct MemoryAccess {
   MemoryAccessKind kind;
-  MemorySpace space;
+  MemorySpace space;                // of `root` (of the first lane's root when mixed)
   uint32_t bytes_per_lane;
   LaneMask lanes;                   // lanes that made the access
   LaneMask out_of_bounds;           // lanes whose access was outside their binding
-  std::span<const uint64_t> offsets;  // per lane (indexed by lane), offset inside the binding
+  std::span<const uint64_t> offsets;  // per lane (indexed by lane), offset inside the root
+  // The root every lane used (the executor's root index: a binding, a workgroup or invocation
+  // variable, the parameter block; kernel.h's kPhysicalRoot for device addresses, whose offsets
+  // are the addresses), or kMixedRoots.
+  uint32_t root = 0;
+};
+
+// A launch: one dispatch of a grid (RunGrid) or one set of independent warps (RunWarps).
+struct LaunchInfo {
+  uint64_t id = 0;         // the caller's id for it (the ICD: the process's dispatch index)
+  const char* label = "";  // what it is, e.g. "dispatch"
+  Dim3 base_group{0, 0, 0};
+  Dim3 group_count{1, 1, 1};  // RunWarps: {warps, 1, 1}
+  Dim3 workgroup_size{1, 1, 1};
+  uint32_t warp_width = 32;
+  uint32_t warps_per_workgroup = 1;
+};
+
+// Why a warp stopped running (OnWarpPause).
+enum class WarpPause : uint8_t {
+  kBarrier,  // it waits at a workgroup barrier and resumes when every warp arrived
+  kDone,     // every lane finished
+  kFault,    // it faulted (the launch reports the fault)
 };
 
 class Observer {
  public:
   virtual ~Observer() = default;
-  // `instruction` is the executor's instruction index (Program-specific), `active` its lanes.
+  virtual void OnLaunchBegin(const LaunchInfo&) {}
+  virtual void OnLaunchEnd(const LaunchInfo&) {}
+  virtual void OnWorkgroupBegin(const Dim3& /*workgroup*/) {}
+  virtual void OnWorkgroupEnd(const Dim3& /*workgroup*/) {}
+  virtual void OnWarpResume(const WarpId&) {}
+  virtual void OnWarpPause(const WarpId&, WarpPause) {}
+  // `instruction` is the executor's instruction index, `active` the lanes about to run it.
   virtual void OnInstruction(const WarpId& warp, uint32_t instruction, LaneMask active) = 0;
+  // After `instruction` ran with `active` lanes: the warp's register file (kernel.h's layout),
+  // for observers that show values. Asked once per warp run: WantsRegisters.
+  virtual bool WantsRegisters() const { return false; }
+  virtual void OnRegisters(const WarpId&, uint32_t /*instruction*/, LaneMask /*active*/,
+                           const std::byte* /*registers*/) {}
   virtual void OnMemoryAccess(const WarpId& warp, uint32_t instruction, const MemoryAccess& access) = 0;
   virtual void OnBarrier(const WarpId& warp, uint32_t instruction) = 0;
-  // A branch split the active lanes; `taken` went one way, the rest of `active` another.
-  virtual void OnDivergence(const WarpId& warp, uint32_t instruction, LaneMask active, LaneMask taken) = 0;
-  // Lanes that had split came together again at `instruction`.
+  // A branch or switch at `instruction` split the `active` lanes into `paths` (2 for a branch:
+  // the lanes taking the true edge, then the rest; one per distinct target for a switch, in the
+  // order of each group's lowest lane).
+  virtual void OnDivergence(const WarpId& warp, uint32_t instruction, LaneMask active,
+                            std::span<const LaneMask> paths) = 0;
+  // Lanes that had split meet again at `instruction`, now `active` together. Only real meetings
+  // count: a warp that goes on to run the other side of an if/else is not reconverging.
   virtual void OnReconvergence(const WarpId& warp, uint32_t instruction, LaneMask active) = 0;
 };
 

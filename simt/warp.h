@@ -46,6 +46,7 @@ struct PendingEntry {
   uint32_t order;
   uint32_t pc;
   LaneMask mask;
+  bool joined = false;  // lanes of separate paths were merged here: running it reconverges them
 };
 
 struct Frame {
@@ -151,6 +152,11 @@ inline LaneMask StoringLanes(const Warp& w, const uint64_t* ptr) {
   });
   return lanes;
 }
+
+// Tells the warp's observer (there must be one) of a memory access by `instruction` through the
+// per-lane pointers `pointers` (observer.cpp): offsets, the root the lanes used and its space.
+void ReportMemoryAccess(const Warp& w, const Instr& instruction, MemoryAccessKind kind, uint32_t bytes_per_lane,
+                        LaneMask lanes, LaneMask out_of_bounds, const uint64_t* pointers);
 
 // Bit l set where the bool (one byte, 0 or 1) of lane l is 1.
 LaneMask Ballot(const uint8_t* bools, uint32_t width);

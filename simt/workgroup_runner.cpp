@@ -149,6 +149,19 @@ void LaunchWarp(const DispatchContext& ctx, Warp& w, LaneMask launched, LaneMask
   }
 }
 
+// What the observer hears of a launch.
+LaunchInfo DescribeLaunch(const Kernel& p, uint64_t id, const char* label, Dim3 base, Dim3 count) {
+  LaunchInfo info;
+  info.id = id;
+  info.label = label;
+  info.base_group = base;
+  info.group_count = count;
+  info.workgroup_size = p.workgroup_size;
+  info.warp_width = p.width;
+  info.warps_per_workgroup = p.warps_per_workgroup;
+  return info;
+}
+
 bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
   const Kernel& p = *ctx.program;
   const uint32_t width = p.width;
@@ -320,11 +333,18 @@ GridResult RunGrid(const GridLaunch& request) {
   ctx.descriptor_roots.resize(p.roots.size());
   const uint32_t threads = std::max(1u, machine.worker_threads);
   std::vector<WorkerState> workers(threads);
+  const LaunchInfo info = DescribeLaunch(p, request.launch_id, request.label != nullptr ? request.label : "dispatch",
+                                         request.base_group, request.group_count);
+  if (request.observer != nullptr) request.observer->OnLaunchBegin(info);
   RunWorkgroups(request.base_group, request.group_count, threads,
                 [&](const Dim3& group, uint32_t worker) {
                   WorkerState& ws = workers[std::min(worker, threads - 1)];
                   if (!ws.ready) PrepareWorker(ctx, ws);
-                  return RunWorkgroup(ctx, ws, group);
+                  if (request.observer == nullptr) return RunWorkgroup(ctx, ws, group);
+                  request.observer->OnWorkgroupBegin(group);
+                  const bool ok = RunWorkgroup(ctx, ws, group);
+                  request.observer->OnWorkgroupEnd(group);
+                  return ok;
                 });
   for (WorkerState& ws : workers) {
     result.warp_instructions += ws.instructions;
@@ -333,6 +353,7 @@ GridResult RunGrid(const GridLaunch& request) {
         std::max(result.peak_workgroup_warp_instructions, ws.peak_workgroup_instructions);
     if (ws.fault && !result.fault) result.fault = ws.fault;
   }
+  if (request.observer != nullptr) request.observer->OnLaunchEnd(info);
   return result;
 }
 
@@ -367,11 +388,19 @@ GridResult RunWarps(const WarpLaunch& launch) {
   if (launch.warps.empty()) return result;
   const uint32_t threads = std::max(1u, machine.worker_threads);
   std::vector<WorkerState> workers(threads);
+  const LaunchInfo info = DescribeLaunch(p, launch.launch_id, launch.label != nullptr ? launch.label : "warps",
+                                         Dim3{0, 0, 0}, grid.group_count);
+  if (launch.observer != nullptr) launch.observer->OnLaunchBegin(info);
   RunWorkgroups(Dim3{0, 0, 0}, grid.group_count, threads, [&](const Dim3& group, uint32_t worker) {
     WorkerState& ws = workers[std::min(worker, threads - 1)];
     if (!ws.ready) PrepareWorker(ctx, ws);
-    return RunInvocationWarp(ctx, ws, launch, group.x);
+    if (launch.observer == nullptr) return RunInvocationWarp(ctx, ws, launch, group.x);
+    launch.observer->OnWorkgroupBegin(group);
+    const bool ok = RunInvocationWarp(ctx, ws, launch, group.x);
+    launch.observer->OnWorkgroupEnd(group);
+    return ok;
   });
+  if (launch.observer != nullptr) launch.observer->OnLaunchEnd(info);
   for (WorkerState& ws : workers) {
     result.warp_instructions += ws.instructions;
     result.lane_instructions += ws.lane_instructions;

@@ -33,6 +33,8 @@ struct LaunchBase {
   const DeviceAddressMap* addresses = nullptr;  // null: no buffer device addresses
   Observer* observer = nullptr;            // null: unobserved, no cost
   const MachineConfig* machine = nullptr;  // null: DefaultMachineConfig()
+  uint64_t launch_id = 0;                  // what the observer hears of it (LaunchInfo)
+  const char* label = nullptr;             // null: "dispatch" (RunGrid) or "warps" (RunWarps)
 };
 
 struct GridLaunch : LaunchBase {

@@ -17,6 +17,7 @@ add_custom_command(
 add_library(vksim_spirv_exec STATIC
   ${VKSIM_GRAMMAR_OUT}/grammar_tables.cpp
   compute_runner.cpp
+  introspection.cpp
   module.cpp
   module_validation.cpp
   optimizer_guards.cpp
@@ -32,6 +33,7 @@ add_library(vksim_spirv_exec STATIC
   select_integer_dot.cpp
   select_memory.cpp
   select_subgroup.cpp
+  source_lines.cpp
   spec_constants.cpp
   stage_runner.cpp
   types.cpp)

@@ -13,6 +13,8 @@ DispatchResult RunCompute(const DispatchRequest& request) {
   launch.group_count = request.group_count;
   launch.observer = request.observer;
   launch.machine = request.machine;
+  launch.launch_id = request.launch_id;
+  launch.label = request.label;
   return RunStage(launch);
 }
 

@@ -20,6 +20,8 @@ struct DispatchRequest {
   simt::Dim3 group_count{1, 1, 1};
   simt::Observer* observer = nullptr;            // null: unobserved, no cost
   const simt::MachineConfig* machine = nullptr;  // null: DefaultMachineConfig()
+  uint64_t launch_id = 0;        // what the observer hears of the dispatch (simt::LaunchInfo)
+  const char* label = nullptr;   // null: "dispatch"
 };
 
 struct DispatchStats {

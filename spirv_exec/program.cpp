@@ -162,6 +162,7 @@ BuildResult BuildProgram(std::span<const uint32_t> words, std::string_view entry
   }
   program->entry_point = program->info.entry_point;
   program->workgroup_size = program->info.workgroup_size;
+  program->words = module.words;
   result.program = std::move(program);
   return result;
 }

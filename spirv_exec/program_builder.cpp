@@ -140,6 +140,9 @@ Instr& ProgramBuilder::Emit(Handler handler, const Inst& src) {
   in.run = handler;
   in.source = static_cast<uint32_t>(program_.sources.size());
   program_.sources.push_back(SourceRef{src.word_offset, src.opcode(), DescribeInst(module_, src)});
+  const grammar::InstructionInfo* info = grammar::FindInstruction(src.opcode());
+  const bool has_value = info != nullptr && info->has_result && info->has_result_type;
+  source_results_.emplace_back(has_value ? src.word(2) : 0, has_value ? src.word(1) : 0);
   program_.code.push_back(in);
   return program_.code.back();
 }
@@ -946,7 +949,19 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
   program_.scratch_bytes = AlignUp(scratch_bytes_, 64);
   program_.info.workgroup_memory_bytes = static_cast<uint32_t>(program_.workgroup_bytes);
   program_.info.instruction_count = static_cast<uint32_t>(program_.code.size());
+  RecordResultRegisters();
   return error_.empty();
+}
+
+// Introspection (introspection.h): the register each instruction's result is in, once all are
+// allocated.
+void ProgramBuilder::RecordResultRegisters() {
+  for (size_t k = 0; k < program_.sources.size() && k < source_results_.size(); ++k) {
+    const auto [id, type] = source_results_[k];
+    if (id == 0 || !HasReg(id) || !types_.IsType(type) || !types_.Get(type).HasRegisterForm()) continue;
+    program_.sources[k].result_register = regs_[id];
+    program_.sources[k].result_layout = RegLayoutIndex(type);
+  }
 }
 
 }  // namespace vksim::spirv_exec

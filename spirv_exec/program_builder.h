@@ -138,6 +138,8 @@ class ProgramBuilder {
   std::vector<BlockOrder> block_orders_;          // per function index
   bool reuse_registers_ = true;
   uint32_t next_reg_ = 0;
+  std::vector<std::pair<uint32_t, uint32_t>> source_results_;  // per SourceRef: result id, type (0: none)
+  void RecordResultRegisters();
   uint32_t scratch_bytes_ = 0;
 };
 

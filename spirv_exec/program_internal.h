@@ -114,6 +114,9 @@ class Program : public simt::Kernel {
   std::vector<MemLayout> mem_layouts;
   std::vector<AccessChain> access_chains;
   std::vector<ImageOperation> image_ops;
+  // The module as decoded (after specialization and optimizer passes): SourceRef word offsets
+  // point into it (introspection.h).
+  std::vector<uint32_t> words;
 };
 
 // The SPIR-V Program a warp runs (warps of spirv_exec run only Programs).

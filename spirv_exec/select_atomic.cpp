@@ -144,13 +144,7 @@ bool AtomicHandler(const Instr& in, Warp& w) {
     const T old = Apply<T, kKind>(std::atomic_ref<T>(*address), value[l], comparator[l], orders);
     if constexpr (kKind != AtomicKind::kStore) result[l] = old;
   });
-  if (w.observer != nullptr) {
-    uint64_t offsets[simt::kMaxWarpWidth] = {};
-    for (uint32_t l = 0; l < w.width; ++l) offsets[l] = ptr[l] & kOffsetMask;
-    simt::MemoryAccess access{simt::MemoryAccessKind::kAtomic, simt::MemorySpace::kGlobal, sizeof(T),
-                              lanes, oob, std::span<const uint64_t>(offsets, w.width)};
-    w.observer->OnMemoryAccess(w.id, static_cast<uint32_t>(&in - w.program->code.data()), access);
-  }
+  if (w.observer != nullptr) simt::ReportMemoryAccess(w, in, simt::MemoryAccessKind::kAtomic, sizeof(T), lanes, oob, ptr);
   if (oob != 0 && w.fault_on_out_of_bounds) {
     const auto lane = static_cast<uint32_t>(std::countr_zero(oob));
     return RaiseFault(w, in, simt::FaultKind::kOutOfBoundsAccess, lane,

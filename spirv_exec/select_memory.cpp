@@ -147,14 +147,7 @@ bool AccessChainConstantHandler(const Instr& in, Warp& w) {
 
 void ReportAccess(Warp& w, const Instr& in, simt::MemoryAccessKind kind, uint32_t bytes, LaneMask oob,
                   LaneMask lanes) {
-  uint64_t offsets[simt::kMaxWarpWidth] = {};
-  const uint64_t* ptr = w.Reg<uint64_t>(in.a);
-  for (uint32_t l = 0; l < w.width; ++l) offsets[l] = ptr[l] & kOffsetMask;
-  const uint64_t first = ptr[std::countr_zero(w.active | (LaneMask{1} << 63))] >> kRootShift;
-  const simt::MemorySpace space = first < w.program->roots.size() ? w.program->roots[first].space
-                                                                  : simt::MemorySpace::kGlobal;
-  simt::MemoryAccess access{kind, space, bytes, lanes, oob, std::span<const uint64_t>(offsets, w.width)};
-  w.observer->OnMemoryAccess(w.id, static_cast<uint32_t>(&in - w.program->code.data()), access);
+  simt::ReportMemoryAccess(w, in, kind, bytes, lanes, oob, w.Reg<uint64_t>(in.a));
 }
 
 // VKSIM_ROBUST_ACCESS=fault: the first out-of-bounds access loses the device with a report

@@ -97,6 +97,8 @@ DispatchResult RunStage(const StageLaunch& launch) {
     base.addresses = launch.resources.addresses;
     base.observer = launch.observer;
     base.machine = launch.machine;
+    base.launch_id = launch.launch_id;
+    base.label = launch.label;
   };
   simt::GridResult run;
   if (p.info.stage == ShaderStage::kCompute) {

@@ -32,6 +32,8 @@ struct StageLaunch {
   std::span<StageWarp> warps;
   simt::Observer* observer = nullptr;
   const simt::MachineConfig* machine = nullptr;
+  uint64_t launch_id = 0;  // what the observer hears of the launch (simt::LaunchInfo)
+  const char* label = nullptr;  // null: "dispatch" for compute, "warps" for the other stages
 };
 
 DispatchResult RunStage(const StageLaunch& launch);

@@ -35,7 +35,7 @@ add_test(NAME layering.detects_vulkan_in_graphics
                  ${CMAKE_CURRENT_SOURCE_DIR}/layering/graphics_uses_vulkan)
 set_tests_properties(layering.detects_vulkan_in_graphics PROPERTIES
                      PASS_REGULAR_EXPRESSION "graphics/uses_vulkan.h:4: graphics/ includes vulkan/vulkan_core.h, which it must not know")
-foreach(folder IN ITEMS spirv_exec ptx_exec spirv_to_ptx vulkan cases robustness)
+foreach(folder IN ITEMS spirv_exec ptx_exec spirv_to_ptx vulkan cases robustness trace tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

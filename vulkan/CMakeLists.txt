@@ -24,6 +24,7 @@ add_library(vksim_vulkan OBJECT
   ${VKSIM_VULKAN_GENERATED}/unimplemented_commands.cpp
   buffer.cpp
   buffer_view.cpp
+  capture.cpp
   command_buffer.cpp
   commands.cpp
   debug.cpp
@@ -51,7 +52,7 @@ add_library(vksim_vulkan OBJECT
 vksim_expose_folder(vksim_vulkan vulkan)
 target_include_directories(vksim_vulkan PUBLIC ${VKSIM_VULKAN_INCLUDE_DIR})
 target_compile_definitions(vksim_vulkan PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(vksim_vulkan PUBLIC vksim_graphics vksim_spirv_exec vksim_ptx_exec vksim_spirv_to_ptx vksim_simt
+target_link_libraries(vksim_vulkan PUBLIC vksim_graphics vksim_trace vksim_spirv_exec vksim_ptx_exec vksim_spirv_to_ptx vksim_simt
                       Threads::Threads)
 vksim_set_default_options(vksim_vulkan)
 

@@ -11,6 +11,7 @@
 
 #include "spirv_exec/compute_runner.h"
 #include "vulkan/buffer.h"
+#include "vulkan/capture.h"
 #include "vulkan/command_buffer.h"
 #include "vulkan/descriptor.h"
 #include "vulkan/ptx_pipeline.h"
@@ -73,7 +74,11 @@ void DispatchCommand::RunSpirv(ExecutionContext& context, const ComputeBinding& 
   request.resources.addresses = &context.device->allocations();
   request.base_group = base;
   request.group_count = count;
+  // VKSIM_CAPTURE (capture.h): chosen dispatches run observed; results are the same.
+  const std::unique_ptr<DispatchCapture> capture = StartCapture(*binding.program, binding.pipeline_name, count);
+  if (capture) request.observer = capture->observer();
   spirv_exec::DispatchResult result = spirv_exec::RunCompute(request);
+  if (capture) capture->Finish(result.fault ? result.fault.Describe() : "");
   AddDispatchStats(result.stats);
   for (ActiveQuery& query : context.active_queries) {
     query.compute_invocations += result.stats.invocations;

@@ -11,3 +11,10 @@ target_link_libraries(vksim-micro-bench PRIVATE vksim_spirv_exec benchmark::benc
 target_compile_definitions(vksim-micro-bench PRIVATE VKSIM_BENCH_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 add_dependencies(vksim-micro-bench vksim_micro_bench_shaders)
 vksim_set_default_options(vksim-micro-bench)
+
+# The cost of observing: each workload unobserved and with trace statistics, side by side.
+add_executable(vksim-trace-bench trace_bench.cpp)
+target_link_libraries(vksim-trace-bench PRIVATE vksim_trace benchmark::benchmark)
+target_compile_definitions(vksim-trace-bench PRIVATE VKSIM_BENCH_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+add_dependencies(vksim-trace-bench vksim_micro_bench_shaders)
+vksim_set_default_options(vksim-trace-bench)

@@ -182,3 +182,20 @@ vksim_set_default_options(vksim_e2e_image_transfers)
 vksim_e2e_test(e2e.image_transfers COMMAND $<TARGET_FILE:vksim_e2e_image_transfers>)
 vksim_e2e_test(e2e.image_transfers.validation COMMAND $<TARGET_FILE:vksim_e2e_image_transfers>
                                                        --validate)
+
+# Capture mode (VKSIM_CAPTURE, docs/trace.md) on unmodified samples under the validation layer:
+# the same printed results as without it, and statistics with the GLSL source lines.
+set(check_capture ${CMAKE_CURRENT_SOURCE_DIR}/check_capture.cmake)
+if(VKSIM_E2E_DRIVER STREQUAL "${CMAKE_BINARY_DIR}/vksim_icd.json")
+  vksim_e2e_test(e2e.capture.reduction
+                 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:reduction> "-DARGS=--validate;--size;300001"
+                         -DCAPTURE_DIR=${CMAKE_CURRENT_BINARY_DIR}/capture_reduction
+                         -DCAPTURE=dispatch=0,outputs=listing+json+html+timeline+trace
+                         "-DEXPECT=\"barrier_arrivals\": [1-9];\"source\": \" *barrier\\(\\);"
+                         -P ${check_capture})
+  vksim_e2e_test(e2e.capture.matmul
+                 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:matmul> "-DARGS=--validate;--size;64"
+                         -DCAPTURE_DIR=${CMAKE_CURRENT_BINARY_DIR}/capture_matmul -DCAPTURE=pipeline=main
+                         "-DEXPECT=\"warp_width\": 32;\"simd_efficiency\": 1.0"
+                         -P ${check_capture})
+endif()

@@ -195,7 +195,7 @@ class FlowObserver : public Observer {
   void OnInstruction(const WarpId&, uint32_t, LaneMask) override {}
   void OnMemoryAccess(const WarpId&, uint32_t, const MemoryAccess&) override {}
   void OnBarrier(const WarpId&, uint32_t) override { ++barriers; }
-  void OnDivergence(const WarpId&, uint32_t, LaneMask, LaneMask) override { ++divergences; }
+  void OnDivergence(const WarpId&, uint32_t, LaneMask, std::span<const LaneMask>) override { ++divergences; }
   void OnReconvergence(const WarpId& w, uint32_t pc, LaneMask active) override {
     if (w.warp == 0) reconvergences.emplace_back(pc, active);
   }
@@ -240,13 +240,10 @@ TEST_P(ToyExecutorTest, DivergentLanesReconvergeAtThePostDominator) {
   ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
   for (uint32_t l = 0; l < width; ++l) EXPECT_EQ(run.buffer[l], l < 3 ? l * 10 : l + 100) << "lane " << l;
   EXPECT_EQ(observer.divergences, 1);
-  // Every lane is together again exactly once, at the join block: the post-dominator.
+  // Every lane is together again exactly once, at the join block: the post-dominator. Running
+  // the other side ("large") after "small" is no reconvergence, and is not reported as one.
   const uint32_t join_pc = 4 + 3 + 3;
-  std::vector<uint32_t> full_at;
-  for (const auto& [pc, mask] : observer.reconvergences) {
-    if (mask == FullMask(width)) full_at.push_back(pc);
-  }
-  EXPECT_EQ(full_at, std::vector<uint32_t>{join_pc});
+  EXPECT_EQ(observer.reconvergences, (std::vector<std::pair<uint32_t, LaneMask>>{{join_pc, FullMask(width)}}));
 }
 
 // An unstructured CFG: "b" jumps into the middle of the other side's path, so the two sides

@@ -22,7 +22,9 @@ class CountingObserver : public simt::Observer {
     if (access.kind == simt::MemoryAccessKind::kStore) ++stores;
   }
   void OnBarrier(const simt::WarpId&, uint32_t) override { ++barriers; }
-  void OnDivergence(const simt::WarpId&, uint32_t, simt::LaneMask, simt::LaneMask) override { ++divergences; }
+  void OnDivergence(const simt::WarpId&, uint32_t, simt::LaneMask, std::span<const simt::LaneMask>) override {
+    ++divergences;
+  }
   void OnReconvergence(const simt::WarpId&, uint32_t, simt::LaneMask) override { ++reconvergences; }
 
   std::atomic<uint64_t> instructions{0}, lane_instructions{0}, accesses{0}, stores{0};

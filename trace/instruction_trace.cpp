@@ -1,0 +1,143 @@
+// The bounded instruction trace (instruction_trace.h).
+#include "trace/instruction_trace.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+
+namespace vksim::trace {
+namespace {
+
+WarpKey KeyOf(const simt::WarpId& id) { return WarpKey{id.workgroup.z, id.workgroup.y, id.workgroup.x, id.warp}; }
+
+std::string FormatValue(uint64_t bits, uint8_t size, bool is_float) {
+  char text[64];
+  if (is_float && size == 4) {
+    float f = 0;
+    const auto b = static_cast<uint32_t>(bits);
+    std::memcpy(&f, &b, 4);
+    std::snprintf(text, sizeof text, "%.9g", static_cast<double>(f));
+  } else if (is_float && size == 8) {
+    double d = 0;
+    std::memcpy(&d, &bits, 8);
+    std::snprintf(text, sizeof text, "%.17g", d);
+  } else {
+    std::snprintf(text, sizeof text, "%" PRIu64, bits);
+  }
+  return text;
+}
+
+}  // namespace
+
+InstructionTrace::InstructionTrace(const ProgramListing& listing, uint32_t warp_width, TraceSelection selection)
+    : listing_(listing), width_(warp_width), selection_(std::move(selection)) {}
+
+bool InstructionTrace::Selected(const WarpKey& key) const {
+  return selection_.warps.empty() ||
+         std::find(selection_.warps.begin(), selection_.warps.end(), key) != selection_.warps.end();
+}
+
+InstructionTrace::WarpTrace* InstructionTrace::Find(const simt::WarpId& warp) {
+  const WarpKey key = KeyOf(warp);
+  if (!Selected(key)) return nullptr;
+  std::lock_guard<std::mutex> lock(mutex_);
+  return &warps_[key];
+}
+
+void InstructionTrace::OnInstruction(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active) {
+  WarpTrace* t = Find(warp);
+  if (t == nullptr) return;
+  if (t->records.size() >= selection_.max_records) {
+    ++t->dropped;
+    return;
+  }
+  t->records.push_back(Record{instruction, active, {}});
+}
+
+void InstructionTrace::OnRegisters(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active,
+                                   const std::byte* registers) {
+  if (instruction >= listing_.instructions.size() || !listing_.instructions[instruction].result.present) return;
+  WarpTrace* t = Find(warp);
+  if (t == nullptr || t->records.empty() || t->dropped != 0) return;
+  Record& r = t->records.back();
+  if (r.instruction != instruction) return;
+  const spirv_exec::RegisterSlot& result = listing_.instructions[instruction].result;
+  uint32_t prefix = 0;
+  std::vector<uint32_t> prefixes;
+  for (uint8_t size : result.leaf_sizes) {
+    prefixes.push_back(prefix);
+    prefix += size;
+  }
+  simt::ForEachLane(active & selection_.lanes, [&](uint32_t lane) {
+    for (size_t k = 0; k < result.leaf_sizes.size(); ++k) {
+      uint64_t bits = 0;
+      const uint8_t size = result.leaf_sizes[k];
+      std::memcpy(&bits, registers + result.offset + size_t{prefixes[k]} * width_ + size_t{lane} * size, size);
+      r.values.push_back(bits);
+    }
+  });
+}
+
+std::string InstructionTrace::Format() const {
+  const ProgramListing& listing = listing_;
+  std::string out;
+  char head[160];
+  for (const auto& [key, t] : warps_) {
+    for (const Record& r : t.records) {
+      std::snprintf(head, sizeof head, "wg(%u,%u,%u) warp %u  %%%-5u [%0*" PRIx64 "] ", key.x, key.y, key.z, key.warp,
+                    r.instruction, static_cast<int>((width_ + 3) / 4), r.active);
+      out += head;
+      if (r.instruction < listing.instructions.size()) out += listing.instructions[r.instruction].text;
+      if (!r.values.empty() && r.instruction < listing.instructions.size()) {
+        const spirv_exec::RegisterSlot& result = listing.instructions[r.instruction].result;
+        out += "  |";
+        size_t v = 0;
+        simt::ForEachLane(r.active & selection_.lanes, [&](uint32_t lane) {
+          out += " l" + std::to_string(lane) + "=";
+          if (result.leaf_sizes.size() > 1) out += "(";
+          for (size_t k = 0; k < result.leaf_sizes.size() && v < r.values.size(); ++k, ++v) {
+            if (k != 0) out += ",";
+            out += FormatValue(r.values[v], result.leaf_sizes[k], result.is_float);
+          }
+          if (result.leaf_sizes.size() > 1) out += ")";
+        });
+      }
+      out += "\n";
+    }
+    if (t.dropped != 0) {
+      std::snprintf(head, sizeof head, "wg(%u,%u,%u) warp %u  ... %" PRIu64 " more instructions not kept\n", key.x,
+                    key.y, key.z, key.warp, t.dropped);
+      out += head;
+    }
+  }
+  return out;
+}
+
+bool ParseWarpKey(std::string_view text, WarpKey& key) {
+  const size_t colon = text.find(':');
+  if (colon == std::string_view::npos) return false;
+  uint32_t v[4] = {0, 0, 0, 0};
+  std::string_view group = text.substr(0, colon);
+  for (int i = 0; i < 3; ++i) {
+    const size_t comma = group.find(',');
+    const std::string_view part = group.substr(0, comma);
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v[i]);
+    if (part.empty() || ec != std::errc() || end != part.data() + part.size()) return false;
+    if (comma == std::string_view::npos) {
+      group = {};
+      break;
+    }
+    group = group.substr(comma + 1);
+    if (i == 2) return false;
+  }
+  if (!group.empty()) return false;
+  const std::string_view warp = text.substr(colon + 1);
+  const auto [end, ec] = std::from_chars(warp.data(), warp.data() + warp.size(), v[3]);
+  if (warp.empty() || ec != std::errc() || end != warp.data() + warp.size()) return false;
+  key = WarpKey{v[2], v[1], v[0], v[3]};
+  return true;
+}
+
+}  // namespace vksim::trace

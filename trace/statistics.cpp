@@ -1,0 +1,201 @@
+// The statistics observer (statistics.h): per-thread shards of plain counters, a memory cost
+// model applied to each warp access as it happens, and a merge in a fixed order.
+#include "trace/statistics.h"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+
+namespace vksim::trace {
+namespace {
+
+std::atomic<uint64_t> next_generation{1};
+
+struct CachedShard {
+  const void* owner = nullptr;
+  uint64_t generation = 0;
+  void* shard = nullptr;
+};
+thread_local CachedShard cached_shard;
+
+WarpKey KeyOf(const simt::WarpId& id) { return WarpKey{id.workgroup.z, id.workgroup.y, id.workgroup.x, id.warp}; }
+
+// Sorted distinct values of `v` (v is consumed).
+size_t CountDistinct(std::vector<uint64_t>& v) {
+  std::sort(v.begin(), v.end());
+  return static_cast<size_t>(std::unique(v.begin(), v.end()) - v.begin());
+}
+
+}  // namespace
+
+void MemoryCounters::Add(const MemoryCounters& o) {
+  warp_accesses += o.warp_accesses;
+  lane_accesses += o.lane_accesses;
+  out_of_bounds_lanes += o.out_of_bounds_lanes;
+  loads += o.loads;
+  stores += o.stores;
+  atomics += o.atomics;
+  bytes += o.bytes;
+  sectors += o.sectors;
+  wavefronts += o.wavefronts;
+  bank_conflicts += o.bank_conflicts;
+  atomic_lanes += o.atomic_lanes;
+  contended_atomic_lanes += o.contended_atomic_lanes;
+}
+
+void InstructionCounters::Add(const InstructionCounters& o) {
+  executions += o.executions;
+  active_lanes += o.active_lanes;
+  divergences += o.divergences;
+  divergent_paths += o.divergent_paths;
+  reconvergences += o.reconvergences;
+  barrier_arrivals += o.barrier_arrivals;
+  memory.Add(o.memory);
+}
+
+double DispatchStatistics::SimdEfficiency() const {
+  if (totals.executions == 0) return 0.0;
+  return static_cast<double>(totals.active_lanes) / (static_cast<double>(totals.executions) * warp_width);
+}
+
+MemoryCounters CountAccess(const simt::MemoryAccess& access) {
+  MemoryCounters c;
+  c.warp_accesses = 1;
+  c.lane_accesses = simt::LaneCount(access.lanes);
+  c.out_of_bounds_lanes = simt::LaneCount(access.lanes & access.out_of_bounds);
+  switch (access.kind) {
+    case simt::MemoryAccessKind::kLoad: c.loads = 1; break;
+    case simt::MemoryAccessKind::kStore: c.stores = 1; break;
+    case simt::MemoryAccessKind::kAtomic: c.atomics = 1; break;
+  }
+  const simt::LaneMask inside = access.lanes & ~access.out_of_bounds;
+  const uint64_t lanes = simt::LaneCount(inside);
+  const uint64_t size = access.bytes_per_lane;
+  c.bytes = lanes * size;
+  if (lanes == 0 || size == 0) return c;
+  std::vector<uint64_t> units;
+  if (IsSectored(access.space)) {
+    simt::ForEachLane(inside, [&](uint32_t l) {
+      const uint64_t first = access.offsets[l] / kSectorBytes, last = (access.offsets[l] + size - 1) / kSectorBytes;
+      for (uint64_t s = first; s <= last; ++s) units.push_back(s);
+    });
+    c.sectors = CountDistinct(units);
+  } else if (access.space == simt::MemorySpace::kWorkgroup) {
+    // Distinct 4-byte words, then the most any one bank holds.
+    simt::ForEachLane(inside, [&](uint32_t l) {
+      const uint64_t first = access.offsets[l] / kSharedBankBytes, last = (access.offsets[l] + size - 1) / kSharedBankBytes;
+      for (uint64_t word = first; word <= last; ++word) units.push_back(word);
+    });
+    const size_t words = CountDistinct(units);
+    uint32_t per_bank[kSharedBanks] = {};
+    uint32_t most = 0;
+    for (size_t i = 0; i < words; ++i) most = std::max(most, ++per_bank[units[i] % kSharedBanks]);
+    const uint64_t ideal = (words + kSharedBanks - 1) / kSharedBanks;
+    c.wavefronts = most;
+    c.bank_conflicts = most - ideal;
+  }
+  if (access.kind == simt::MemoryAccessKind::kAtomic) {
+    units.clear();
+    simt::ForEachLane(inside, [&](uint32_t l) { units.push_back(access.offsets[l]); });
+    c.atomic_lanes = lanes;
+    c.contended_atomic_lanes = lanes - CountDistinct(units);
+  }
+  return c;
+}
+
+struct StatisticsCollector::Shard {
+  explicit Shard(uint32_t instruction_count) : instructions(instruction_count) {}
+  std::vector<InstructionCounters> instructions;
+  std::array<MemoryCounters, kMemorySpaceCount> spaces{};
+  std::map<WarpKey, WarpCounters> warps;
+  // Events come in runs from one warp: its counters are found once per run.
+  WarpKey last_key{~0u, ~0u, ~0u, ~0u};
+  WarpCounters* last_warp = nullptr;
+
+  WarpCounters& Warp(const simt::WarpId& id) {
+    const WarpKey key = KeyOf(id);
+    if (last_warp == nullptr || key != last_key) {
+      last_key = key;
+      last_warp = &warps[key];
+    }
+    return *last_warp;
+  }
+  InstructionCounters& At(uint32_t instruction) {
+    if (instruction >= instructions.size()) instructions.resize(instruction + 1);
+    return instructions[instruction];
+  }
+};
+
+StatisticsCollector::StatisticsCollector(uint32_t instruction_count, uint32_t warp_width)
+    : instruction_count_(instruction_count), warp_width_(warp_width), generation_(next_generation++) {}
+
+StatisticsCollector::~StatisticsCollector() = default;
+
+StatisticsCollector::Shard& StatisticsCollector::Local() {
+  CachedShard& cache = cached_shard;
+  if (cache.owner == this && cache.generation == generation_) return *static_cast<Shard*>(cache.shard);
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_ptr<Shard>& shard = shards_[std::this_thread::get_id()];
+  if (!shard) shard = std::make_unique<Shard>(instruction_count_);
+  cache = CachedShard{this, generation_, shard.get()};
+  return *shard;
+}
+
+void StatisticsCollector::OnInstruction(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active) {
+  Shard& s = Local();
+  InstructionCounters& c = s.At(instruction);
+  const uint32_t lanes = simt::LaneCount(active);
+  ++c.executions;
+  c.active_lanes += lanes;
+  WarpCounters& w = s.Warp(warp);
+  ++w.instructions;
+  w.active_lanes += lanes;
+}
+
+void StatisticsCollector::OnMemoryAccess(const simt::WarpId&, uint32_t instruction, const simt::MemoryAccess& access) {
+  Shard& s = Local();
+  const MemoryCounters c = CountAccess(access);
+  s.At(instruction).memory.Add(c);
+  s.spaces[static_cast<size_t>(access.space)].Add(c);
+}
+
+void StatisticsCollector::OnBarrier(const simt::WarpId& warp, uint32_t instruction) {
+  Shard& s = Local();
+  ++s.At(instruction).barrier_arrivals;
+  ++s.Warp(warp).barrier_arrivals;
+}
+
+void StatisticsCollector::OnDivergence(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask,
+                                       std::span<const simt::LaneMask> paths) {
+  Shard& s = Local();
+  InstructionCounters& c = s.At(instruction);
+  ++c.divergences;
+  c.divergent_paths += paths.size();
+  ++s.Warp(warp).divergences;
+}
+
+void StatisticsCollector::OnReconvergence(const simt::WarpId&, uint32_t instruction, simt::LaneMask) {
+  ++Local().At(instruction).reconvergences;
+}
+
+DispatchStatistics StatisticsCollector::Result() const {
+  DispatchStatistics r;
+  r.warp_width = warp_width_;
+  r.instructions.resize(instruction_count_);
+  for (const auto& [thread, shard] : shards_) {
+    if (shard->instructions.size() > r.instructions.size()) r.instructions.resize(shard->instructions.size());
+    for (size_t i = 0; i < shard->instructions.size(); ++i) r.instructions[i].Add(shard->instructions[i]);
+    for (size_t k = 0; k < kMemorySpaceCount; ++k) r.spaces[k].Add(shard->spaces[k]);
+    for (const auto& [key, w] : shard->warps) {
+      WarpCounters& into = r.warps[key];
+      into.instructions += w.instructions;
+      into.active_lanes += w.active_lanes;
+      into.divergences += w.divergences;
+      into.barrier_arrivals += w.barrier_arrivals;
+    }
+  }
+  for (const InstructionCounters& c : r.instructions) r.totals.Add(c);
+  return r;
+}
+
+}  // namespace vksim::trace

@@ -1,0 +1,187 @@
+// Capture mode (capture.h): the settings are parsed once; each dispatch takes an index from a
+// process-wide counter, and a chosen one runs with the trace library's observers attached and
+// writes their reports when it ends.
+#include "vulkan/capture.h"
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <optional>
+
+#include "spirv_exec/introspection.h"
+#include "trace/instruction_trace.h"
+#include "trace/observer_list.h"
+#include "trace/report.h"
+#include "trace/statistics.h"
+#include "trace/timeline.h"
+
+namespace vksim::icd {
+namespace {
+
+struct CaptureSettings {
+  bool enabled = false;
+  std::string dir;
+  std::string pipeline;
+  std::string shader;  // hex prefix, lower case
+  uint64_t first_dispatch = 0, last_dispatch = ~uint64_t{0};
+  uint64_t max = 16;
+  bool listing = true, json = true, html = true, timeline = false, trace = false;
+};
+
+std::optional<uint64_t> Number(const std::string& text) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return std::strtoull(text.c_str(), nullptr, 10);
+}
+
+// Parses VKSIM_CAPTURE; returns an error message, or "" on success.
+std::string Parse(const std::string& text, CaptureSettings& s) {
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(start, end - start);
+    start = end + 1;
+    if (item.empty()) continue;
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos) return "'" + item + "' is not key=value";
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    if (key == "dir") {
+      s.dir = value;
+    } else if (key == "pipeline") {
+      s.pipeline = value;
+    } else if (key == "shader") {
+      s.shader = value.rfind("0x", 0) == 0 ? value.substr(2) : value;
+      for (char& c : s.shader) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (s.shader.empty() || s.shader.size() > 16 || s.shader.find_first_not_of("0123456789abcdef") != std::string::npos) {
+        return "shader=" + value + " is not a hex hash prefix";
+      }
+    } else if (key == "dispatch") {
+      const size_t dash = value.find('-');
+      const std::optional<uint64_t> first = Number(value.substr(0, dash));
+      const std::optional<uint64_t> last = dash == std::string::npos ? first : Number(value.substr(dash + 1));
+      if (!first || !last || *last < *first) return "dispatch=" + value + " is not N or N-M";
+      s.first_dispatch = *first;
+      s.last_dispatch = *last;
+    } else if (key == "max") {
+      const std::optional<uint64_t> max = Number(value);
+      if (!max || *max == 0) return "max=" + value + " is not a positive integer";
+      s.max = *max;
+    } else if (key == "outputs") {
+      s.listing = s.json = s.html = s.timeline = s.trace = false;
+      size_t p = 0;
+      while (p <= value.size()) {
+        size_t q = value.find('+', p);
+        if (q == std::string::npos) q = value.size();
+        const std::string o = value.substr(p, q - p);
+        p = q + 1;
+        if (o == "listing") s.listing = true;
+        else if (o == "json") s.json = true;
+        else if (o == "html") s.html = true;
+        else if (o == "timeline") s.timeline = true;
+        else if (o == "trace") s.trace = true;
+        else return "outputs: unknown output '" + o + "' (listing, json, html, timeline, trace)";
+      }
+    } else {
+      return "unknown key '" + key + "' (dir, pipeline, shader, dispatch, max, outputs)";
+    }
+  }
+  if (s.dir.empty()) return "dir=FOLDER is missing";
+  std::error_code ec;
+  std::filesystem::create_directories(s.dir, ec);
+  if (ec) return "cannot create the folder '" + s.dir + "': " + ec.message();
+  return "";
+}
+
+const CaptureSettings& Settings() {
+  static const CaptureSettings settings = [] {
+    CaptureSettings s;
+    const char* text = std::getenv("VKSIM_CAPTURE");
+    if (text == nullptr || *text == '\0') return s;
+    const std::string error = Parse(text, s);
+    if (!error.empty()) {
+      std::fprintf(stderr, "vksim: ignoring VKSIM_CAPTURE=%s: %s\n", text, error.c_str());
+      return CaptureSettings{};
+    }
+    s.enabled = true;
+    return s;
+  }();
+  return settings;
+}
+
+std::atomic<uint64_t> next_dispatch{0};
+std::atomic<uint64_t> captured{0};
+
+void Write(const std::string& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  if (!file) std::fprintf(stderr, "vksim: capture: cannot write %s\n", path.c_str());
+}
+
+class Capture : public DispatchCapture {
+ public:
+  Capture(const CaptureSettings& settings, const spirv_exec::Program& program, const std::string& pipeline_name,
+          uint64_t index, simt::Dim3 group_count)
+      : settings_(settings),
+        index_(index),
+        listing_(trace::ListProgram(program)),
+        statistics_(spirv_exec::InstructionCount(program), spirv_exec::GetProgramInfo(program).warp_width),
+        instruction_trace_(listing_, spirv_exec::GetProgramInfo(program).warp_width, trace::TraceSelection{{trace::WarpKey{}}, ~uint64_t{0}, 2000}) {
+    const spirv_exec::ProgramInfo& info = spirv_exec::GetProgramInfo(program);
+    dispatch_.label = "dispatch " + std::to_string(index) + " of the process, pipeline " + pipeline_name;
+    dispatch_.group_count = group_count;
+    dispatch_.workgroup_size = info.workgroup_size;
+    dispatch_.warp_width = info.warp_width;
+    observers_.Add(&statistics_);
+    if (settings.timeline) observers_.Add(&timeline_);
+    if (settings.trace) observers_.Add(&instruction_trace_);
+  }
+
+  simt::Observer* observer() override { return &observers_; }
+
+  void Finish(const std::string& fault) override {
+    const trace::DispatchStatistics stats = statistics_.Result();
+    const std::string base = settings_.dir + "/dispatch-" + std::to_string(index_);
+    if (settings_.listing) {
+      std::string text = trace::FormatListing(listing_, dispatch_, stats);
+      if (!fault.empty()) text = "the dispatch faulted: " + fault + "\n" + text;
+      Write(base + ".txt", text);
+    }
+    if (settings_.json) {
+      nlohmann::json j = trace::StatisticsJson(listing_, dispatch_, stats);
+      if (!fault.empty()) j["fault"] = fault;
+      Write(base + ".json", j.dump(1) + "\n");
+    }
+    if (settings_.html) Write(base + ".html", trace::FormatHtml(listing_, dispatch_, stats));
+    if (settings_.timeline) Write(base + ".timeline.json", timeline_.ChromeTrace().dump() + "\n");
+    if (settings_.trace) Write(base + ".trace.txt", instruction_trace_.Format());
+  }
+
+ private:
+  const CaptureSettings& settings_;
+  uint64_t index_;
+  trace::ProgramListing listing_;
+  trace::DispatchDescription dispatch_;
+  trace::StatisticsCollector statistics_;
+  trace::TimelineRecorder timeline_;
+  trace::InstructionTrace instruction_trace_;
+  trace::ObserverList observers_;
+};
+
+}  // namespace
+
+std::unique_ptr<DispatchCapture> StartCapture(const spirv_exec::Program& program, const std::string& pipeline_name,
+                                              simt::Dim3 group_count) {
+  const CaptureSettings& s = Settings();
+  if (!s.enabled) return nullptr;
+  const uint64_t index = next_dispatch.fetch_add(1);
+  if (index < s.first_dispatch || index > s.last_dispatch) return nullptr;
+  if (!s.pipeline.empty() && pipeline_name.find(s.pipeline) == std::string::npos) return nullptr;
+  if (!s.shader.empty() && pipeline_name.find("module 0x" + s.shader) == std::string::npos) return nullptr;
+  if (captured.fetch_add(1) >= s.max) return nullptr;
+  return std::make_unique<Capture>(s, program, pipeline_name, index, group_count);
+}
+
+}  // namespace vksim::icd
