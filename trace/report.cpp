@@ -256,7 +256,7 @@ std::string FormatHtml(const ProgramListing& listing, const DispatchDescription&
        "td,th{padding:1px 8px;text-align:right;font-size:13px}\n"
        "th{background:#eee;border-bottom:1px solid #999}\n"
        "td.src{text-align:left;font-family:monospace;white-space:pre}\n"
-       "td.ln{color:#888;font-family:monospace}\n"
+       "td.ln{color:#333;font-family:monospace}\n"
        ".legend span{display:inline-block;width:3em;text-align:center;font-size:12px}\n"
        "pre{background:#f6f6f6;padding:0.6em;font-size:12px}\n"
        "</style></head><body>\n";
