@@ -4,12 +4,14 @@
 // (spirv_exec/program_internal.h) and adds what only its own handlers read. A Kernel is
 // immutable after decoding and shared by every warp.
 //
-// Registers: every SSA value has a fixed slot in a per-warp register file, laid out
-// lane-contiguous (structure of arrays). A value is a list of scalar "leaves" (a vec3 has 3,
+// Registers: every value has a slot in a per-warp register file, laid out lane-contiguous
+// (structure of arrays); values never live at the same time share a slot (the executor's
+// allocation by liveness, simt/register_allocation.h). A value is a list of scalar "leaves" (a vec3 has 3,
 // a struct flattens recursively); leaf k of a value at byte `slot` lives at
 // slot + width * prefix(k), its lanes contiguous, so an elementwise operation on a vector is
 // one loop over components*width elements. Constants and variable addresses live at the start
-// of the file, broadcast over lanes, copied once into each pooled warp.
+// of the file, broadcast over lanes, copied once into each pooled warp, and keep their slots.
+// Slot sharing is exact per lane because every handler writes only its active lanes (warp.h).
 //
 // Pointers are 64-bit per lane: (root << 48) | byte offset. A root is one binding, one
 // workgroup variable or one per-invocation variable; its bounds are checked on every access.

@@ -169,7 +169,9 @@ bool RaiseFault(Warp& warp, const Instr& instr, FaultKind kind, uint32_t lane,
 // With every lane active the loop runs over all n*width elements unmasked, so the compiler
 // vectorizes it. Otherwise every lane is still computed (these operations have no side
 // effects and never trap) and only active lanes keep the result, through a per-lane select
-// the compiler turns into masked vector stores; inactive lanes keep their values.
+// the compiler turns into masked vector stores; inactive lanes keep their values. Every
+// handler must keep that rule: register slots shared by liveness (register_allocation.h) are
+// exact per lane only because an inactive lane's registers never change.
 
 // sel[l] = 1 for active lanes.
 inline void ExpandMask(LaneMask mask, uint32_t width, uint8_t* __restrict sel) {
