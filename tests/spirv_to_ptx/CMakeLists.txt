@@ -1,11 +1,16 @@
 # Tests of the SPIR-V -> PTX translator (spirv_to_ptx/): its kernels' interface and refusals,
 # translated kernels run on the PTX executor directly, and ptxas on every PTX it writes.
+# Shaders of the translator's own tests (the others come from the samples and tests/spirv_exec).
+vksim_add_shaders(vksim_spirv_to_ptx_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
+  SOURCES shaders/storage_image.comp)
 add_executable(vksim_spirv_to_ptx_tests translate_test.cpp)
 target_link_libraries(vksim_spirv_to_ptx_tests PRIVATE vksim_spirv_to_ptx vksim_ptx_exec GTest::gtest_main)
 target_compile_definitions(vksim_spirv_to_ptx_tests PRIVATE
   VKSIM_SAMPLE_SPV_DIR="${VKSIM_SHADER_DIR}"
-  VKSIM_TEST_SPV_DIR="${CMAKE_BINARY_DIR}/tests/spirv_exec/shaders")
-add_dependencies(vksim_spirv_to_ptx_tests vksim_sample_shaders vksim_spirv_exec_test_shaders)
+  VKSIM_TEST_SPV_DIR="${CMAKE_BINARY_DIR}/tests/spirv_exec/shaders"
+  VKSIM_OWN_SPV_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+add_dependencies(vksim_spirv_to_ptx_tests vksim_sample_shaders vksim_spirv_exec_test_shaders
+                 vksim_spirv_to_ptx_test_shaders)
 vksim_set_default_options(vksim_spirv_to_ptx_tests)
 gtest_discover_tests(vksim_spirv_to_ptx_tests DISCOVERY_TIMEOUT 60)
 

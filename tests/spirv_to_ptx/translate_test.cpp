@@ -72,7 +72,7 @@ TEST(SpirvToPtx, ArrayLengthReadsTheRangesSize) {
 }
 
 TEST(SpirvToPtx, RefusalsNameWhatCannotBeTranslated) {
-  EXPECT_NE(Translate(VKSIM_TEST_SPV_DIR "/image_load.comp.spv").error.find("storage images"), std::string::npos);
+  EXPECT_NE(Translate(VKSIM_OWN_SPV_DIR "/storage_image.comp.spv").error.find("storage images"), std::string::npos);
   const Translation pointers = Translate(VKSIM_TEST_SPV_DIR "/device_address.comp.spv");
   EXPECT_NE(pointers.error.find("Load %"), std::string::npos) << pointers.error;
   EXPECT_EQ(pointers.ptx, "");
