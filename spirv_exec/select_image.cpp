@@ -148,59 +148,64 @@ simt::SampleRequest RequestOf(const ImageOperation& op, const Warp& w, uint32_t 
   return req;
 }
 
+// The result of an image instruction, lane by lane: `texel` gives the words of each active lane
+// whose image (and sampler, when kSampled) is bound; every other lane gets zeros (a null
+// descriptor). The first `components` words are written to register in.r.
+template <bool kSampled, typename F>
+bool TexelPerLane(const Instr& in, Warp& w, const ImageOperation& op, uint32_t components, F texel) {
+  simt::ForEachLane(w.active, [&](uint32_t l) {
+    const simt::ShaderImage* image = ImageAt(w, op.image, l);
+    simt::TexelWords t;
+    if constexpr (kSampled) {
+      const simt::ShaderSampler* sampler = SamplerAt(w, op.image, l);
+      if (image != nullptr && sampler != nullptr) t = texel(*image, *sampler, l);
+    } else {
+      if (image != nullptr) t = texel(*image, l);
+    }
+    WriteWords(w, in.r, components, l, t);
+  });
+  return true;
+}
+
 // OpImageSample* (a: sampled image, r: result of result_components words).
 bool SampleHandler(const Instr& in, Warp& w) {
   const ImageOperation& op = OperationOf(in, w);
-  simt::ForEachLane(w.active, [&](uint32_t l) {
-    const simt::ShaderImage* image = ImageAt(w, op.image, l);
-    const simt::ShaderSampler* sampler = SamplerAt(w, op.image, l);
-    simt::TexelWords t;
-    if (image != nullptr && sampler != nullptr) t = image->Sample(*sampler, RequestOf(op, w, l));
-    WriteWords(w, in.r, op.result_components, l, t);
-  });
-  return true;
+  return TexelPerLane<true>(in, w, op, op.result_components,
+                            [&](const simt::ShaderImage& image, const simt::ShaderSampler& sampler, uint32_t l) {
+                              return image.Sample(sampler, RequestOf(op, w, l));
+                            });
 }
 
 // OpImageGather / OpImageDrefGather.
 bool GatherHandler(const Instr& in, Warp& w) {
   const ImageOperation& op = OperationOf(in, w);
-  simt::ForEachLane(w.active, [&](uint32_t l) {
-    const simt::ShaderImage* image = ImageAt(w, op.image, l);
-    const simt::ShaderSampler* sampler = SamplerAt(w, op.image, l);
-    simt::TexelWords t;
-    if (image != nullptr && sampler != nullptr) {
-      simt::SampleRequest req = RequestOf(op, w, l);
-      const uint32_t component = op.component != kNo ? static_cast<uint32_t>(IntAt(w, op.component, 0, l)) : 0;
-      if (op.has_const_offsets) {
+  return TexelPerLane<true>(
+      in, w, op, op.result_components,
+      [&](const simt::ShaderImage& image, const simt::ShaderSampler& sampler, uint32_t l) {
+        simt::SampleRequest req = RequestOf(op, w, l);
+        const uint32_t component = op.component != kNo ? static_cast<uint32_t>(IntAt(w, op.component, 0, l)) : 0;
+        if (!op.has_const_offsets) return image.Gather(sampler, req, component);
         // Texel n of the footprint comes from the gather at offset n.
+        simt::TexelWords t;
         for (uint32_t n = 0; n < 4; ++n) {
           req.offset = {op.const_offsets[n][0], op.const_offsets[n][1], 0};
-          t.words[n] = image->Gather(*sampler, req, component).words[n];
+          t.words[n] = image.Gather(sampler, req, component).words[n];
         }
-      } else {
-        t = image->Gather(*sampler, req, component);
-      }
-    }
-    WriteWords(w, in.r, op.result_components, l, t);
-  });
-  return true;
+        return t;
+      });
 }
 
 // OpImageQueryLod: (level accessed, LOD computed).
 bool QueryLodHandler(const Instr& in, Warp& w) {
   const ImageOperation& op = OperationOf(in, w);
-  simt::ForEachLane(w.active, [&](uint32_t l) {
-    const simt::ShaderImage* image = ImageAt(w, op.image, l);
-    const simt::ShaderSampler* sampler = SamplerAt(w, op.image, l);
-    simt::TexelWords t;
-    if (image != nullptr && sampler != nullptr) {
-      const std::array<float, 2> lod = image->QueryLod(*sampler, RequestOf(op, w, l));
-      std::memcpy(&t.words[0], &lod[0], 4);
-      std::memcpy(&t.words[1], &lod[1], 4);
-    }
-    WriteWords(w, in.r, 2, l, t);
-  });
-  return true;
+  return TexelPerLane<true>(in, w, op, 2,
+                            [&](const simt::ShaderImage& image, const simt::ShaderSampler& sampler, uint32_t l) {
+                              const std::array<float, 2> lod = image.QueryLod(sampler, RequestOf(op, w, l));
+                              simt::TexelWords t;
+                              std::memcpy(&t.words[0], &lod[0], 4);
+                              std::memcpy(&t.words[1], &lod[1], 4);
+                              return t;
+                            });
 }
 
 // The lane's integer texel coordinates and layer (OpImageFetch, Read, Write, TexelPointer).
@@ -217,18 +222,12 @@ void TexelOf(const ImageOperation& op, const Warp& w, uint32_t lane, std::array<
 // OpImageFetch (with its Lod) and OpImageRead (level 0).
 bool LoadHandler(const Instr& in, Warp& w) {
   const ImageOperation& op = OperationOf(in, w);
-  simt::ForEachLane(w.active, [&](uint32_t l) {
-    const simt::ShaderImage* image = ImageAt(w, op.image, l);
-    simt::TexelWords t;
-    if (image != nullptr) {
-      std::array<int32_t, 3> texel;
-      int32_t layer;
-      TexelOf(op, w, l, texel, layer);
-      t = image->Load(texel, layer, op.lod != kNo ? IntAt(w, op.lod, 0, l) : 0);
-    }
-    WriteWords(w, in.r, op.result_components, l, t);
+  return TexelPerLane<false>(in, w, op, op.result_components, [&](const simt::ShaderImage& image, uint32_t l) {
+    std::array<int32_t, 3> texel;
+    int32_t layer;
+    TexelOf(op, w, l, texel, layer);
+    return image.Load(texel, layer, op.lod != kNo ? IntAt(w, op.lod, 0, l) : 0);
   });
-  return true;
 }
 
 // OpImageWrite: only lanes that may store (fragment helpers may not).
@@ -276,30 +275,24 @@ bool TexelPointerHandler(const Instr& in, Warp& w) {
 // OpImageQuerySize(Lod): width (height, depth) and the layer count for arrayed images.
 bool QuerySizeHandler(const Instr& in, Warp& w) {
   const ImageOperation& op = OperationOf(in, w);
-  simt::ForEachLane(w.active, [&](uint32_t l) {
-    const simt::ShaderImage* image = ImageAt(w, op.image, l);
+  return TexelPerLane<false>(in, w, op, op.result_components, [&](const simt::ShaderImage& image, uint32_t l) {
+    const simt::ImageExtent e = image.Size(op.lod != kNo ? IntAt(w, op.lod, 0, l) : 0);
+    const std::array<uint32_t, 3> size{e.width, e.height, e.depth};
     simt::TexelWords t;
-    if (image != nullptr) {
-      const simt::ImageExtent e = image->Size(op.lod != kNo ? IntAt(w, op.lod, 0, l) : 0);
-      const std::array<uint32_t, 3> size{e.width, e.height, e.depth};
-      for (uint32_t d = 0; d < op.dims; ++d) t.words[d] = size[d];
-      if (op.arrayed) t.words[op.dims] = e.layers;
-    }
-    WriteWords(w, in.r, op.result_components, l, t);
+    for (uint32_t d = 0; d < op.dims; ++d) t.words[d] = size[d];
+    if (op.arrayed) t.words[op.dims] = e.layers;
+    return t;
   });
-  return true;
 }
 
 // OpImageQueryLevels (in.b == 0) and OpImageQuerySamples (in.b == 1).
 bool QueryCountHandler(const Instr& in, Warp& w) {
   const ImageOperation& op = OperationOf(in, w);
-  simt::ForEachLane(w.active, [&](uint32_t l) {
-    const simt::ShaderImage* image = ImageAt(w, op.image, l);
+  return TexelPerLane<false>(in, w, op, 1, [&](const simt::ShaderImage& image, uint32_t) {
     simt::TexelWords t;
-    if (image != nullptr) t.words[0] = in.b == 0 ? image->Levels() : image->Samples();
-    WriteWords(w, in.r, 1, l, t);
+    t.words[0] = in.b == 0 ? image.Levels() : image.Samples();
+    return t;
   });
-  return true;
 }
 
 // --- Decoding ------------------------------------------------------------------------------
