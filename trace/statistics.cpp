@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <cstddef>
 
 namespace vksim::trace {
 namespace {
@@ -20,10 +21,68 @@ thread_local CachedShard cached_shard;
 
 WarpKey KeyOf(const simt::WarpId& id) { return WarpKey{id.workgroup.z, id.workgroup.y, id.workgroup.x, id.warp}; }
 
-// Sorted distinct values of `v` (v is consumed).
-size_t CountDistinct(std::vector<uint64_t>& v) {
-  std::sort(v.begin(), v.end());
-  return static_cast<size_t>(std::unique(v.begin(), v.end()) - v.begin());
+// The units (sectors, bank words, addresses) one warp access touches, sorted and made distinct
+// in place. Counted on every observed access, so it must not allocate: up to kInlineUnits units
+// live on the stack (a 64-lane access of 16 bytes per lane spanning two sectors each needs 128);
+// wider accesses (large composites) spill into a per-thread vector that keeps its capacity.
+class UnitSet {
+ public:
+  void Add(uint64_t unit) {
+    // Lanes of a coalesced access come in address order: repeats are dropped as they come and
+    // the sort is skipped while the order holds.
+    if (count_ > 0) {
+      const uint64_t last = Data()[count_ - 1];
+      if (unit == last && ordered_) return;
+      ordered_ = ordered_ && unit > last;
+    }
+    if (count_ < kInlineUnits) {
+      inline_[count_++] = unit;
+      return;
+    }
+    if (count_ == kInlineUnits) {
+      spill_.assign(inline_.begin(), inline_.end());
+      spilled_ = true;
+    }
+    spill_.push_back(unit);
+    ++count_;
+  }
+  // Sorts and removes repeats; returns the distinct count. Data() then holds them in order.
+  size_t MakeDistinct() {
+    if (ordered_) return count_;
+    uint64_t* first = MutableData();
+    std::sort(first, first + count_);
+    count_ = static_cast<size_t>(std::unique(first, first + count_) - first);
+    if (count_ <= kInlineUnits && spilled_) {
+      std::copy(spill_.begin(), spill_.begin() + static_cast<ptrdiff_t>(count_), inline_.begin());
+      spilled_ = false;
+    }
+    return count_;
+  }
+  const uint64_t* Data() const { return spilled_ ? spill_.data() : inline_.data(); }
+  void Clear() {
+    count_ = 0;
+    spilled_ = false;
+    ordered_ = true;
+  }
+
+ private:
+  static constexpr size_t kInlineUnits = 256;
+  uint64_t* MutableData() { return spilled_ ? spill_.data() : inline_.data(); }
+  std::array<uint64_t, kInlineUnits> inline_;
+  size_t count_ = 0;
+  bool ordered_ = true;   // every unit added so far is greater than the one before
+  bool spilled_ = false;  // the units are in spill_ (shared by this thread's UnitSets, one at a time)
+  static thread_local std::vector<uint64_t> spill_;
+};
+thread_local std::vector<uint64_t> UnitSet::spill_;
+
+// Adds the units of `unit_bytes` each that lane l's `size` bytes at offsets[l] touch.
+void AddSpans(UnitSet& units, const simt::MemoryAccess& access, simt::LaneMask lanes, uint64_t size,
+              uint64_t unit_bytes) {
+  simt::ForEachLane(lanes, [&](uint32_t l) {
+    const uint64_t first = access.offsets[l] / unit_bytes, last = (access.offsets[l] + size - 1) / unit_bytes;
+    for (uint64_t u = first; u <= last; ++u) units.Add(u);
+  });
 }
 
 }  // namespace
@@ -73,32 +132,27 @@ MemoryCounters CountAccess(const simt::MemoryAccess& access) {
   const uint64_t size = access.bytes_per_lane;
   c.bytes = lanes * size;
   if (lanes == 0 || size == 0) return c;
-  std::vector<uint64_t> units;
+  UnitSet units;
   if (IsSectored(access.space)) {
-    simt::ForEachLane(inside, [&](uint32_t l) {
-      const uint64_t first = access.offsets[l] / kSectorBytes, last = (access.offsets[l] + size - 1) / kSectorBytes;
-      for (uint64_t s = first; s <= last; ++s) units.push_back(s);
-    });
-    c.sectors = CountDistinct(units);
+    AddSpans(units, access, inside, size, kSectorBytes);
+    c.sectors = units.MakeDistinct();
   } else if (access.space == simt::MemorySpace::kWorkgroup) {
     // Distinct 4-byte words, then the most any one bank holds.
-    simt::ForEachLane(inside, [&](uint32_t l) {
-      const uint64_t first = access.offsets[l] / kSharedBankBytes, last = (access.offsets[l] + size - 1) / kSharedBankBytes;
-      for (uint64_t word = first; word <= last; ++word) units.push_back(word);
-    });
-    const size_t words = CountDistinct(units);
+    AddSpans(units, access, inside, size, kSharedBankBytes);
+    const size_t words = units.MakeDistinct();
+    const uint64_t* word = units.Data();
     uint32_t per_bank[kSharedBanks] = {};
     uint32_t most = 0;
-    for (size_t i = 0; i < words; ++i) most = std::max(most, ++per_bank[units[i] % kSharedBanks]);
+    for (size_t i = 0; i < words; ++i) most = std::max(most, ++per_bank[word[i] % kSharedBanks]);
     const uint64_t ideal = (words + kSharedBanks - 1) / kSharedBanks;
     c.wavefronts = most;
     c.bank_conflicts = most - ideal;
   }
   if (access.kind == simt::MemoryAccessKind::kAtomic) {
-    units.clear();
-    simt::ForEachLane(inside, [&](uint32_t l) { units.push_back(access.offsets[l]); });
+    units.Clear();
+    simt::ForEachLane(inside, [&](uint32_t l) { units.Add(access.offsets[l]); });
     c.atomic_lanes = lanes;
-    c.contended_atomic_lanes = lanes - CountDistinct(units);
+    c.contended_atomic_lanes = lanes - units.MakeDistinct();
   }
   return c;
 }
@@ -107,18 +161,15 @@ struct StatisticsCollector::Shard {
   explicit Shard(uint32_t instruction_count) : instructions(instruction_count) {}
   std::vector<InstructionCounters> instructions;
   std::array<MemoryCounters, kMemorySpaceCount> spaces{};
-  std::map<WarpKey, WarpCounters> warps;
-  // Events come in runs from one warp: its counters are found once per run.
-  WarpKey last_key{~0u, ~0u, ~0u, ~0u};
-  WarpCounters* last_warp = nullptr;
+  // Per-warp counters, one entry per run of consecutive events from one warp (a warp comes back
+  // after a barrier or a pause, so a key may appear more than once): appending never allocates
+  // per warp, unlike a map node per warp did, and Result() sums the entries of each key.
+  std::vector<std::pair<WarpKey, WarpCounters>> warp_runs;
 
   WarpCounters& Warp(const simt::WarpId& id) {
     const WarpKey key = KeyOf(id);
-    if (last_warp == nullptr || key != last_key) {
-      last_key = key;
-      last_warp = &warps[key];
-    }
-    return *last_warp;
+    if (warp_runs.empty() || warp_runs.back().first != key) warp_runs.emplace_back(key, WarpCounters{});
+    return warp_runs.back().second;
   }
   InstructionCounters& At(uint32_t instruction) {
     if (instruction >= instructions.size()) instructions.resize(instruction + 1);
@@ -186,7 +237,7 @@ DispatchStatistics StatisticsCollector::Result() const {
     if (shard->instructions.size() > r.instructions.size()) r.instructions.resize(shard->instructions.size());
     for (size_t i = 0; i < shard->instructions.size(); ++i) r.instructions[i].Add(shard->instructions[i]);
     for (size_t k = 0; k < kMemorySpaceCount; ++k) r.spaces[k].Add(shard->spaces[k]);
-    for (const auto& [key, w] : shard->warps) {
+    for (const auto& [key, w] : shard->warp_runs) {
       WarpCounters& into = r.warps[key];
       into.instructions += w.instructions;
       into.active_lanes += w.active_lanes;

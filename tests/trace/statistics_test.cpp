@@ -3,7 +3,12 @@
 // same numbers for any number of host threads.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <map>
 #include <numeric>
+#include <random>
+#include <set>
+#include <string>
 
 #include "tests/support/shader_runner.h"
 #include "trace/report.h"
@@ -193,6 +198,50 @@ TEST(Statistics, CostModelOfOneAccess) {
   access.out_of_bounds = 0xffff0000u;
   EXPECT_EQ(trace::CountAccess(access).bytes, 16u * 8u);
   EXPECT_EQ(trace::CountAccess(access).out_of_bounds_lanes, 16u);
+}
+
+// The cost model against a plain reference (std::set of the units each lane touches) on random
+// accesses: ordered and shuffled lanes, repeats, partial masks, and lanes so wide that the
+// units outgrow CountAccess's inline buffer (512-byte lanes touch 16 sectors each).
+TEST(Statistics, CostModelMatchesAReferenceOnRandomAccesses) {
+  std::mt19937_64 random(16);
+  uint64_t offsets[32];
+  for (int round = 0; round < 2000; ++round) {
+    simt::MemoryAccess access{};
+    const simt::MemorySpace spaces[] = {simt::MemorySpace::kGlobal, simt::MemorySpace::kWorkgroup};
+    access.space = spaces[random() % 2];
+    access.kind = random() % 3 == 0 ? simt::MemoryAccessKind::kAtomic : simt::MemoryAccessKind::kLoad;
+    const uint32_t sizes[] = {1, 4, 8, 16, 12, 512};
+    access.bytes_per_lane = sizes[random() % 6];
+    access.lanes = random() % 4 == 0 ? random() & 0xffffffffu : 0xffffffffu;
+    const uint64_t stride = random() % 3 == 0 ? 0 : random() % 64;
+    const bool shuffled = random() % 2 == 0;
+    for (uint32_t l = 0; l < 32; ++l) offsets[l] = shuffled ? random() % 4096 : 100 + l * stride;
+    access.offsets = std::span<const uint64_t>(offsets, 32);
+
+    const uint64_t unit = access.space == simt::MemorySpace::kWorkgroup ? trace::kSharedBankBytes : trace::kSectorBytes;
+    std::set<uint64_t> units, addresses;
+    for (uint32_t l = 0; l < 32; ++l) {
+      if (((access.lanes >> l) & 1) == 0) continue;
+      addresses.insert(offsets[l]);
+      for (uint64_t u = offsets[l] / unit; u <= (offsets[l] + access.bytes_per_lane - 1) / unit; ++u) units.insert(u);
+    }
+    const trace::MemoryCounters c = trace::CountAccess(access);
+    const uint64_t lanes = static_cast<uint64_t>(std::popcount(access.lanes));
+    SCOPED_TRACE("round " + std::to_string(round));
+    if (access.space == simt::MemorySpace::kGlobal) {
+      EXPECT_EQ(c.sectors, lanes == 0 ? 0u : units.size());
+    } else if (lanes > 0) {
+      std::map<uint64_t, uint64_t> per_bank;
+      uint64_t most = 0;
+      for (uint64_t word : units) most = std::max(most, ++per_bank[word % trace::kSharedBanks]);
+      EXPECT_EQ(c.wavefronts, most);
+      EXPECT_EQ(c.bank_conflicts, most - (units.size() + trace::kSharedBanks - 1) / trace::kSharedBanks);
+    }
+    if (access.kind == simt::MemoryAccessKind::kAtomic && lanes > 0) {
+      EXPECT_EQ(c.contended_atomic_lanes, lanes - addresses.size());
+    }
+  }
 }
 
 }  // namespace
