@@ -224,13 +224,19 @@ bool LoadScalarStaticHandler(const Instr& in, Warp& w) {
   T* __restrict dst = w.Reg<T>(in.r);
   const RootView root = w.roots[in.c];
   const uint32_t lanes = w.lanes;
-  if (w.AllActive() && w.observer == nullptr) {
+  // The fast paths below are taken observed too (every lane is then known in bounds), so that
+  // attaching a tool does not send every access down the per-lane path.
+  auto observed = [&] {
+    if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kLoad, sizeof(T), 0, w.active);
+    return true;
+  };
+  if (w.AllActive()) {
     // Coalesced: lane l reads element l of one contiguous run (buffer[base + lane]).
     if (root.lane_stride == 0 && IsContiguous<T>(ptr, lanes)) {
       const uint64_t first = ptr[0] & kOffsetMask;
       if (first + uint64_t{lanes} * sizeof(T) <= root.size) {
         std::memcpy(dst, root.base + first, size_t{lanes} * sizeof(T));
-        return true;
+        return observed();
       }
     }
     uint64_t highest = 0;
@@ -243,7 +249,7 @@ bool LoadScalarStaticHandler(const Instr& in, Warp& w) {
         const uint64_t stride = root.lane_stride;
         for (uint32_t l = 0; l < lanes; ++l) dst[l] = *reinterpret_cast<const T*>(base + l * stride + (ptr[l] & kOffsetMask));
       }
-      return true;
+      return observed();
     }
   }
   return LoadScalarHandler<T>(in, w);
@@ -260,12 +266,16 @@ bool StoreScalarStaticHandler(const Instr& in, Warp& w) {
   const uint32_t lanes = w.lanes;
   // Every active lane stores: none is barred (helpers), or the root is invocation memory.
   const bool all_store = w.may_store == w.launched || root.lane_stride != 0;
-  if (w.AllActive() && all_store && w.observer == nullptr && root.writable) {
+  auto observed = [&] {
+    if (w.observer != nullptr) ReportAccess(w, in, simt::MemoryAccessKind::kStore, sizeof(T), 0, w.active);
+    return true;
+  };
+  if (w.AllActive() && all_store && root.writable) {
     if (root.lane_stride == 0 && IsContiguous<T>(ptr, lanes)) {
       const uint64_t first = ptr[0] & kOffsetMask;
       if (first + uint64_t{lanes} * sizeof(T) <= root.size) {
         std::memcpy(root.base + first, src, size_t{lanes} * sizeof(T));
-        return true;
+        return observed();
       }
     }
     uint64_t highest = 0;
@@ -280,7 +290,7 @@ bool StoreScalarStaticHandler(const Instr& in, Warp& w) {
         const uint64_t stride = root.lane_stride;
         for (uint32_t l = 0; l < lanes; ++l) *reinterpret_cast<T*>(base + l * stride + (ptr[l] & kOffsetMask)) = src[l];
       }
-      return true;
+      return observed();
     }
   }
   return StoreScalarHandler<T>(in, w);
