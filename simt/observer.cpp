@@ -1,6 +1,9 @@
 // The machine's side of the observer seam (observer.h) that executors share: one report of a
 // memory access, decoding the per-lane pointers (kernel.h: root << 48 | offset) into offsets,
 // the root every lane used and that root's memory space.
+#include <cstring>
+#include <vector>
+
 #include "simt/kernel.h"
 #include "simt/warp.h"
 
@@ -19,6 +22,18 @@ void ReportMemoryAccess(const Warp& w, const Instr& instruction, MemoryAccessKin
   const MemorySpace space = first < p.roots.size() ? p.roots[first].space : MemorySpace::kGlobal;
   MemoryAccess access{kind, space, bytes_per_lane, lanes, out_of_bounds, std::span<const uint64_t>(offsets, w.width),
                       root};
+  if (w.observer->WantsMemoryValues()) {
+    // Read back through the one bounds rule, so only memory the lane could reach is shown.
+    thread_local std::vector<std::byte> values;
+    values.assign(size_t{w.width} * bytes_per_lane, std::byte{0});
+    ForEachLane(lanes & ~out_of_bounds, [&](uint32_t l) {
+      const std::byte* at = LaneAddress(w, pointers[l], l, bytes_per_lane, false);
+      if (at == nullptr) return;
+      std::memcpy(values.data() + size_t{l} * bytes_per_lane, at, bytes_per_lane);
+      access.valued |= LaneMask{1} << l;
+    });
+    access.values = values;
+  }
   w.observer->OnMemoryAccess(w.id, static_cast<uint32_t>(&instruction - p.code.data()), access);
 }
 

@@ -55,6 +55,12 @@ struct MemoryAccess {
   // variable, the parameter block; kernel.h's kPhysicalRoot for device addresses, whose offsets
   // are the addresses), or kMixedRoots.
   uint32_t root = 0;
+  // Only for observers that ask (WantsMemoryValues): the bytes at each lane's address just after
+  // the access, lane-major, bytes_per_lane per lane (a load's loaded value, a store's stored one,
+  // an atomic's new memory value; where two lanes stored to one address, the winner's). Lanes
+  // outside `valued` (inactive, out of bounds, image texels) are zero.
+  std::span<const std::byte> values;
+  LaneMask valued = 0;
 };
 
 // A launch: one dispatch of a grid (RunGrid) or one set of independent warps (RunWarps).
@@ -92,6 +98,8 @@ class Observer {
   virtual void OnRegisters(const WarpId&, uint32_t /*instruction*/, LaneMask /*active*/,
                            const std::byte* /*registers*/) {}
   virtual void OnMemoryAccess(const WarpId& warp, uint32_t instruction, const MemoryAccess& access) = 0;
+  // Whether OnMemoryAccess should carry the values (MemoryAccess::values); asked per access.
+  virtual bool WantsMemoryValues() const { return false; }
   virtual void OnBarrier(const WarpId& warp, uint32_t instruction) = 0;
   // A branch or switch at `instruction` split the `active` lanes into `paths` (2 for a branch:
   // the lanes taking the true edge, then the rest; one per distinct target for a switch, in the

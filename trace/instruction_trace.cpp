@@ -29,6 +29,42 @@ std::string FormatValue(uint64_t bits, uint8_t size, bool is_float) {
   return text;
 }
 
+// "  | store root 2: l0@16=7 l1@20=oob": each lane's offset and the value there afterwards (an
+// unsigned little-endian integer up to 8 bytes, hex bytes beyond; "?" where it was not read
+// back, e.g. image texels).
+std::string FormatAccess(const InstructionTrace::Access& a) {
+  const char* kind = a.kind == simt::MemoryAccessKind::kLoad    ? "load"
+                     : a.kind == simt::MemoryAccessKind::kStore ? "store"
+                                                                : "atomic";
+  std::string out = std::string("  | ") + kind;
+  out += a.root == simt::kMixedRoots ? std::string(" mixed roots:") : " root " + std::to_string(a.root) + ":";
+  for (size_t i = 0; i < a.lanes.size(); ++i) {
+    out += " l" + std::to_string(a.lanes[i]) + "@" + std::to_string(a.offsets[i]) + "=";
+    if (((a.out_of_bounds >> a.lanes[i]) & 1) != 0) {
+      out += "oob";
+      continue;
+    }
+    if (((a.valued >> a.lanes[i]) & 1) == 0) {
+      out += "?";
+      continue;
+    }
+    const std::byte* v = a.values.data() + i * a.bytes_per_lane;
+    if (a.bytes_per_lane <= 8) {
+      uint64_t bits = 0;
+      std::memcpy(&bits, v, a.bytes_per_lane);
+      out += std::to_string(bits);
+    } else {
+      char hex[3];
+      out += "0x";
+      for (uint32_t b = a.bytes_per_lane; b-- > 0;) {
+        std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned>(v[b]));
+        out += hex;
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 InstructionTrace::InstructionTrace(const ProgramListing& listing, uint32_t warp_width, TraceSelection selection)
@@ -80,6 +116,29 @@ void InstructionTrace::OnRegisters(const simt::WarpId& warp, uint32_t instructio
   });
 }
 
+void InstructionTrace::OnMemoryAccess(const simt::WarpId& warp, uint32_t instruction,
+                                      const simt::MemoryAccess& access) {
+  WarpTrace* t = Find(warp);
+  if (t == nullptr || t->records.empty() || t->dropped != 0) return;
+  Record& r = t->records.back();
+  if (r.instruction != instruction) return;
+  Access a;
+  a.kind = access.kind;
+  a.root = access.root;
+  a.bytes_per_lane = access.bytes_per_lane;
+  a.out_of_bounds = access.out_of_bounds;
+  a.valued = access.valued;
+  simt::ForEachLane(access.lanes & selection_.lanes, [&](uint32_t lane) {
+    a.lanes.push_back(lane);
+    a.offsets.push_back(lane < access.offsets.size() ? access.offsets[lane] : 0);
+    const size_t at = size_t{lane} * access.bytes_per_lane;
+    for (uint32_t b = 0; b < access.bytes_per_lane; ++b) {
+      a.values.push_back(at + b < access.values.size() ? access.values[at + b] : std::byte{0});
+    }
+  });
+  r.accesses.push_back(std::move(a));
+}
+
 std::string InstructionTrace::Format() const {
   const ProgramListing& listing = listing_;
   std::string out;
@@ -104,6 +163,7 @@ std::string InstructionTrace::Format() const {
           if (result.leaf_sizes.size() > 1) out += ")";
         });
       }
+      for (const Access& a : r.accesses) out += FormatAccess(a);
       out += "\n";
     }
     if (t.dropped != 0) {

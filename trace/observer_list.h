@@ -51,6 +51,12 @@ class ObserverList : public simt::Observer {
   void OnMemoryAccess(const simt::WarpId& warp, uint32_t instruction, const simt::MemoryAccess& access) override {
     for (simt::Observer* o : observers_) o->OnMemoryAccess(warp, instruction, access);
   }
+  bool WantsMemoryValues() const override {
+    for (const simt::Observer* o : observers_) {
+      if (o->WantsMemoryValues()) return true;
+    }
+    return false;
+  }
   void OnBarrier(const simt::WarpId& warp, uint32_t instruction) override {
     for (simt::Observer* o : observers_) o->OnBarrier(warp, instruction);
   }

@@ -124,6 +124,24 @@ TEST(Reports, InstructionTraceShowsChosenLanesAndIsBounded) {
   EXPECT_EQ(RunHalfBranch(true).trace_text, r.trace_text);  // the same every run
 }
 
+// Memory accesses carry each chosen lane's offset and the value there after the access: lane 0
+// (invocation 96, even) stores 96 * 3 at byte 384, lane 1 (97) stores 97 + 7 at byte 388 on the
+// other side of the branch; after the merge both load those and store them plus one.
+TEST(Reports, InstructionTraceShowsMemoryOffsetsAndValues) {
+  const Reported r = RunHalfBranch(true);
+  auto line_with = [&](const std::string& needle) {
+    const size_t at = r.trace_text.find(needle);
+    if (at == std::string::npos) return std::string();
+    const size_t begin = r.trace_text.rfind('\n', at) + 1;
+    return r.trace_text.substr(begin, r.trace_text.find('\n', at) - begin);
+  };
+  EXPECT_NE(line_with(": l0@384=288").find("| store root"), std::string::npos) << r.trace_text;
+  EXPECT_EQ(line_with(": l0@384=288").find(" l1@"), std::string::npos);  // lane 1 took the other side
+  EXPECT_NE(line_with(": l1@388=104").find("| store root"), std::string::npos);
+  EXPECT_NE(line_with(": l0@384=288 l1@388=104").find("| load root"), std::string::npos);
+  EXPECT_NE(line_with(": l0@384=289 l1@388=105").find("| store root"), std::string::npos);
+}
+
 TEST(Reports, TimelineIsChromeTraceEventsAndBounded) {
   const Reported r = RunHalfBranch(true);
   const nlohmann::json& events = r.timeline["traceEvents"];
