@@ -9,13 +9,18 @@ add_library(vksim_graphics STATIC
   blend.cpp
   clipping.cpp
   depth.cpp
+  depth_bias.cpp
   draw.cpp
   format.cpp
+  fragment_tests.cpp
+  hierarchical_depth.cpp
   image_access.cpp
   interpolation.cpp
+  multisample.cpp
   primitive_assembly.cpp
   rasterizer.cpp
   sampling.cpp
+  stencil.cpp
   texel_conversion.cpp
   texture_unit.cpp
   tiles.cpp

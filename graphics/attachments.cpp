@@ -3,6 +3,8 @@
 
 #include <bit>
 
+#include "graphics/multisample.h"
+
 namespace vksim::graphics {
 
 bool IsBlendable(const FormatInfo& format) {
@@ -20,10 +22,17 @@ BlendClamp BlendClampOf(const FormatInfo& format) {
 void WriteColorFragment(const ColorTarget& target, uint32_t x, uint32_t y,
                         const std::array<uint32_t, 4>& output,
                         const std::array<uint32_t, 4>& output1, const Color& blend_constants) {
-  const FormatInfo& format = *target.view.format;
+  WriteColorFragment(target, x, y, 0, output, output1, blend_constants);
+}
+
+void WriteColorFragment(const ColorTarget& target, uint32_t x, uint32_t y, uint32_t sample,
+                        const std::array<uint32_t, 4>& output,
+                        const std::array<uint32_t, 4>& output1, const Color& blend_constants) {
+  const SubresourceView view = SamplePlane(target.view, sample);
+  const FormatInfo& format = *view.format;
   const uint8_t mask = target.blend.write_mask;
   if ((mask & kWriteAll) == 0) return;
-  const Texel old = ReadTexel(target.view, x, y, target.layer, kAspectColor);
+  const Texel old = ReadTexel(view, x, y, target.layer, kAspectColor);
   Texel value = old;
   switch (format.texel_class(kAspectColor)) {
     case TexelClass::kFloat: {
@@ -52,7 +61,7 @@ void WriteColorFragment(const ColorTarget& target, uint32_t x, uint32_t y,
       }
       break;
   }
-  WriteTexel(target.view, x, y, target.layer, kAspectColor, value);
+  WriteTexel(view, x, y, target.layer, kAspectColor, value);
 }
 
 DepthRepresentation DepthRepresentationOf(const FormatInfo& format) {

@@ -11,7 +11,11 @@
 // integer attachments are never blended. Components the write mask clears keep the attachment's
 // value. The conversion to the texel (rounding, clamping, sRGB encode) is EncodeTexel's.
 // Depth: depth.h converts and compares; the attachment's depth representation comes from its
-// format (D16/X8_D24/D24S8 unorm, D32 float).
+// format (D16/X8_D24/D24S8 unorm, D32 float). Stencil: stencil.h; a stencil attachment is the
+// stencil aspect of S8_UINT, D24_UNORM_S8_UINT or D32_SFLOAT_S8_UINT (a combined format is
+// passed as both the depth and the stencil target, with the same view: writes of one aspect
+// keep the other's bits). Multisampled attachments hold one plane per sample
+// (SubresourceView::sample_pitch); every operation here addresses one sample.
 #pragma once
 
 #include <array>
@@ -20,6 +24,7 @@
 #include "graphics/blend.h"
 #include "graphics/depth.h"
 #include "graphics/image_access.h"
+#include "graphics/stencil.h"
 
 namespace vksim::graphics {
 
@@ -37,11 +42,21 @@ BlendClamp BlendClampOf(const FormatInfo& format);
 void WriteColorFragment(const ColorTarget& target, uint32_t x, uint32_t y,
                         const std::array<uint32_t, 4>& output,
                         const std::array<uint32_t, 4>& output1, const Color& blend_constants);
+// The same for sample `sample` of a multisampled target.
+void WriteColorFragment(const ColorTarget& target, uint32_t x, uint32_t y, uint32_t sample,
+                        const std::array<uint32_t, 4>& output,
+                        const std::array<uint32_t, 4>& output1, const Color& blend_constants);
 
 struct DepthTarget {
   SubresourceView view;
   uint32_t layer = 0;
   DepthState state;
+};
+
+struct StencilTarget {
+  SubresourceView view;  // a format with a stencil aspect
+  uint32_t layer = 0;
+  StencilState state;
 };
 
 DepthRepresentation DepthRepresentationOf(const FormatInfo& format);

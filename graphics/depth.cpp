@@ -17,6 +17,11 @@ double DepthToAttachment(const DepthState& state, const DepthRepresentation& rep
   return std::nearbyint(std::clamp(z, 0.0, 1.0) * max_code) / max_code;
 }
 
+bool DepthBoundsPass(const DepthState& state, double stored) {
+  if (!state.bounds_test_enable) return true;
+  return stored >= state.bounds_min && stored <= state.bounds_max;
+}
+
 DepthOutcome DepthTest(const DepthState& state, double fragment, double stored) {
   if (!state.test_enable) return DepthOutcome{true, false};
   const bool pass = Compare(state.compare_op, fragment, stored);

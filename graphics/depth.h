@@ -8,6 +8,10 @@
 // one by the pipeline's compare op (the same comparison as sampler depth compare, sampling.h).
 // A disabled depth test passes every fragment and never writes: depthWriteEnable only takes
 // effect with depthTestEnable (spec: "Depth Test").
+//
+// The depth bounds test (spec: "Depth Bounds Test") runs before the stencil and depth tests: with
+// bounds_test_enable, a sample whose *stored* depth (the attachment's value, not the fragment's)
+// lies outside [bounds_min, bounds_max] loses its coverage, and so writes nothing at all.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +32,8 @@ struct DepthState {
   CompareOp compare_op = CompareOp::kLess;
   bool clamp_enable = false;  // depth clamp: z clamped to [min, max] of the viewport depth range
   double range_min = 0, range_max = 1;  // min(minDepth, maxDepth), max(minDepth, maxDepth)
+  bool bounds_test_enable = false;      // depthBoundsTestEnable
+  double bounds_min = 0, bounds_max = 1;  // minDepthBounds, maxDepthBounds
 };
 
 // The fragment depth as the attachment would store it (its value, in [0, 1]).
@@ -38,6 +44,10 @@ struct DepthOutcome {
   bool pass = true;
   bool write = false;  // whether `value` is written to the attachment
 };
+
+// Whether the depth bounds test keeps a sample whose attachment holds `stored` (true when the
+// test is disabled).
+bool DepthBoundsPass(const DepthState& state, double stored);
 
 // Depth test of a fragment whose converted depth is `fragment` against the stored `stored`.
 DepthOutcome DepthTest(const DepthState& state, double fragment, double stored);

@@ -21,6 +21,9 @@ struct SubresourceView {
   uint32_t width = 0, height = 0, depth = 0;  // in texels
   size_t row_pitch = 0;                       // bytes between rows of texels (or of blocks)
   size_t slice_pitch = 0;                     // bytes between depth slices
+  // Bytes between the sample planes of a multisampled image (multisample.h): sample s of a texel
+  // lies at the same place in the plane at data + s * sample_pitch. 0 for single-sampled images.
+  size_t sample_pitch = 0;
 
   std::byte* BlockAt(uint32_t x, uint32_t y, uint32_t z) const {
     return data + z * slice_pitch + (y / format->block_height) * row_pitch +

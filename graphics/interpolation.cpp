@@ -46,6 +46,16 @@ Barycentrics BarycentricsAt(const SetupTriangle& triangle, const TriangleInterpo
   return b;
 }
 
+double DepthAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants, int64_t x,
+               int64_t y) {
+  const double area = static_cast<double>(triangle.double_area);
+  double z = 0;
+  for (size_t i = 0; i < 3; ++i) {
+    z += static_cast<double>(triangle.edge[i].Evaluate(x, y)) / area * interpolants.z[i];
+  }
+  return z;
+}
+
 uint32_t InterpolateComponent(InterpolationMode mode, const std::array<uint32_t, 3>& values,
                               uint32_t provoking, const Barycentrics& at) {
   const std::array<double, 3>* weights = nullptr;

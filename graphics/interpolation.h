@@ -51,6 +51,11 @@ struct Barycentrics {
 Barycentrics BarycentricsAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants,
                             int64_t x, int64_t y);
 
+// The interpolated window depth at sub-pixel point (x, y): BarycentricsAt(...).z, bit for bit,
+// without the attribute weights (per-sample depth).
+double DepthAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants, int64_t x,
+               int64_t y);
+
 // One attribute component at a fragment: `values` are the component's 32-bit words at the three
 // original vertices (float bits for kSmooth/kNoPerspective), `provoking` the provoking vertex's
 // position. Returns the word for the fragment.

@@ -57,6 +57,15 @@ EdgeFunction MakeEdge(const FixedPoint& from, const FixedPoint& to) {
 
 }  // namespace
 
+const SamplePattern& SingleSamplePattern() {
+  static const SamplePattern pattern = [] {
+    SamplePattern p;
+    p.offset[0] = FixedPoint{kSubpixelScale / 2, kSubpixelScale / 2};
+    return p;
+  }();
+  return pattern;
+}
+
 SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices, CullMode cull,
                                      FrontFace front_face, const PixelRect& clip_rect,
                                      SetupTriangle& out) {
@@ -97,8 +106,15 @@ SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices
 }
 
 RegionCoverage ClassifyRegion(const SetupTriangle& triangle, const PixelRect& region) {
-  const int64_t xs[2] = {PixelCentre(region.x0), PixelCentre(region.x1 - 1)};
-  const int64_t ys[2] = {PixelCentre(region.y0), PixelCentre(region.y1 - 1)};
+  return ClassifyRegion(triangle, region, SingleSamplePattern());
+}
+
+RegionCoverage ClassifyRegion(const SetupTriangle& triangle, const PixelRect& region,
+                              const SamplePattern& pattern) {
+  const int64_t xs[2] = {int64_t{region.x0} * kSubpixelScale + pattern.min_x,
+                         int64_t{region.x1 - 1} * kSubpixelScale + pattern.max_x};
+  const int64_t ys[2] = {int64_t{region.y0} * kSubpixelScale + pattern.min_y,
+                         int64_t{region.y1 - 1} * kSubpixelScale + pattern.max_y};
   bool all_inside = true;
   for (const EdgeFunction& e : triangle.edge) {
     int inside_corners = 0;
@@ -113,23 +129,41 @@ RegionCoverage ClassifyRegion(const SetupTriangle& triangle, const PixelRect& re
 
 void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool region_fully_covered,
                 std::vector<Quad>& out) {
+  CoverQuads(triangle, region, region_fully_covered, SingleSamplePattern(), out);
+}
+
+void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool region_fully_covered,
+                const SamplePattern& pattern, std::vector<Quad>& out) {
   const int32_t qx0 = region.x0 & ~1, qy0 = region.y0 & ~1;
   const std::array<EdgeFunction, 3>& edge = triangle.edge;
+  const uint32_t all_samples = (1u << pattern.count) - 1;
   for (int32_t qy = qy0; qy < region.y1; qy += 2) {
     for (int32_t qx = qx0; qx < region.x1; qx += 2) {
       uint8_t coverage = 0;
-      for (int bit = 0; bit < 4; ++bit) {
-        const int32_t px = qx + (bit & 1), py = qy + (bit >> 1);
+      uint32_t samples = 0;
+      for (uint32_t bit = 0; bit < 4; ++bit) {
+        const int32_t px = qx + static_cast<int32_t>(bit & 1),
+                      py = qy + static_cast<int32_t>(bit >> 1);
         if (!region.Contains(px, py)) continue;
-        bool inside = region_fully_covered;
-        if (!inside) {
-          const int64_t x = PixelCentre(px), y = PixelCentre(py);
-          inside = edge[0].Inside(edge[0].Evaluate(x, y)) &&
-                   edge[1].Inside(edge[1].Evaluate(x, y)) && edge[2].Inside(edge[2].Evaluate(x, y));
+        uint32_t pixel_samples = 0;
+        if (region_fully_covered) {
+          pixel_samples = all_samples;
+        } else {
+          for (uint32_t s = 0; s < pattern.count; ++s) {
+            const int64_t x = int64_t{px} * kSubpixelScale + pattern.offset[s].x,
+                          y = int64_t{py} * kSubpixelScale + pattern.offset[s].y;
+            if (edge[0].Inside(edge[0].Evaluate(x, y)) && edge[1].Inside(edge[1].Evaluate(x, y)) &&
+                edge[2].Inside(edge[2].Evaluate(x, y))) {
+              pixel_samples |= 1u << s;
+            }
+          }
         }
-        if (inside) coverage = static_cast<uint8_t>(coverage | (1u << bit));
+        if (pixel_samples != 0) {
+          coverage = static_cast<uint8_t>(coverage | (1u << bit));
+          samples |= pixel_samples << (kMaxSamples * bit);
+        }
       }
-      if (coverage != 0) out.push_back(Quad{qx, qy, coverage});
+      if (coverage != 0) out.push_back(Quad{qx, qy, coverage, static_cast<uint16_t>(samples)});
     }
   }
 }

@@ -14,7 +14,8 @@
 // interior positive, that is an edge direction (dx, dy) with dy < 0, or dy == 0 and dx > 0. Two
 // triangles sharing an edge see it in opposite directions, so exactly one owns each point on it:
 // no pixel is drawn twice or missed (the spec's requirement for a shared edge). Single-sample
-// coverage is tested at pixel centres (x + 0.5, y + 0.5).
+// coverage is tested at pixel centres (x + 0.5, y + 0.5); multisampled coverage tests each
+// sample point of a SamplePattern (multisample.h holds the standard patterns) the same way.
 #pragma once
 
 #include <array>
@@ -71,12 +72,29 @@ SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices
 // spec's a, times -2 * 256^2 (so positive means clockwise on screen).
 int64_t SnappedCrossProduct(const FixedPoint* corners, uint32_t count);
 
+inline constexpr uint32_t kMaxSamples = 4;
+
+// Where a pixel's samples lie: sample s at pixel corner + offset[s] (1/256 pixel).
+struct SamplePattern {
+  uint32_t count = 1;
+  std::array<FixedPoint, kMaxSamples> offset{};
+  // Bounds of the offsets, for classifying a region by its extreme sample points.
+  int64_t min_x = 128, min_y = 128, max_x = 128, max_y = 128;
+};
+
 // A 2x2 block of pixels at (x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1) with even x and y;
-// bit i of `coverage` says pixel i is covered. Uncovered pixels of a quad run as helpers.
+// bit i of `coverage` says pixel i is covered (some sample of it is), bit kMaxSamples * i + s of
+// `samples` that sample s of pixel i is. Uncovered pixels of a quad run as helpers.
 struct Quad {
   int32_t x = 0, y = 0;
   uint8_t coverage = 0;
+  uint16_t samples = 0;
 };
+
+// The bits of Quad::samples that belong to pixel `pixel`, shifted down to bits 0..count-1.
+inline uint32_t PixelSamples(uint16_t samples, uint32_t pixel) {
+  return (samples >> (kMaxSamples * pixel)) & ((1u << kMaxSamples) - 1);
+}
 
 // Pixel centre of pixel index p in sub-pixel units.
 inline int64_t PixelCentre(int32_t p) { return int64_t{p} * kSubpixelScale + kSubpixelScale / 2; }
@@ -86,11 +104,21 @@ enum class RegionCoverage : uint8_t { kNone, kPartial, kFull };
 // Whether the triangle covers no pixel centre, some, or all of `region` (non-empty), decided
 // from the region's corner pixel centres (edge functions are linear).
 RegionCoverage ClassifyRegion(const SetupTriangle& triangle, const PixelRect& region);
+// The same for the sample points of `pattern` (the corners of the region's sample-point box).
+RegionCoverage ClassifyRegion(const SetupTriangle& triangle, const PixelRect& region,
+                              const SamplePattern& pattern);
 
 // Appends the quads of `region` that hold at least one covered pixel, in row-major order of
 // quads. A pixel is covered when it lies in `region` and inside all three edges; with
 // `region_fully_covered` (ClassifyRegion said kFull) the edge tests are skipped.
 void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool region_fully_covered,
                 std::vector<Quad>& out);
+// The same with per-sample coverage at the points of `pattern` (a pixel is covered when any of
+// its samples is).
+void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool region_fully_covered,
+                const SamplePattern& pattern, std::vector<Quad>& out);
+
+// The 1-sample pattern (the pixel centre).
+const SamplePattern& SingleSamplePattern();
 
 }  // namespace vksim::graphics

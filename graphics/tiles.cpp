@@ -59,7 +59,7 @@ std::vector<std::vector<uint32_t>> BinTriangles(const TileGrid& grid,
 void RunTiles(const TileGrid& grid, std::span<const RasterTriangle> triangles,
               const std::vector<std::vector<uint32_t>>& bins, uint32_t max_threads,
               bool skip_whole_tiles, const QuadSink& sink, TileCounters& counters,
-              const TileDone& tile_done) {
+              const TileDone& tile_done, const SamplePattern& pattern) {
   std::atomic<uint64_t> empty{0}, pairs{0}, rejected{0}, covered{0}, quads{0}, pixels{0};
   auto run_tile = [&](uint32_t tile) {
     const std::vector<uint32_t>& bin = bins[tile];
@@ -74,7 +74,7 @@ void RunTiles(const TileGrid& grid, std::span<const RasterTriangle> triangles,
       const RasterTriangle& triangle = triangles[index];
       const PixelRect region = Intersect(tile_rect, triangle.setup.bounds);
       if (region.Empty()) continue;
-      const RegionCoverage coverage = ClassifyRegion(triangle.setup, region);
+      const RegionCoverage coverage = ClassifyRegion(triangle.setup, region, pattern);
       bool whole = false;
       switch (coverage) {
         case RegionCoverage::kNone:
@@ -89,7 +89,7 @@ void RunTiles(const TileGrid& grid, std::span<const RasterTriangle> triangles,
           break;
       }
       tile_quads.clear();
-      CoverQuads(triangle.setup, region, whole, tile_quads);
+      CoverQuads(triangle.setup, region, whole, pattern, tile_quads);
       if (tile_quads.empty()) continue;
       local_quads += tile_quads.size();
       for (const Quad& q : tile_quads)

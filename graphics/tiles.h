@@ -58,9 +58,12 @@ using TileDone = std::function<void(uint32_t tile)>;
 // Runs the tile loop over at most `max_threads` host threads (0: as many as TBB offers).
 // `skip_whole_tiles` = false tests every pixel even where a whole tile is covered or rejected
 // (the result is the same; the switch exists to prove that).
+// Coverage is per sample of `pattern` (Quad::samples); a pixel counts as covered when any of its
+// samples is.
 void RunTiles(const TileGrid& grid, std::span<const RasterTriangle> triangles,
               const std::vector<std::vector<uint32_t>>& bins, uint32_t max_threads,
               bool skip_whole_tiles, const QuadSink& sink, TileCounters& counters,
-              const TileDone& tile_done = {});
+              const TileDone& tile_done = {},
+              const SamplePattern& pattern = SingleSamplePattern());
 
 }  // namespace vksim::graphics

@@ -40,6 +40,7 @@ struct RasterTriangle {
   std::array<uint32_t, 3> vertex{};  // the primitive's original vertices (shaded-vertex slots)
   uint8_t provoking = 0;             // position of the provoking vertex in `vertex`
   uint32_t primitive_id = 0;
+  double depth_bias = 0;  // added to the rasterized depth of every fragment (depth_bias.h)
 };
 
 // What setup removed, by reason (primitives, not pieces; kept_pieces counts pieces).

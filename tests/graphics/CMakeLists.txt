@@ -6,6 +6,7 @@ add_executable(vksim_graphics_test
   clipping_test.cpp
   depth_blend_test.cpp
   draw_test.cpp
+  early_tests_test.cpp
   format_test.cpp
   image_access_test.cpp
   interpolation_test.cpp
@@ -13,6 +14,7 @@ add_executable(vksim_graphics_test
   rasterizer_test.cpp
   sampling_test.cpp
   shader_stages_test.cpp
+  stencil_test.cpp
   texel_conversion_test.cpp
   texture_unit_test.cpp
   tiles_test.cpp
