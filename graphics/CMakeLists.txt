@@ -16,7 +16,10 @@ add_library(vksim_graphics STATIC
   hierarchical_depth.cpp
   image_access.cpp
   interpolation.cpp
+  lines.cpp
+  logic_op.cpp
   multisample.cpp
+  points.cpp
   primitive_assembly.cpp
   rasterizer.cpp
   sampling.cpp

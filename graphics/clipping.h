@@ -37,6 +37,7 @@ struct ClipVertex {
   std::array<float, 4> position{};  // clip coordinates (x, y, z, w)
   std::array<float, kMaxClipDistances> clip_distance{};
   std::array<float, kMaxCullDistances> cull_distance{};
+  float point_size = 1.0f;  // PointSize (points only; 1.0 when the shader does not write it)
 };
 
 // The half-space a * x + b * y + c * z + d * w + offset >= 0 of clip coordinates.

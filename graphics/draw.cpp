@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "graphics/hierarchical_depth.h"
+#include "graphics/points.h"
 
 namespace vksim::graphics {
 
@@ -246,6 +247,10 @@ class TileBatcher {
       l.sample_position = {static_cast<float>(offset.x) / kSubpixelScale,
                            static_cast<float>(offset.y) / kSubpixelScale};
       l.sample_mask_in = input_samples[pixel];
+      if (triangle.kind == PieceKind::kPoint) {
+        l.point_coord = PointCoordAt(triangle, static_cast<double>(px) / kSubpixelScale,
+                                     static_cast<double>(py) / kSubpixelScale);
+      }
       lane_samples_[lane] = samples[pixel];
       lane_z_[lane] = z[pixel];
       uint32_t* out = batch_.varyings.data() + size_t{lane} * batch_.varying_count;
@@ -310,8 +315,12 @@ class TileBatcher {
           if (((samples >> s) & 1) == 0) continue;
           for (uint32_t t = 0; t < batch_.color_count; ++t) {
             const size_t at = size_t{lane} * batch_.color_count + t;
-            WriteColorFragment(targets_.color[t], x, y, s, batch_.color[at], batch_.color1[at],
-                               targets_.blend_constants);
+            if (targets_.logic_op_enable) {
+              WriteLogicOpFragment(targets_.color[t], x, y, s, batch_.color[at], targets_.logic_op);
+            } else {
+              WriteColorFragment(targets_.color[t], x, y, s, batch_.color[at], batch_.color1[at],
+                                 targets_.blend_constants);
+            }
           }
         }
       }
@@ -353,6 +362,7 @@ void ApplyDepthBias(const DrawInput& input, const DrawTargets& targets,
   if (!input.depth_bias.enable || !targets.depth) return;
   const DepthRepresentation representation = DepthRepresentationOf(*targets.depth->view.format);
   for (RasterTriangle& t : triangles) {
+    if (!t.biased) continue;
     const double max_abs_z = std::max(
         {std::fabs(t.interpolants.z[0]), std::fabs(t.interpolants.z[1]), std::fabs(t.interpolants.z[2])});
     t.depth_bias = DepthBiasOffset(input.depth_bias, representation,
@@ -366,7 +376,9 @@ bool RasterizeDraw(const DrawInput& input, const DrawTargets& targets, FragmentS
                    const DrawOptions& options, DrawCounters& counters) {
   if (!StandardSamplePattern(input.multisample.samples)) return false;
   std::vector<RasterTriangle> triangles;
-  SetUpTriangles(input.raster, input.vertices, input.primitives, triangles, counters.setup);
+  RasterState raster = input.raster;
+  raster.samples = input.multisample.samples;
+  SetUpPrimitives(raster, input.vertices, input.primitives, triangles, counters.setup);
   ApplyDepthBias(input, targets, triangles);
   const DrawPlan plan = MakePlan(input, targets, stage, options);
   const TileGrid grid = MakeTileGrid(ClipRectangle(input.raster));

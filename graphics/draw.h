@@ -39,6 +39,7 @@
 #include "graphics/depth_bias.h"
 #include "graphics/fragment_tests.h"
 #include "graphics/interpolation.h"
+#include "graphics/logic_op.h"
 #include "graphics/multisample.h"
 #include "graphics/tiles.h"
 #include "graphics/triangle_setup.h"
@@ -66,6 +67,7 @@ struct FragmentLane {
   std::array<float, 2> sample_position{0.5f, 0.5f};  // SamplePosition (within the pixel)
   uint32_t sample_mask_in = 0;  // SampleMaskIn: rasterized coverage AND the sample mask
                                 // (with sample shading, only this invocation's sample)
+  std::array<float, 2> point_coord{};  // PointCoord (point primitives; points.h)
 };
 
 // One warp of fragment work. The draw fills the quads, lanes and varyings; the fragment stage
@@ -123,6 +125,8 @@ struct DrawTargets {
   std::optional<DepthTarget> depth;
   Color blend_constants{};
   std::optional<StencilTarget> stencil;
+  bool logic_op_enable = false;  // logicOpEnable: blending off, logic_op on integer formats
+  LogicOp logic_op = LogicOp::kCopy;
 };
 
 struct DrawInput {
@@ -130,10 +134,12 @@ struct DrawInput {
   std::span<const ClipVertex> vertices;    // one per shaded vertex slot
   std::span<const uint32_t> vertex_words;  // vertex v's outputs at v * words_per_vertex
   uint32_t words_per_vertex = 0;
+  // Points, lines and triangles (triangles by raster.polygon_mode); lines are rectangular
+  // (lines.h), points squares of their PointSize (points.h).
   std::span<const Primitive> primitives;
   std::span<const VaryingSource> varyings;
   MultisampleState multisample;
-  DepthBiasState depth_bias;  // applies to these primitives: they are polygons
+  DepthBiasState depth_bias;  // applies to triangles, in every polygon mode
   FragmentShaderInfo fragment_shader;
 };
 

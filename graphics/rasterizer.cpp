@@ -69,6 +69,12 @@ const SamplePattern& SingleSamplePattern() {
 SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices, CullMode cull,
                                      FrontFace front_face, const PixelRect& clip_rect,
                                      SetupTriangle& out) {
+  return SetupTriangleFromWindow(vertices, cull, front_face, clip_rect, SingleSamplePattern(), out);
+}
+
+SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices, CullMode cull,
+                                     FrontFace front_face, const PixelRect& clip_rect,
+                                     const SamplePattern& pattern, SetupTriangle& out) {
   for (size_t i = 0; i < 3; ++i) {
     out.vertex[i] = FixedPoint{SnapToSubpixel(vertices[i].x), SnapToSubpixel(vertices[i].y)};
   }
@@ -92,14 +98,13 @@ SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices
                 max_x = std::max({v[0].x, v[1].x, v[2].x});
   const int64_t min_y = std::min({v[0].y, v[1].y, v[2].y}),
                 max_y = std::max({v[0].y, v[1].y, v[2].y});
-  // Pixel p's centre p * 256 + 128 lies in [min, max] for p in [ceil((min-128)/256),
-  // floor((max-128)/256)].
-  const int64_t half = kSubpixelScale / 2;
+  // Pixel p's sample points p * 256 + offset reach [min, max] for p in
+  // [ceil((min - max_offset) / 256), floor((max - min_offset) / 256)].
   PixelRect box;
-  box.x0 = static_cast<int32_t>(-FloorDiv(-(min_x - half), kSubpixelScale));
-  box.y0 = static_cast<int32_t>(-FloorDiv(-(min_y - half), kSubpixelScale));
-  box.x1 = static_cast<int32_t>(FloorDiv(max_x - half, kSubpixelScale) + 1);
-  box.y1 = static_cast<int32_t>(FloorDiv(max_y - half, kSubpixelScale) + 1);
+  box.x0 = static_cast<int32_t>(-FloorDiv(-(min_x - pattern.max_x), kSubpixelScale));
+  box.y0 = static_cast<int32_t>(-FloorDiv(-(min_y - pattern.max_y), kSubpixelScale));
+  box.x1 = static_cast<int32_t>(FloorDiv(max_x - pattern.min_x, kSubpixelScale) + 1);
+  box.y1 = static_cast<int32_t>(FloorDiv(max_y - pattern.min_y, kSubpixelScale) + 1);
   out.bounds = Intersect(box, clip_rect);
   if (out.bounds.Empty()) return SetupOutcome::kNoPixels;
   return SetupOutcome::kVisible;

@@ -64,9 +64,15 @@ enum class SetupOutcome : uint8_t { kVisible, kCulled, kDegenerate, kNoPixels };
 
 // Sets up triangle (v0, v1, v2) given in framebuffer coordinates. `clip_rect` is the pixels
 // fragments may land on: viewport pixels, scissor and render area intersected.
+// `bounds` then holds the pixels one of whose sample points of `pattern` lies in the bounding box
+// (with one sample: whose centre does).
 SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices, CullMode cull,
                                      FrontFace front_face, const PixelRect& clip_rect,
                                      SetupTriangle& out);
+struct SamplePattern;
+SetupOutcome SetupTriangleFromWindow(const std::array<WindowVertex, 3>& vertices, CullMode cull,
+                                     FrontFace front_face, const PixelRect& clip_rect,
+                                     const SamplePattern& pattern, SetupTriangle& out);
 
 // Facing of an already snapped polygon (clipped triangles share their polygon's facing): the
 // spec's a, times -2 * 256^2 (so positive means clockwise on screen).

@@ -122,8 +122,11 @@ spirv_exec::DispatchResult RunVertexStage(const VertexStageLaunch& launch, Shade
                             slot.component,
                         at, slot.bytes);
             break;
+          case InterfaceBuiltin::kPointSize:
+            std::memcpy(&clip.point_size, at, std::min<size_t>(slot.bytes, 4));
+            break;
           default:
-            break;  // PointSize: points are not rasterized yet
+            break;  // not a vertex output
         }
       }
     }
@@ -192,8 +195,11 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
             varying += words;
             break;
           }
+          case InterfaceBuiltin::kPointCoord:
+            std::memcpy(at, fragment.point_coord.data(), std::min<size_t>(slot.bytes, 8));
+            break;
           default:
-            break;  // PointCoord: points are not rasterized yet
+            break;  // not a fragment input
         }
       }
     }

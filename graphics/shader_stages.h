@@ -6,6 +6,7 @@
 // as 32-bit words: component c of Location L is word 4 * L + c of the vertex. A fragment input
 // at Location L, component c reads those words, interpolated by its decoration (Flat,
 // NoPerspective, or perspective-correct). Fragment output Location k is color attachment k.
+// PointSize (vertex output) and PointCoord (fragment input) serve point primitives (points.h).
 // Helper lanes of a quad run with may-store clear, so they never write memory; lanes the shader
 // kills or demotes come back cleared in `kept` and reach no attachment.
 #pragma once

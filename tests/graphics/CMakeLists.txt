@@ -10,6 +10,8 @@ add_executable(vksim_graphics_test
   format_test.cpp
   image_access_test.cpp
   interpolation_test.cpp
+  lines_points_test.cpp
+  multisample_test.cpp
   primitive_assembly_test.cpp
   rasterizer_test.cpp
   sampling_test.cpp
