@@ -14,7 +14,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # Every vksim library is compiled with coverage instrumentation for libFuzzer.
-foreach(library vksim_simt vksim_spirv_exec vksim_ptx_exec vksim_vulkan)
+foreach(library vksim_simt vksim_spirv_exec vksim_ptx_exec vksim_graphics vksim_vulkan)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -28,6 +28,14 @@ foreach(name spirv_module pipeline_cache)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   add_dependencies(vksim_fuzzers ${target})
 endforeach()
+
+# Hostile draw parameters and vertex data through graphics/ (fuzz/draw_inputs.h).
+add_executable(vksim_fuzz_draw draw_fuzzer.cpp draw_inputs.cpp)
+target_link_libraries(vksim_fuzz_draw PRIVATE vksim_graphics)
+vksim_set_default_options(vksim_fuzz_draw)
+target_compile_options(vksim_fuzz_draw PRIVATE -fsanitize=fuzzer)
+target_link_options(vksim_fuzz_draw PRIVATE -fsanitize=fuzzer)
+add_dependencies(vksim_fuzzers vksim_fuzz_draw)
 
 # PTX text through the PTX parser (ptx_exec/), seeded with shaders/cuda/ptx/*.ptx by run.sh.
 add_executable(vksim_fuzz_ptx_module ptx_module_fuzzer.cpp)

@@ -1,7 +1,7 @@
 # Ordinary Vulkan programs that know nothing of vksim: they link the system loader
 # (libvulkan.so) and run on whichever driver VK_DRIVER_FILES names. Their shaders come from
 # shaders/; the build tree's shader directory is compiled in as the default.
-add_library(vksim_sample_common STATIC common/sample_app.cpp)
+add_library(vksim_sample_common STATIC common/sample_app.cpp common/render_app.cpp)
 target_include_directories(vksim_sample_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vksim_sample_common PUBLIC PkgConfig::VULKAN_LOADER)
 target_compile_definitions(vksim_sample_common
@@ -11,7 +11,7 @@ vksim_set_default_options(vksim_sample_common)
 # One list, so that a new sample is built, run by scripts/run-samples.sh and tested by tests/e2e
 # by adding it here. run-samples.sh reads the list from samples/samples.txt in the build tree.
 set(VKSIM_SAMPLES vecadd saxpy matmul mandelbrot reduction subgroup_reduction prefix_sum large_grid
-    texture_mips
+    texture_mips thesis_triangle
     CACHE INTERNAL "Sample executables")
 list(JOIN VKSIM_SAMPLES "\n" samples_lines)
 file(WRITE ${CMAKE_BINARY_DIR}/samples/samples.txt "${samples_lines}\n")

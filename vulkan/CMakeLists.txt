@@ -30,10 +30,13 @@ add_library(vksim_vulkan OBJECT
   debug.cpp
   descriptor.cpp
   device.cpp
+  draw_commands.cpp
+  draw_recording.cpp
   dual_path.cpp
   entry_points.cpp
   format_map.cpp
   format_properties.cpp
+  graphics_pipeline.cpp
   image.cpp
   instance.cpp
   memory.cpp
@@ -43,6 +46,7 @@ add_library(vksim_vulkan OBJECT
   ptx_pipeline.cpp
   query.cpp
   queue.cpp
+  render_pass.cpp
   sampler.cpp
   shader_module.cpp
   stats.cpp
@@ -52,7 +56,7 @@ add_library(vksim_vulkan OBJECT
 vksim_expose_folder(vksim_vulkan vulkan)
 target_include_directories(vksim_vulkan PUBLIC ${VKSIM_VULKAN_INCLUDE_DIR})
 target_compile_definitions(vksim_vulkan PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(vksim_vulkan PUBLIC vksim_graphics vksim_trace vksim_spirv_exec vksim_ptx_exec vksim_spirv_to_ptx vksim_simt
+target_link_libraries(vksim_vulkan PUBLIC vksim_graphics_shading vksim_graphics vksim_trace vksim_spirv_exec vksim_ptx_exec vksim_spirv_to_ptx vksim_simt
                       Threads::Threads)
 vksim_set_default_options(vksim_vulkan)
 

@@ -25,6 +25,7 @@ void CommandBuffer::Begin() { Reset(); }
 void CommandBuffer::Reset() {
   commands_.clear();
   compute_ = ComputeBinding{};
+  graphics_ = GraphicsBinding{};
   unimplemented_command_.clear();
 }
 
@@ -135,11 +136,29 @@ VkResult vkResetCommandBuffer(VkCommandBuffer commandBuffer, VkCommandBufferRese
 
 // --- State --------------------------------------------------------------------------------
 
+namespace {
+
+// The descriptor sets bound for `bind_point`, or null for a bind point vksim does not have.
+std::array<BoundSet, spirv_exec::kMaxBoundDescriptorSets>* BoundSetsOf(CommandBuffer* cb,
+                                                                      VkPipelineBindPoint bind_point) {
+  if (bind_point == VK_PIPELINE_BIND_POINT_COMPUTE) return &cb->compute().sets;
+  if (bind_point == VK_PIPELINE_BIND_POINT_GRAPHICS) return &cb->graphics().sets;
+  return nullptr;
+}
+
+}  // namespace
+
 void vkCmdBindPipeline(VkCommandBuffer commandBuffer, VkPipelineBindPoint pipelineBindPoint,
                        VkPipeline pipeline) {
-  if (pipelineBindPoint != VK_PIPELINE_BIND_POINT_COMPUTE) return;  // no graphics pipelines exist
-  ComputeBinding& compute = FromHandle<CommandBuffer>(commandBuffer)->compute();
   const Pipeline* p = FromHandle<Pipeline>(pipeline);
+  if (pipelineBindPoint == VK_PIPELINE_BIND_POINT_GRAPHICS) {
+    GraphicsBinding& graphics = FromHandle<CommandBuffer>(commandBuffer)->graphics();
+    graphics.pipeline = p->graphics();
+    graphics.pipeline_name = p->name();
+    return;
+  }
+  if (pipelineBindPoint != VK_PIPELINE_BIND_POINT_COMPUTE) return;
+  ComputeBinding& compute = FromHandle<CommandBuffer>(commandBuffer)->compute();
   compute.program = p->program();
   compute.ptx = p->ptx();
   compute.pipeline_name = p->name();
@@ -149,11 +168,11 @@ void vkCmdBindDescriptorSets(VkCommandBuffer commandBuffer, VkPipelineBindPoint 
                              VkPipelineLayout, uint32_t firstSet, uint32_t descriptorSetCount,
                              const VkDescriptorSet* pDescriptorSets, uint32_t dynamicOffsetCount,
                              const uint32_t* pDynamicOffsets) {
-  if (pipelineBindPoint != VK_PIPELINE_BIND_POINT_COMPUTE) return;
-  ComputeBinding& compute = FromHandle<CommandBuffer>(commandBuffer)->compute();
+  auto* sets = BoundSetsOf(FromHandle<CommandBuffer>(commandBuffer), pipelineBindPoint);
+  if (sets == nullptr) return;
   uint32_t next_offset = 0;
   for (uint32_t i = 0; i < descriptorSetCount && firstSet + i < spirv_exec::kMaxBoundDescriptorSets; ++i) {
-    BoundSet& bound = compute.sets[firstSet + i];
+    BoundSet& bound = (*sets)[firstSet + i];
     bound = BoundSet{};
     bound.set = FromHandle<DescriptorSet>(pDescriptorSets[i]);
     if (bound.set == nullptr) continue;
@@ -179,10 +198,11 @@ namespace {
 template <typename Update>
 void PushDescriptors(VkCommandBuffer commandBuffer, VkPipelineBindPoint bind_point,
                      VkPipelineLayout layout, uint32_t set, Update&& update) {
-  if (bind_point != VK_PIPELINE_BIND_POINT_COMPUTE || set >= spirv_exec::kMaxBoundDescriptorSets) return;
+  auto* sets = BoundSetsOf(FromHandle<CommandBuffer>(commandBuffer), bind_point);
+  if (sets == nullptr || set >= spirv_exec::kMaxBoundDescriptorSets) return;
   const PipelineLayout* pipeline_layout = FromHandle<PipelineLayout>(layout);
   if (set >= pipeline_layout->sets().size() || pipeline_layout->sets()[set] == nullptr) return;
-  BoundSet& bound = FromHandle<CommandBuffer>(commandBuffer)->compute().sets[set];
+  BoundSet& bound = (*sets)[set];
   const auto& layout_info = pipeline_layout->sets()[set];
   std::shared_ptr<DescriptorStore> store;
   if (bound.pushed != nullptr && &bound.pushed->layout() == layout_info.get()) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vulkan/commands.h"
+#include "vulkan/draw_commands.h"
 #include "vulkan/object.h"
 
 namespace vksim::icd {
@@ -37,6 +38,7 @@ class CommandBuffer : public Dispatchable {
   std::vector<std::string> Describe() const;
 
   ComputeBinding& compute() { return compute_; }
+  GraphicsBinding& graphics() { return graphics_; }
 
   // A command vksim does not implement was recorded (unimplemented.h): the first one's name, or
   // empty. vkEndCommandBuffer and vkQueueSubmit fail for such a command buffer.
@@ -51,6 +53,7 @@ class CommandBuffer : public Dispatchable {
   VkCommandBufferLevel level_;
   std::vector<std::unique_ptr<Command>> commands_;
   ComputeBinding compute_;  // the state vkCmdBind*/vkCmdPush* build while recording
+  GraphicsBinding graphics_;
   std::string unimplemented_command_;
 };
 

@@ -42,6 +42,40 @@ const DescriptorStore* BoundSet::store() const {
   return pushed.get();
 }
 
+spirv_exec::BoundResources ResolveBoundSets(
+    const std::array<BoundSet, spirv_exec::kMaxBoundDescriptorSets>& sets,
+    std::array<spirv_exec::DescriptorSetContents, spirv_exec::kMaxBoundDescriptorSets>& scratch) {
+  spirv_exec::BoundResources resources;
+  for (uint32_t i = 0; i < spirv_exec::kMaxBoundDescriptorSets; ++i) {
+    const BoundSet& bound = sets[i];
+    const DescriptorStore* store = bound.store();
+    if (store == nullptr) continue;
+    if (bound.dynamic_offsets.empty()) {
+      resources.sets[i] = &store->contents();
+    } else {
+      store->Resolve(bound.dynamic_offsets, &scratch[i]);
+      resources.sets[i] = &scratch[i];
+    }
+  }
+  return resources;
+}
+
+void DrawStatistics::Add(const graphics::DrawCounters& counters) {
+  const graphics::SetupCounters& s = counters.setup;
+  clipping_invocations += s.primitives_in;
+  clipping_primitives += s.primitives_in - s.clipped_away - s.cull_distance_culled - s.non_finite;
+  fragment_invocations += counters.fragment_invocations;
+}
+
+void DrawStatistics::Add(const DrawStatistics& o) {
+  input_vertices += o.input_vertices;
+  input_primitives += o.input_primitives;
+  vertex_invocations += o.vertex_invocations;
+  clipping_invocations += o.clipping_invocations;
+  clipping_primitives += o.clipping_primitives;
+  fragment_invocations += o.fragment_invocations;
+}
+
 void DispatchCommand::Run(ExecutionContext& context, const ComputeBinding& binding,
                           simt::Dim3 base, simt::Dim3 count) {
   if (count.Volume() == 0) return;
@@ -59,17 +93,7 @@ void DispatchCommand::RunSpirv(ExecutionContext& context, const ComputeBinding& 
   spirv_exec::DispatchRequest request;
   request.program = binding.program.get();
   std::array<spirv_exec::DescriptorSetContents, spirv_exec::kMaxBoundDescriptorSets> resolved;
-  for (uint32_t i = 0; i < spirv_exec::kMaxBoundDescriptorSets; ++i) {
-    const BoundSet& bound = binding.sets[i];
-    const DescriptorStore* store = bound.store();
-    if (store == nullptr) continue;
-    if (bound.dynamic_offsets.empty()) {
-      request.resources.sets[i] = &store->contents();
-    } else {
-      store->Resolve(bound.dynamic_offsets, &resolved[i]);
-      request.resources.sets[i] = &resolved[i];
-    }
-  }
+  request.resources = ResolveBoundSets(binding.sets, resolved);
   request.resources.push_constants = binding.push_constants;
   request.resources.addresses = &context.device->allocations();
   request.base_group = base;
@@ -198,7 +222,7 @@ std::string ResetQueryPoolCommand::Describe() const {
 }
 
 void BeginQueryCommand::Execute(ExecutionContext& context) const {
-  context.active_queries.push_back({pool_, query_, 0});
+  context.active_queries.push_back({pool_, query_, 0, {}});
 }
 
 std::string BeginQueryCommand::Describe() const {
@@ -211,10 +235,24 @@ void EndQueryCommand::Execute(ExecutionContext& context) const {
     return q.pool == pool_ && q.query == query_;
   });
   if (it == active.end()) return;
-  std::vector<uint64_t> values(pool_->values_per_query(), 0);
-  if (pool_->compute_invocations_index() >= 0) {
-    values[size_t(pool_->compute_invocations_index())] = it->compute_invocations;
+  // One value per statistic bit, lowest bit first; stages vksim does not have count 0.
+  std::vector<uint64_t> values;
+  const DrawStatistics& g = it->graphics;
+  for (uint32_t bit = 0; bit < 32; ++bit) {
+    const VkQueryPipelineStatisticFlags flag = 1u << bit;
+    if ((pool_->statistics() & flag) == 0) continue;
+    switch (flag) {
+      case VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_VERTICES_BIT: values.push_back(g.input_vertices); break;
+      case VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_PRIMITIVES_BIT: values.push_back(g.input_primitives); break;
+      case VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT: values.push_back(g.vertex_invocations); break;
+      case VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT: values.push_back(g.clipping_invocations); break;
+      case VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT: values.push_back(g.clipping_primitives); break;
+      case VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT: values.push_back(g.fragment_invocations); break;
+      case VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT: values.push_back(it->compute_invocations); break;
+      default: values.push_back(0); break;  // geometry and tessellation stages do not exist
+    }
   }
+  values.resize(pool_->values_per_query(), 0);
   context.device->ChangeSyncState([&] { pool_->Write(query_, values.data()); });
   active.erase(it);
 }

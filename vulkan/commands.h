@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "graphics/draw.h"
 #include "spirv_exec/resources.h"
 #include "spirv_exec/program.h"
 #include "vulkan/object.h"
@@ -25,10 +26,21 @@ class Event;
 class Queue;
 class QueryPool;
 
+struct RenderingInstance;  // vulkan/draw_commands.h
+
+// What draws add to the graphics counters of pipeline-statistics queries.
+struct DrawStatistics {
+  uint64_t input_vertices = 0, input_primitives = 0, vertex_invocations = 0;
+  uint64_t clipping_invocations = 0, clipping_primitives = 0, fragment_invocations = 0;
+  void Add(const graphics::DrawCounters& counters);
+  void Add(const DrawStatistics& other);
+};
+
 struct ActiveQuery {
   QueryPool* pool;
   uint32_t query;
-  uint64_t compute_invocations;
+  uint64_t compute_invocations = 0;
+  DrawStatistics graphics;
 };
 
 // What a command may touch while it executes.
@@ -36,6 +48,12 @@ struct ExecutionContext {
   Device* device;
   Queue* queue;
   std::vector<ActiveQuery> active_queries;  // pipeline-statistics queries begun, not ended
+  // The render pass or dynamic rendering instance in progress (null outside one), and its
+  // current subpass.
+  std::shared_ptr<const RenderingInstance> rendering;
+  uint32_t subpass = 0;
+  // VKSIM_GRAPHICS_SKIPS (draw_commands.h): whether draws may skip work a scene does not need.
+  bool graphics_skips = true;
 };
 
 class Command {
@@ -53,6 +71,12 @@ struct BoundSet {
   std::vector<uint32_t> dynamic_offsets;
   const DescriptorStore* store() const;
 };
+
+// The resources of `sets` for a shader launch; sets with dynamic offsets are resolved into
+// `scratch`, which must outlive the launch.
+spirv_exec::BoundResources ResolveBoundSets(
+    const std::array<BoundSet, spirv_exec::kMaxBoundDescriptorSets>& sets,
+    std::array<spirv_exec::DescriptorSetContents, spirv_exec::kMaxBoundDescriptorSets>& scratch);
 
 // The compute state a dispatch captures.
 struct PtxPipelineProgram;  // vulkan/ptx_pipeline.h

@@ -197,6 +197,52 @@
   X(vkCmdEndQuery)                           \
   X(vkCmdCopyQueryPoolResults)               \
   X(vkCmdExecuteCommands)                    \
+  X(vkCreateGraphicsPipelines) \
+  X(vkCreateRenderPass) \
+  X(vkCreateRenderPass2) \
+  X(vkDestroyRenderPass) \
+  X(vkGetRenderAreaGranularity) \
+  X(vkCreateFramebuffer) \
+  X(vkDestroyFramebuffer) \
+  X(vkCmdBeginRenderPass) \
+  X(vkCmdBeginRenderPass2) \
+  X(vkCmdNextSubpass) \
+  X(vkCmdNextSubpass2) \
+  X(vkCmdEndRenderPass) \
+  X(vkCmdEndRenderPass2) \
+  X(vkCmdBeginRendering) \
+  X(vkCmdEndRendering) \
+  X(vkCmdClearAttachments) \
+  X(vkCmdBindVertexBuffers) \
+  X(vkCmdBindVertexBuffers2) \
+  X(vkCmdBindIndexBuffer) \
+  X(vkCmdDraw) \
+  X(vkCmdDrawIndexed) \
+  X(vkCmdDrawIndirect) \
+  X(vkCmdDrawIndexedIndirect) \
+  X(vkCmdSetViewport) \
+  X(vkCmdSetScissor) \
+  X(vkCmdSetViewportWithCount) \
+  X(vkCmdSetScissorWithCount) \
+  X(vkCmdSetLineWidth) \
+  X(vkCmdSetDepthBias) \
+  X(vkCmdSetBlendConstants) \
+  X(vkCmdSetDepthBounds) \
+  X(vkCmdSetStencilCompareMask) \
+  X(vkCmdSetStencilWriteMask) \
+  X(vkCmdSetStencilReference) \
+  X(vkCmdSetStencilOp) \
+  X(vkCmdSetCullMode) \
+  X(vkCmdSetFrontFace) \
+  X(vkCmdSetPrimitiveTopology) \
+  X(vkCmdSetDepthTestEnable) \
+  X(vkCmdSetDepthWriteEnable) \
+  X(vkCmdSetDepthCompareOp) \
+  X(vkCmdSetDepthBoundsTestEnable) \
+  X(vkCmdSetStencilTestEnable) \
+  X(vkCmdSetRasterizerDiscardEnable) \
+  X(vkCmdSetDepthBiasEnable) \
+  X(vkCmdSetPrimitiveRestartEnable) \
   X(vkSetDebugUtilsObjectNameEXT)            \
   X(vkSetDebugUtilsObjectTagEXT)             \
   X(vkQueueBeginDebugUtilsLabelEXT)          \

@@ -30,6 +30,16 @@ bool StorageCapable(const graphics::FormatInfo& format) {
 
 }  // namespace
 
+bool ColorAttachmentCapable(const graphics::FormatInfo& format) {
+  return format.encoding == graphics::Encoding::kChannels && !format.compressed() &&
+         !format.has_depth() && !format.has_stencil() && format.widest_channel() <= 32;
+}
+
+bool VertexInputCapable(const graphics::FormatInfo& format) {
+  return format.encoding == graphics::Encoding::kChannels && !format.compressed() &&
+         !format.has_depth() && !format.has_stencil() && format.widest_channel() <= 32;
+}
+
 VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, VkImageTiling tiling) {
   const bool depth_stencil = format.has_depth() || format.has_stencil();
   // Linear tiling: uncompressed color only (the layouts reported for it are the only ones an
@@ -52,6 +62,17 @@ VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, Vk
   if (float_color || (format.has_depth() && ShaderAccessible(format))) {
     features |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   }
+  // Attachments (graphics/attachments.h writes them through the format table): color formats of
+  // independent channels of at most 32 bits, blended when float class; depth formats (the
+  // stencil aspect of a combined format is loaded, cleared and stored, never tested: stencil
+  // tests are refused by pipelines until issue 14).
+  if (ColorAttachmentCapable(format)) {
+    features |= VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT;
+    if (float_color) features |= VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BLEND_BIT;
+  }
+  if (format.has_depth() && tiling == VK_IMAGE_TILING_OPTIMAL) {
+    features |= VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT;
+  }
   if (StorageCapable(format)) {
     features |= VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_2_STORAGE_READ_WITHOUT_FORMAT_BIT |
                 VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT;
@@ -66,6 +87,8 @@ VkFormatFeatureFlags2 BufferFormatFeatures(const graphics::FormatInfo& format) {
     return 0;
   }
   VkFormatFeatureFlags2 features = VK_FORMAT_FEATURE_2_UNIFORM_TEXEL_BUFFER_BIT;
+  // Vertex attributes decode through the same table (graphics/vertex_input.h).
+  if (VertexInputCapable(format)) features |= VK_FORMAT_FEATURE_2_VERTEX_BUFFER_BIT;
   if (StorageCapable(format)) {
     features |= VK_FORMAT_FEATURE_2_STORAGE_TEXEL_BUFFER_BIT | VK_FORMAT_FEATURE_2_STORAGE_READ_WITHOUT_FORMAT_BIT |
                 VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT;
@@ -80,6 +103,12 @@ VkImageUsageFlags UsagesAllowedBy(VkFormatFeatureFlags2 features) {
   if (features & VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT) usages |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   if (features & VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT) usages |= VK_IMAGE_USAGE_SAMPLED_BIT;
   if (features & VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT) usages |= VK_IMAGE_USAGE_STORAGE_BIT;
+  if (features & VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT) {
+    usages |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+  }
+  if (features & VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT) {
+    usages |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+  }
   return usages;
 }
 

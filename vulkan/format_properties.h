@@ -3,8 +3,9 @@
 // The rule: advertise exactly what works. Images are transfer sources and destinations (copies,
 // blits, clears), sampled images (every format with channels of at most 32 bits, ASTC included),
 // storage images and storage texel buffers (the color formats with a SPIR-V Image Format, atomics
-// on R32_UINT/R32_SINT) and uniform texel buffers (uncompressed color); attachments and vertex
-// input come with graphics, so those bits stay off until then.
+// on R32_UINT/R32_SINT) and uniform texel buffers (uncompressed color), color attachments
+// (independent channels of at most 32 bits; blending for float-class ones), depth/stencil
+// attachments (formats with depth) and vertex buffers (uncompressed color of at most 32 bits).
 #pragma once
 
 #include "vulkan/format_map.h"
@@ -23,6 +24,10 @@ inline constexpr float kMaxSamplerLodBias = 15.0f;
 
 // The features of `format` for images of `tiling` (0 for an unsupported format).
 VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, VkImageTiling tiling);
+// Whether graphics/ can render into `format` as a color attachment, and read it as a vertex
+// attribute.
+bool ColorAttachmentCapable(const graphics::FormatInfo& format);
+bool VertexInputCapable(const graphics::FormatInfo& format);
 // The texel-buffer features of `format` (0 when it cannot be one).
 VkFormatFeatureFlags2 BufferFormatFeatures(const graphics::FormatInfo& format);
 // The image usages whose features `features` has.

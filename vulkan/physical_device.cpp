@@ -1,7 +1,8 @@
 // The physical device queries (Vulkan spec, "Devices and Queues", "Limits", "Features",
-// "Formats"). Rule: advertise exactly what works. vksim has no graphics yet, so graphics limits
-// are zero; image limits and format queries are format_properties.cpp's; compute limits follow
-// the executor (simt::MachineConfig) and the interpreter.
+// "Formats"). Rule: advertise exactly what works. Graphics limits are what graphics/ and the
+// ICD's draws implement (one viewport, one sample, triangles); image limits and format queries
+// are format_properties.cpp's; compute limits follow the executor (simt::MachineConfig) and the
+// interpreter.
 //
 // Identity: vksim has neither a PCI vendor id nor a Khronos-registered vendor or driver id.
 // vendorID 0 and deviceID 0 say "none"; driverID is a value outside the registry (see
@@ -118,7 +119,37 @@ void MakeUuid(const char* text, uint8_t out[VK_UUID_SIZE]) {
 }
 
 void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
-  // Graphics limits stay zero: vksim cannot create graphics pipelines yet.
+  // Graphics (graphics/ and vulkan/draw_commands.cpp): one viewport and scissor, one sample,
+  // 8 sub-pixel bits, the framebuffer as large as the largest image.
+  l.maxViewports = 1;
+  l.maxViewportDimensions[0] = l.maxViewportDimensions[1] = 16384;
+  l.viewportBoundsRange[0] = -32768.0f;  // at least 2 x maxViewportDimensions
+  l.viewportBoundsRange[1] = 32767.0f;
+  l.viewportSubPixelBits = 8;
+  l.subPixelPrecisionBits = 8;
+  l.maxFramebufferWidth = l.maxFramebufferHeight = 16384;
+  l.maxFramebufferLayers = 2048;
+  l.framebufferColorSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.framebufferDepthSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.framebufferStencilSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.framebufferNoAttachmentsSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.maxColorAttachments = 8;
+  l.maxSampleMaskWords = 1;
+  l.maxVertexInputAttributes = 32;
+  l.maxVertexInputBindings = 32;
+  l.maxVertexInputAttributeOffset = 2047;
+  l.maxVertexInputBindingStride = 2048;
+  l.maxVertexOutputComponents = 128;
+  l.maxFragmentInputComponents = 128;
+  l.maxFragmentOutputAttachments = 8;
+  l.maxDrawIndexedIndexValue = UINT32_MAX;  // fullDrawIndexUint32
+  l.maxDrawIndirectCount = UINT32_MAX;      // multiDrawIndirect
+  l.maxClipDistances = 8;
+  l.maxCullDistances = 8;
+  l.maxCombinedClipAndCullDistances = 8;
+  l.pointSizeRange[0] = l.pointSizeRange[1] = 1.0f;
+  l.lineWidthRange[0] = l.lineWidthRange[1] = 1.0f;
+  l.standardSampleLocations = VK_TRUE;
   l.maxUniformBufferRange = 1u << 31;
   l.maxStorageBufferRange = 1u << 31;
   l.maxPushConstantsSize = spirv_exec::kMaxPushConstantsSize;
@@ -151,7 +182,7 @@ void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
   l.optimalBufferCopyOffsetAlignment = 1;
   l.optimalBufferCopyRowPitchAlignment = 1;
   l.nonCoherentAtomSize = 64;
-  l.maxFragmentCombinedOutputResources = 0;
+  l.maxFragmentCombinedOutputResources = 8;
   l.sparseAddressSpaceSize = 0;
   FillImageLimits(l);  // format_properties.cpp
   (void)heap_size;
@@ -179,6 +210,16 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   properties_.sparseProperties = {};
 
   features_.robustBufferAccess = VK_TRUE;  // out-of-bounds loads give 0, stores are dropped
+  // Graphics (vulkan/graphics_pipeline.cpp, draw_commands.cpp): 32-bit indices, several draws
+  // per indirect command with any first instance, a blend state per attachment, depth clamping,
+  // clip and cull distances (graphics/clipping.h).
+  features_.fullDrawIndexUint32 = VK_TRUE;
+  features_.multiDrawIndirect = VK_TRUE;
+  features_.drawIndirectFirstInstance = VK_TRUE;
+  features_.independentBlend = VK_TRUE;
+  features_.depthClamp = VK_TRUE;
+  features_.shaderClipDistance = VK_TRUE;
+  features_.shaderCullDistance = VK_TRUE;
   features_.pipelineStatisticsQuery = VK_TRUE;
   features_.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;
   features_.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;
@@ -244,6 +285,14 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan12_features_.shaderUniformBufferArrayNonUniformIndexing = VK_TRUE;
 
   vulkan13_features_.privateData = VK_TRUE;
+  // Dynamic rendering (vkCmdBeginRendering) and imageless framebuffers (views named at
+  // vkCmdBeginRenderPass); image layouts change nothing in vksim's storage, so depth and stencil
+  // may have separate ones. Demote-to-helper clears a fragment lane's may-store mask
+  // (spirv_exec/stage_runner.h); its fragments reach no attachment.
+  vulkan13_features_.dynamicRendering = VK_TRUE;
+  vulkan12_features_.imagelessFramebuffer = VK_TRUE;
+  vulkan12_features_.separateDepthStencilLayouts = VK_TRUE;
+  vulkan13_features_.shaderDemoteToHelperInvocation = VK_TRUE;
   // Texel accesses outside an image read zero and drop writes (simt/texture_unit.h,
   // tests/graphics/texture_unit_test.cpp, tests/e2e/image_shaders.cpp).
   vulkan13_features_.robustImageAccess = VK_TRUE;
@@ -849,7 +898,7 @@ void PhysicalDevice::FillProperties2(VkPhysicalDeviceProperties2* properties) co
 
 void PhysicalDevice::FillQueueFamilies(uint32_t* count, VkQueueFamilyProperties2* families) const {
   VkQueueFamilyProperties props[kQueueFamilyCount] = {};
-  props[0].queueFlags = VK_QUEUE_COMPUTE_BIT | VK_QUEUE_TRANSFER_BIT;
+  props[0].queueFlags = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT | VK_QUEUE_TRANSFER_BIT;
   props[1].queueFlags = VK_QUEUE_COMPUTE_BIT;
   for (uint32_t i = 0; i < kQueueFamilyCount; ++i) {
     props[i].queueCount = kQueuesPerFamily[i];

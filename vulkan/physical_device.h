@@ -20,7 +20,8 @@ inline constexpr uint32_t kMemoryTypeCount = 2;
 inline constexpr uint32_t kMaxMemoryAllocationCount = 4096;
 inline constexpr VkDeviceSize kBufferAlignment = 64;
 
-// Queue families: 0 = compute + transfer, 1 = compute only (like a GPU's async compute).
+// Queue families: 0 = graphics + compute + transfer, 1 = compute only (like a GPU's async
+// compute).
 inline constexpr uint32_t kQueueFamilyCount = 2;
 inline constexpr uint32_t kQueuesPerFamily[kQueueFamilyCount] = {4, 2};
 

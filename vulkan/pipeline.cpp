@@ -1,4 +1,5 @@
-// Pipeline layouts, compute pipelines and pipeline caches (Vulkan spec, "Pipelines",
+// Pipeline layouts, compute pipelines and pipeline caches (graphics pipelines:
+// graphics_pipeline.cpp) (Vulkan spec, "Pipelines",
 // "Pipeline Cache"). vkCreateComputePipelines applies specialization constants and the required
 // subgroup size, decodes the module once into an immutable spirv_exec::Program, and checks what
 // the Program uses against the pipeline layout and the device limits. Any failure prints a
@@ -156,12 +157,16 @@ VkResult vkCreatePipelineLayout(VkDevice, const VkPipelineLayoutCreateInfo* pCre
     auto* layout = FromHandle<DescriptorSetLayout>(pCreateInfo->pSetLayouts[i]);
     sets.push_back(layout != nullptr ? layout->info() : nullptr);
   }
-  uint32_t push_bytes = 0;
+  uint32_t push_bytes = 0, graphics_push_bytes = 0;
   for (uint32_t i = 0; i < pCreateInfo->pushConstantRangeCount; ++i) {
     const VkPushConstantRange& r = pCreateInfo->pPushConstantRanges[i];
     if (r.stageFlags & VK_SHADER_STAGE_COMPUTE_BIT) push_bytes = std::max(push_bytes, r.offset + r.size);
+    if (r.stageFlags & (VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT)) {
+      graphics_push_bytes = std::max(graphics_push_bytes, r.offset + r.size);
+    }
   }
-  return CreateObject<PipelineLayout>(pAllocator, pPipelineLayout, std::move(sets), push_bytes);
+  return CreateObject<PipelineLayout>(pAllocator, pPipelineLayout, std::move(sets), push_bytes,
+                                      graphics_push_bytes);
 }
 
 void vkDestroyPipelineLayout(VkDevice, VkPipelineLayout pipelineLayout,
@@ -170,6 +175,18 @@ void vkDestroyPipelineLayout(VkDevice, VkPipelineLayout pipelineLayout,
 }
 
 // --- Compute pipelines --------------------------------------------------------------------
+
+std::vector<spirv_exec::SpecializationConstant> SpecializationConstants(
+    const VkSpecializationInfo* spec) {
+  std::vector<spirv_exec::SpecializationConstant> constants;
+  if (spec == nullptr) return constants;
+  const auto* data = static_cast<const std::byte*>(spec->pData);
+  for (uint32_t i = 0; i < spec->mapEntryCount; ++i) {
+    const VkSpecializationMapEntry& e = spec->pMapEntries[i];
+    constants.push_back({e.constantID, std::vector<std::byte>(data + e.offset, data + e.offset + e.size)});
+  }
+  return constants;
+}
 
 namespace {
 
@@ -188,9 +205,10 @@ const char* KindName(spirv_exec::DescriptorKind kind) {
   return "?";
 }
 
-// Empty when the Program fits the layout and the device limits; otherwise why not.
-std::string CheckAgainstLayout(const spirv_exec::ProgramInfo& info, const PipelineLayout& layout,
-                               const VkPhysicalDeviceLimits& limits) {
+}  // namespace
+
+std::string CheckResourcesAgainstLayout(const spirv_exec::ProgramInfo& info,
+                                        const PipelineLayout& layout) {
   char message[256];
   for (const spirv_exec::ResourceUse& use : info.resources) {
     const DescriptorSetLayoutInfo* set =
@@ -220,6 +238,18 @@ std::string CheckAgainstLayout(const spirv_exec::ProgramInfo& info, const Pipeli
                     use.set, use.binding, use.array_size, binding->count);
       return message;
     }
+  }
+  return {};
+}
+
+namespace {
+
+// Empty when the Program fits the layout and the device limits; otherwise why not.
+std::string CheckAgainstLayout(const spirv_exec::ProgramInfo& info, const PipelineLayout& layout,
+                               const VkPhysicalDeviceLimits& limits) {
+  char message[256];
+  if (std::string resources = CheckResourcesAgainstLayout(info, layout); !resources.empty()) {
+    return resources;
   }
   if (info.push_constant_bytes > layout.push_constant_bytes()) {
     std::snprintf(message, sizeof(message),
@@ -261,14 +291,8 @@ VkResult CreateComputePipeline(Device* device, PipelineCache* cache,
     return VK_ERROR_UNKNOWN;
   }
   if (module->is_ptx()) return CreatePtxComputePipeline(device, *module, info, allocator, out);
-  std::vector<spirv_exec::SpecializationConstant> constants;
-  if (const VkSpecializationInfo* spec = stage.pSpecializationInfo) {
-    const auto* data = static_cast<const std::byte*>(spec->pData);
-    for (uint32_t i = 0; i < spec->mapEntryCount; ++i) {
-      const VkSpecializationMapEntry& e = spec->pMapEntries[i];
-      constants.push_back({e.constantID, std::vector<std::byte>(data + e.offset, data + e.offset + e.size)});
-    }
-  }
+  const std::vector<spirv_exec::SpecializationConstant> constants =
+      SpecializationConstants(stage.pSpecializationInfo);
   spirv_exec::ProgramOptions options;
   options.warp_width = simt::DefaultMachineConfig().warp_width;
   if (const auto* required = FindInChain<VkPipelineShaderStageRequiredSubgroupSizeCreateInfo>(
@@ -336,19 +360,12 @@ VkResult vkCreateComputePipelines(VkDevice device, VkPipelineCache pipelineCache
                                   uint32_t createInfoCount,
                                   const VkComputePipelineCreateInfo* pCreateInfos,
                                   const VkAllocationCallbacks* pAllocator, VkPipeline* pPipelines) {
-  VkResult result = VK_SUCCESS;
-  for (uint32_t i = 0; i < createInfoCount; ++i) {
-    VkResult r = CreateComputePipeline(FromHandle<Device>(device),
-                                       FromHandle<PipelineCache>(pipelineCache), pCreateInfos[i],
-                                       pAllocator, &pPipelines[i]);
-    if (r == VK_SUCCESS) continue;
-    if (r < 0 || result == VK_SUCCESS) result = r;  // an error outranks COMPILE_REQUIRED
-    if (pCreateInfos[i].flags & VK_PIPELINE_CREATE_EARLY_RETURN_ON_FAILURE_BIT) {
-      for (uint32_t j = i + 1; j < createInfoCount; ++j) pPipelines[j] = VK_NULL_HANDLE;
-      break;
-    }
-  }
-  return result;
+  return CreatePipelines(createInfoCount, pCreateInfos, pPipelines,
+                         [&](const VkComputePipelineCreateInfo& info, VkPipeline* out) {
+                           return CreateComputePipeline(FromHandle<Device>(device),
+                                                        FromHandle<PipelineCache>(pipelineCache), info,
+                                                        pAllocator, out);
+                         });
 }
 
 void vkDestroyPipeline(VkDevice, VkPipeline pipeline, const VkAllocationCallbacks* pAllocator) {

@@ -24,11 +24,7 @@ QueryPool::QueryPool(VkQueryType type, uint32_t count, VkQueryPipelineStatisticF
     : type_(type), count_(count) {
   if (type == VK_QUERY_TYPE_PIPELINE_STATISTICS) {
     values_per_query_ = static_cast<uint32_t>(std::popcount(statistics));
-    if (statistics & VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT) {
-      // Values are stored in bit order: count the lower bits that are set.
-      compute_invocations_index_ = std::popcount(
-          statistics & (VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT - 1));
-    }
+    statistics_ = statistics;  // values are stored in bit order
   } else {
     values_per_query_ = 1;
   }

@@ -19,8 +19,8 @@ class QueryPool {
   uint32_t count() const { return count_; }
   // Values per query: 1 for timestamps, one per statistic bit for pipeline statistics.
   uint32_t values_per_query() const { return values_per_query_; }
-  // Index of the compute-shader-invocations counter among a query's values, or -1.
-  int compute_invocations_index() const { return compute_invocations_index_; }
+  // The statistics a pipeline-statistics query counts (its values, lowest bit first).
+  VkQueryPipelineStatisticFlags statistics() const { return statistics_; }
 
   // All under Device::sync_mutex().
   void Reset(uint32_t first, uint32_t count);
@@ -36,7 +36,7 @@ class QueryPool {
   VkQueryType type_;
   uint32_t count_;
   uint32_t values_per_query_;
-  int compute_invocations_index_ = -1;
+  VkQueryPipelineStatisticFlags statistics_ = 0;
   std::vector<uint64_t> values_;
   std::vector<bool> available_;
 };

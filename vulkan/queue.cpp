@@ -6,6 +6,7 @@
 #include "vulkan/queue.h"
 
 #include "vulkan/command_buffer.h"
+#include "vulkan/draw_commands.h"
 #include "vulkan/debug.h"
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
@@ -80,6 +81,7 @@ void Queue::Execute(const Submission& submission) {
       device_->ChangeSyncState([&] { wait.semaphore->ConsumeWait(); });
     }
     ExecutionContext context{device_, this};
+    context.graphics_skips = GraphicsSkipsFromEnvironment();
     for (CommandBuffer* command_buffer : batch.command_buffers) {
       if (device_->lost() || device_->stopping()) break;
       command_buffer->Execute(context);

@@ -95,14 +95,17 @@ Options ParseOptions(int argc, char** argv, const char* sample_name) {
       options.validate = true;
     } else if (arg == "--size" && i + 1 < argc && ParseSize(argv[i + 1], &options.size)) {
       ++i;
+    } else if (arg == "--out" && i + 1 < argc) {
+      options.output = argv[++i];
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--shader-dir DIR] [--validate] [--size N]\n"
+                   "usage: %s [--shader-dir DIR] [--validate] [--size N] [--out FILE]\n"
                    "  --shader-dir DIR  where the compiled .spv files are (env SAMPLE_SHADER_DIR)\n"
                    "  --validate        run under VK_LAYER_KHRONOS_validation and fail on any\n"
                    "                    warning or error it reports (env SAMPLE_VALIDATE=1)\n"
                    "  --size N          problem size (elements, matrix order...; see the\n"
-                   "                    sample's source), default: the sample's full size\n",
+                   "                    sample's source), default: the sample's full size\n"
+                   "  --out FILE        where a rendering sample writes its PNG\n",
                    sample_name);
       std::exit(2);
     }
@@ -188,18 +191,24 @@ Context::Context(const Options& options, const char* app_name, uint32_t* validat
   SAMPLE_CHECK(vkEnumeratePhysicalDevices(instance_, &device_count, nullptr));
   std::vector<VkPhysicalDevice> devices(device_count);
   SAMPLE_CHECK(vkEnumeratePhysicalDevices(instance_, &device_count, devices.data()));
-  // The first device with a compute queue: VK_DRIVER_FILES normally leaves exactly one.
+  // The first device with a compute queue: VK_DRIVER_FILES normally leaves exactly one. Its
+  // first family that also does graphics is preferred (the rendering samples need it).
   for (VkPhysicalDevice candidate : devices) {
     uint32_t family_count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(candidate, &family_count, nullptr);
     std::vector<VkQueueFamilyProperties> families(family_count);
     vkGetPhysicalDeviceQueueFamilyProperties(candidate, &family_count, families.data());
+    auto has = [&](uint32_t i, VkQueueFlags bit) { return (families[i].queueFlags & bit) != 0; };
+    int best = -1;
     for (uint32_t i = 0; i < family_count; ++i) {
-      if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) {
-        physical_device_ = candidate;
-        queue_family_ = i;
-        break;
+      if (!has(i, VK_QUEUE_COMPUTE_BIT)) continue;
+      if (best < 0 || (has(i, VK_QUEUE_GRAPHICS_BIT) && !has(uint32_t(best), VK_QUEUE_GRAPHICS_BIT))) {
+        best = static_cast<int>(i);
       }
+    }
+    if (best >= 0) {
+      physical_device_ = candidate;
+      queue_family_ = static_cast<uint32_t>(best);
     }
     if (physical_device_ != VK_NULL_HANDLE) break;
   }

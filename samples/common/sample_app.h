@@ -44,6 +44,9 @@ struct Options {
   // 0 means the sample's default. Lets tests run the full program at a size a slow driver
   // finishes quickly.
   uint32_t size = 0;
+  // --out FILE: where a rendering sample writes its PNG (empty: the sample's default name in
+  // the working directory).
+  std::string output;
 };
 
 // --shader-dir DIR (or SAMPLE_SHADER_DIR), --validate (or SAMPLE_VALIDATE=1), --size N. The default
@@ -127,11 +130,14 @@ class Context {
   // Milliseconds since the Context began construction (the samples' "setup" time).
   double SinceStartMs() const { return since_start_.ElapsedMs(); }
 
+  // Registers the destruction of an object made outside the Context (render_app.h), run with
+  // the Context's own, last registered first.
+  void Defer(std::function<void()> destroy) { cleanups_.push_back(std::move(destroy)); }
+
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL OnDebugMessage(
       VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
       const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
-  void Defer(std::function<void()> destroy) { cleanups_.push_back(std::move(destroy)); }
   uint32_t FindHostMemoryType(uint32_t allowed_types, bool* coherent) const;
 
   Stopwatch since_start_;

@@ -112,6 +112,37 @@ vksim_e2e_test(e2e.foreign_compute.validation COMMAND $<TARGET_FILE:vksim_e2e_fo
 set_tests_properties(e2e.foreign_compute.validation PROPERTIES
                      FAIL_REGULAR_EXPRESSION "Validation (Error|Warning|Performance Warning)")
 
+# Someone else's headless rendering program (render pass, vertex and index buffers, depth buffer,
+# copy of the image to a buffer), SPIR-V embedded for Vulkan 1.0; also under the validation layer.
+set(headless_headers)
+foreach(stage vert frag)
+  set(spv ${CMAKE_CURRENT_BINARY_DIR}/headless_render.${stage}.spv)
+  set(header ${CMAKE_CURRENT_BINARY_DIR}/headless_render_${stage}_spv.h)
+  string(SUBSTRING ${stage} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${stage} 1 -1 rest)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.0 -o ${spv}
+            ${CMAKE_CURRENT_SOURCE_DIR}/headless_render.${stage}
+    COMMAND ${SPIRV_VAL} --target-env vulkan1.0 ${spv}
+    COMMAND ${GLSLANG_VALIDATOR} --quiet --target-env vulkan1.0 --vn kHeadlessRender${first}${rest}Spv
+            -o ${header} ${CMAKE_CURRENT_SOURCE_DIR}/headless_render.${stage}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/headless_render.${stage}
+    COMMENT "glslang headless_render.${stage} (embedded SPIR-V)"
+    VERBATIM)
+  list(APPEND headless_headers ${header})
+endforeach()
+add_executable(vksim_e2e_headless_render headless_render.cpp ${headless_headers})
+target_include_directories(vksim_e2e_headless_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(vksim_e2e_headless_render PRIVATE PkgConfig::VULKAN_LOADER)
+vksim_set_default_options(vksim_e2e_headless_render)
+vksim_e2e_test(e2e.headless_render COMMAND $<TARGET_FILE:vksim_e2e_headless_render>)
+vksim_e2e_test(e2e.headless_render.validation COMMAND $<TARGET_FILE:vksim_e2e_headless_render>
+               ENVIRONMENT VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation)
+set_tests_properties(e2e.headless_render.validation PROPERTIES
+                     FAIL_REGULAR_EXPRESSION "Validation (Error|Warning|Performance Warning)")
+
 # Buffer blocks declared as fixed arrays of more than 2^20 elements (a 16 MiB storage block):
 # pipeline creation accepts them and the shader reaches both ends of the range; also under the
 # validation layer.

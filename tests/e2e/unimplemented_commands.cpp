@@ -4,14 +4,14 @@
 //   1. resolves every core 1.0-1.3 command by name (the list the build derives from vk.xml):
 //      device-level ones with vkGetDeviceProcAddr, which hands back the driver's own pointers,
 //      instance-level ones with vkGetInstanceProcAddr; none may be null;
-//   2. calls graphics commands vksim does not have yet (vkCreateRenderPass, vkCreateRenderPass2,
-//      vkCreateGraphicsPipelines, vkCmdDraw): each must fail with VK_ERROR_FEATURE_NOT_PRESENT,
-//      clear its output handles and name itself to the debug messenger; a command buffer that
-//      recorded vkCmdDraw must fail vkEndCommandBuffer and vkQueueSubmit the same way, and work
-//      again after a reset. Destroying VK_NULL_HANDLE stays silent.
+//   2. calls commands vksim does not have (vkCreateSamplerYcbcrConversion,
+//      vkCmdDrawIndirectCount): each must fail with VK_ERROR_FEATURE_NOT_PRESENT, clear its
+//      output handles and name itself to the debug messenger; a command buffer that recorded
+//      vkCmdDrawIndirectCount must fail vkEndCommandBuffer and vkQueueSubmit the same way, and
+//      work again after a reset. Destroying VK_NULL_HANDLE stays silent.
 // With --validate, VK_LAYER_KHRONOS_validation is on and only calls that are valid usage are
-// made (step 2 keeps the two render-pass creations); any layer message fails the run.
-// When graphics lands, these commands become implemented and this test must pick others.
+// made (step 2 keeps only the silent destroy); any layer message fails the run. When these
+// commands become implemented this test must pick others.
 //
 //   unimplemented_commands <core_commands.txt> [--validate]
 #include <fstream>
@@ -36,15 +36,6 @@ bool IsInstanceLevel(const std::string& name) {
       "vkCreateDevice", "vkEnumerateDeviceExtensionProperties",
       "vkEnumerateDeviceLayerProperties", "vkEnumeratePhysicalDeviceGroups"};
   return kInstanceCommands.count(name) != 0 || name.rfind("vkGetPhysicalDevice", 0) == 0;
-}
-
-VkRenderPassCreateInfo EmptyRenderPass(VkSubpassDescription* subpass) {
-  *subpass = {};
-  subpass->pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-  VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-  info.subpassCount = 1;
-  info.pSubpasses = subpass;
-  return info;
 }
 
 }  // namespace
@@ -83,41 +74,22 @@ int main(int argc, char** argv) {
 
   // 2. Unimplemented commands fail cleanly.
   client::Messages& heard = instance.messages();
-  VkSubpassDescription subpass;
-  const VkRenderPassCreateInfo render_pass_info = EmptyRenderPass(&subpass);
-  auto render_pass = reinterpret_cast<VkRenderPass>(uintptr_t{0xdead});
-  VkResult r = vkCreateRenderPass(device, &render_pass_info, nullptr, &render_pass);
-  checks.Check(r == VK_ERROR_FEATURE_NOT_PRESENT,
-               "vkCreateRenderPass returns VK_ERROR_FEATURE_NOT_PRESENT (" + std::to_string(r) + ")");
-  checks.Check(render_pass == VK_NULL_HANDLE, "vkCreateRenderPass leaves a null handle");
-  checks.Check(heard.DriverSaid("vkCreateRenderPass is not implemented"),
-               "the debug messenger hears that vkCreateRenderPass is not implemented");
-
-  VkSubpassDescription2 subpass2{VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_2};
-  subpass2.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-  VkRenderPassCreateInfo2 render_pass2_info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO_2};
-  render_pass2_info.subpassCount = 1;
-  render_pass2_info.pSubpasses = &subpass2;
-  r = vkCreateRenderPass2(device, &render_pass2_info, nullptr, &render_pass);
-  checks.Check(r == VK_ERROR_FEATURE_NOT_PRESENT,
-               "vkCreateRenderPass2 returns VK_ERROR_FEATURE_NOT_PRESENT (" + std::to_string(r) + ")");
-
-  heard.driver.clear();
-  vkDestroyRenderPass(device, VK_NULL_HANDLE, nullptr);
-  checks.Check(heard.driver.empty(), "vkDestroyRenderPass(VK_NULL_HANDLE) is silent");
+  vkDestroySamplerYcbcrConversion(device, VK_NULL_HANDLE, nullptr);
+  checks.Check(heard.driver.empty(), "vkDestroySamplerYcbcrConversion(VK_NULL_HANDLE) is silent");
 
   if (!validate) {
-    // Not valid usage (no render pass, no graphics queue): only without the layer.
-    VkGraphicsPipelineCreateInfo pipeline_info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-    VkPipeline pipelines[2] = {reinterpret_cast<VkPipeline>(uintptr_t{1}),
-                               reinterpret_cast<VkPipeline>(uintptr_t{2})};
-    VkGraphicsPipelineCreateInfo infos[2] = {pipeline_info, pipeline_info};
-    r = vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 2, infos, nullptr, pipelines);
+    // Not valid usage (samplerYcbcrConversion and drawIndirectCount are not enabled): only
+    // without the layer.
+    VkSamplerYcbcrConversionCreateInfo conversion_info{VK_STRUCTURE_TYPE_SAMPLER_YCBCR_CONVERSION_CREATE_INFO};
+    conversion_info.format = VK_FORMAT_G8_B8R8_2PLANE_420_UNORM;
+    auto conversion = reinterpret_cast<VkSamplerYcbcrConversion>(uintptr_t{0xdead});
+    VkResult r = vkCreateSamplerYcbcrConversion(device, &conversion_info, nullptr, &conversion);
     checks.Check(r == VK_ERROR_FEATURE_NOT_PRESENT,
-                 "vkCreateGraphicsPipelines returns VK_ERROR_FEATURE_NOT_PRESENT (" +
+                 "vkCreateSamplerYcbcrConversion returns VK_ERROR_FEATURE_NOT_PRESENT (" +
                      std::to_string(r) + ")");
-    checks.Check(pipelines[0] == VK_NULL_HANDLE && pipelines[1] == VK_NULL_HANDLE,
-                 "vkCreateGraphicsPipelines leaves null handles");
+    checks.Check(conversion == VK_NULL_HANDLE, "vkCreateSamplerYcbcrConversion leaves a null handle");
+    checks.Check(heard.DriverSaid("vkCreateSamplerYcbcrConversion is not implemented"),
+                 "the debug messenger hears that vkCreateSamplerYcbcrConversion is not implemented");
 
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -138,12 +110,12 @@ int main(int argc, char** argv) {
 
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     CLIENT_CHECK_VK(vkBeginCommandBuffer(commands, &begin));
-    vkCmdDraw(commands, 3, 1, 0, 0);
-    checks.Check(heard.DriverSaid("vkCmdDraw is not implemented"),
-                 "the debug messenger hears that vkCmdDraw is not implemented");
+    vkCmdDrawIndirectCount(commands, VK_NULL_HANDLE, 0, VK_NULL_HANDLE, 0, 1, 16);
+    checks.Check(heard.DriverSaid("vkCmdDrawIndirectCount is not implemented"),
+                 "the debug messenger hears that vkCmdDrawIndirectCount is not implemented");
     r = vkEndCommandBuffer(commands);
     checks.Check(r == VK_ERROR_FEATURE_NOT_PRESENT,
-                 "vkEndCommandBuffer after vkCmdDraw returns VK_ERROR_FEATURE_NOT_PRESENT (" +
+                 "vkEndCommandBuffer after vkCmdDrawIndirectCount returns VK_ERROR_FEATURE_NOT_PRESENT (" +
                      std::to_string(r) + ")");
     r = vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE);
     checks.Check(r == VK_ERROR_FEATURE_NOT_PRESENT,

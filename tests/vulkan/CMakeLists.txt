@@ -28,7 +28,8 @@ vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DI
                           shaders/subgroup_uniform_control_flow.comp shaders/inline_uniform.comp
                           shaders/broadcast_dynamic.comp shaders/message_passing_vmm.comp
                           shaders/message_passing_glsl450.comp shaders/spin_lock_vmm.comp
-                          shaders/spin_lock_glsl450.comp shaders/bindless.comp shaders/image_ops.comp)
+                          shaders/spin_lock_glsl450.comp shaders/bindless.comp shaders/image_ops.comp
+                          shaders/graphics_color.vert shaders/graphics_color.frag)
 
 # The features Vulkan 1.0-1.3 make mandatory, from the Khronos profiles file (core_features_test).
 set(mandatory_features ${CMAKE_CURRENT_BINARY_DIR}/generated/mandatory_features.h)
@@ -43,8 +44,9 @@ add_custom_command(
 
 # combined_program: the issue-4 "done when" program; stress: threads submitting thousands of
 # small dispatches; image: image, view and sampler objects, format queries, refusals by rule;
-# memory_model: acquire/release and barriers between workgroups on threads.
-foreach(name loader compute combined_program stress image memory_model)
+# memory_model: acquire/release and barriers between workgroups on threads; graphics: render
+# passes, dynamic rendering, pipelines, draws (graphics_test.cpp).
+foreach(name loader compute combined_program stress image memory_model graphics)
   set(target vksim_vulkan_${name}_test)
   add_executable(${target} ${name}_test.cpp)
   if(name STREQUAL "compute")

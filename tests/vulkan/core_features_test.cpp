@@ -15,12 +15,8 @@ namespace {
 
 // Mandatory features vksim does not have yet, and what brings them.
 const std::set<std::string> kNotYet = {
-    // Graphics (the graphics issue).
-    "shaderDemoteToHelperInvocation",
-    "dynamicRendering",
+    // Graphics completeness (issue 14): rendering into several views at once.
     "multiview",
-    "imagelessFramebuffer",
-    "separateDepthStencilLayouts",
 };
 
 class CoreFeatures : public LoaderTest {};

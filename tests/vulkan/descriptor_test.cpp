@@ -322,7 +322,7 @@ TEST(QueryPool, ResultLayoutWithAvailability) {
                  VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT |
                      VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT);
   EXPECT_EQ(pool.values_per_query(), 2u);
-  EXPECT_EQ(pool.compute_invocations_index(), 1);
+  EXPECT_EQ(pool.statistics(), VkQueryPipelineStatisticFlags{VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT | VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT});
   uint64_t values[2] = {0, 640};
   pool.Write(1, values);
   uint64_t out[3] = {9, 9, 9};

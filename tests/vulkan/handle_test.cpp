@@ -130,7 +130,7 @@ TEST(EntryPoints, EveryCoreCommandResolvesAtItsLevel) {
     EXPECT_NE(LookUpCommand(name.c_str(), CommandLevel::kInstance), nullptr) << name;
   }
   EXPECT_GE(count, 200);
-  // Graphics does not exist yet: its commands resolve at their level (device) only.
+  // Device-level commands resolve at their level (device) only.
   EXPECT_NE(LookUpCommand("vkCreateGraphicsPipelines", CommandLevel::kDevice), nullptr);
   EXPECT_NE(LookUpCommand("vkCmdDraw", CommandLevel::kDevice), nullptr);
   EXPECT_EQ(LookUpCommand("vkCmdDraw", CommandLevel::kPhysicalDevice), nullptr);

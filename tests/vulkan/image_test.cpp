@@ -48,8 +48,10 @@ TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
   EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);
   EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
   EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);  // no SPIR-V format
-  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT);  // no graphics
-  EXPECT_EQ(props.bufferFeatures, VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT);
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT);
+  EXPECT_EQ(props.bufferFeatures, VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT | VK_FORMAT_FEATURE_VERTEX_BUFFER_BIT);
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_ASTC_8x5_SRGB_BLOCK, &props);
   EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_SRC_BIT);
   EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);
@@ -58,8 +60,11 @@ TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
   EXPECT_EQ(props.bufferFeatures, 0u);
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R8G8B8A8_UINT, &props);
   EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT);
+  EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT);  // integer
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_D32_SFLOAT, &props);
   EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);
+  EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT);
   EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R64_UINT, &props);
   EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);  // no Int64ImageEXT
@@ -84,12 +89,36 @@ TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
   EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8_UNORM, VK_IMAGE_TYPE_2D,
                                                      VK_IMAGE_TILING_OPTIMAL,
                                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0, &limits),
+            VK_SUCCESS);
+  // Shaders cannot read input attachments yet.
+  EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8_UNORM, VK_IMAGE_TYPE_2D,
+                                                     VK_IMAGE_TILING_OPTIMAL,
+                                                     VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT, 0, &limits),
             VK_ERROR_FORMAT_NOT_SUPPORTED);
 }
 
-// The spec's "Required Format Support" tables for what vksim advertises today (sampling,
-// storage, texel buffers; attachments and vertex input come with graphics).
+// The spec's "Required Format Support" tables for what vksim advertises (sampling, storage,
+// texel buffers, attachments, vertex input).
 TEST_F(ImageTest, RequiredFormatFeaturesAreAdvertised) {
+  for (VkFormat f : {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_R8G8B8A8_SRGB,
+                     VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_A2B10G10R10_UNORM_PACK32,
+                     VK_FORMAT_R5G6B5_UNORM_PACK16, VK_FORMAT_R32_SFLOAT, VK_FORMAT_R8_UNORM}) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(physical_, f, &props);
+    EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT) << f;
+    EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT) << f;
+  }
+  for (VkFormat f : {VK_FORMAT_D16_UNORM, VK_FORMAT_D32_SFLOAT}) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(physical_, f, &props);
+    EXPECT_TRUE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) << f;
+  }
+  for (VkFormat f : {VK_FORMAT_R32G32B32A32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R8G8B8A8_UNORM,
+                     VK_FORMAT_R16G16_SNORM, VK_FORMAT_R32_UINT, VK_FORMAT_A2B10G10R10_UNORM_PACK32}) {
+    VkFormatProperties props;
+    vkGetPhysicalDeviceFormatProperties(physical_, f, &props);
+    EXPECT_TRUE(props.bufferFeatures & VK_FORMAT_FEATURE_VERTEX_BUFFER_BIT) << f;
+  }
   const VkFormat storage_required[] = {
       VK_FORMAT_R8G8B8A8_UNORM,      VK_FORMAT_R8G8B8A8_SNORM,       VK_FORMAT_R8G8B8A8_UINT,
       VK_FORMAT_R8G8B8A8_SINT,       VK_FORMAT_R16G16B16A16_UINT,    VK_FORMAT_R16G16B16A16_SINT,
@@ -229,9 +258,9 @@ TEST_F(ImageTest, InvalidImagesAreRefusedByRule) {
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_VALIDATION_FAILED_EXT);
   EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "imageType-00954"));
   info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
-  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  info.usage = VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;  // shaders cannot read input attachments yet
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "attachment usages are not supported yet"));
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "input attachment usage"));
   info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
   info.samples = VK_SAMPLE_COUNT_4_BIT;
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);

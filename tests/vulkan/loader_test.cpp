@@ -50,17 +50,21 @@ TEST_F(Vulkan, FeatureChainsSayWhatWorks) {
   vkGetPhysicalDeviceFeatures2(physical_, &features);
   EXPECT_TRUE(timeline.timelineSemaphore);
   EXPECT_TRUE(f13.synchronization2);
-  EXPECT_FALSE(f13.dynamicRendering);  // no graphics yet
+  EXPECT_TRUE(f13.dynamicRendering);
   EXPECT_FALSE(features.features.geometryShader);
+  EXPECT_FALSE(features.features.multiViewport);
   EXPECT_TRUE(features.features.shaderInt64);
   VkFormatProperties format;
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R8G8B8A8_UNORM, &format);
-  // Transfers, sampled and storage images, texel buffers; no attachments or vertex input yet.
+  // Transfers, sampled and storage images, texel buffers, attachments and vertex input.
   EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_TRANSFER_DST_BIT, 0u);
   EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT, 0u);
   EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT, 0u);
-  EXPECT_EQ(format.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT, 0u);
-  EXPECT_EQ(format.bufferFeatures & VK_FORMAT_FEATURE_VERTEX_BUFFER_BIT, 0u);
+  EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT, 0u);
+  EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT, 0u);
+  EXPECT_NE(format.bufferFeatures & VK_FORMAT_FEATURE_VERTEX_BUFFER_BIT, 0u);
+  vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_D32_SFLOAT, &format);
+  EXPECT_NE(format.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT, 0u);
 }
 
 // Applications ask for core-promoted extensions by name whatever the API version (issue 10,
@@ -157,14 +161,16 @@ TEST_F(Vulkan, EveryAdvertisedExtensionCanBeEnabledByName) {
   EXPECT_TRUE(DriverMessages().empty()) << Joined(DriverMessages());
 }
 
-TEST_F(Vulkan, QueueFamiliesAreComputeAndTransferWithoutGraphics) {
+TEST_F(Vulkan, QueueFamiliesAreGraphicsComputeAndTransferThenComputeOnly) {
   uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, nullptr);
   ASSERT_EQ(count, 2u);
   std::vector<VkQueueFamilyProperties> families(count);
   vkGetPhysicalDeviceQueueFamilyProperties(physical_, &count, families.data());
-  EXPECT_EQ(families[0].queueFlags & VK_QUEUE_GRAPHICS_BIT, 0u);
+  EXPECT_NE(families[0].queueFlags & VK_QUEUE_GRAPHICS_BIT, 0u);
   EXPECT_NE(families[0].queueFlags & VK_QUEUE_COMPUTE_BIT, 0u);
+  EXPECT_NE(families[0].queueFlags & VK_QUEUE_TRANSFER_BIT, 0u);
+  EXPECT_EQ(families[1].queueFlags & VK_QUEUE_GRAPHICS_BIT, 0u);
   EXPECT_NE(families[1].queueFlags & VK_QUEUE_COMPUTE_BIT, 0u);
   EXPECT_EQ(families[0].timestampValidBits, 64u);
 }
@@ -184,10 +190,10 @@ TEST_F(Vulkan, DeviceCreationRejectsUnsupportedFeaturesAndExtensions) {
   VkDevice device = VK_NULL_HANDLE;
   testing::internal::CaptureStderr();
   EXPECT_EQ(vkCreateDevice(physical_, &info, nullptr, &device), VK_ERROR_FEATURE_NOT_PRESENT);
-  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  f13.dynamicRendering = VK_TRUE;
+  VkPhysicalDeviceVulkan11Features f11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  f11.multiview = VK_TRUE;  // not offered yet
   info.pEnabledFeatures = nullptr;
-  info.pNext = &f13;
+  info.pNext = &f11;
   EXPECT_EQ(vkCreateDevice(physical_, &info, nullptr, &device), VK_ERROR_FEATURE_NOT_PRESENT);
   std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("vksim: "), std::string::npos);
@@ -224,7 +230,7 @@ TEST_F(Vulkan, AllocationBeyondTheHeapFailsCleanly) {
   vkFreeMemory(device_, second, nullptr);
 }
 
-TEST_F(Vulkan, AttachmentImagesAreRefusedOutLoud) {
+TEST_F(Vulkan, InputAttachmentImagesAreRefusedOutLoud) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = VK_FORMAT_R8G8B8A8_UNORM;
@@ -232,7 +238,8 @@ TEST_F(Vulkan, AttachmentImagesAreRefusedOutLoud) {
   info.mipLevels = 1;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
-  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;  // no graphics yet
+  // Shaders cannot read input attachments yet (no SubpassData images in the interpreter).
+  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
   VkImage image = VK_NULL_HANDLE;
   if (ValidationRequested()) GTEST_SKIP() << "invalid usage by design (no format supports it)";
   // VK_EXT_debug_report callbacks hear the driver too (the loader forwards their creation).
@@ -266,7 +273,7 @@ TEST_F(Vulkan, AttachmentImagesAreRefusedOutLoud) {
   EXPECT_EQ(heard.messages[0].rfind("vksim: vksim: vkCreateImage: VUID-VkImageCreateInfo-"
                                     "imageCreateMaxMipLevels-02251: VK_FORMAT_R8G8B8A8_UNORM", 0),
             0u);
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "attachment usages are not supported yet"));
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "input attachment usage and multisampled images are not supported yet"));
 }
 
 TEST_F(Vulkan, FillUpdateCopyRecordedOnceSubmittedTwice) {

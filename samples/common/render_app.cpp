@@ -1,0 +1,233 @@
+// The rendering samples' shared helpers (see render_app.h).
+#include "common/render_app.h"
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+
+namespace samples {
+
+namespace {
+
+uint32_t DeviceMemoryType(VkPhysicalDevice physical, uint32_t allowed) {
+  VkPhysicalDeviceMemoryProperties props;
+  vkGetPhysicalDeviceMemoryProperties(physical, &props);
+  for (uint32_t i = 0; i < props.memoryTypeCount; ++i) {
+    if ((allowed & (1u << i)) && (props.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)) return i;
+  }
+  for (uint32_t i = 0; i < props.memoryTypeCount; ++i) {
+    if (allowed & (1u << i)) return i;
+  }
+  throw SampleError("no memory type for an image");
+}
+
+VkShaderModule LoadModule(Context& ctx, const Options& options, const std::string& name) {
+  const std::vector<uint32_t> words = ReadSpirv(options.shader_dir + "/" + name + ".spv");
+  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = words.size() * sizeof(uint32_t);
+  info.pCode = words.data();
+  VkShaderModule module;
+  SAMPLE_CHECK(vkCreateShaderModule(ctx.device(), &info, nullptr, &module));
+  return module;
+}
+
+}  // namespace
+
+Image2D CreateImage2D(Context& ctx, VkFormat format, uint32_t width, uint32_t height,
+                      VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+  VkDevice device = ctx.device();
+  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = format;
+  info.extent = {width, height, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = 1;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  Image2D image;
+  image.format = format;
+  image.width = width;
+  image.height = height;
+  SAMPLE_CHECK(vkCreateImage(device, &info, nullptr, &image.image));
+  ctx.Defer([device, handle = image.image] { vkDestroyImage(device, handle, nullptr); });
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(device, image.image, &req);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = DeviceMemoryType(ctx.physical_device(), req.memoryTypeBits);
+  SAMPLE_CHECK(vkAllocateMemory(device, &alloc, nullptr, &image.memory));
+  ctx.Defer([device, memory = image.memory] { vkFreeMemory(device, memory, nullptr); });
+  SAMPLE_CHECK(vkBindImageMemory(device, image.image, image.memory, 0));
+  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view.image = image.image;
+  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view.format = format;
+  view.subresourceRange = {aspect, 0, 1, 0, 1};
+  SAMPLE_CHECK(vkCreateImageView(device, &view, nullptr, &image.view));
+  ctx.Defer([device, handle = image.view] { vkDestroyImageView(device, handle, nullptr); });
+  return image;
+}
+
+RenderTarget CreateRenderTarget(Context& ctx, VkFormat color_format, VkFormat depth_format,
+                                uint32_t width, uint32_t height) {
+  VkDevice device = ctx.device();
+  RenderTarget target;
+  target.color = CreateImage2D(ctx, color_format, width, height,
+                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                               VK_IMAGE_ASPECT_COLOR_BIT);
+  const bool has_depth = depth_format != VK_FORMAT_UNDEFINED;
+  if (has_depth) {
+    target.depth = CreateImage2D(ctx, depth_format, width, height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                 VK_IMAGE_ASPECT_DEPTH_BIT);
+  }
+  VkAttachmentDescription attachments[2] = {};
+  attachments[0].format = color_format;
+  attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
+  attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  attachments[0].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  attachments[1] = attachments[0];
+  attachments[1].format = depth_format;
+  attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = 1;
+  subpass.pColorAttachments = &color_ref;
+  if (has_depth) subpass.pDepthStencilAttachment = &depth_ref;
+  // The copy after the pass waits for the color writes.
+  VkSubpassDependency dependency{};
+  dependency.srcSubpass = 0;
+  dependency.dstSubpass = VK_SUBPASS_EXTERNAL;
+  dependency.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  dependency.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  dependency.dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  dependency.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  VkRenderPassCreateInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  pass.attachmentCount = has_depth ? 2 : 1;
+  pass.pAttachments = attachments;
+  pass.subpassCount = 1;
+  pass.pSubpasses = &subpass;
+  pass.dependencyCount = 1;
+  pass.pDependencies = &dependency;
+  SAMPLE_CHECK(vkCreateRenderPass(device, &pass, nullptr, &target.render_pass));
+  ctx.Defer([device, handle = target.render_pass] { vkDestroyRenderPass(device, handle, nullptr); });
+  VkImageView views[2] = {target.color.view, target.depth.view};
+  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fb.renderPass = target.render_pass;
+  fb.attachmentCount = has_depth ? 2 : 1;
+  fb.pAttachments = views;
+  fb.width = width;
+  fb.height = height;
+  fb.layers = 1;
+  SAMPLE_CHECK(vkCreateFramebuffer(device, &fb, nullptr, &target.framebuffer));
+  ctx.Defer([device, handle = target.framebuffer] { vkDestroyFramebuffer(device, handle, nullptr); });
+  return target;
+}
+
+GraphicsPipeline CreateGraphicsPipeline(Context& ctx, const Options& options,
+                                        const GraphicsPipelineDesc& desc, const RenderTarget& target) {
+  VkDevice device = ctx.device();
+  GraphicsPipeline result;
+  if (!desc.set_bindings.empty()) {
+    VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    set.bindingCount = static_cast<uint32_t>(desc.set_bindings.size());
+    set.pBindings = desc.set_bindings.data();
+    SAMPLE_CHECK(vkCreateDescriptorSetLayout(device, &set, nullptr, &result.set_layout));
+    ctx.Defer([device, handle = result.set_layout] { vkDestroyDescriptorSetLayout(device, handle, nullptr); });
+  }
+  VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, desc.push_constant_size};
+  VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout.setLayoutCount = result.set_layout != VK_NULL_HANDLE ? 1 : 0;
+  layout.pSetLayouts = &result.set_layout;
+  layout.pushConstantRangeCount = desc.push_constant_size > 0 ? 1 : 0;
+  layout.pPushConstantRanges = &push;
+  SAMPLE_CHECK(vkCreatePipelineLayout(device, &layout, nullptr, &result.layout));
+  ctx.Defer([device, handle = result.layout] { vkDestroyPipelineLayout(device, handle, nullptr); });
+
+  VkShaderModule vs = LoadModule(ctx, options, desc.vertex_shader);
+  VkShaderModule fs = LoadModule(ctx, options, desc.fragment_shader);
+  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = vs;
+  stages[0].pName = "main";
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = fs;
+  stages[1].pName = "main";
+  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vertex_input.vertexBindingDescriptionCount = static_cast<uint32_t>(desc.vertex_layout.bindings.size());
+  vertex_input.pVertexBindingDescriptions = desc.vertex_layout.bindings.data();
+  vertex_input.vertexAttributeDescriptionCount = static_cast<uint32_t>(desc.vertex_layout.attributes.size());
+  vertex_input.pVertexAttributeDescriptions = desc.vertex_layout.attributes.data();
+  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = desc.topology;
+  VkViewport viewport{0, 0, static_cast<float>(target.color.width), static_cast<float>(target.color.height), 0, 1};
+  VkRect2D scissor{{0, 0}, {target.color.width, target.color.height}};
+  VkPipelineViewportStateCreateInfo viewport_state{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport_state.viewportCount = 1;
+  viewport_state.pViewports = &viewport;
+  viewport_state.scissorCount = 1;
+  viewport_state.pScissors = &scissor;
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = desc.cull_mode;
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  raster.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
+  depth.depthWriteEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
+  depth.depthCompareOp = VK_COMPARE_OP_LESS;
+  depth.maxDepthBounds = 1.0f;
+  VkPipelineColorBlendAttachmentState blend_attachment{};
+  blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend.attachmentCount = 1;
+  blend.pAttachments = &blend_attachment;
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &vertex_input;
+  info.pInputAssemblyState = &assembly;
+  info.pViewportState = &viewport_state;
+  info.pRasterizationState = &raster;
+  info.pMultisampleState = &multisample;
+  info.pDepthStencilState = target.depth.image != VK_NULL_HANDLE ? &depth : nullptr;
+  info.pColorBlendState = &blend;
+  info.layout = result.layout;
+  info.renderPass = target.render_pass;
+  info.subpass = 0;
+  const VkResult created = vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &result.pipeline);
+  vkDestroyShaderModule(device, vs, nullptr);
+  vkDestroyShaderModule(device, fs, nullptr);
+  SAMPLE_CHECK(created);
+  ctx.Defer([device, handle = result.pipeline] { vkDestroyPipeline(device, handle, nullptr); });
+  return result;
+}
+
+void CmdCopyImageToHost(VkCommandBuffer commands, const Image2D& image, const HostBuffer& buffer) {
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {image.width, image.height, 1};
+  vkCmdCopyImageToBuffer(commands, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.buffer, 1, &region);
+  VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  to_host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host,
+                       0, nullptr, 0, nullptr);
+}
+
+bool WritePng(const std::string& path, uint32_t width, uint32_t height, const uint8_t* rgba) {
+  return stbi_write_png(path.c_str(), static_cast<int>(width), static_cast<int>(height), 4, rgba,
+                        static_cast<int>(width * 4)) != 0;
+}
+
+}  // namespace samples

@@ -1,0 +1,73 @@
+// What the rendering samples share on top of sample_app.h: 2-D images with a view, a render
+// pass with one color and an optional depth attachment and its framebuffer, a graphics pipeline
+// from a vertex and a fragment shader, the download of a color image into host memory, and PNG
+// output (stb_image_write). Like sample_app.h it knows nothing of vksim: only the loader.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/sample_app.h"
+
+namespace samples {
+
+struct Image2D {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  uint32_t width = 0, height = 0;
+};
+
+// An optimal-tiling image of one level and layer; its memory and view are destroyed with the
+// Context.
+Image2D CreateImage2D(Context& ctx, VkFormat format, uint32_t width, uint32_t height,
+                      VkImageUsageFlags usage, VkImageAspectFlags aspect);
+
+// A render pass of one subpass: a color attachment cleared at the start and kept for a transfer
+// afterwards (TRANSFER_SRC_OPTIMAL at the end), and, when depth_format is not UNDEFINED, a depth
+// attachment cleared and discarded; plus its framebuffer over the views.
+struct RenderTarget {
+  VkRenderPass render_pass = VK_NULL_HANDLE;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  Image2D color, depth;
+};
+RenderTarget CreateRenderTarget(Context& ctx, VkFormat color_format, VkFormat depth_format,
+                                uint32_t width, uint32_t height);
+
+struct VertexLayout {
+  std::vector<VkVertexInputBindingDescription> bindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+};
+
+struct GraphicsPipelineDesc {
+  std::string vertex_shader;    // file names in the shader directory
+  std::string fragment_shader;
+  VertexLayout vertex_layout;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkCullModeFlags cull_mode = VK_CULL_MODE_NONE;
+  bool depth_test = false;
+  std::vector<VkDescriptorSetLayoutBinding> set_bindings;  // one set when not empty
+  uint32_t push_constant_size = 0;                         // vertex stage
+};
+
+struct GraphicsPipeline {
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+};
+// The viewport and scissor cover the whole target (static state).
+GraphicsPipeline CreateGraphicsPipeline(Context& ctx, const Options& options,
+                                        const GraphicsPipelineDesc& desc, const RenderTarget& target);
+
+// Records the copy of `image` (in TRANSFER_SRC_OPTIMAL) into `buffer`, tightly packed, and the
+// barrier that makes it visible to the host.
+void CmdCopyImageToHost(VkCommandBuffer commands, const Image2D& image, const HostBuffer& buffer);
+
+// Writes RGBA8 pixels (row-major, 4 bytes each) as a PNG file; false when it cannot.
+bool WritePng(const std::string& path, uint32_t width, uint32_t height, const uint8_t* rgba);
+
+}  // namespace samples

@@ -1,0 +1,211 @@
+// Render passes, framebuffers and load-op clears (see render_pass.h). vkCreateRenderPass and
+// vkCreateRenderPass2 both become a RenderPass; what vksim cannot render is refused at creation
+// with VK_ERROR_FEATURE_NOT_PRESENT and a message naming it: multisampled attachments (issue 14)
+// and multiview (view masks). Input attachments are accepted in the pass; a fragment shader that
+// reads one (subpassLoad) is refused when its pipeline is built, as the interpreter has no
+// SubpassData images yet.
+#include "vulkan/render_pass.h"
+
+#include <algorithm>
+
+#include "vulkan/debug.h"
+#include "vulkan/device.h"
+#include "vulkan/entry_points.h"
+#include "vulkan/format_map.h"
+#include "vulkan/image.h"
+
+namespace vksim::icd {
+
+namespace {
+
+// Empty when vksim can render `attachments` and `subpasses`; else what it cannot.
+std::string Unsupported(const std::vector<AttachmentDescription>& attachments,
+                        const std::vector<SubpassDescription>& subpasses) {
+  for (size_t i = 0; i < attachments.size(); ++i) {
+    if (attachments[i].samples != VK_SAMPLE_COUNT_1_BIT) {
+      return "attachment " + std::to_string(i) + " has " +
+             std::to_string(static_cast<uint32_t>(attachments[i].samples)) +
+             " samples: multisampled rendering is not implemented (issue 14)";
+    }
+    if (FormatOf(attachments[i].format) == nullptr) {
+      return "attachment " + std::to_string(i) + " has a format vksim does not know";
+    }
+  }
+  for (size_t s = 0; s < subpasses.size(); ++s) {
+    if (subpasses[s].view_mask != 0) {
+      return "subpass " + std::to_string(s) + " has a view mask: multiview is not implemented";
+    }
+  }
+  return {};
+}
+
+VkResult CreateRenderPass(Device* device, const char* command,
+                          std::vector<AttachmentDescription> attachments,
+                          std::vector<SubpassDescription> subpasses, uint32_t dependencies,
+                          const VkAllocationCallbacks* allocator, VkRenderPass* out) {
+  *out = VK_NULL_HANDLE;
+  const std::string why = Unsupported(attachments, subpasses);
+  if (!why.empty()) {
+    Report(device, MessageKind::kUnsupported, std::string(command) + ": " + why);
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  return CreateObject<RenderPass>(allocator, out, std::move(attachments), std::move(subpasses),
+                                  dependencies);
+}
+
+template <typename Reference>
+std::vector<uint32_t> Indices(uint32_t count, const Reference* references) {
+  std::vector<uint32_t> out;
+  for (uint32_t i = 0; i < count && references != nullptr; ++i) out.push_back(references[i].attachment);
+  return out;
+}
+
+}  // namespace
+
+VkResult vkCreateRenderPass(VkDevice device, const VkRenderPassCreateInfo* pCreateInfo,
+                            const VkAllocationCallbacks* pAllocator, VkRenderPass* pRenderPass) {
+  std::vector<AttachmentDescription> attachments;
+  for (uint32_t i = 0; i < pCreateInfo->attachmentCount; ++i) {
+    const VkAttachmentDescription& a = pCreateInfo->pAttachments[i];
+    attachments.push_back({a.format, a.samples, a.loadOp, a.storeOp, a.stencilLoadOp, a.stencilStoreOp});
+  }
+  const auto* multiview = FindInChain<VkRenderPassMultiviewCreateInfo>(
+      pCreateInfo->pNext, VK_STRUCTURE_TYPE_RENDER_PASS_MULTIVIEW_CREATE_INFO);
+  std::vector<SubpassDescription> subpasses;
+  for (uint32_t s = 0; s < pCreateInfo->subpassCount; ++s) {
+    const VkSubpassDescription& d = pCreateInfo->pSubpasses[s];
+    SubpassDescription subpass;
+    subpass.color = Indices(d.colorAttachmentCount, d.pColorAttachments);
+    subpass.input = Indices(d.inputAttachmentCount, d.pInputAttachments);
+    subpass.resolve = Indices(d.colorAttachmentCount, d.pResolveAttachments);
+    if (d.pDepthStencilAttachment != nullptr) subpass.depth_stencil = d.pDepthStencilAttachment->attachment;
+    if (multiview != nullptr && s < multiview->subpassCount) subpass.view_mask = multiview->pViewMasks[s];
+    subpasses.push_back(std::move(subpass));
+  }
+  return CreateRenderPass(FromHandle<Device>(device), "vkCreateRenderPass", std::move(attachments),
+                          std::move(subpasses), pCreateInfo->dependencyCount, pAllocator,
+                          pRenderPass);
+}
+
+VkResult vkCreateRenderPass2(VkDevice device, const VkRenderPassCreateInfo2* pCreateInfo,
+                             const VkAllocationCallbacks* pAllocator, VkRenderPass* pRenderPass) {
+  std::vector<AttachmentDescription> attachments;
+  for (uint32_t i = 0; i < pCreateInfo->attachmentCount; ++i) {
+    const VkAttachmentDescription2& a = pCreateInfo->pAttachments[i];
+    AttachmentDescription description{a.format, a.samples, a.loadOp, a.storeOp, a.stencilLoadOp,
+                                      a.stencilStoreOp};
+    // Separate stencil layouts change nothing in vksim's storage; the ops are the same.
+    attachments.push_back(description);
+  }
+  std::vector<SubpassDescription> subpasses;
+  for (uint32_t s = 0; s < pCreateInfo->subpassCount; ++s) {
+    const VkSubpassDescription2& d = pCreateInfo->pSubpasses[s];
+    SubpassDescription subpass;
+    subpass.color = Indices(d.colorAttachmentCount, d.pColorAttachments);
+    subpass.input = Indices(d.inputAttachmentCount, d.pInputAttachments);
+    subpass.resolve = Indices(d.colorAttachmentCount, d.pResolveAttachments);
+    if (d.pDepthStencilAttachment != nullptr) subpass.depth_stencil = d.pDepthStencilAttachment->attachment;
+    subpass.view_mask = d.viewMask;
+    if (FindInChain<VkSubpassDescriptionDepthStencilResolve>(
+            d.pNext, VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_DEPTH_STENCIL_RESOLVE) != nullptr) {
+      Report(FromHandle<Device>(device), MessageKind::kUnsupported,
+             "vkCreateRenderPass2: depth/stencil resolve needs multisampled attachments, which "
+             "vksim does not have (issue 14)");
+      *pRenderPass = VK_NULL_HANDLE;
+      return VK_ERROR_FEATURE_NOT_PRESENT;
+    }
+    subpasses.push_back(std::move(subpass));
+  }
+  return CreateRenderPass(FromHandle<Device>(device), "vkCreateRenderPass2", std::move(attachments),
+                          std::move(subpasses), pCreateInfo->dependencyCount, pAllocator,
+                          pRenderPass);
+}
+
+void vkDestroyRenderPass(VkDevice, VkRenderPass renderPass, const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<RenderPass>(renderPass));
+}
+
+void vkGetRenderAreaGranularity(VkDevice, VkRenderPass, VkExtent2D* pGranularity) {
+  *pGranularity = {1, 1};  // any render area is as fast as any other
+}
+
+VkResult vkCreateFramebuffer(VkDevice, const VkFramebufferCreateInfo* pCreateInfo,
+                             const VkAllocationCallbacks* pAllocator, VkFramebuffer* pFramebuffer) {
+  const bool imageless = (pCreateInfo->flags & VK_FRAMEBUFFER_CREATE_IMAGELESS_BIT) != 0;
+  std::vector<const ImageView*> views(pCreateInfo->attachmentCount, nullptr);
+  if (!imageless) {
+    for (uint32_t i = 0; i < pCreateInfo->attachmentCount; ++i) {
+      views[i] = FromHandle<ImageView>(pCreateInfo->pAttachments[i]);
+    }
+  }
+  return CreateObject<Framebuffer>(pAllocator, pFramebuffer, std::move(views), imageless,
+                                   pCreateInfo->width, pCreateInfo->height, pCreateInfo->layers);
+}
+
+void vkDestroyFramebuffer(VkDevice, VkFramebuffer framebuffer,
+                          const VkAllocationCallbacks* pAllocator) {
+  DeleteObject(pAllocator, FromHandle<Framebuffer>(framebuffer));
+}
+
+// --- Clears -------------------------------------------------------------------------------
+
+graphics::SubresourceView AttachmentView(const ImageView& view, uint32_t layer) {
+  const VkImageSubresourceRange range = view.range();
+  graphics::SubresourceView sub = view.image().View(range.baseMipLevel, range.baseArrayLayer + layer);
+  sub.format = &view.format();
+  return sub;
+}
+
+void ClearViewRect(const ImageView& view, uint32_t aspects, const VkClearValue& value,
+                   const VkRect2D& rect, uint32_t base_layer, uint32_t layer_count) {
+  const graphics::FormatInfo& format = view.format();
+  graphics::Texel texel;
+  if (format.has_depth() || format.has_stencil()) {
+    texel.f[0] = std::clamp(value.depthStencil.depth, 0.0f, 1.0f);
+    texel.i[0] = value.depthStencil.stencil & 0xFFu;
+  } else {
+    const graphics::TexelClass texel_class = format.texel_class(graphics::kAspectColor);
+    for (size_t c = 0; c < 4; ++c) {
+      texel.f[c] = value.color.float32[c];
+      texel.i[c] = texel_class == graphics::TexelClass::kSint
+                       ? static_cast<uint64_t>(static_cast<int64_t>(value.color.int32[c]))
+                       : uint64_t{value.color.uint32[c]};
+    }
+  }
+  const VkImageSubresourceRange range = view.range();
+  for (uint32_t l = 0; l < layer_count; ++l) {
+    if (range.baseArrayLayer + base_layer + l >= view.image().array_layers()) break;
+    const graphics::SubresourceView sub = AttachmentView(view, base_layer + l);
+    const int64_t x0 = std::max<int64_t>(rect.offset.x, 0), y0 = std::max<int64_t>(rect.offset.y, 0);
+    const int64_t x1 = std::min<int64_t>(int64_t{rect.offset.x} + rect.extent.width, sub.width);
+    const int64_t y1 = std::min<int64_t>(int64_t{rect.offset.y} + rect.extent.height, sub.height);
+    for (int64_t y = y0; y < y1; ++y) {
+      for (int64_t x = x0; x < x1; ++x) {
+        std::byte* at = sub.BlockAt(static_cast<uint32_t>(x), static_cast<uint32_t>(y), 0);
+        for (uint32_t aspect : {graphics::kAspectColor, graphics::kAspectDepth, graphics::kAspectStencil}) {
+          if ((aspects & aspect & format.aspects) != 0) graphics::EncodeTexel(format, texel, at, aspect);
+        }
+      }
+    }
+  }
+}
+
+void ApplyLoadOps(const std::vector<AttachmentLoad>& loads, const VkRect2D& render_area,
+                  uint32_t layer_count) {
+  for (const AttachmentLoad& load : loads) {
+    if (load.view == nullptr) continue;
+    const graphics::FormatInfo& format = load.view->format();
+    uint32_t aspects = 0;
+    if (format.has_depth() || !format.has_stencil()) {
+      if (load.load_op == VK_ATTACHMENT_LOAD_OP_CLEAR) {
+        aspects |= format.has_depth() ? graphics::kAspectDepth : graphics::kAspectColor;
+      }
+    }
+    if (format.has_stencil() && load.stencil_load_op == VK_ATTACHMENT_LOAD_OP_CLEAR) {
+      aspects |= graphics::kAspectStencil;
+    }
+    if (aspects != 0) ClearViewRect(*load.view, aspects, load.clear, render_area, 0, layer_count);
+  }
+}
+
+}  // namespace vksim::icd
