@@ -27,11 +27,17 @@ vksim_add_shaders(vksim_bench_shaders
     shaders/reduce_shared.comp
     shaders/reduce_subgroup.comp
     shaders/scan_block.comp
-    shaders/scan_add_offsets.comp)
+    shaders/scan_add_offsets.comp
+    shaders/bench_scene.vert
+    shaders/bench_scene.frag
+    shaders/bench_textured.frag
+    ${PROJECT_SOURCE_DIR}/shaders/thesis_triangle.vert
+    ${PROJECT_SOURCE_DIR}/shaders/thesis_triangle.frag)
 
 add_executable(vksim-bench
   side_by_side/main.cpp
   side_by_side/child_process.cpp
+  side_by_side/graphics_workloads.cpp
   side_by_side/host_stream.cpp
   side_by_side/report.cpp
   side_by_side/vulkan_harness.cpp

@@ -88,9 +88,15 @@ Harness::Harness(std::string shader_dir) : shader_dir_(std::move(shader_dir)) {
   vkGetPhysicalDeviceQueueFamilyProperties(physical_, &family_count, nullptr);
   std::vector<VkQueueFamilyProperties> families(family_count);
   vkGetPhysicalDeviceQueueFamilyProperties(physical_, &family_count, families.data());
-  const auto compute = std::find_if(families.begin(), families.end(), [](const auto& family) {
-    return (family.queueFlags & VK_QUEUE_COMPUTE_BIT) != 0;
+  auto compute = std::find_if(families.begin(), families.end(), [](const auto& family) {
+    return (family.queueFlags & (VK_QUEUE_COMPUTE_BIT | VK_QUEUE_GRAPHICS_BIT)) ==
+           (VK_QUEUE_COMPUTE_BIT | VK_QUEUE_GRAPHICS_BIT);
   });
+  if (compute == families.end()) {
+    compute = std::find_if(families.begin(), families.end(), [](const auto& family) {
+      return (family.queueFlags & VK_QUEUE_COMPUTE_BIT) != 0;
+    });
+  }
   if (compute == families.end()) throw BenchError("no compute queue family");
   queue_family_ = static_cast<uint32_t>(compute - families.begin());
 
@@ -137,6 +143,7 @@ Harness::Harness(std::string shader_dir) : shader_dir_(std::move(shader_dir)) {
 Harness::~Harness() {
   if (device_ != VK_NULL_HANDLE) {
     vkDeviceWaitIdle(device_);
+    for (auto destroy = deferred_.rbegin(); destroy != deferred_.rend(); ++destroy) (*destroy)();
     for (auto kernel = kernels_.rbegin(); kernel != kernels_.rend(); ++kernel) {
       DestroyKernel(*kernel);
     }
@@ -178,6 +185,22 @@ HostBuffer Harness::CreateBuffer(VkDeviceSize size) {
 
 std::vector<uint32_t> Harness::LoadShader(const std::string& name) const {
   return ReadSpirv(shader_dir_ + "/" + name + ".comp.spv");
+}
+
+std::vector<uint32_t> Harness::LoadSpirv(const std::string& file) const {
+  return ReadSpirv(shader_dir_ + "/" + file + ".spv");
+}
+
+uint32_t Harness::MemoryTypeFor(uint32_t bits) const {
+  VkPhysicalDeviceMemoryProperties memory{};
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory);
+  for (uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+    if ((bits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)) return i;
+  }
+  for (uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+    if (bits & (1u << i)) return i;
+  }
+  throw BenchError("no memory type for an image");
 }
 
 ComputeKernel Harness::CreateKernel(const std::vector<uint32_t>& spirv, uint32_t binding_count,

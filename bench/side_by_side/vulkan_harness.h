@@ -69,6 +69,13 @@ class Harness {
   const VkPhysicalDeviceSubgroupProperties& SubgroupProperties() const { return subgroup_; }
 
   HostBuffer CreateBuffer(VkDeviceSize size);
+  // For the rendering workloads (graphics_workloads.cpp): the device, a memory type among `bits`
+  // (device-local preferred), <shader_dir>/<file> as SPIR-V, and objects they create, destroyed
+  // by ~Harness before its own, last registered first.
+  VkDevice device() const { return device_; }
+  uint32_t MemoryTypeFor(uint32_t bits) const;
+  std::vector<uint32_t> LoadSpirv(const std::string& file) const;
+  void Defer(std::function<void()> destroy) { deferred_.push_back(std::move(destroy)); }
   // Reads <shader_dir>/<name>.comp.spv and builds the pipeline. Reading the file is the only
   // part the first-result workload leaves outside its timer, so it is separate.
   std::vector<uint32_t> LoadShader(const std::string& name) const;
@@ -106,6 +113,7 @@ class Harness {
   VkPhysicalDeviceSubgroupProperties subgroup_{};
   std::vector<HostBuffer> buffers_;
   std::vector<ComputeKernel> kernels_;
+  std::vector<std::function<void()>> deferred_;
 };
 
 }  // namespace bench

@@ -2,6 +2,8 @@
 // bench/shaders/ and arrive compiled as <name>.comp.spv in the harness's shader directory.
 #include "side_by_side/workloads.h"
 
+#include "side_by_side/graphics_workloads.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -344,6 +346,9 @@ const std::vector<WorkloadInfo>& Workloads() {
       {"reduce_subgroup", "uint sum: subgroupAdd + one atomic per subgroup"},
       {"prefix_sum", "exclusive scan, work-efficient (Blelloch), 3 levels + add-back"},
       {"first_result", "shader module + pipeline + first 64x64 matmul_tiled, to fence"},
+      {"triangle", "the thesis's red triangle, 256x256, render pass + draw + copy"},
+      {"scene_depth", "20,000 triangles (rectangles on whole pixels), depth test, 1024x1024"},
+      {"scene_textured", "20,000 triangles (a grid), NEAREST texture, 1024x1024"},
   };
   return kWorkloads;
 }
@@ -380,6 +385,8 @@ PreparedWorkload Prepare(Harness& harness, const std::string& name, const Sizes&
   } else if (name == "prefix_sum") {
     prepared = PreparePrefixSum(harness, sizes);
     prepared.lane_ops = 700.0 * sizes.elements / 2.0;  // one invocation per 2 elements
+  } else if (IsGraphicsWorkload(name)) {
+    prepared = PrepareGraphics(harness, name, GraphicsSizes{});
   } else {
     throw BenchError("unknown workload " + name);
   }
