@@ -25,9 +25,9 @@
 
 namespace vksim::icd {
 
-// VKSIM_GRAPHICS_SKIPS: "on" (the default) lets draws skip work a scene does not need (tiles
-// rejected or covered whole, decided from their corners); "off" turns every such skip off, which
-// must not change a single pixel. Read at each submission.
+// VKSIM_GRAPHICS_SKIPS: "on" (the default) lets draws skip work a scene does not need
+// (graphics::DrawOptions::skips); "off" turns every such skip off, which must not change a single
+// pixel. Read at each submission.
 bool GraphicsSkipsFromEnvironment();
 
 struct VertexBufferBinding {
