@@ -1,6 +1,7 @@
 // The PTX instruction handlers: each runs one instruction on a warp of simt/ over its active
 // lanes, through the machine's elementwise helpers (simt/warp.h) where the operation is pure,
-// with the scalar rules of ptx_exec/scalar_rules.h and simt/scalar_semantics.h. Memory
+// with the scalar rules of ptx_exec/scalar_rules.h and simt/scalar_semantics.h (halves:
+// handlers_f16.cpp). Memory
 // handlers compute each lane's address in the space the instruction names, check it against
 // its root (simt::LaneAddress: out of range, loads read 0 and stores are dropped) and tell the
 // observer nothing yet (the trace tool's issue adds that).
@@ -348,7 +349,9 @@ uint64_t LaneBase(const Warp& w, const MemoryOp& m, uint32_t lane) {
   }
   const uint64_t address = base + m.offset;
   switch (m.space) {
-    case AddressSpace::kPointer: return address;
+    case AddressSpace::kPointer:
+      // No buffer root in the top 16 bits: a device address (program.h), 0 (null) included.
+      return (address >> simt::kRootShift) == 0 ? (simt::kPhysicalRoot << simt::kRootShift) | address : address;
     case AddressSpace::kParam:
     case AddressSpace::kShared:
     case AddressSpace::kLocal:
@@ -456,6 +459,25 @@ bool Atomic(const Instr& in, Warp& w) {
   return true;
 }
 
+// atom/red.add.f32/.f64 (PTX ISA 9.7.13.5): a read-modify-write of the float, rounded to nearest
+// even (as the hardware does; .ftz is not written by the translator and is refused).
+template <typename F>
+bool AtomicFloatAdd(const Instr& in, Warp& w) {
+  const AtomicOpInfo& a = ProgramOf(w).atomics[in.aux];
+  for (uint32_t l = 0; l < w.width; ++l) {
+    if (!simt::LaneIsSet(w.active, l)) continue;
+    const uint64_t address = LaneBase(w, a.memory, l);
+    std::byte* host = simt::LaneMayStore(w, address, l) ? simt::LaneAddress(w, address, l, sizeof(F), true) : nullptr;
+    F old = 0;
+    if (host != nullptr && reinterpret_cast<uintptr_t>(host) % sizeof(F) == 0) {
+      const F b = *w.Reg<F>(a.b + static_cast<uint32_t>(l * sizeof(F)));
+      old = std::atomic_ref<F>(*reinterpret_cast<F*>(host)).fetch_add(b);
+    }
+    if (a.has_result) *w.Reg<F>(a.dest + static_cast<uint32_t>(l * sizeof(F))) = old;
+  }
+  return true;
+}
+
 // cvta.space: window address (in.a, in.n = its bytes) -> generic pointer (root << 48 | offset).
 bool CvtaToGeneric(const Instr& in, Warp& w) {
   for (uint32_t l = 0; l < w.width; ++l) {
@@ -556,6 +578,7 @@ simt::Handler PickBinary(Operation op, ScalarType type, const DecodedInstruction
     if (op == Operation::kXor) return &PredicateLogic<BoolOp::kXor>;
     return nullptr;
   }
+  if (type == ScalarType::kF16 || type == ScalarType::kF16x2) return PickHalfArithmetic(op, type, inst);
   if (IsFloat(type)) {
     // Round to nearest even only (the host's mode); ftz/sat/other roundings are refused.
     if (inst.ftz || inst.sat) return nullptr;
@@ -623,6 +646,7 @@ simt::Handler PickBinary(Operation op, ScalarType type, const DecodedInstruction
 
 simt::Handler PickUnary(Operation op, ScalarType type, const DecodedInstruction& inst) {
   if (type == ScalarType::kPred) return op == Operation::kNot ? &PredicateNot : nullptr;
+  if (type == ScalarType::kF16 || type == ScalarType::kF16x2) return PickHalfArithmetic(op, type, inst);
   if (IsFloat(type)) {
     if (inst.ftz || inst.approx) return nullptr;
     if (type == ScalarType::kF32) {
@@ -648,6 +672,7 @@ simt::Handler PickUnary(Operation op, ScalarType type, const DecodedInstruction&
 }
 
 simt::Handler PickTernary(Operation op, ScalarType type, const DecodedInstruction& inst) {
+  if (type == ScalarType::kF16 || type == ScalarType::kF16x2) return PickHalfArithmetic(op, type, inst);
   if (IsFloat(type)) {
     // fma.rn / mad.rn: one rounding. Other roundings, ftz and sat are refused.
     if (inst.rounding != Rounding::kRn || inst.ftz || inst.sat) return nullptr;
@@ -671,6 +696,7 @@ simt::Handler PickTernary(Operation op, ScalarType type, const DecodedInstructio
 }
 
 simt::Handler PickCompare(ScalarType type) {
+  if (type == ScalarType::kF16) return PickHalfCompare(type);
   if (type == ScalarType::kF32) return &SetpHandler<float>;
   if (type == ScalarType::kF64) return &SetpHandler<double>;
   VKSIM_PTX_TYPED((&SetpHandler<T>))
@@ -716,6 +742,7 @@ simt::Handler ConvertFromFloat(ScalarType from, Rounding rounding) {
 }  // namespace
 
 simt::Handler PickConvert(ScalarType to, ScalarType from, const DecodedInstruction& inst) {
+  if (to == ScalarType::kF16 || from == ScalarType::kF16) return PickHalfConvert(to, from, inst);
   if (inst.ftz) return nullptr;
   const bool to_float = IsFloat(to), from_float = IsFloat(from);
   if (!to_float && !from_float) {
@@ -796,6 +823,10 @@ simt::Handler PickMove(uint32_t bytes) {
 simt::Handler PickLoad() { return &Load; }
 simt::Handler PickStore() { return &Store; }
 simt::Handler PickAtomic(const AtomicOpInfo& atomic) {
+  if (atomic.type == ScalarType::kF32 || atomic.type == ScalarType::kF64) {
+    if (atomic.op != AtomicOp::kAdd) return nullptr;
+    return atomic.type == ScalarType::kF32 ? &AtomicFloatAdd<float> : &AtomicFloatAdd<double>;
+  }
   if (atomic.memory.element_bytes == 4) {
     if (atomic.type == ScalarType::kS32) return &Atomic<int32_t>;
     if (atomic.type == ScalarType::kU32 || atomic.type == ScalarType::kB32) return &Atomic<uint32_t>;

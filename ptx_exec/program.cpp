@@ -5,6 +5,7 @@
 #include "ptx_exec/program.h"
 
 #include <algorithm>
+#include <functional>
 #include <bit>
 #include <cstring>
 #include <map>
@@ -188,10 +189,8 @@ class ProgramBuilder {
       }
       case DecodedOperand::Kind::kSymbolAddress: {
         auto it = placements_.find(operand.symbol);
-        if (it == placements_.end() || it->second.root == kParamRoot) {
-          Fail(inst, "the address of " + operand.symbol + " is not supported yet");
-        }
-        return Constant(it->second.offset, bytes);
+        if (it == placements_.end()) Fail(inst, "the address of " + operand.symbol + " is not supported yet");
+        return Constant(it->second.offset, bytes);  // an offset in its space's window (.param too)
       }
       case DecodedOperand::Kind::kSpecial:
         Fail(inst, "special registers are supported as the source of mov only");
@@ -212,40 +211,108 @@ class ProgramBuilder {
   }
 
   // --- Code ----------------------------------------------------------------------------------
+  // The order in which the machine runs waiting lanes (lowest first). Lanes that diverge at a
+  // branch must all reach its immediate post-dominator before any goes past it, so every block
+  // between a branch and its post-dominator comes before the post-dominator, and every forward
+  // edge (not a back edge of the entry's depth-first search) goes from an earlier block to a
+  // later one. A reverse postorder alone gives the second rule but not the first: a loop whose
+  // exit test is at the top may place its exit before its body, and lanes that leave early
+  // would run on (past a barrier, or into a shuffle) without the others. Ties go by reverse
+  // postorder; unreachable blocks come last.
+  std::vector<uint32_t> BlockOrder() const {
+    const uint32_t n = static_cast<uint32_t>(function_.blocks.size());
+    std::vector<uint32_t> rpo_rank(n, 0);
+    std::vector<std::vector<uint32_t>> forward(n);
+    std::vector<uint8_t> state(n, 0);  // 0 unvisited, 1 on the search stack, 2 done
+    std::vector<uint32_t> postorder;
+    std::vector<std::pair<uint32_t, size_t>> stack;
+    if (n > 0) {
+      stack.push_back({0, 0});
+      state[0] = 1;
+    }
+    while (!stack.empty()) {
+      auto& [block, next] = stack.back();
+      const auto& successors = function_.blocks[block].successors;
+      if (next < successors.size()) {
+        const uint32_t s = successors[next++];
+        if (s == kExitBlock) continue;
+        if (state[s] != 1) forward[block].push_back(s);  // an edge to a block on the stack is a back edge
+        if (state[s] == 0) {
+          state[s] = 1;
+          stack.push_back({s, 0});
+        }
+        continue;
+      }
+      state[block] = 2;
+      postorder.push_back(block);
+      stack.pop_back();
+    }
+    uint32_t rank = 0;
+    for (size_t i = postorder.size(); i-- > 0;) rpo_rank[postorder[i]] = rank++;
+    for (uint32_t b = 0; b < n; ++b) {
+      if (state[b] == 0) rpo_rank[b] = rank++;
+    }
+    // Constraints: forward edges, and region(b) -> ipdom(b) for each branch b.
+    std::vector<std::vector<uint32_t>> before(n);  // before[x]: blocks that must follow x
+    for (uint32_t b = 0; b < n; ++b) before[b] = forward[b];
+    std::vector<uint32_t> seen(n, kExitBlock);
+    for (uint32_t b = 0; b < n; ++b) {
+      const BasicBlock& block = function_.blocks[b];
+      const uint32_t d = block.immediate_post_dominator;
+      if (state[b] == 0 || block.successors.size() < 2 || d == kExitBlock || d >= n) continue;
+      std::vector<uint32_t> work{b};
+      seen[b] = b;
+      while (!work.empty()) {
+        const uint32_t x = work.back();
+        work.pop_back();
+        if (x != d) before[x].push_back(d);
+        for (uint32_t s : forward[x]) {
+          if (s == d || seen[s] == b) continue;
+          seen[s] = b;
+          work.push_back(s);
+        }
+      }
+    }
+    std::vector<uint32_t> incoming(n, 0);
+    for (uint32_t x = 0; x < n; ++x) {
+      std::sort(before[x].begin(), before[x].end());
+      before[x].erase(std::unique(before[x].begin(), before[x].end()), before[x].end());
+      for (uint32_t y : before[x]) ++incoming[y];
+    }
+    // Kahn's algorithm, taking the ready block of lowest reverse-postorder rank first.
+    std::vector<std::pair<uint32_t, uint32_t>> ready;  // (rank, block), a min-heap
+    auto push = [&](uint32_t b) {
+      ready.push_back({rpo_rank[b], b});
+      std::push_heap(ready.begin(), ready.end(), std::greater<>());
+    };
+    for (uint32_t b = 0; b < n; ++b) {
+      if (incoming[b] == 0) push(b);
+    }
+    std::vector<uint32_t> order(n, kExitBlock);
+    uint32_t next_order = 0;
+    while (!ready.empty()) {
+      std::pop_heap(ready.begin(), ready.end(), std::greater<>());
+      const uint32_t b = ready.back().second;
+      ready.pop_back();
+      order[b] = next_order++;
+      for (uint32_t y : before[b]) {
+        if (--incoming[y] == 0) push(y);
+      }
+    }
+    // Irreducible flow could leave a cycle of constraints: those blocks keep their rank order.
+    std::vector<uint32_t> left;
+    for (uint32_t b = 0; b < n; ++b) {
+      if (order[b] == kExitBlock) left.push_back(b);
+    }
+    std::sort(left.begin(), left.end(), [&](uint32_t a, uint32_t c) { return rpo_rank[a] < rpo_rank[c]; });
+    for (uint32_t b : left) order[b] = next_order++;
+    return order;
+  }
+
   void EmitCode() {
     const size_t block_count = function_.blocks.size();
-    // Reverse postorder of the CFG from the entry: the machine runs waiting lanes in this
-    // order, so lanes meet at each branch's immediate post-dominator.
-    std::vector<uint32_t> order(block_count, 0);
-    {
-      std::vector<uint32_t> postorder;
-      std::vector<uint8_t> state(block_count, 0);
-      std::vector<std::pair<uint32_t, size_t>> stack;
-      if (block_count > 0) {
-        stack.push_back({0, 0});
-        state[0] = 1;
-      }
-      while (!stack.empty()) {
-        auto& [block, next] = stack.back();
-        const auto& successors = function_.blocks[block].successors;
-        if (next < successors.size()) {
-          const uint32_t s = successors[next++];
-          if (s != kExitBlock && state[s] == 0) {
-            state[s] = 1;
-            stack.push_back({s, 0});
-          }
-          continue;
-        }
-        postorder.push_back(block);
-        stack.pop_back();
-      }
-      uint32_t rank = 0;
-      for (size_t i = postorder.size(); i-- > 0;) order[postorder[i]] = rank++;
-      for (size_t b = 0; b < block_count; ++b) {
-        if (state[b] == 0) order[b] = rank++;  // unreachable
-      }
-      return_order_ = rank;
-    }
+    const std::vector<uint32_t> order = BlockOrder();
+    return_order_ = static_cast<uint32_t>(block_count);  // leaving the kernel comes after every block
     block_pc_.assign(block_count, 0);
     std::vector<std::pair<uint32_t, uint32_t>> pending_edges;  // edge index, target block
     for (size_t b = 0; b < block_count; ++b) {
@@ -616,7 +683,9 @@ class ProgramBuilder {
         info.has_result = has_result;
         info.op = inst.atomic;
         info.type = type;
-        if (IsFloat(type)) Fail(inst, "float atomics are not supported yet");
+        if (IsFloat(type) && (inst.atomic != AtomicOp::kAdd || (type != ScalarType::kF32 && type != ScalarType::kF64))) {
+          Fail(inst, "float atomics other than add.f32/add.f64 are not supported yet");
+        }
         info.memory = Address(inst, inst.operands[has_result ? 1 : 0]);
         info.memory.element_bytes = ScalarTypeBytes(type);
         if (has_result) info.dest = Destination(inst, inst.operands[0], type);
@@ -847,6 +916,7 @@ PtxLaunchResult RunPtxKernel(const PtxLaunch& launch) {
   grid.group_count = launch.grid;
   grid.observer = launch.observer;
   grid.machine = launch.machine;
+  grid.addresses = launch.addresses;
   const simt::GridResult run = simt::RunGrid(grid);
   result.fault = run.fault;
   result.warp_instructions = run.warp_instructions;

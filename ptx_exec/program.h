@@ -91,6 +91,9 @@ struct PtxLaunch {
   std::vector<PtxArgument> arguments;
   simt::Observer* observer = nullptr;
   const simt::MachineConfig* machine = nullptr;  // null: simt::DefaultMachineConfig()
+  // Buffer device addresses: a global address whose top 16 bits are 0 (no buffer root) is one,
+  // found through this map (null: such addresses reach no memory).
+  const simt::DeviceAddressMap* addresses = nullptr;
 };
 
 struct PtxLaunchResult {

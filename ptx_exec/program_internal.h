@@ -102,5 +102,9 @@ simt::Handler PickSpecial();
 simt::Handler PickGuarded();
 simt::Handler PickBitField(Operation op, ScalarType type, const DecodedInstruction& inst);
 simt::Handler PickFloatFunction(Operation op, ScalarType type, const DecodedInstruction& inst);
+// Half precision (handlers_f16.cpp).
+simt::Handler PickHalfArithmetic(Operation op, ScalarType type, const DecodedInstruction& inst);
+simt::Handler PickHalfCompare(ScalarType type);
+simt::Handler PickHalfConvert(ScalarType to, ScalarType from, const DecodedInstruction& inst);
 
 }  // namespace vksim::ptx_exec

@@ -6,7 +6,9 @@ add_library(vksim_spirv_to_ptx STATIC
   spirv_module.cpp
   translate.cpp
   translate_alu.cpp
+  translate_f16.cpp
   translate_glsl.cpp
+  translate_pointers.cpp
   translate_sync.cpp)
 target_include_directories(vksim_spirv_to_ptx PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vksim_spirv_to_ptx PRIVATE SPIRV-Tools-static ${VKSIM_SPIRV_CROSS_CORE})

@@ -127,9 +127,10 @@ RegClass Translator::ClassOf(uint32_t scalar_type) const {
       if (t.width == 64) return RegClass::kB64;
       Refuse(std::to_string(t.width) + "-bit integers are not translated");
     case SpirvType::Kind::kFloat:
+      if (t.width == 16) return RegClass::kB16;  // translate_f16.cpp
       if (t.width == 32) return RegClass::kF32;
       if (t.width == 64) return RegClass::kF64;
-      Refuse(std::to_string(t.width) + "-bit floats are not translated yet");
+      Refuse(std::to_string(t.width) + "-bit floats are not translated");
     default:
       Refuse("not a scalar type");
   }
@@ -175,7 +176,7 @@ std::string Translator::SignExtend(uint32_t scalar_type, const std::string& reg)
 
 std::string Translator::MemoryType(uint32_t scalar_type) const {
   const SpirvType& t = Type(scalar_type);
-  if (t.kind == SpirvType::Kind::kFloat) return FloatType(scalar_type);
+  if (t.kind == SpirvType::Kind::kFloat) return t.width == 16 ? ".b16" : FloatType(scalar_type);  // ld/st have no .f16
   return ".u" + std::to_string(ScalarWidth(scalar_type));
 }
 
@@ -198,6 +199,7 @@ void Translator::CheckScalar(const SpirvInstruction& inst, uint32_t scalar_type)
 
 std::string Translator::ImmediateBits(uint32_t scalar_type, uint64_t bits) const {
   const SpirvType& t = Type(scalar_type);
+  if (t.kind == SpirvType::Kind::kFloat && t.width == 16) return "0x" + Hex(bits & 0xffffu, 4);  // b16 bits
   if (t.kind == SpirvType::Kind::kFloat) {
     return t.width == 32 ? "0f" + Hex(bits & 0xffffffffu, 8) : "0d" + Hex(bits, 16);
   }
@@ -234,6 +236,7 @@ std::string Translator::ConstantReg(uint32_t scalar_type, uint64_t bits) {
 
 std::string Translator::FloatConst(uint32_t scalar_type, double value) {
   if (ScalarWidth(scalar_type) == 64) return ConstantReg(scalar_type, std::bit_cast<uint64_t>(value));
+  if (ScalarWidth(scalar_type) == 16) return ConstantReg(scalar_type, std::bit_cast<uint16_t>(static_cast<_Float16>(value)));
   return ConstantReg(scalar_type, std::bit_cast<uint32_t>(static_cast<float>(value)));
 }
 
@@ -297,7 +300,7 @@ Value Translator::MaterializeConstant(uint32_t id) {
       break;
     }
     case spv::OpConstantNull:
-      if (Type(c.type).kind == SpirvType::Kind::kPointer) Refuse("null pointers are not translated");
+      if (Type(c.type).kind == SpirvType::Kind::kPointer) return NullPointer(c.type);
       for (uint32_t s : ScalarTypes(c.type)) v.scalars.push_back(ConstantReg(s, 0));
       break;
     case spv::OpConstantComposite:
@@ -513,8 +516,8 @@ std::string Translator::Address(const Pointer& p, uint64_t extra) const {
 }
 
 std::string Translator::Materialize(const Pointer& p) {
-  if (p.space == Space::kParam) Refuse("a push-constant pointer chosen at run time");
-  std::string base = p.base;
+  if (p.builtin >= 0 || p.descriptor_resource >= 0) Refuse("the address of a builtin or of a descriptor array");
+  std::string base = p.base;  // push constants: the address of the kernel parameter (ld.param through it)
   if (base[0] != '%') base = Mov(RegClass::kB64, base);  // a variable's symbol
   if (p.offset == 0) return base;
   const std::string reg = NewReg(RegClass::kB64);
@@ -541,8 +544,12 @@ void Translator::LoadInto(const Pointer& p, uint32_t type, uint64_t, std::vector
       out->push_back(reg);
       return;
     }
-    case SpirvType::Kind::kPointer:
-      Refuse("pointers stored in memory are not translated");
+    case SpirvType::Kind::kPointer: {  // the address alone (OpLoad makes it a pointer again)
+      const std::string reg = NewReg(RegClass::kB64);
+      Emit(std::string("ld") + SpaceName(p.space) + ".u64 " + reg + ", " + Address(p, 0));
+      out->push_back(reg);
+      return;
+    }
     case SpirvType::Kind::kVector:
     case SpirvType::Kind::kMatrix:
     case SpirvType::Kind::kStruct:
@@ -552,6 +559,7 @@ void Translator::LoadInto(const Pointer& p, uint32_t type, uint64_t, std::vector
                                                              : t.count;
       for (uint64_t i = 0; i < n; ++i) {
         const Pointer part = Step(p, 0, i);
+        if (Type(part.pointee).kind == SpirvType::Kind::kPointer) Refuse("pointers inside composites in memory are not translated");
         LoadInto(part, part.pointee, 0, out);
       }
       return;
@@ -577,8 +585,9 @@ void Translator::StoreFrom(const Pointer& p, uint32_t type, uint64_t, const std:
       Emit(std::string("st") + SpaceName(p.space) + MemoryType(type) + " " + Address(p, 0) + ", " + in[(*next)++]);
       return;
     }
-    case SpirvType::Kind::kPointer:
-      Refuse("pointers stored in memory are not translated");
+    case SpirvType::Kind::kPointer:  // its address (StoredScalars)
+      Emit(std::string("st") + SpaceName(p.space) + ".u64 " + Address(p, 0) + ", " + in[(*next)++]);
+      return;
     case SpirvType::Kind::kVector:
     case SpirvType::Kind::kMatrix:
     case SpirvType::Kind::kStruct:
@@ -588,6 +597,7 @@ void Translator::StoreFrom(const Pointer& p, uint32_t type, uint64_t, const std:
                                                              : t.count;
       for (uint64_t i = 0; i < n; ++i) {
         const Pointer part = Step(p, 0, i);
+        if (Type(part.pointee).kind == SpirvType::Kind::kPointer) Refuse("pointers inside composites in memory are not translated");
         StoreFrom(part, part.pointee, 0, in, next);
       }
       return;
@@ -628,8 +638,7 @@ Value Translator::AccessChain(const SpirvInstruction& inst, bool ptr_access_chai
   size_t first = 1;
   if (ptr_access_chain) {
     // OpPtrAccessChain's Element steps over whole pointees (the pointer type's ArrayStride).
-    std::optional<uint64_t> element = EvaluateConstantInteger(inst.Operand(1));
-    if (!element || *element != 0) Refuse(inst, "OpPtrAccessChain with a non-zero element");
+    p = StepElements(inst, p, inst.Operand(1));
     first = 2;
   }
   Value v;
@@ -812,7 +821,14 @@ void Translator::DeclareInterface() {
           declarations_ += "\t.shared .align 16 .b8 " + p.base + "[" + std::to_string(std::max<uint64_t>(l.size, 1)) + "];\n";
           shared_bytes_ += (l.size + 15) / 16 * 16;
         }
-        if (variable.initializer != 0) Refuse("initialized workgroup variables are not translated yet");
+        if (variable.initializer != 0) {
+          const auto init = module_.constants.find(variable.initializer);
+          if (init == module_.constants.end() || init->second.opcode != spv::OpConstantNull) {
+            Refuse("a workgroup variable initialized other than to null");
+          }
+          if (is_block) Refuse("an initialized explicitly laid out workgroup block");
+          zeroed_shared_.push_back({p.base, NaturalLayout(pointee).size});
+        }
         break;
       }
       case spv::StorageClassPrivate: {
@@ -821,9 +837,9 @@ void Translator::DeclareInterface() {
         p.base = Identifier(module_.Name(id)) + "_" + std::to_string(id);
         declarations_ += "\t.local .align 16 .b8 " + p.base + "[" + std::to_string(std::max<uint64_t>(l.size, 1)) + "];\n";
         if (variable.initializer != 0) {
-          const Value& init = Get(variable.initializer);
+          const Value init = Get(variable.initializer);
           size_t next = 0;
-          StoreFrom(p, pointee, 0, init.scalars, &next);
+          StoreFrom(p, pointee, 0, StoredScalars(init), &next);
         }
         break;
       }
@@ -1003,8 +1019,11 @@ void Translator::TranslateFunction(const SpirvFunction& function, const std::vec
   for (const SpirvBlock& block : function.blocks) frame.blocks[block.label] = &block;
   frames_.push_back(std::move(frame));
   if (result_regs != nullptr && Type(result_type).kind != SpirvType::Kind::kVoid) {
-    if (Type(result_type).kind == SpirvType::Kind::kPointer) Refuse("functions returning pointers are not inlined yet");
-    for (uint32_t s : ScalarTypes(result_type)) frames_.back().return_regs.push_back(NewReg(ClassOf(s)));
+    if (Type(result_type).kind == SpirvType::Kind::kPointer) {
+      frames_.back().return_regs.push_back(NewReg(RegClass::kB64));  // the returned pointer's address
+    } else {
+      for (uint32_t s : ScalarTypes(result_type)) frames_.back().return_regs.push_back(NewReg(ClassOf(s)));
+    }
     *result_regs = frames_.back().return_regs;
   }
   if (!frames_.back().return_label.empty()) Comment("inlined " + module_.Name(function.id));
@@ -1050,7 +1069,7 @@ void Translator::TranslateBlockBody(const SpirvBlock& block) {
             }
           }
         }
-        if (!found) Refuse(*inst, "a pointer phi whose incoming pointers are not known before it");
+        if (!found) p = PointerOfType(inst->type_id, regs[0]);  // from its type alone
         if (p.space == Space::kParam || p.builtin >= 0 || p.descriptor_resource >= 0) {
           Refuse(*inst, "a phi of push-constant, builtin or descriptor-array pointers");
         }
@@ -1142,10 +1161,11 @@ void Translator::TranslateTerminator(const SpirvBlock& block, const SpirvInstruc
       }
       return;
     case spv::OpReturnValue: {
-      const Value& value = Get(inst.Operand(0));
+      const Value value = Get(inst.Operand(0));
+      const std::vector<std::string> scalars = StoredScalars(value);
       for (size_t i = 0; i < frame.return_regs.size(); ++i) {
-        const RegClass c = ClassOf(ScalarTypes(frame.return_type)[i]);
-        Emit(std::string("mov") + MovType(c) + " " + frame.return_regs[i] + ", " + value.scalars[i]);
+        const RegClass c = value.pointer ? RegClass::kB64 : ClassOf(ScalarTypes(frame.return_type)[i]);
+        Emit(std::string("mov") + MovType(c) + " " + frame.return_regs[i] + ", " + scalars[i]);
       }
       Emit("bra " + frame.return_label);
       return;
@@ -1182,9 +1202,9 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
       p.base = Identifier(module_.Name(inst.result_id)) + "_" + std::to_string(++local_count_);
       declarations_ += "\t.local .align 16 .b8 " + p.base + "[" + std::to_string(std::max<uint64_t>(l.size, 1)) + "];\n";
       if (inst.OperandCount() > 1) {
-        const Value& init = Get(inst.Operand(1));
+        const Value init = Get(inst.Operand(1));
         size_t next = 0;
-        StoreFrom(p, pointee, 0, init.scalars, &next);
+        StoreFrom(p, pointee, 0, StoredScalars(init), &next);
       }
       Value v;
       v.pointer = p;
@@ -1200,7 +1220,9 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
         v = LoadBuiltin(inst, static_cast<spv::BuiltIn>(p.builtin));
         if (p.component >= 0) v.scalars = {v.scalars.at(static_cast<size_t>(p.component))};
       } else if (Type(inst.type_id).kind == SpirvType::Kind::kPointer) {
-        Refuse(inst, "pointers loaded from memory are not translated");
+        std::vector<std::string> address;
+        LoadInto(p, inst.type_id, 0, &address);
+        v.pointer = PointerOfType(inst.type_id, address.at(0));
       } else {
         (void)ScalarTypes(inst.type_id);  // refuses values too large for registers
         LoadInto(p, inst.type_id, 0, &v.scalars);
@@ -1211,9 +1233,8 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
     case spv::OpStore: {
       const Pointer p = *Get(inst.Operand(0)).pointer;
       const Value value = Get(inst.Operand(1));
-      if (value.pointer) Refuse(inst, "pointers stored to memory are not translated");
       size_t next = 0;
-      StoreFrom(p, p.pointee, 0, value.scalars, &next);
+      StoreFrom(p, p.pointee, 0, StoredScalars(value), &next);
       return;
     }
     case spv::OpCopyMemory: {
@@ -1249,7 +1270,35 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
       TranslateFunction(it->second, arguments, &result, inst.type_id);
       current_ = &inst;
       Value v;
-      v.scalars = result;
+      if (Type(inst.type_id).kind == SpirvType::Kind::kPointer) {
+        v.pointer = PointerOfType(inst.type_id, result.at(0));  // the returned address
+      } else {
+        v.scalars = result;
+      }
+      Set(inst.result_id, std::move(v));
+      return;
+    }
+    case spv::OpConvertPtrToU: {  // a physical pointer's address (PhysicalStorageBuffer64)
+      const Value& pointer = Get(inst.Operand(0));
+      if (!pointer.pointer) Refuse(inst, "an operand that is not a pointer");
+      std::string address = Materialize(*pointer.pointer);
+      if (ScalarWidth(inst.type_id) != 64) address = Wrap(inst.type_id, Op1(RegClass::kB32, "cvt.u32.u64", address));
+      Value v;
+      v.scalars.push_back(address);
+      Set(inst.result_id, std::move(v));
+      return;
+    }
+    case spv::OpConvertUToPtr: {
+      std::string address = Get(inst.Operand(0)).scalars.at(0);
+      if (ScalarWidth(ResultType(inst.Operand(0))) != 64) address = Op1(RegClass::kB64, "cvt.u64.u32", address);
+      Value v;
+      v.pointer = PointerOfType(inst.type_id, address);
+      Set(inst.result_id, std::move(v));
+      return;
+    }
+    case spv::OpPtrDiff: {
+      Value v;
+      v.scalars.push_back(PointerDifference(inst));
       Set(inst.result_id, std::move(v));
       return;
     }
@@ -1257,7 +1306,11 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
       const std::string& set = module_.ext_inst_sets.at(inst.Operand(0));
       if (set.rfind("NonSemantic.", 0) == 0) return;
       if (set != "GLSL.std.450") Refuse(inst, "extended instruction set " + set);
-      TranslateGlsl(inst);
+      if (GlslRunsWidened(inst)) {
+        TranslateWidened(inst, 2, &Translator::TranslateGlsl);
+      } else {
+        TranslateGlsl(inst);
+      }
       return;
     }
     default:
@@ -1302,6 +1355,7 @@ Translation Translator::Run() {
       }
     }
     DeclareInterface();
+    ZeroSharedVariables();
     out_ = &body_;
     frames_.clear();
     TranslateFunction(module_.functions.at(entry_point_->function), {}, nullptr, 0);

@@ -75,7 +75,7 @@ std::string Translator::Join64(const std::string& low, const std::string& high) 
 
 std::vector<std::string> Translator::Unary(const SpirvInstruction& inst, uint32_t operand,
                                            const std::function<std::string(uint32_t, const std::string&)>& op) {
-  const std::vector<uint32_t> types = ScalarTypes(module_.result_types.at(operand));
+  const std::vector<uint32_t> types = ScalarTypes(ResultType(operand));
   const std::vector<std::string> a = Get(operand).scalars;
   std::vector<std::string> out;
   (void)inst;
@@ -86,7 +86,7 @@ std::vector<std::string> Translator::Unary(const SpirvInstruction& inst, uint32_
 std::vector<std::string> Translator::Binary(
     const SpirvInstruction& inst, uint32_t lhs, uint32_t rhs,
     const std::function<std::string(uint32_t, const std::string&, const std::string&)>& op) {
-  const std::vector<uint32_t> types = ScalarTypes(module_.result_types.at(lhs));
+  const std::vector<uint32_t> types = ScalarTypes(ResultType(lhs));
   const std::vector<std::string> a = Get(lhs).scalars;
   const std::vector<std::string> b = Get(rhs).scalars;
   if (a.size() != b.size()) Refuse(inst, "operands of different sizes");
@@ -106,6 +106,11 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
   auto binary = [&](const std::string& name, bool is_signed, bool is_float) {
     return Binary(inst, inst.Operand(0), inst.Operand(1), [&, name, is_signed, is_float](uint32_t t, const std::string& a, const std::string& b) {
       const std::string type = is_float ? FloatType(t) : IntType(t, is_signed);
+      if (is_float && IsHalf(t) && name == "div.rn") {  // PTX has no div.f16 (translate_f16.cpp)
+        return ThroughFloat(t, {a, b}, [&](uint32_t, const std::vector<std::string>& x) {
+          return Op2(RegClass::kF32, "div.rn.f32", x[0], x[1]);
+        });
+      }
       if (is_float || !IsNarrowInt(t)) return Op2(ClassOf(t), name + type, a, b);
       const std::string x = is_signed ? SignExtend(t, a) : a, y = is_signed ? SignExtend(t, b) : b;
       return Wrap(t, Op2(ClassOf(t), name + type, x, y));
@@ -155,12 +160,16 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
     case spv::OpFMod:
       out = Binary(inst, inst.Operand(0), inst.Operand(1), [&](uint32_t t, const std::string& a, const std::string& b) {
         // The Vulkan spec's definitions: x - y * trunc(x / y) (FRem), x - y * floor(x / y) (FMod).
-        const RegClass c = ClassOf(t);
-        const std::string f = FloatType(t);
-        const std::string q = Op2(c, "div.rn" + f, a, b);
-        const std::string i = Op1(c, std::string("cvt") + (inst.opcode == spv::OpFRem ? ".rzi" : ".rmi") + f + f, q);
-        const std::string p = Op2(c, "mul.rn" + f, b, i);
-        return Op2(c, "sub.rn" + f, a, p);
+        auto remainder = [&](uint32_t ft, const std::string& x, const std::string& y) {
+          const RegClass c = ClassOf(ft);
+          const std::string f = FloatType(ft);
+          const std::string q = Op2(c, "div.rn" + f, x, y);
+          const std::string i = Op1(c, std::string("cvt") + (inst.opcode == spv::OpFRem ? ".rzi" : ".rmi") + f + f, q);
+          const std::string p = Op2(c, "mul.rn" + f, y, i);
+          return Op2(c, "sub.rn" + f, x, p);
+        };
+        if (!IsHalf(t)) return remainder(t, a, b);
+        return ThroughFloat(t, {a, b}, [&](uint32_t f32, const std::vector<std::string>& x) { return remainder(f32, x[0], x[1]); });
       });
       break;
     case spv::OpShiftLeftLogical:
@@ -252,6 +261,7 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
     case spv::OpFUnordLessThanEqual: out = compare("leu", 'f'); break;
     case spv::OpFOrdGreaterThanEqual: out = compare("ge", 'f'); break;
     case spv::OpFUnordGreaterThanEqual: out = compare("geu", 'f'); break;
+    case spv::OpQuantizeToF16: out = unary([&](uint32_t, const std::string& a) { return QuantizeToF16(a); }); break;
     case spv::OpIsNan:
       out = unary([&](uint32_t t, const std::string& a) { return Op2(RegClass::kPred, "setp.nan" + FloatType(t), a, a); });
       break;
@@ -325,7 +335,7 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
       const bool wide = rw == 64;
       const RegClass c = ClassOf(rt);
       auto components = [&](uint32_t operand, bool is_signed) {
-        const uint32_t type = module_.result_types.at(inst.Operand(operand));
+        const uint32_t type = ResultType(inst.Operand(operand));
         const std::vector<std::string> regs = Get(inst.Operand(operand)).scalars;
         std::vector<std::string> out_regs;
         if (Type(type).kind != SpirvType::Kind::kVector) {  // PackedVectorFormat4x8Bit
@@ -387,7 +397,7 @@ bool Translator::TranslateArithmetic(const SpirvInstruction& inst) {
     case spv::OpUMulExtended:
     case spv::OpSMulExtended: {
       // A struct of two: the low result, then the carry / borrow / high half.
-      const std::vector<uint32_t> types = ScalarTypes(module_.result_types.at(inst.Operand(0)));
+      const std::vector<uint32_t> types = ScalarTypes(ResultType(inst.Operand(0)));
       const std::vector<std::string> a = Get(inst.Operand(0)).scalars;
       const std::vector<std::string> b = Get(inst.Operand(1)).scalars;
       std::vector<std::string> low, high;
@@ -464,7 +474,7 @@ bool Translator::TranslateComposite(const SpirvInstruction& inst) {
     case spv::OpCompositeExtract: {
       const Value whole = Get(inst.Operand(0));
       size_t start = 0, count = 0;
-      range(module_.result_types.at(inst.Operand(0)), 1, &start, &count);
+      range(ResultType(inst.Operand(0)), 1, &start, &count);
       v.scalars.assign(whole.scalars.begin() + static_cast<std::ptrdiff_t>(start),
                        whole.scalars.begin() + static_cast<std::ptrdiff_t>(start + count));
       break;
@@ -498,7 +508,7 @@ bool Translator::TranslateComposite(const SpirvInstruction& inst) {
       const bool insert = inst.opcode == spv::OpVectorInsertDynamic;
       const Value vector = Get(inst.Operand(0));
       const std::string index = Get(inst.Operand(insert ? 2 : 1)).scalars.at(0);
-      const uint32_t element = Type(module_.result_types.at(inst.Operand(0))).element;
+      const uint32_t element = Type(ResultType(inst.Operand(0))).element;
       const RegClass c = ClassOf(element);
       const char* cmp = Is64(index) ? "setp.eq.u64" : "setp.eq.u32";
       if (insert) {
@@ -553,8 +563,8 @@ bool Translator::TranslateComposite(const SpirvInstruction& inst) {
         for (size_t k = 1; k < n; ++k) sum = Op2(c, "add.rn" + f, sum, mul(x(k), y(k)));
         return sum;
       };
-      const uint32_t a_type = module_.result_types.at(inst.Operand(0));
-      const uint32_t b_type = module_.result_types.at(inst.Operand(1));
+      const uint32_t a_type = ResultType(inst.Operand(0));
+      const uint32_t b_type = ResultType(inst.Operand(1));
       switch (inst.opcode) {
         case spv::OpDot:
           v.scalars.push_back(dot([&](size_t k) { return a.scalars[k]; }, [&](size_t k) { return b.scalars[k]; }, a.scalars.size()));
@@ -618,7 +628,7 @@ bool Translator::TranslateConversion(const SpirvInstruction& inst) {
   }
   const std::vector<uint32_t> to_types = ScalarTypes(inst.type_id);
   std::vector<std::string> out;
-  const uint32_t from_type = module_.result_types.at(inst.Operand(0));
+  const uint32_t from_type = ResultType(inst.Operand(0));
   const std::vector<uint32_t> from = ScalarTypes(from_type);
   const std::vector<std::string> a = inst.opcode == spv::OpBitcast ? std::vector<std::string>{} : Get(inst.Operand(0)).scalars;
   for (size_t i = 0; i < a.size(); ++i) {
@@ -700,6 +710,7 @@ bool Translator::TranslateConversion(const SpirvInstruction& inst) {
         const RegClass c = ClassOf(from[i]);
         if (c == RegClass::kF32) bits = Op1(RegClass::kB32, "mov.b32", bits);
         if (c == RegClass::kF64) bits = Op1(RegClass::kB64, "mov.b64", bits);
+        if (c == RegClass::kB16) bits = HalfBits(bits);
         pieces.push_back({bits, ScalarWidth(from[i])});
       }
       size_t next = 0;
@@ -734,6 +745,7 @@ bool Translator::TranslateConversion(const SpirvInstruction& inst) {
         const RegClass c = ClassOf(t);
         if (c == RegClass::kF32) acc = Op1(RegClass::kF32, "mov.b32", acc);
         if (c == RegClass::kF64) acc = Op1(RegClass::kF64, "mov.b64", acc);
+        if (c == RegClass::kB16) acc = HalfFromBits(acc);
         out.push_back(acc);
       }
       break;

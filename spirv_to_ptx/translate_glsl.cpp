@@ -15,10 +15,86 @@
 
 namespace vksim::spirv_to_ptx {
 
+// Whether a GLSL.std.450 instruction on halves runs on widened 32-bit floats (translate_f16.cpp):
+// all but Fma (PTX's fma.rn.f16 rounds once), Ldexp/Frexp (exact through 64-bit floats below)
+// and the packings (no half in their types).
+bool Translator::GlslRunsWidened(const SpirvInstruction& inst) const {
+  const uint32_t op = inst.Operand(1);
+  if (op == GLSLstd450Fma || op == GLSLstd450Ldexp || op == GLSLstd450Frexp || op == GLSLstd450FrexpStruct) return false;
+  if (ContainsHalf(inst.type_id)) return true;
+  for (size_t i = 2; i < inst.OperandCount(); ++i) {
+    if (ContainsHalf(ResultType(inst.Operand(i)))) return true;
+  }
+  return false;
+}
+
+// Ldexp and Frexp for 16/32/64-bit floats, on the value widened to 64 bits (exact) and read as
+// IEEE fields: a denormal input is first scaled by 2^54. Ldexp sets the exponent field when the
+// result is normal, and otherwise (a denormal result) multiplies once by 2^-1022, so every
+// result is rounded once, as the SPIR-V path's double evaluation does; exponents are clamped to
+// +-4096 first (any result there is 0 or infinity already). Zero, infinity and NaN keep their
+// value, with exponent 0 for Frexp.
+namespace {
+constexpr const char* kMantissaAndSign = "0x800FFFFFFFFFFFFF";
+constexpr const char* kTwoTo54 = "0d4350000000000000";
+constexpr const char* kTwoToMinus1022 = "0d0010000000000000";
+}  // namespace
+
+Translator::FloatFields Translator::Fields(uint32_t float_type, const std::string& x) {
+  FloatFields f;
+  f.value = ScalarWidth(float_type) == 64 ? x : Op1(RegClass::kF64, "cvt.f64" + FloatType(float_type), x);
+  const std::string magnitude = Op1(RegClass::kF64, "abs.f64", f.value);
+  const std::string denormal = Op2(RegClass::kPred, "and.pred", Op2(RegClass::kPred, "setp.lt.f64", magnitude, kTwoToMinus1022),
+                                   Op2(RegClass::kPred, "setp.ne.f64", magnitude, "0d0000000000000000"));
+  const std::string scaled = Select(RegClass::kF64, denormal, Op2(RegClass::kF64, "mul.rn.f64", f.value, kTwoTo54), f.value);
+  f.bits = Op1(RegClass::kB64, "mov.b64", scaled);
+  const std::string field = Op2(RegClass::kB32, "and.b32", Op1(RegClass::kB32, "cvt.u32.u64", Op2(RegClass::kB64, "shr.u64", f.bits, "52")), "2047");
+  f.exponent = Op2(RegClass::kB32, "sub.s32", field, Select(RegClass::kB32, denormal, "54", "0"));
+  f.special = Op2(RegClass::kPred, "or.pred", Op2(RegClass::kPred, "setp.eq.u32", field, "0"), Op2(RegClass::kPred, "setp.eq.u32", field, "2047"));
+  return f;
+}
+
+std::string Translator::Ldexp(uint32_t float_type, const std::string& x, uint32_t exponent_type, const std::string& e) {
+  std::string exponent = SignExtend(exponent_type, e);
+  if (ScalarWidth(exponent_type) == 64) {
+    exponent = Op1(RegClass::kB32, "cvt.u32.u64", Op2(RegClass::kB64, "max.s64", Op2(RegClass::kB64, "min.s64", exponent, "4096"), "-4096"));
+  } else {
+    exponent = Op2(RegClass::kB32, "max.s32", Op2(RegClass::kB32, "min.s32", exponent, "4096"), "-4096");
+  }
+  const FloatFields f = Fields(float_type, x);
+  const std::string biased = Op2(RegClass::kB32, "add.s32", f.exponent, exponent);  // the result's exponent field
+  const std::string kept = Op2(RegClass::kB64, "and.b64", f.bits, kMantissaAndSign);
+  auto with_field = [&](const std::string& field) {
+    const std::string shifted = Op2(RegClass::kB64, "shl.b64", Op1(RegClass::kB64, "cvt.u64.u32", field), "52");
+    return Op1(RegClass::kF64, "mov.b64", Op2(RegClass::kB64, "or.b64", kept, shifted));
+  };
+  const std::string sign = Op2(RegClass::kB64, "and.b64", f.bits, "0x8000000000000000");
+  const std::string infinity = Op1(RegClass::kF64, "mov.b64", Op2(RegClass::kB64, "or.b64", sign, "0x7FF0000000000000"));
+  const std::string zero = Op1(RegClass::kF64, "mov.b64", sign);
+  const std::string normal = with_field(biased);
+  const std::string denormal = Op2(RegClass::kF64, "mul.rn.f64", with_field(Op2(RegClass::kB32, "add.s32", biased, "1022")), kTwoToMinus1022);
+  std::string r = Select(RegClass::kF64, Op2(RegClass::kPred, "setp.ge.s32", biased, "-1021"), denormal, zero);
+  r = Select(RegClass::kF64, Op2(RegClass::kPred, "setp.ge.s32", biased, "1"), normal, r);
+  r = Select(RegClass::kF64, Op2(RegClass::kPred, "setp.gt.s32", biased, "2046"), infinity, r);
+  r = Select(RegClass::kF64, f.special, f.value, r);
+  if (ScalarWidth(float_type) == 64) return r;
+  return Op1(ClassOf(float_type), "cvt.rn" + FloatType(float_type) + ".f64", r);
+}
+
+std::pair<std::string, std::string> Translator::Frexp(uint32_t float_type, const std::string& x, uint32_t exponent_type) {
+  const FloatFields f = Fields(float_type, x);
+  const std::string half_field = Op2(RegClass::kB64, "or.b64", Op2(RegClass::kB64, "and.b64", f.bits, kMantissaAndSign), "0x3FE0000000000000");
+  std::string mantissa = Select(RegClass::kF64, f.special, f.value, Op1(RegClass::kF64, "mov.b64", half_field));
+  if (ScalarWidth(float_type) != 64) mantissa = Op1(ClassOf(float_type), "cvt.rn" + FloatType(float_type) + ".f64", mantissa);
+  std::string exponent = Select(RegClass::kB32, f.special, "0", Op2(RegClass::kB32, "sub.s32", f.exponent, "1022"));
+  if (ScalarWidth(exponent_type) == 64) exponent = Op1(RegClass::kB64, "cvt.s64.s32", exponent);
+  return {mantissa, Wrap(exponent_type, exponent)};
+}
+
 void Translator::TranslateGlsl(const SpirvInstruction& inst) {
   const uint32_t op = inst.Operand(1);
   auto arg = [&](size_t i) { return Get(inst.Operand(2 + i)).scalars; };
-  auto arg_type = [&](size_t i) { return module_.result_types.at(inst.Operand(2 + i)); };
+  auto arg_type = [&](size_t i) { return ResultType(inst.Operand(2 + i)); };
   const std::vector<uint32_t> types = ScalarTypes(inst.type_id);
   const uint32_t t = types.empty() ? 0 : types[0];
   std::vector<std::string> out;
@@ -198,7 +274,7 @@ void Translator::TranslateGlsl(const SpirvInstruction& inst) {
       if (op == GLSLstd450Modf) {
         const Pointer p = *Get(inst.Operand(3)).pointer;
         size_t next = 0;
-        StoreFrom(p, p.pointee, 0, whole, &next);
+        StoreFrom(p, p.pointee, 0, ConvertFloats(whole, inst.type_id, p.pointee), &next);  // widened halves
         out = fraction;
       } else {
         out = fraction;
@@ -409,6 +485,53 @@ void Translator::TranslateGlsl(const SpirvInstruction& inst) {
         const std::string r = div(value, k(scale));
         return snorm ? fmax(r, k(-1.0)) : r;
       });
+      break;
+    }
+    case GLSLstd450Ldexp: {
+      const auto x = arg(0), e = arg(1);
+      const std::vector<uint32_t> exponent_types = ScalarTypes(arg_type(1));
+      each([&](size_t i) { return Ldexp(types[i], x[i], exponent_types[i], e[i]); });
+      break;
+    }
+    case GLSLstd450Frexp:
+    case GLSLstd450FrexpStruct: {
+      // Frexp stores the exponents through its pointer; FrexpStruct returns {mantissas, exponents}.
+      const auto x = arg(0);
+      const std::vector<uint32_t> x_types = ScalarTypes(arg_type(0));
+      std::vector<uint32_t> exponent_types;
+      std::optional<Pointer> exponent_pointer;
+      if (op == GLSLstd450Frexp) {
+        exponent_pointer = *Get(inst.Operand(3)).pointer;
+        exponent_types = ScalarTypes(exponent_pointer->pointee);
+      } else {
+        exponent_types.assign(types.begin() + static_cast<std::ptrdiff_t>(x.size()), types.end());
+      }
+      std::vector<std::string> mantissas, exponents;
+      for (size_t i = 0; i < x.size(); ++i) {
+        const auto [m, e] = Frexp(x_types[i], x[i], exponent_types.at(i));
+        mantissas.push_back(m);
+        exponents.push_back(e);
+      }
+      out = mantissas;
+      if (exponent_pointer) {
+        size_t next = 0;
+        StoreFrom(*exponent_pointer, exponent_pointer->pointee, 0, exponents, &next);
+      } else {
+        out.insert(out.end(), exponents.begin(), exponents.end());
+      }
+      break;
+    }
+    case GLSLstd450PackHalf2x16: {
+      const auto x = arg(0);  // vec2 of f32, each rounded to nearest even
+      const std::string low = HalfBits(Op1(RegClass::kB16, "cvt.rn.f16.f32", x[0]));
+      const std::string high = HalfBits(Op1(RegClass::kB16, "cvt.rn.f16.f32", x[1]));
+      out.push_back(Op2(RegClass::kB32, "or.b32", low, Op2(RegClass::kB32, "shl.b32", high, "16")));
+      break;
+    }
+    case GLSLstd450UnpackHalf2x16: {
+      const std::string word = arg(0).at(0);
+      out.push_back(Op1(RegClass::kF32, "cvt.f32.f16", HalfFromBits(word)));
+      out.push_back(Op1(RegClass::kF32, "cvt.f32.f16", HalfFromBits(Op2(RegClass::kB32, "shr.u32", word, "16"))));
       break;
     }
     default:

@@ -57,7 +57,8 @@ bool Translator::TranslateAtomic(const SpirvInstruction& inst) {
     case spv::OpAtomicFAddEXT: operation = "add"; break;
     case spv::OpAtomicFMinEXT:
     case spv::OpAtomicFMaxEXT:
-      Refuse(inst, "float atomic min/max have no PTX instruction for 32/64-bit floats");
+      AtomicFloatMinMax(inst);
+      return true;
     default:
       return false;
   }
@@ -85,6 +86,37 @@ bool Translator::TranslateAtomic(const SpirvInstruction& inst) {
   v.scalars.push_back(result);
   Set(inst.result_id, std::move(v));
   return true;
+}
+
+// PTX has no atom.min/max for 32/64-bit floats (CUDA has no atomicMin(float*) either): a
+// compare-and-swap loop, as CUDA code writes it. min/max.fN give SPIR-V's FMin/FMax (a NaN
+// operand yields the other, -0 < +0); the loop ends when no other store came in between, and
+// the result is the value the successful swap replaced.
+void Translator::AtomicFloatMinMax(const SpirvInstruction& inst) {
+  const Pointer p = *Get(inst.Operand(0)).pointer;
+  if (p.space != Space::kGlobal && p.space != Space::kShared) Refuse(inst, "atomics outside buffers and workgroup memory");
+  const uint32_t t = inst.type_id;
+  const uint32_t width = ScalarWidth(t);
+  if (width != 32 && width != 64) Refuse(inst, "16-bit float atomic min/max are not translated");
+  const RegClass float_class = ClassOf(t);
+  const RegClass bits_class = width == 64 ? RegClass::kB64 : RegClass::kB32;
+  const std::string b = ".b" + std::to_string(width);
+  const std::string value = Get(inst.Operand(3)).scalars.at(0);
+  const std::string expected = NewReg(bits_class);
+  Emit(std::string("ld") + SpaceName(p.space) + b + " " + expected + ", " + Address(p, 0));
+  const std::string loop = NewLabel("atomic_retry");
+  *out_ += loop + ":\n";
+  const std::string current = Op1(float_class, "mov" + b, expected);
+  const std::string desired = Op2(float_class, std::string(inst.opcode == spv::OpAtomicFMinEXT ? "min" : "max") + FloatType(t), current, value);
+  const std::string found = NewReg(bits_class);
+  Emit(std::string("atom") + SpaceName(p.space) + ".cas" + b + " " + found + ", " + Address(p, 0) + ", " + expected + ", " +
+       Op1(bits_class, "mov" + b, desired));
+  const std::string retry = Op2(RegClass::kPred, "setp.ne" + b, found, expected);
+  Emit("mov" + b + " " + expected + ", " + found);
+  Emit("@" + retry + " bra " + loop);
+  Value v;
+  v.scalars.push_back(Op1(float_class, "mov" + b, found));
+  Set(inst.result_id, std::move(v));
 }
 
 bool Translator::TranslateBarrier(const SpirvInstruction& inst) {
@@ -149,10 +181,9 @@ bool Translator::TranslateSubgroup(const SpirvInstruction& inst) {
         const std::string joined = Join64(word(SplitLow(bits)), word(SplitHigh(bits)));
         return c == RegClass::kF64 ? Op1(RegClass::kF64, "mov.b64", joined) : joined;
       }
-      case RegClass::kB16:
-        break;
+      case RegClass::kB16: return HalfFromBits(word(HalfBits(value)));  // a half
     }
-    Refuse(inst, "a 16-bit subgroup value");
+    Refuse(inst, "a value of no register class");
   };
   const std::string lane = Special("%laneid");
   const std::vector<uint32_t> types = ScalarTypes(inst.type_id);
@@ -180,7 +211,7 @@ bool Translator::TranslateSubgroup(const SpirvInstruction& inst) {
     case spv::OpGroupNonUniformAllEqual: {
       const std::string mask = ActiveMask();
       const std::string first = first_lane(mask);
-      const std::vector<uint32_t> value_types = ScalarTypes(module_.result_types.at(inst.Operand(1)));
+      const std::vector<uint32_t> value_types = ScalarTypes(ResultType(inst.Operand(1)));
       const std::vector<std::string> value = Get(inst.Operand(1)).scalars;
       std::string same;
       for (size_t i = 0; i < value.size(); ++i) {
@@ -190,7 +221,7 @@ bool Translator::TranslateSubgroup(const SpirvInstruction& inst) {
         if (c == RegClass::kPred) {
           eq = Op1(RegClass::kPred, "not.pred", Op2(RegClass::kPred, "xor.pred", value[i], other));
         } else {
-          eq = Op2(RegClass::kPred, "setp.eq" + (c == RegClass::kF32 || c == RegClass::kF64 ? FloatType(value_types[i]) : BitType(value_types[i])), value[i], other);
+          eq = Op2(RegClass::kPred, "setp.eq" + (c == RegClass::kF32 || c == RegClass::kF64 || c == RegClass::kB16 ? FloatType(value_types[i]) : BitType(value_types[i])), value[i], other);
         }
         same = same.empty() ? eq : Op2(RegClass::kPred, "and.pred", same, eq);
       }
@@ -302,7 +333,7 @@ bool Translator::TranslateSubgroup(const SpirvInstruction& inst) {
         const bool signed_order = op == spv::OpGroupNonUniformSMin || op == spv::OpGroupNonUniformSMax;
         const std::string x = logical ? Op3(RegClass::kB32, "selp.u32", "1", "0", value[s])
                               : signed_order ? SignExtend(t, value[s]) : value[s];
-        const bool is_float = c == RegClass::kF32 || c == RegClass::kF64;
+        const bool is_float = c == RegClass::kF32 || c == RegClass::kF64 || c == RegClass::kB16;
         const std::string w = std::to_string(logical ? 32 : RegisterWidth(t));
         std::string combine;
         uint64_t identity = 0;
@@ -324,8 +355,6 @@ bool Translator::TranslateSubgroup(const SpirvInstruction& inst) {
           case spv::OpGroupNonUniformBitwiseXor: case spv::OpGroupNonUniformLogicalXor: combine = "xor.b" + w; break;
           default: break;
         }
-        const uint32_t work_type = logical ? module_.result_types.count(0) ? 0 : 0 : t;
-        (void)work_type;
         std::string start;
         if (is_float) {
           start = FloatConst(t, float_identity);

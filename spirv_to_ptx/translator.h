@@ -72,7 +72,12 @@ class Translator {
   [[noreturn]] void Refuse(const std::string& why) const;
 
   // --- types ---
-  const SpirvType& Type(uint32_t id) const { return module_.Type(id); }
+  // Types the translator made itself (translate_f16.cpp) have ids from kFirstSyntheticId up.
+  static constexpr uint32_t kFirstSyntheticId = 0x80000000u;
+  const SpirvType& Type(uint32_t id) const {
+    return id >= kFirstSyntheticId ? synthetic_types_.at(id) : module_.Type(id);
+  }
+  uint32_t ResultType(uint32_t id) const;  // the type of a value (module or synthetic)
   void Flatten(uint32_t type, std::vector<uint32_t>* scalars) const;  // scalar type ids
   std::vector<uint32_t> ScalarTypes(uint32_t type) const;
   RegClass ClassOf(uint32_t scalar_type) const;
@@ -91,6 +96,25 @@ class Translator {
   std::string SignExtend(uint32_t scalar_type, const std::string& reg);
   std::string MemoryType(uint32_t scalar_type) const;  // ".u8", ".u32", ".f32" for ld/st
   void CheckScalar(const SpirvInstruction& inst, uint32_t scalar_type) const;
+
+  // --- 16-bit floats (translate_f16.cpp) ---
+  // A half lives in a .b16 register (RegClass::kB16), as nvcc keeps it. add/sub/mul/fma/neg/
+  // abs/min/max/setp/cvt are PTX's own .f16 instructions; what PTX has no .f16 form of (div,
+  // the GLSL.std.450 functions) runs on the 32-bit float type and is rounded back to half once.
+  bool IsHalf(uint32_t scalar_type) const;
+  bool ContainsHalf(uint32_t type) const;
+  uint32_t WideType(uint32_t type);  // the type with every 16-bit float made 32-bit
+  std::vector<std::string> ConvertFloats(const std::vector<std::string>& regs, uint32_t from_type, uint32_t to_type);
+  // Runs `translate` on a copy of `inst` whose value operands from `first_operand` on and whose
+  // result are widened (WideType), then rounds the result back to inst's type.
+  void TranslateWidened(const SpirvInstruction& inst, size_t first_operand,
+                        void (Translator::*translate)(const SpirvInstruction&));
+  // One scalar operation on halves through 32-bit floats: fn(f32 type, a, b) on the widened operands.
+  std::string ThroughFloat(uint32_t half_type, const std::vector<std::string>& operands,
+                           const std::function<std::string(uint32_t, const std::vector<std::string>&)>& fn);
+  std::string QuantizeToF16(const std::string& f32_reg);
+  std::string HalfBits(const std::string& half_reg);  // the half's bits zero-extended to .b32
+  std::string HalfFromBits(const std::string& b32_reg);  // the low 16 bits as a half
 
   // --- values ---
   const Value& Get(uint32_t id);
@@ -126,6 +150,16 @@ class Translator {
   Pointer ResolveDescriptor(const SpirvInstruction& inst, const Pointer& p, uint32_t index_id);
   std::string GenericAddress(const Pointer& p);  // for atomics: address and space
 
+  // --- pointers as values (translate_pointers.cpp) ---
+  Pointer PointerOfType(uint32_t pointer_type, const std::string& base) const;
+  Value NullPointer(uint32_t pointer_type);
+  std::string ConstantRegOf64(uint64_t bits);
+  std::vector<std::string> StoredScalars(const Value& value);  // a pointer: its address
+  uint64_t ElementStride(uint32_t pointer_type, const Pointer& p) const;
+  Pointer StepElements(const SpirvInstruction& inst, const Pointer& p, uint32_t element_id);
+  std::string PointerDifference(const SpirvInstruction& inst);
+  void ZeroSharedVariables();
+
   // --- the kernel (translate.cpp) ---
   void DeclareInterface();
   Value VariablePointer(const SpirvVariable& v);
@@ -143,7 +177,18 @@ class Translator {
   bool TranslateComposite(const SpirvInstruction& inst);   // translate_alu.cpp
   bool TranslateConversion(const SpirvInstruction& inst);  // translate_alu.cpp
   void TranslateGlsl(const SpirvInstruction& inst);        // translate_glsl.cpp
+  bool GlslRunsWidened(const SpirvInstruction& inst) const;
+  struct FloatFields {
+    std::string value;     // the float widened to .f64
+    std::string bits;      // its .b64 bits, a denormal scaled by 2^54
+    std::string exponent;  // the biased exponent field, less 54 for a scaled denormal (.s32)
+    std::string special;   // zero, infinity or NaN
+  };
+  FloatFields Fields(uint32_t float_type, const std::string& x);
+  std::string Ldexp(uint32_t float_type, const std::string& x, uint32_t exponent_type, const std::string& e);
+  std::pair<std::string, std::string> Frexp(uint32_t float_type, const std::string& x, uint32_t exponent_type);
   bool TranslateAtomic(const SpirvInstruction& inst);      // translate_sync.cpp
+  void AtomicFloatMinMax(const SpirvInstruction& inst);
   bool TranslateBarrier(const SpirvInstruction& inst);     // translate_sync.cpp
   bool TranslateSubgroup(const SpirvInstruction& inst);    // translate_sync.cpp
 
@@ -198,7 +243,11 @@ class Translator {
   std::vector<Frame> frames_;
   std::vector<Resource> resources_;
   std::unordered_map<uint32_t, int> resource_of_variable_;
-  std::deque<SpirvInstruction> synthesized_;  // OpSpecConstantOp bodies
+  std::deque<SpirvInstruction> synthesized_;  // OpSpecConstantOp bodies, widened instructions
+  std::unordered_map<uint32_t, SpirvType> synthetic_types_;
+  std::unordered_map<uint32_t, uint32_t> synthetic_result_types_;
+  std::unordered_map<uint32_t, uint32_t> wide_types_;  // type -> its widened type
+  uint32_t next_synthetic_id_ = kFirstSyntheticId;
 
   std::string* out_ = nullptr;   // where Emit writes (body_ or prologue_)
   std::string body_, prologue_, declarations_;
@@ -207,6 +256,7 @@ class Translator {
   uint32_t reg_count_[6] = {};
   uint32_t label_count_ = 0, inline_count_ = 0, local_count_ = 0;
   uint64_t shared_bytes_ = 0;
+  std::vector<std::pair<std::string, uint64_t>> zeroed_shared_;  // symbol, bytes
   std::unordered_map<std::string, std::string> constant_regs_;
   std::string linear_local_id_, lane_id_;
   const SpirvInstruction* current_ = nullptr;

@@ -129,6 +129,7 @@ void RunDispatchBothWays(ExecutionContext& context, const ComputeBinding& bindin
   launch.grid = count;
   launch.base_block = base;
   launch.arguments = std::move(arguments);
+  launch.addresses = &context.device->allocations();
   const ptx_exec::PtxLaunchResult result = ptx_exec::RunPtxKernel(launch);
   std::string difference;
   if (!result.error.empty() || result.fault) {

@@ -250,6 +250,7 @@ void RunPtxDispatch(ExecutionContext& context, const ComputeBinding& binding, si
   launch.grid = count;
   launch.base_block = base;
   launch.arguments = PtxArguments(ptx, binding);
+  launch.addresses = &context.device->allocations();
   const ptx_exec::PtxLaunchResult result = ptx_exec::RunPtxKernel(launch);
   if (!result.error.empty()) {
     context.device->Lose("vkCmdDispatch of " + binding.pipeline_name + ": " + result.error);

@@ -1,6 +1,6 @@
 # Tests of the PTX executor (ptx_exec/), run directly (no Vulkan), and of the CUDA kernels'
 # PTX in shaders/cuda (committed copies always; the build's own when nvcc or clang made them).
-add_executable(vksim_ptx_exec_tests decode_test.cpp executor_test.cpp parser_test.cpp
+add_executable(vksim_ptx_exec_tests decode_test.cpp executor_test.cpp half_test.cpp parser_test.cpp
   scalar_rules_test.cpp)
 target_link_libraries(vksim_ptx_exec_tests PRIVATE vksim_ptx_exec GTest::gtest_main)
 target_compile_definitions(vksim_ptx_exec_tests PRIVATE

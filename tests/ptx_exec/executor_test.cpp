@@ -160,6 +160,27 @@ $L__done:
   for (uint32_t l = 0; l < 32; ++l) EXPECT_EQ(out[l], l == 0 ? 0u : l * (l - 1) / 2) << l;
 }
 
+TEST(PtxExecutor, LanesLeavingATopTestedLoopWaitForTheOthers) {
+  // Lane l runs the loop l times; the exit test is at the top and the exit block comes after
+  // the body, as the translator writes loops. Every lane must be back (activemask full) and
+  // a barrier after the loop must see the whole warp, before any lane goes on.
+  const std::vector<uint32_t> out = RunOneWarp(std::string(R"(
+  mov.u32 %r1, %tid.x;
+  mov.u32 %r4, 0;
+$L__head:
+  setp.ge.u32 %p1, %r4, %r1;
+  @%p1 bra $L__exit;
+  add.s32 %r4, %r4, 1;
+  bra $L__head;
+$L__exit:
+  bar.sync 0;
+  activemask.b32 %r2;
+  add.u32 %r2, %r2, %r4;
+)") + kStoreR2);
+  ASSERT_EQ(out.size(), 32u);
+  for (uint32_t l = 0; l < 32; ++l) EXPECT_EQ(out[l], 0xffffffffu + l) << l;
+}
+
 TEST(PtxExecutor, PredicatedInstructionsAndSelp) {
   const std::vector<uint32_t> out = RunOneWarp(std::string(R"(
   mov.u32 %r1, %tid.x;

@@ -73,11 +73,17 @@ TEST(SpirvToPtx, ArrayLengthReadsTheRangesSize) {
 
 TEST(SpirvToPtx, RefusalsNameWhatCannotBeTranslated) {
   EXPECT_NE(Translate(VKSIM_OWN_SPV_DIR "/storage_image.comp.spv").error.find("storage images"), std::string::npos);
-  const Translation pointers = Translate(VKSIM_TEST_SPV_DIR "/device_address.comp.spv");
-  EXPECT_NE(pointers.error.find("Load %"), std::string::npos) << pointers.error;
-  EXPECT_EQ(pointers.ptx, "");
   EXPECT_NE(TranslateCompute(std::vector<uint32_t>{1, 2, 3}, "main", {}).error.find("cannot be parsed"),
             std::string::npos);
+}
+
+TEST(SpirvToPtx, PointersLoadedFromMemoryAreGlobalAddresses) {
+  // Buffer device addresses (a linked list, pointers in push constants, a pointer made from an
+  // integer): the pointer's address is loaded as .u64 and used as a .global address.
+  const Translation t = Translate(VKSIM_TEST_SPV_DIR "/device_address.comp.spv");
+  ASSERT_EQ(t.error, "");
+  EXPECT_NE(t.ptx.find("ld.param.u64"), std::string::npos);
+  EXPECT_NE(t.ptx.find("ld.global.u64"), std::string::npos);  // n = n.next
 }
 
 TEST(SpirvToPtx, TranslatedVecAddRunsOnThePtxExecutor) {
