@@ -3,8 +3,8 @@
 // with the scalar rules of ptx_exec/scalar_rules.h and simt/scalar_semantics.h (halves:
 // handlers_f16.cpp). Memory
 // handlers compute each lane's address in the space the instruction names, check it against
-// its root (simt::LaneAddress: out of range, loads read 0 and stores are dropped) and tell the
-// observer nothing yet (the trace tool's issue adds that).
+// its root (simt::LaneAddress: out of range, loads read 0 and stores are dropped) and tell an
+// attached observer of the access (ReportAccess).
 #include <atomic>
 #include <bit>
 #include <cmath>
@@ -371,15 +371,32 @@ uint64_t ReadRegister(const Warp& w, uint32_t reg, uint32_t register_bytes, uint
   return value;
 }
 
+// Memory events (simt/observer.h), only when an observer is attached: the pointers each lane
+// used (window addresses carry their space's root), the lanes that accessed, and those whose
+// access fell outside its root. The instruction is the one the machine is running (w.pc - 1),
+// which for a guarded instruction is its guard's wrapper, the index observers know.
+void ReportAccess(const Warp& w, simt::MemoryAccessKind kind, uint32_t bytes_per_lane, simt::LaneMask lanes,
+                  simt::LaneMask out_of_bounds, const uint64_t* pointers) {
+  simt::ReportMemoryAccess(w, w.program->code[w.pc - 1], kind, bytes_per_lane, lanes, out_of_bounds, pointers);
+}
+
 bool Load(const Instr& in, Warp& w) {
   const MemoryOp& m = ProgramOf(w).memory_ops[in.aux];
+  const bool observed = w.observer != nullptr;
+  uint64_t pointers[simt::kMaxWarpWidth];
+  simt::LaneMask out_of_bounds = 0;
   for (uint32_t l = 0; l < w.width; ++l) {
     if (!simt::LaneIsSet(w.active, l)) continue;
     const uint64_t base = LaneBase(w, m, l);
+    if (observed) pointers[l] = base;
     for (uint32_t e = 0; e < m.count; ++e) {
       uint64_t value = 0;
       const std::byte* host = simt::LaneAddress(w, base + uint64_t{e} * m.element_bytes, l, m.element_bytes, false);
-      if (host != nullptr) std::memcpy(&value, host, m.element_bytes);
+      if (host != nullptr) {
+        std::memcpy(&value, host, m.element_bytes);
+      } else {
+        out_of_bounds |= simt::LaneMask{1} << l;
+      }
       if (m.sign_extend && m.element_bytes < 8) {
         const uint32_t shift = 64 - 8 * m.element_bytes;
         value = static_cast<uint64_t>(static_cast<int64_t>(value << shift) >> shift);
@@ -387,21 +404,33 @@ bool Load(const Instr& in, Warp& w) {
       if (!m.sink[e]) WriteRegister(w, m.regs[e], m.register_bytes, l, value);
     }
   }
+  if (observed) ReportAccess(w, simt::MemoryAccessKind::kLoad, m.element_bytes * m.count, w.active, out_of_bounds, pointers);
   return true;
 }
 
 bool Store(const Instr& in, Warp& w) {
   const MemoryOp& m = ProgramOf(w).memory_ops[in.aux];
+  const bool observed = w.observer != nullptr;
+  uint64_t pointers[simt::kMaxWarpWidth];
+  simt::LaneMask lanes = 0, out_of_bounds = 0;
   for (uint32_t l = 0; l < w.width; ++l) {
     if (!simt::LaneIsSet(w.active, l)) continue;
     const uint64_t base = LaneBase(w, m, l);
     if (!simt::LaneMayStore(w, base, l)) continue;  // the may-store mask (simt/warp.h)
+    lanes |= simt::LaneMask{1} << l;
+    if (observed) pointers[l] = base;
     for (uint32_t e = 0; e < m.count; ++e) {
       std::byte* host = simt::LaneAddress(w, base + uint64_t{e} * m.element_bytes, l, m.element_bytes, true);
-      if (host == nullptr) continue;  // robust access: dropped
+      if (host == nullptr) {  // robust access: dropped
+        out_of_bounds |= simt::LaneMask{1} << l;
+        continue;
+      }
       const uint64_t value = ReadRegister(w, m.regs[e], m.register_bytes, l);
       std::memcpy(host, &value, m.element_bytes);
     }
+  }
+  if (observed && lanes != 0) {
+    ReportAccess(w, simt::MemoryAccessKind::kStore, m.element_bytes * m.count, lanes, out_of_bounds, pointers);
   }
   return true;
 }
@@ -440,22 +469,41 @@ T AtomicApply(std::atomic_ref<T> cell, AtomicOp op, T b, T c) {
   return cell.load();
 }
 
-template <typename T>
-bool Atomic(const Instr& in, Warp& w) {
-  const AtomicOpInfo& a = ProgramOf(w).atomics[in.aux];
+// The lanes of an atomic: those that may store make the access (simt/warp.h); the others'
+// result is 0. `apply(lane, cell)` does one lane's operation and returns the old value.
+template <typename T, typename Apply>
+void AtomicLanes(const AtomicOpInfo& a, Warp& w, Apply apply) {
+  const bool observed = w.observer != nullptr;
+  uint64_t pointers[simt::kMaxWarpWidth];
+  simt::LaneMask lanes = 0, out_of_bounds = 0;
   for (uint32_t l = 0; l < w.width; ++l) {
     if (!simt::LaneIsSet(w.active, l)) continue;
     const uint64_t address = LaneBase(w, a.memory, l);
-    // Lanes that may not store make no atomic access (simt/warp.h); their result is 0.
-    std::byte* host = simt::LaneMayStore(w, address, l) ? simt::LaneAddress(w, address, l, sizeof(T), true) : nullptr;
+    const bool may_store = simt::LaneMayStore(w, address, l);
+    std::byte* host = may_store ? simt::LaneAddress(w, address, l, sizeof(T), true) : nullptr;
     T old = 0;
+    if (may_store) {
+      lanes |= simt::LaneMask{1} << l;
+      if (observed) pointers[l] = address;
+    }
     if (host != nullptr && reinterpret_cast<uintptr_t>(host) % sizeof(T) == 0) {
-      const T b = *w.Reg<T>(a.b + static_cast<uint32_t>(l * sizeof(T)));
-      const T c = a.op == AtomicOp::kCas ? *w.Reg<T>(a.c + static_cast<uint32_t>(l * sizeof(T))) : T{0};
-      old = AtomicApply<T>(std::atomic_ref<T>(*reinterpret_cast<T*>(host)), a.op, b, c);
+      old = apply(l, std::atomic_ref<T>(*reinterpret_cast<T*>(host)));
+    } else if (may_store) {
+      out_of_bounds |= simt::LaneMask{1} << l;
     }
     if (a.has_result) *w.Reg<T>(a.dest + static_cast<uint32_t>(l * sizeof(T))) = old;
   }
+  if (observed && lanes != 0) ReportAccess(w, simt::MemoryAccessKind::kAtomic, sizeof(T), lanes, out_of_bounds, pointers);
+}
+
+template <typename T>
+bool Atomic(const Instr& in, Warp& w) {
+  const AtomicOpInfo& a = ProgramOf(w).atomics[in.aux];
+  AtomicLanes<T>(a, w, [&](uint32_t l, std::atomic_ref<T> cell) {
+    const T b = *w.Reg<T>(a.b + static_cast<uint32_t>(l * sizeof(T)));
+    const T c = a.op == AtomicOp::kCas ? *w.Reg<T>(a.c + static_cast<uint32_t>(l * sizeof(T))) : T{0};
+    return AtomicApply<T>(cell, a.op, b, c);
+  });
   return true;
 }
 
@@ -464,17 +512,9 @@ bool Atomic(const Instr& in, Warp& w) {
 template <typename F>
 bool AtomicFloatAdd(const Instr& in, Warp& w) {
   const AtomicOpInfo& a = ProgramOf(w).atomics[in.aux];
-  for (uint32_t l = 0; l < w.width; ++l) {
-    if (!simt::LaneIsSet(w.active, l)) continue;
-    const uint64_t address = LaneBase(w, a.memory, l);
-    std::byte* host = simt::LaneMayStore(w, address, l) ? simt::LaneAddress(w, address, l, sizeof(F), true) : nullptr;
-    F old = 0;
-    if (host != nullptr && reinterpret_cast<uintptr_t>(host) % sizeof(F) == 0) {
-      const F b = *w.Reg<F>(a.b + static_cast<uint32_t>(l * sizeof(F)));
-      old = std::atomic_ref<F>(*reinterpret_cast<F*>(host)).fetch_add(b);
-    }
-    if (a.has_result) *w.Reg<F>(a.dest + static_cast<uint32_t>(l * sizeof(F))) = old;
-  }
+  AtomicLanes<F>(a, w, [&](uint32_t l, std::atomic_ref<F> cell) {
+    return cell.fetch_add(*w.Reg<F>(a.b + static_cast<uint32_t>(l * sizeof(F))));
+  });
   return true;
 }
 

@@ -58,6 +58,17 @@ class ProgramBuilder {
     EmitCode();
     p_->constant_image.resize(constant_region_);
     p_->info.instruction_count = static_cast<uint32_t>(function_.instructions.size());
+    // What each machine instruction came from (DescribePtxInstructions).
+    for (const Instr& instr : p_->code) {
+      PtxInstructionSource source;
+      if (instr.source < function_.instructions.size()) {
+        const DecodedInstruction& inst = function_.instructions[instr.source];
+        source.line = inst.where.line;
+        source.column = inst.where.column;
+        source.text = inst.text;
+      }
+      p_->instruction_sources.push_back(std::move(source));
+    }
     return program;
   }
 
@@ -872,6 +883,8 @@ PtxBuildResult BuildPtxProgram(std::string_view ptx_text, std::string_view entry
 }
 
 const PtxProgramInfo& GetPtxProgramInfo(const Program& program) { return program.info; }
+
+const std::vector<PtxInstructionSource>& DescribePtxInstructions(const Program& program) { return program.instruction_sources; }
 
 PtxLaunchResult RunPtxKernel(const PtxLaunch& launch) {
   PtxLaunchResult result;

@@ -72,6 +72,16 @@ PtxBuildResult BuildPtxProgram(std::string_view ptx_text, std::string_view entry
 
 const PtxProgramInfo& GetPtxProgramInfo(const Program& program);
 
+// Introspection for tools (the trace library, vksim-run): what the machine instruction that
+// observer events name by index (simt/observer.h) came from in the PTX text. A block's end (its
+// branch, or the step to the next block) is a machine instruction of its own, with the line of
+// the block's last instruction; a guarded instruction is one, with its own line.
+struct PtxInstructionSource {
+  uint32_t line = 0, column = 0;  // 1-based in the PTX text; 0: none
+  std::string text;               // the opcode and modifiers as written ("ld.global.u32")
+};
+const std::vector<PtxInstructionSource>& DescribePtxInstructions(const Program& program);
+
 // One kernel argument, in parameter order: a buffer (for a pointer parameter) or the bytes of a
 // value parameter.
 struct PtxArgument {

@@ -78,6 +78,7 @@ class Program : public simt::Kernel {
   std::vector<ShuffleInfo> shuffles;
   std::vector<GuardedInfo> guarded;
   std::vector<SpecialInfo> specials;
+  std::vector<PtxInstructionSource> instruction_sources;  // by machine instruction index (kernel.h's sources: by PTX instruction)
 };
 
 inline const Program& ProgramOf(const simt::Warp& w) { return static_cast<const Program&>(*w.program); }

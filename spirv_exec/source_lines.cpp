@@ -254,6 +254,22 @@ const ModuleInstruction* SourceMap::AtWordOffset(uint32_t word_offset) const {
   return it == by_offset_.end() ? nullptr : &instructions_[it->second];
 }
 
+SourceMap SourceMap::FromText(std::string name, std::string_view text) {
+  SourceMap map;
+  SourceFile file;
+  file.name = std::move(name);
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = text.find('\n', start);
+    file.lines.emplace_back(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  map.files_.push_back(std::move(file));
+  map.has_lines_ = true;
+  return map;
+}
+
 std::string_view SourceMap::LineText(const SourceLocation& location) const {
   if (!location.known() || location.file >= files_.size()) return {};
   const SourceFile& f = files_[location.file];

@@ -50,6 +50,8 @@ class SourceMap {
  public:
   // Parses `words`; on failure error() says why and the map is empty.
   static SourceMap FromSpirv(std::span<const uint32_t> words);
+  // One file of text whose lines instructions name directly (the PTX path's kernel text).
+  static SourceMap FromText(std::string name, std::string_view text);
 
   const std::string& error() const { return error_; }
   const std::vector<SourceFile>& files() const { return files_; }

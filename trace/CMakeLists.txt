@@ -9,6 +9,6 @@ add_library(vksim_trace STATIC
   timeline.cpp)
 vksim_expose_folder(vksim_trace trace)
 target_link_libraries(vksim_trace
-  PUBLIC vksim_spirv_exec nlohmann_json::nlohmann_json
+  PUBLIC vksim_spirv_exec vksim_ptx_exec nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::SPIRV_CROSS_C)
 vksim_set_default_options(vksim_trace)

@@ -109,6 +109,23 @@ ProgramListing ListProgram(const spirv_exec::Program& program) {
   return listing;
 }
 
+ProgramListing ListPtxProgram(const ptx_exec::Program& program, std::string_view ptx_text) {
+  ProgramListing listing;
+  const ptx_exec::PtxProgramInfo& info = ptx_exec::GetPtxProgramInfo(program);
+  listing.name = info.entry_point + ".ptx";
+  listing.entry_point = info.entry_point;
+  listing.source = spirv_exec::SourceMap::FromText(listing.name, ptx_text);
+  const std::vector<ptx_exec::PtxInstructionSource>& sources = ptx_exec::DescribePtxInstructions(program);
+  for (uint32_t i = 0; i < sources.size(); ++i) {
+    spirv_exec::InstructionDescription d;
+    d.index = i;
+    d.text = sources[i].text;
+    if (sources[i].line != 0) d.location = SourceLocation{0, sources[i].line};
+    listing.instructions.push_back(std::move(d));
+  }
+  return listing;
+}
+
 double ListingRow::SimdEfficiency(uint32_t warp_width) const {
   return Efficiency(counters.active_lanes, counters.executions, warp_width);
 }

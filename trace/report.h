@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "simt/dim3.h"
+#include "ptx_exec/program.h"
 #include "spirv_exec/introspection.h"
 #include "trace/statistics.h"
 
@@ -29,6 +30,9 @@ struct ProgramListing : spirv_exec::ProgramDescription {
 };
 
 ProgramListing ListProgram(const spirv_exec::Program& program);
+// The PTX path's kernel described the same way: its instructions by the machine's index, each
+// on its line of `ptx_text` (the text the program was built from), so statistics are per PTX line.
+ProgramListing ListPtxProgram(const ptx_exec::Program& program, std::string_view ptx_text);
 
 struct DispatchDescription {
   std::string label;  // e.g. "dispatch 3 of command buffer 0x..." or the vksim-run command

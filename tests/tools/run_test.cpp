@@ -95,6 +95,45 @@ TEST(VksimRun, RunsSpirvBinaries) {
   EXPECT_NE(r.out.find("source lines, hottest first"), std::string::npos);
 }
 
+TEST(VksimRun, RunsOnThePtxPathWithStatisticsPerPtxLine) {
+  RunOptions o = Doubler();
+  o.executor = "ptx";
+  o.json = TempFile("doubler_ptx.json", "");
+  const Outcome r = RunTool(o);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("56: 117 119 121 123 125 127 129 131\n"), std::string::npos) << r.out;
+  std::ifstream json_file(o.json);
+  const nlohmann::json j = nlohmann::json::parse(json_file);
+  EXPECT_EQ(j["warps"].size(), 2u);
+  // The rows are the translated kernel's PTX lines: one of them is the store of dst[i].
+  bool store_line = false;
+  for (const auto& line : j["lines"]) {
+    const std::string text = line["source"].get<std::string>();
+    if (text.find("st.global.u32") != std::string::npos) {
+      store_line = true;
+      EXPECT_EQ(line["warp_instructions"].get<uint64_t>(), 2u) << text;  // once per warp
+    }
+  }
+  EXPECT_TRUE(store_line) << j["lines"].dump(1);
+}
+
+TEST(VksimRun, BothPathsSideBySide) {
+  RunOptions o = Doubler();
+  o.executor = "both";
+  o.listing = "-";
+  const Outcome r = RunTool(o);
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("warp instructions"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("set 0 binding 1: both paths left the same 256 bytes"), std::string::npos) << r.out;
+  // Each path stores 64 words in 2 warp accesses of 4 sectors each.
+  EXPECT_NE(r.out.find("global sectors"), std::string::npos) << r.out;
+  o.json = TempFile("both.json", "");
+  EXPECT_EQ(RunTool(o).status, 1);  // both: the comparison is the only report
+  o.json.clear();
+  o.executor = "cuda";
+  EXPECT_NE(RunTool(o).err.find("--executor cuda is not one of spirv, ptx, both"), std::string::npos);
+}
+
 TEST(VksimRun, WritesBuffersToFiles) {
   RunOptions o = Doubler();
   o.buffers[1].out = TempFile("doubler.bin", "");

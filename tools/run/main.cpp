@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   app.add_option("--warp-width", options.warp_width, "lanes per warp (4..64, a power of two)")->capture_default_str();
   app.add_option("--threads", options.threads, "host worker threads (0: all cores)");
   app.add_flag("!--no-optimize", options.optimize, "decode the module as given, without vksim's optimizer passes");
+  app.add_option("--executor", options.executor,
+                 "spirv: the SPIR-V executor; ptx: translated to PTX, statistics per PTX line; both: the two "
+                 "paths' statistics side by side")
+      ->capture_default_str();
   app.add_option("--listing", options.listing, "write the annotated listing here ('-': standard output; the default "
                                                "when no other output is asked for)");
   app.add_option("--listing-rows", options.listing_rows, "rows of the listing (0: every executed row)");

@@ -3,6 +3,7 @@
 // names the binding, never a silent read of zeros.
 #include "tools/run/runner.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -12,6 +13,7 @@
 #include "spirv_exec/introspection.h"
 #include "spirv_exec/module_validation.h"
 #include "tools/run/glsl_compiler.h"
+#include "tools/run/ptx_path.h"
 #include "trace/instruction_trace.h"
 #include "trace/observer_list.h"
 #include "trace/report.h"
@@ -152,9 +154,26 @@ int RunShader(const RunOptions& options, std::ostream& out, std::ostream& err) {
     bindings[b.binding] = {spirv_exec::Descriptor{kind, {contents[i].data(), contents[i].size()}}};
   }
 
+  const bool on_ptx = options.executor == "ptx", on_both = options.executor == "both";
+  if (!on_ptx && !on_both && options.executor != "spirv") {
+    return fail("--executor " + options.executor + " is not one of spirv, ptx, both");
+  }
+  if (on_both && (!options.json.empty() || !options.html.empty() || !options.timeline.empty() || !options.trace.empty())) {
+    return fail("--executor both writes the two paths' statistics side by side (--listing) only");
+  }
+  PtxKernel ptx;
+  if (on_ptx || on_both) {
+    ptx = BuildPtxKernel(validated.words, options);
+    if (!ptx.program) return fail("'" + options.shader + "' cannot run on the PTX path: " + ptx.error);
+  }
+  const std::vector<std::vector<std::byte>> initial_contents = contents;
+
   // Observers: statistics always; a timeline and an instruction trace when asked.
-  const trace::ProgramListing listing = trace::ListProgram(program);
-  trace::StatisticsCollector statistics(spirv_exec::InstructionCount(program), info.warp_width);
+  const trace::ProgramListing listing =
+      on_ptx ? trace::ListPtxProgram(*ptx.program, ptx.translation.ptx) : trace::ListProgram(program);
+  const uint32_t instruction_count = on_ptx ? static_cast<uint32_t>(ptx_exec::DescribePtxInstructions(*ptx.program).size())
+                                            : spirv_exec::InstructionCount(program);
+  trace::StatisticsCollector statistics(instruction_count, info.warp_width);
   trace::TimelineRecorder timeline;
   trace::TraceSelection selection;
   selection.warps = options.trace_warps.empty() ? std::vector<trace::WarpKey>{trace::WarpKey{}} : options.trace_warps;
@@ -179,11 +198,45 @@ int RunShader(const RunOptions& options, std::ostream& out, std::ostream& err) {
   request.observer = &observers;
   request.machine = &machine;
   request.label = "vksim-run dispatch";
-  const spirv_exec::DispatchResult result = spirv_exec::RunCompute(request);
   int status = 0;
-  if (result.fault) {
-    err << "vksim-run: the shader faulted: " << result.fault.Describe() << "\n";
-    status = 2;
+  if (on_ptx) {
+    const std::string problem = RunPtxKernelOn(ptx, options, contents, &observers);
+    if (!problem.empty()) {
+      err << "vksim-run: on the PTX path: " << problem << "\n";
+      status = 2;
+    }
+  } else {
+    const spirv_exec::DispatchResult result = spirv_exec::RunCompute(request);
+    if (result.fault) {
+      err << "vksim-run: the shader faulted: " << result.fault.Describe() << "\n";
+      status = 2;
+    }
+  }
+  std::string comparison;
+  if (on_both) {
+    std::vector<std::vector<std::byte>> ptx_contents = initial_contents;
+    trace::StatisticsCollector ptx_statistics(static_cast<uint32_t>(ptx_exec::DescribePtxInstructions(*ptx.program).size()),
+                                              info.warp_width);
+    const std::string problem = RunPtxKernelOn(ptx, options, ptx_contents, &ptx_statistics);
+    if (!problem.empty()) {
+      err << "vksim-run: on the PTX path: " << problem << "\n";
+      status = 2;
+    }
+    std::vector<std::string> agreement;
+    for (size_t i = 0; i < options.buffers.size(); ++i) {
+      const BufferSpec& b = options.buffers[i];
+      std::string line = "set " + std::to_string(b.set) + " binding " + std::to_string(b.binding) + ": ";
+      size_t first = 0;
+      while (first < contents[i].size() && contents[i][first] == ptx_contents[i][first]) ++first;
+      if (first == contents[i].size()) {
+        line += "both paths left the same " + std::to_string(first) + " bytes";
+      } else {
+        line += "the paths differ from byte " + std::to_string(first);
+        status = std::max(status, 3);
+      }
+      agreement.push_back(line);
+    }
+    comparison = FormatPathComparison(statistics.Result(), ptx_statistics.Result(), agreement);
   }
 
   for (size_t i = 0; i < options.buffers.size(); ++i) {
@@ -206,8 +259,8 @@ int RunShader(const RunOptions& options, std::ostream& out, std::ostream& err) {
   const bool any_output = !options.listing.empty() || !options.json.empty() || !options.html.empty() ||
                           !options.timeline.empty() || !options.trace.empty();
   const std::string listing_path = options.listing.empty() && !any_output ? "-" : options.listing;
-  if (!listing_path.empty() &&
-      !WriteOutput(listing_path, trace::FormatListing(listing, dispatch, stats, options.listing_rows), out, error)) {
+  const std::string listing_text = on_both ? comparison : trace::FormatListing(listing, dispatch, stats, options.listing_rows);
+  if (!listing_path.empty() && !WriteOutput(listing_path, listing_text, out, error)) {
     return fail(error);
   }
   if (!options.json.empty() &&

@@ -1,7 +1,8 @@
 // vksim-run's work, apart from its command line (main.cpp): load or compile one compute
-// shader, make its buffers, run one dispatch on the SPIR-V executor with the trace observers
-// attached, and write what was asked for. Returns the process exit status: 0 on success, 1 when
-// the inputs are wrong (a message on `err` says which), 2 when the shader faulted.
+// shader, make its buffers, run one dispatch on the SPIR-V executor, the PTX path or both with
+// the trace observers attached, and write what was asked for. Returns the process exit status: 0 on success, 1 when
+// the inputs are wrong (a message on `err` says which), 2 when the shader faulted, 3 when
+// --executor both found that the two paths left different bytes in a buffer.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +28,10 @@ struct RunOptions {
   uint32_t warp_width = 32;
   uint32_t threads = 0;     // 0: the machine's default
   bool optimize = true;     // as the ICD does
+  // "spirv": the SPIR-V executor; "ptx": translated to PTX (spirv_to_ptx) on the PTX executor,
+  // with per-PTX-line statistics; "both": both from the same buffers, the statistics side by
+  // side as the listing (the SPIR-V path's buffers are the ones printed and written).
+  std::string executor = "spirv";
   // Outputs ("-" is standard output); empty: not written.
   std::string listing;
   size_t listing_rows = 0;  // 0: every executed row
