@@ -231,7 +231,14 @@ bool PredicateNot(const Instr& in, Warp& w) {
   return true;
 }
 
-template <typename T>
+// The value a comparison sees: the register's, or for halves (stored as their bits) the float.
+template <typename T, bool kHalf>
+auto Compared(T v) {
+  if constexpr (kHalf) return static_cast<float>(std::bit_cast<_Float16>(v));
+  else return v;
+}
+
+template <typename T, bool kHalf = false>
 bool SetpHandler(const Instr& in, Warp& w) {
   const CompareInfo& info = ProgramOf(w).compares[in.aux];
   const uint32_t width = w.width;
@@ -242,7 +249,7 @@ bool SetpHandler(const Instr& in, Warp& w) {
   uint8_t* q = info.has_second ? w.Reg<uint8_t>(info.second) : nullptr;
   for (uint32_t l = 0; l < width; ++l) {
     if (!simt::LaneIsSet(w.active, l)) continue;
-    const bool cmp = Compare(info.compare, a[l], b[l]);
+    const bool cmp = Compare(info.compare, Compared<T, kHalf>(a[l]), Compared<T, kHalf>(b[l]));
     const bool third = c != nullptr ? ((c[l] != 0) != info.c_negated) : false;
     p[l] = Combine(info.combine, cmp, third) ? 1 : 0;
     if (q != nullptr) q[l] = Combine(info.combine, !cmp, third) ? 1 : 0;
@@ -736,7 +743,7 @@ simt::Handler PickTernary(Operation op, ScalarType type, const DecodedInstructio
 }
 
 simt::Handler PickCompare(ScalarType type) {
-  if (type == ScalarType::kF16) return PickHalfCompare(type);
+  if (type == ScalarType::kF16) return &SetpHandler<uint16_t, true>;  // setp.*.f16 (PTX ISA 9.7.4.8)
   if (type == ScalarType::kF32) return &SetpHandler<float>;
   if (type == ScalarType::kF64) return &SetpHandler<double>;
   VKSIM_PTX_TYPED((&SetpHandler<T>))

@@ -1,5 +1,6 @@
 // Handlers for PTX's half-precision instructions (PTX ISA 9.0, 9.7.4 "Half Precision
-// Floating-Point Instructions", and the .f16 forms of setp and cvt in 9.7.5/9.7.9.21). A .f16
+// Floating-Point Instructions", and the .f16 forms of cvt in 9.7.9.21; setp.f16 is
+// handlers.cpp's SetpHandler on the halves' float values). A .f16
 // value is 16 bits in a .b16 register; a .f16x2 value is two of them in a .b32 register, element
 // 0 in the low half, and every .f16x2 operation is the .f16 one on each half. Arithmetic is done
 // in float and rounded to half once: for add, sub and mul the float result is exact or a
@@ -12,7 +13,6 @@
 #include <cstdint>
 
 #include "ptx_exec/program_internal.h"
-#include "ptx_exec/scalar_rules.h"
 #include "simt/scalar_semantics.h"
 
 namespace vksim::ptx_exec {
@@ -81,23 +81,6 @@ bool HalfFma(const Instr& in, Warp& w) {
     simt::ApplyTernary<uint16_t, uint16_t, uint16_t, uint16_t>(w, in, [](uint16_t a, uint16_t b, uint16_t c) {
       return HalfApply<HalfOp::kFma>(a, b, c);
     });
-  }
-  return true;
-}
-
-bool HalfSetp(const Instr& in, Warp& w) {
-  const CompareInfo& info = ProgramOf(w).compares[in.aux];
-  const uint16_t* a = w.Reg<uint16_t>(in.a);
-  const uint16_t* b = w.Reg<uint16_t>(in.b);
-  const uint8_t* c = info.has_c ? w.Reg<uint8_t>(info.c) : nullptr;
-  uint8_t* p = w.Reg<uint8_t>(in.r);
-  uint8_t* q = info.has_second ? w.Reg<uint8_t>(info.second) : nullptr;
-  for (uint32_t l = 0; l < w.width; ++l) {
-    if (!simt::LaneIsSet(w.active, l)) continue;
-    const bool cmp = Compare(info.compare, HalfToFloat(a[l]), HalfToFloat(b[l]));
-    const bool third = c != nullptr ? ((c[l] != 0) != info.c_negated) : false;
-    p[l] = Combine(info.combine, cmp, third) ? 1 : 0;
-    if (q != nullptr) q[l] = Combine(info.combine, !cmp, third) ? 1 : 0;
   }
   return true;
 }
@@ -174,8 +157,6 @@ simt::Handler PickHalfArithmetic(Operation op, ScalarType type, const DecodedIns
   }
 #undef VKSIM_PTX_HALF
 }
-
-simt::Handler PickHalfCompare(ScalarType type) { return type == ScalarType::kF16 ? &HalfSetp : nullptr; }
 
 simt::Handler PickHalfConvert(ScalarType to, ScalarType from, const DecodedInstruction& inst) {
   if (inst.ftz || inst.sat) return nullptr;

@@ -105,7 +105,6 @@ simt::Handler PickBitField(Operation op, ScalarType type, const DecodedInstructi
 simt::Handler PickFloatFunction(Operation op, ScalarType type, const DecodedInstruction& inst);
 // Half precision (handlers_f16.cpp).
 simt::Handler PickHalfArithmetic(Operation op, ScalarType type, const DecodedInstruction& inst);
-simt::Handler PickHalfCompare(ScalarType type);
 simt::Handler PickHalfConvert(ScalarType to, ScalarType from, const DecodedInstruction& inst);
 
 }  // namespace vksim::ptx_exec
