@@ -32,7 +32,8 @@ vksim_add_shaders(vksim_bench_shaders
     shaders/bench_scene.frag
     shaders/bench_textured.frag
     ${PROJECT_SOURCE_DIR}/shaders/thesis_triangle.vert
-    ${PROJECT_SOURCE_DIR}/shaders/thesis_triangle.frag)
+    ${PROJECT_SOURCE_DIR}/shaders/thesis_triangle.frag
+    shaders/large_grid.comp)
 
 add_executable(vksim-bench
   side_by_side/main.cpp

@@ -68,6 +68,20 @@ inline uint32_t BuiltinValue(Builtin builtin, uint32_t c, const BuiltinContext& 
   return 0;
 }
 
+// Whether a builtin has the same value on every lane of a warp (a load computes it once).
+inline bool BuiltinIsWarpUniform(Builtin builtin) {
+  switch (builtin) {
+    case Builtin::kWorkgroupId: case Builtin::kNumWorkgroups: case Builtin::kSubgroupSize:
+    case Builtin::kSubgroupId: case Builtin::kNumSubgroups:
+      return true;
+    case Builtin::kLocalInvocationIndex: case Builtin::kLocalInvocationId: case Builtin::kGlobalInvocationId:
+    case Builtin::kSubgroupLocalInvocationId: case Builtin::kSubgroupEqMask: case Builtin::kSubgroupGeMask:
+    case Builtin::kSubgroupGtMask: case Builtin::kSubgroupLeMask: case Builtin::kSubgroupLtMask:
+      return false;
+  }
+  return false;
+}
+
 // Components of a builtin as it sits in memory (uvec3 ids, uvec4 masks, uint scalars).
 inline uint32_t BuiltinComponents(Builtin builtin) {
   switch (builtin) {

@@ -166,8 +166,10 @@ bool RaiseFault(Warp& warp, const Instr& instr, FaultKind kind, uint32_t lane,
                 std::string detail);
 
 // ---- Elementwise helpers: loop over components x lanes once, here. ----
-// With every lane active the loop runs over all n*width elements unmasked, so the compiler
-// vectorizes it. Otherwise every lane is still computed (these operations have no side
+// With every lane active the loop runs over each component's lanes unmasked, so the compiler
+// vectorizes it (the result may share its slot with an operand, so the compiler must check for
+// overlap at run time: simt/ and spirv_exec/ are built with -fvect-cost-model=dynamic, without
+// which GCC 12 at -O2 leaves such loops scalar). Otherwise every lane is still computed (these operations have no side
 // effects and never trap) and only active lanes keep the result, through a per-lane select
 // the compiler turns into masked vector stores; inactive lanes keep their values. Every
 // handler must keep that rule: register slots shared by liveness (register_allocation.h) are
@@ -197,7 +199,9 @@ inline void ApplyUnary(Warp& w, const Instr& in, F f) {
   const uint32_t width = kWidth != 0 ? kWidth : w.width;
   if (w.AllActive()) {
     for (uint32_t c = 0; c < in.n; ++c) {
-      for (uint32_t l = 0; l < width; ++l) r[c * width + l] = f(a[c * width + l]);
+      R* __restrict rc = r + c * width;
+      const A* __restrict ac = a + c * width;
+      for (uint32_t l = 0; l < width; ++l) rc[l] = f(ac[l]);
     }
     return;
   }
@@ -220,7 +224,10 @@ inline void ApplyBinary(Warp& w, const Instr& in, F f) {
   const uint32_t width = kWidth != 0 ? kWidth : w.width;
   if (w.AllActive()) {
     for (uint32_t c = 0; c < in.n; ++c) {
-      for (uint32_t l = 0; l < width; ++l) r[c * width + l] = f(a[c * width + l], b[c * width + l]);
+      R* __restrict rc = r + c * width;
+      const A* __restrict ac = a + c * width;
+      const B* __restrict bc = b + c * width;
+      for (uint32_t l = 0; l < width; ++l) rc[l] = f(ac[l], bc[l]);
     }
     return;
   }
@@ -245,7 +252,11 @@ inline void ApplyTernary(Warp& w, const Instr& in, F f) {
   const uint32_t width = kWidth != 0 ? kWidth : w.width;
   if (w.AllActive()) {
     for (uint32_t c = 0; c < in.n; ++c) {
-      for (uint32_t l = 0; l < width; ++l) r[c * width + l] = f(a[c * width + l], b[c * width + l], c3[c * width + l]);
+      R* __restrict rc = r + c * width;
+      const A* __restrict ac = a + c * width;
+      const B* __restrict bc = b + c * width;
+      const C* __restrict cc = c3 + c * width;
+      for (uint32_t l = 0; l < width; ++l) rc[l] = f(ac[l], bc[l], cc[l]);
     }
     return;
   }

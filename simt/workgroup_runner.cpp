@@ -35,7 +35,9 @@ struct AlignedDelete {
   void operator()(std::byte* p) const { operator delete[](p, std::align_val_t{64}); }
 };
 
-struct WorkerState {
+// Cache-line aligned: each worker writes its counters once per workgroup, and two workers'
+// states side by side in one vector must not share a line (false sharing).
+struct alignas(64) WorkerState {
   bool ready = false;
   std::unique_ptr<std::byte[], AlignedDelete> registers;  // all warps' register files (+ scratch)
   std::unique_ptr<std::byte[]> invocation_arena;
@@ -46,7 +48,31 @@ struct WorkerState {
   uint64_t instructions = 0;
   uint64_t lane_instructions = 0;
   uint64_t peak_workgroup_instructions = 0;
+  // Instructions this worker ran that the dispatch's shared counter has not heard of yet: the
+  // counter (one cache line every worker writes) is told in batches, not once per workgroup.
+  uint64_t unreported = 0;
 };
+
+// Warp instructions a batch of workgroups may run before the shared counter is told.
+constexpr uint64_t kInstructionReportBatch = uint64_t{1} << 16;
+
+// The dispatch's instructions as this worker knows them: the shared count plus its own unreported
+// ones (exact with one worker; with several, others' last batches may be missing).
+uint64_t DispatchInstructionsUsed(const DispatchContext& ctx, const WorkerState& ws) {
+  return ctx.instructions.load(std::memory_order_relaxed) + ws.unreported;
+}
+
+// Adds `count` instructions to the dispatch's; returns the dispatch's total as the worker knows
+// it (DispatchInstructionsUsed). The shared counter is told when the batch is full or when the
+// total passes the budget, so an overrun is always seen by the shared count.
+uint64_t ReportInstructions(DispatchContext& ctx, WorkerState& ws, uint64_t count) {
+  ws.unreported += count;
+  const uint64_t known = DispatchInstructionsUsed(ctx, ws);
+  if (ws.unreported < kInstructionReportBatch && known <= ctx.budget) return known;
+  const uint64_t batch = ws.unreported;
+  ws.unreported = 0;
+  return ctx.instructions.fetch_add(batch, std::memory_order_relaxed) + batch;
+}
 
 void PrepareWorker(const DispatchContext& ctx, WorkerState& ws) {
   const Kernel& p = *ctx.program;
@@ -174,7 +200,7 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
   }
   // The watchdog: the workgroup may run its own budget, or what is left of the dispatch's
   // when that is less (then the dispatch's budget is the one named when it runs out).
-  const uint64_t used = ctx.instructions.load(std::memory_order_relaxed);
+  const uint64_t used = DispatchInstructionsUsed(ctx, ws);
   const uint64_t dispatch_left = used >= ctx.budget ? 0 : ctx.budget - used;
   const uint64_t limit = std::min(dispatch_left, ctx.workgroup_budget);
   const size_t arena_per_warp = std::max<size_t>(8, p.invocation_bytes * width);
@@ -237,7 +263,7 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
   }
   ws.instructions += total;
   ws.peak_workgroup_instructions = std::max(ws.peak_workgroup_instructions, total);
-  const uint64_t after = ctx.instructions.fetch_add(total, std::memory_order_relaxed) + total;
+  const uint64_t after = ReportInstructions(ctx, ws, total);
   const bool over_workgroup_budget = limit == ctx.workgroup_budget && limit < dispatch_left;
   if (faulted && ws.fault.kind == FaultKind::kInstructionBudgetExceeded) {
     ws.fault.detail = BudgetReport(ctx, over_workgroup_budget);
@@ -267,7 +293,7 @@ bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, const WarpLaunch& 
     ws.fault.detail = "a warp launch must use the lowest lanes of the warp";
     return false;
   }
-  const uint64_t used = ctx.instructions.load(std::memory_order_relaxed);
+  const uint64_t used = DispatchInstructionsUsed(ctx, ws);
   std::byte* arena = ws.invocation_arena.get();
   const size_t lane_bytes = p.invocation_bytes;
   if (lane_bytes > 0) std::memset(arena, 0, lane_bytes * width);  // outputs start at zero
@@ -284,7 +310,7 @@ bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, const WarpLaunch& 
   RunWarp(w);
   ws.instructions += w.instructions;
   ws.lane_instructions += w.lane_instructions;
-  const uint64_t after = ctx.instructions.fetch_add(w.instructions, std::memory_order_relaxed) + w.instructions;
+  const uint64_t after = ReportInstructions(ctx, ws, w.instructions);
   if (w.state == WarpState::kFaulted) return false;
   if (w.state == WarpState::kAtBarrier) {
     RaiseFault(w, p.code[w.pc - 1], FaultKind::kBarrierDeadlock, 0,

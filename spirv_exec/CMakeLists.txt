@@ -43,3 +43,8 @@ target_link_libraries(vksim_spirv_exec PUBLIC vksim_simt PRIVATE SPIRV-Tools-opt
 vksim_set_default_options(vksim_spirv_exec)
 # Results must not depend on the compiler fusing multiplies and adds.
 target_compile_options(vksim_spirv_exec PRIVATE -ffp-contract=off)
+# Handlers are loops over lanes whose result may share a register slot with an operand: -O2's
+# "very cheap" vectorizer cost model refuses the run-time overlap check such a loop needs and
+# leaves it scalar (the all-lanes-active path of every elementwise operation, simt/warp.h).
+# The dynamic model (-O3's) vectorizes them; it changes no result (no reassociation).
+target_compile_options(vksim_spirv_exec PRIVATE -fvect-cost-model=dynamic)

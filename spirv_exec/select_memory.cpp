@@ -379,8 +379,14 @@ bool BuiltinLoadHandler(const Instr& in, Warp& w) {
     uint32_t fresh[simt::kMaxWarpWidth];
     uint32_t* out = all ? r + k * width : fresh;
     const bool linear_x = c == 0 && ctx.workgroup_size.y == 1 && ctx.workgroup_size.z == 1;
-    if (linear_x && (builtin == simt::Builtin::kGlobalInvocationId || builtin == simt::Builtin::kLocalInvocationId)) {
-      // 1-D workgroups: consecutive ids, the case worth a loop the compiler vectorizes.
+    if (simt::BuiltinIsWarpUniform(builtin)) {
+      // Workgroup ids, counts and subgroup sizes: one value for the whole warp.
+      const uint32_t value = simt::BuiltinValue(builtin, c, ctx, 0);
+      for (uint32_t l = 0; l < width; ++l) out[l] = value;
+    } else if (builtin == simt::Builtin::kLocalInvocationIndex || builtin == simt::Builtin::kSubgroupLocalInvocationId ||
+               (linear_x && (builtin == simt::Builtin::kGlobalInvocationId || builtin == simt::Builtin::kLocalInvocationId))) {
+      // Consecutive values over the lanes (invocation indices, and x ids of 1-D workgroups): a
+      // loop the compiler vectorizes.
       const uint32_t base = simt::BuiltinValue(builtin, 0, ctx, 0);
       for (uint32_t l = 0; l < width; ++l) out[l] = base + l;
     } else {

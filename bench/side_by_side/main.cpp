@@ -321,9 +321,10 @@ int RunParent(const Options& options) {
 
   const Sizes sizes = options.quick ? QuickSizes() : FullSizes();
   const char* bullet = options.markdown ? "- " : "";
-  std::printf("%svksim-bench %s sizes: %u elements, matmul %u, mandelbrot %u (%u iterations)\n",
+  std::printf("%svksim-bench %s sizes: %u elements, matmul %u, mandelbrot %u (%u iterations), large_grid %u "
+              "workgroups\n",
               bullet, options.quick ? "quick" : "full", sizes.elements, sizes.matrix, sizes.image,
-              sizes.max_iterations);
+              sizes.max_iterations, sizes.tiny_groups);
   std::printf("%s%s, %s, %u hardware threads; %d reps, up to %d submissions per child\n", bullet,
               Now().c_str(), CpuModel().c_str(), std::thread::hardware_concurrency(), options.reps,
               options.inner);

@@ -331,10 +331,39 @@ PreparedWorkload PreparePrefixSum(Harness& harness, const Sizes& sizes) {
   return prepared;
 }
 
+// What workgroup (x, y, z) of an x_count x y_count x 1 grid adds to its word (large_grid.comp).
+uint32_t LargeGridValue(uint32_t x, uint32_t y, uint32_t x_count, uint32_t y_count) {
+  return x * 0x9E3779B1u + y * 0x85EBCA77u + (x_count ^ (y_count << 8) ^ (1u << 16)) + 1u;
+}
+
+PreparedWorkload PrepareLargeGrid(Harness& harness, const Sizes& sizes) {
+  const uint32_t n = sizes.tiny_groups;
+  HostBuffer words = harness.CreateBuffer(uint64_t{n} * 4);
+  std::memset(words.mapped, 0, words.size);
+  ComputeKernel kernel = harness.CreateKernel(harness.LoadShader("large_grid"), 1, 4);
+  VkDescriptorSet set = harness.CreateSet(kernel, {words});
+  PreparedWorkload prepared;
+  prepared.commands = harness.Record([&](VkCommandBuffer commands) {
+    Harness::Dispatch(commands, kernel, set, &n, n);
+  });
+  prepared.before_run = [words] { std::memset(words.mapped, 0, words.size); };
+  const GroupCount grid = SplitGroups(n);
+  prepared.check = [words, n, grid] {
+    return CompareAll(
+        "words", n, [&](uint64_t i) { return words.As<uint32_t>()[i]; },
+        [&](uint64_t i) {
+          return LargeGridValue(static_cast<uint32_t>(i % grid.x), static_cast<uint32_t>(i / grid.x), grid.x,
+                                grid.y);
+        });
+  };
+  prepared.invocations = n;
+  return prepared;
+}
+
 }  // namespace
 
-Sizes FullSizes() { return {16u << 20, 512, 1024, 256, 64}; }
-Sizes QuickSizes() { return {1u << 20, 128, 256, 256, 64}; }
+Sizes FullSizes() { return {16u << 20, 512, 1024, 256, 64, 4096u * 1024u}; }
+Sizes QuickSizes() { return {1u << 20, 128, 256, 256, 64, 4096u * 64u}; }
 
 const std::vector<WorkloadInfo>& Workloads() {
   static const std::vector<WorkloadInfo> kWorkloads = {
@@ -345,6 +374,7 @@ const std::vector<WorkloadInfo>& Workloads() {
       {"reduce_shared", "uint sum: shared-memory tree per workgroup + one atomic each"},
       {"reduce_subgroup", "uint sum: subgroupAdd + one atomic per subgroup"},
       {"prefix_sum", "exclusive scan, work-efficient (Blelloch), 3 levels + add-back"},
+      {"large_grid", "one-invocation workgroups, one atomic each: per-workgroup overhead"},
       {"first_result", "shader module + pipeline + first 64x64 matmul_tiled, to fence"},
       {"triangle", "the thesis's red triangle, 256x256, render pass + draw + copy"},
       {"scene_depth", "20,000 triangles (rectangles on whole pixels), depth test, 1024x1024"},
@@ -360,7 +390,7 @@ const char* const kLaneOpsNote =
     "lane-ops/s: SPIR-V instructions executed per invocation, counted in the unoptimized "
     "module (vector_add 30, saxpy 40, matmul_tiled 42+454*n/16, mandelbrot 87+49 per "
     "iteration, reduce_shared 213, reduce_subgroup 34, prefix_sum ~700 per level-0 "
-    "invocation), x invocations / median time";
+    "invocation, large_grid 54), x invocations / median time";
 
 PreparedWorkload Prepare(Harness& harness, const std::string& name, const Sizes& sizes) {
   PreparedWorkload prepared;
@@ -385,6 +415,9 @@ PreparedWorkload Prepare(Harness& harness, const std::string& name, const Sizes&
   } else if (name == "prefix_sum") {
     prepared = PreparePrefixSum(harness, sizes);
     prepared.lane_ops = 700.0 * sizes.elements / 2.0;  // one invocation per 2 elements
+  } else if (name == "large_grid") {
+    prepared = PrepareLargeGrid(harness, sizes);
+    prepared.lane_ops = 54.0 * static_cast<double>(prepared.invocations);
   } else if (IsGraphicsWorkload(name)) {
     prepared = PrepareGraphics(harness, name, GraphicsSizes{});
   } else {

@@ -24,6 +24,7 @@ struct Sizes {
   uint32_t image;           // mandelbrot: image x image pixels
   uint32_t max_iterations;  // mandelbrot
   uint32_t first_matrix;    // first_result: an n x n matmul_tiled
+  uint32_t tiny_groups;     // large_grid: one-invocation workgroups
 };
 Sizes FullSizes();
 Sizes QuickSizes();
