@@ -8,6 +8,7 @@ add_library(vksim_graphics STATIC
   attachments.cpp
   blend.cpp
   clipping.cpp
+  cube_map.cpp
   depth.cpp
   depth_bias.cpp
   draw.cpp

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "graphics/cube_map.h"
+
 namespace vksim::graphics {
 namespace {
 
@@ -50,14 +52,33 @@ SubresourceView LevelOfLayer(const SampledImage& image, uint32_t level, uint32_t
 }
 
 // The texel at wrapped integer coordinates, or the border color when a coordinate lies outside
-// (CLAMP_TO_BORDER), depth-compared when `dref` is given.
+// (CLAMP_TO_BORDER), depth-compared when `dref` is given. Cube views ignore the address modes:
+// `seamless` (linear filtering, gathers) reads past a face's edge from the neighbouring face,
+// otherwise coordinates clamp to the face.
 struct Lookup {
   const SamplerState& sampler;
   const SampledImage& image;
-  SubresourceView view;
+  uint32_t level;
+  uint32_t layer;  // cube views: the selected face's layer
   std::optional<double> dref;
+  bool seamless = false;
+
+  SubresourceView View() const { return LevelOfLayer(image, level, layer); }
 
   Texel At(int64_t i, int64_t j, int64_t k) const {
+    Texel t = image.cube ? OnCube(i, j) : Wrapped(i, j, k);
+    if (dref) {
+      double reference = *dref;
+      const bool unorm_depth = image.format->channels[0].numeric == NumericFormat::kUnorm;
+      if (unorm_depth) reference = std::clamp(reference, 0.0, 1.0);
+      t.f = {Compare(sampler.compare_op, reference, t.f[0]) ? 1.0 : 0.0, 0.0, 0.0, 1.0};
+    }
+    return t;
+  }
+
+ private:
+  Texel Wrapped(int64_t i, int64_t j, int64_t k) const {
+    const SubresourceView view = View();
     const std::array<int64_t, 3> size{view.width, view.height, view.depth};
     std::array<int64_t, 3> c{i, j, k};
     bool border = false;
@@ -69,16 +90,39 @@ struct Lookup {
       c[d] = WrapTexel(c[d], size[d], sampler.address[d]);
       if (c[d] < 0 || c[d] >= size[d]) border = true;
     }
-    Texel t = border ? BorderTexel(sampler.border)
-                     : ReadTexel(view, static_cast<uint32_t>(c[0]), static_cast<uint32_t>(c[1]),
-                                 static_cast<uint32_t>(c[2]), image.aspect);
-    if (dref) {
-      double reference = *dref;
-      const bool unorm_depth = image.format->channels[0].numeric == NumericFormat::kUnorm;
-      if (unorm_depth) reference = std::clamp(reference, 0.0, 1.0);
-      t.f = {Compare(sampler.compare_op, reference, t.f[0]) ? 1.0 : 0.0, 0.0, 0.0, 1.0};
+    return border ? BorderTexel(sampler.border)
+                  : ReadTexel(view, static_cast<uint32_t>(c[0]), static_cast<uint32_t>(c[1]),
+                              static_cast<uint32_t>(c[2]), image.aspect);
+  }
+
+  Texel FaceTexel(uint32_t face, int64_t i, int64_t j) const {
+    const uint32_t cube_layer = layer - layer % kCubeFaces;
+    return ReadTexel(LevelOfLayer(image, level, cube_layer + face), static_cast<uint32_t>(i),
+                     static_cast<uint32_t>(j), 0, image.aspect);
+  }
+
+  Texel OnCube(int64_t i, int64_t j) const {
+    const SubresourceView view = View();
+    const int64_t size = view.width;  // cube faces are square
+    const uint32_t face = layer % kCubeFaces;
+    const int64_t ci = std::clamp<int64_t>(i, 0, size - 1), cj = std::clamp<int64_t>(j, 0, size - 1);
+    const bool out_i = ci != i, out_j = cj != j;
+    if (!seamless || (!out_i && !out_j)) return FaceTexel(face, ci, cj);
+    if (out_i != out_j) {
+      const graphics::CubeTexel across = AcrossCubeEdge(face, i, j, size);
+      return FaceTexel(across.face, across.i, across.j);
     }
-    return t;
+    // A corner: the average of the three texels that meet at the cube's corner.
+    const graphics::CubeTexel across_i = AcrossCubeEdge(face, i, cj, size);
+    const graphics::CubeTexel across_j = AcrossCubeEdge(face, ci, j, size);
+    const std::array<Texel, 3> three{FaceTexel(face, ci, cj), FaceTexel(across_i.face, across_i.i, across_i.j),
+                                     FaceTexel(across_j.face, across_j.i, across_j.j)};
+    Texel average = three[0];
+    for (size_t c = 0; c < 4; ++c) {
+      average.f[c] = (three[0].f[c] + three[1].f[c] + three[2].f[c]) / 3;
+      average.i[c] = (three[0].i[c] + three[1].i[c] + three[2].i[c]) / 3;
+    }
+    return average;
   }
 };
 
@@ -98,9 +142,10 @@ double Scaled(const SamplerState& sampler, const SubresourceView& view, const Sa
 
 Texel SampleLevel(const SamplerState& sampler, const SampledImage& image, const SampleCoordinates& at,
                   uint32_t level, uint32_t layer, Filter filter, std::optional<double> dref) {
-  const Lookup lookup{sampler, image, LevelOfLayer(image, level, layer), dref};
+  const Lookup lookup{sampler, image, level, layer, dref, filter == Filter::kLinear};
+  const SubresourceView view = lookup.View();
   std::array<double, 3> u{};
-  for (uint32_t d = 0; d < image.dimensions; ++d) u[d] = Scaled(sampler, lookup.view, at, d);
+  for (uint32_t d = 0; d < image.dimensions; ++d) u[d] = Scaled(sampler, view, at, d);
   if (filter == Filter::kNearest) {
     return lookup.At(static_cast<int64_t>(std::floor(u[0])), static_cast<int64_t>(std::floor(u[1])),
                      static_cast<int64_t>(std::floor(u[2])));
@@ -121,9 +166,25 @@ Texel SampleLevel(const SamplerState& sampler, const SampledImage& image, const 
   return Weighted(plane(i0[2]), plane(i0[2] + 1), frac[2]);
 }
 
-uint32_t LayerOf(const SampledImage& image, double a) {
+uint32_t RoundedLayer(double a, uint32_t count) {
   const double rounded = std::nearbyint(a);  // round to nearest even
-  return static_cast<uint32_t>(std::clamp(rounded, 0.0, static_cast<double>(image.layer_count - 1)));
+  return static_cast<uint32_t>(std::clamp(rounded, 0.0, static_cast<double>(count - 1)));
+}
+
+// Where a sample reads: the layer, and the coordinates within it (for cube views the selected
+// face's layer and face coordinates).
+struct Placed {
+  SampleCoordinates at;
+  uint32_t layer;
+};
+
+Placed Place(const SampledImage& image, const SampleCoordinates& at) {
+  if (!image.cube) return {at, RoundedLayer(at.array_layer, image.layer_count)};
+  const CubeFaceCoordinates face = SelectCubeFace(at.coord);
+  const uint32_t cube = RoundedLayer(at.array_layer, std::max(1u, image.layer_count / kCubeFaces));
+  SampleCoordinates on_face;
+  on_face.coord = {face.s, face.t, 0};
+  return {on_face, cube * kCubeFaces + face.face};
 }
 
 }  // namespace
@@ -158,8 +219,15 @@ bool Compare(CompareOp op, double reference, double texel) {
   return false;
 }
 
-double LodFromGradients(const SampledImage& image, const std::array<double, 3>& ddx,
-                        const std::array<double, 3>& ddy) {
+double LodFromGradients(const SampledImage& image, const std::array<double, 3>& coord,
+                        std::array<double, 3> ddx, std::array<double, 3> ddy) {
+  if (image.cube) {
+    const uint32_t face = SelectCubeFace(coord).face;
+    const std::array<double, 2> dx = CubeFaceDerivative(face, coord, ddx);
+    const std::array<double, 2> dy = CubeFaceDerivative(face, coord, ddy);
+    ddx = {dx[0], dx[1], 0};
+    ddy = {dy[0], dy[1], 0};
+  }
   const std::array<double, 3> size{static_cast<double>(image.levels[0].width),
                                    static_cast<double>(image.levels[0].height),
                                    static_cast<double>(image.levels[0].depth)};
@@ -174,10 +242,11 @@ double LodFromGradients(const SampledImage& image, const std::array<double, 3>& 
 
 Texel Sample(const SamplerState& sampler, const SampledImage& image, const SampleCoordinates& at,
              double lod, std::optional<double> dref) {
-  const uint32_t layer = LayerOf(image, at.array_layer);
+  const Placed placed = Place(image, at);
+  const uint32_t layer = placed.layer;
   if (!sampler.compare_enable) dref.reset();
   if (sampler.unnormalized) {
-    return ApplySwizzle(image, SampleLevel(sampler, image, at, 0, layer, sampler.mag_filter, dref));
+    return ApplySwizzle(image, SampleLevel(sampler, image, placed.at, 0, layer, sampler.mag_filter, dref));
   }
   double lambda = lod + sampler.mip_lod_bias;
   if (std::isnan(lambda)) lambda = 0;
@@ -187,22 +256,24 @@ Texel Sample(const SamplerState& sampler, const SampledImage& image, const Sampl
   const double d = std::clamp(lambda, 0.0, q);
   if (sampler.mipmap_mode == MipmapMode::kNearest) {
     const auto level = static_cast<uint32_t>(std::min(q, std::max(0.0, std::ceil(d + 0.5) - 1)));
-    return ApplySwizzle(image, SampleLevel(sampler, image, at, level, layer, filter, dref));
+    return ApplySwizzle(image, SampleLevel(sampler, image, placed.at, level, layer, filter, dref));
   }
   const auto hi = static_cast<uint32_t>(std::floor(d));
   const auto lo = static_cast<uint32_t>(std::min<double>(hi + 1, q));
   const double delta = d - std::floor(d);
-  const Texel a = SampleLevel(sampler, image, at, hi, layer, filter, dref);
+  const Texel a = SampleLevel(sampler, image, placed.at, hi, layer, filter, dref);
   if (delta == 0 || lo == hi) return ApplySwizzle(image, a);
-  return ApplySwizzle(image, Weighted(a, SampleLevel(sampler, image, at, lo, layer, filter, dref), delta));
+  return ApplySwizzle(image, Weighted(a, SampleLevel(sampler, image, placed.at, lo, layer, filter, dref), delta));
 }
 
 Texel Gather(const SamplerState& sampler, const SampledImage& image, const SampleCoordinates& at,
              uint32_t component, std::optional<double> dref) {
   if (!sampler.compare_enable) dref.reset();
-  const Lookup lookup{sampler, image, LevelOfLayer(image, 0, LayerOf(image, at.array_layer)), dref};
-  const int64_t i0 = static_cast<int64_t>(std::floor(Scaled(sampler, lookup.view, at, 0) - 0.5));
-  const int64_t j0 = static_cast<int64_t>(std::floor(Scaled(sampler, lookup.view, at, 1) - 0.5));
+  const Placed placed = Place(image, at);
+  const Lookup lookup{sampler, image, 0, placed.layer, dref, true};
+  const SubresourceView view = lookup.View();
+  const int64_t i0 = static_cast<int64_t>(std::floor(Scaled(sampler, view, placed.at, 0) - 0.5));
+  const int64_t j0 = static_cast<int64_t>(std::floor(Scaled(sampler, view, placed.at, 1) - 0.5));
   const std::array<std::array<int64_t, 2>, 4> order{{{i0, j0 + 1}, {i0 + 1, j0 + 1}, {i0 + 1, j0}, {i0, j0}}};
   Texel out;
   for (size_t n = 0; n < 4; ++n) {

@@ -6,8 +6,11 @@
 //
 // Precision: coordinates, weights and LOD are computed in double, so filtering weights carry far
 // more than the advertised subTexelPrecisionBits (8) and mipmapPrecisionBits (8).
-// Not here: cube maps (face selection and seamless edges) and anisotropy, which vksim does not
-// advertise; the callers refuse them by name.
+// Cube views (SampledImage::cube) take a direction as coordinates: it selects a face and face
+// coordinates (cube_map.h); nearest filtering clamps to the face's edges and linear filtering
+// reads across them into the neighbouring faces, corners averaging the three texels that meet
+// there ("Cube Map Edge Handling"); the sampler's address modes do not apply.
+// Not here: anisotropy, which vksim does not advertise.
 #pragma once
 
 #include <array>
@@ -46,6 +49,7 @@ struct SampledImage {
   const FormatInfo* format = nullptr;
   uint32_t aspect = kAspectColor;  // which aspect a depth/stencil view reads
   uint32_t dimensions = 2;         // 1, 2 or 3 coordinates address a texel (arrays add a layer)
+  bool cube = false;               // a cube or cube-array view: six layers (faces) per cube
   uint32_t level_count = 1, layer_count = 1;
   // Level l of layer a: levels[l] with data advanced by a * layer_pitch.
   std::array<SubresourceView, kMaxLevels> levels{};
@@ -54,15 +58,18 @@ struct SampledImage {
 };
 
 struct SampleCoordinates {
-  std::array<double, 3> coord{};      // s, t, r (normalized unless the sampler says otherwise)
-  double array_layer = 0;             // unrounded layer coordinate of arrayed views
+  std::array<double, 3> coord{};      // s, t, r (normalized unless the sampler says otherwise);
+                                      // cube views: the direction
+  double array_layer = 0;             // unrounded layer coordinate of arrayed views (cube
+                                      // arrays: the cube)
   std::array<int32_t, 3> offset{};    // ConstOffset / Offset operands
 };
 
 // The level of detail before clamping: an explicit Lod, or log2 of the scale factor from
-// gradients (spec: rho = max of the lengths of the scaled derivative vectors).
-double LodFromGradients(const SampledImage& image, const std::array<double, 3>& ddx,
-                        const std::array<double, 3>& ddy);
+// gradients (spec: rho = max of the lengths of the scaled derivative vectors). For cube views
+// the gradients are the direction's, at `coord` (they become the face coordinates' first).
+double LodFromGradients(const SampledImage& image, const std::array<double, 3>& coord,
+                        std::array<double, 3> ddx, std::array<double, 3> ddy);
 
 // Filtered, converted, swizzled RGBA at `at` with level of detail `lod` (before bias and
 // clamps; the shader's Bias operand is added by the caller). With `dref`, returns the

@@ -81,9 +81,10 @@ double TextureImage::RequestedLod(const simt::SampleRequest& request) const {
     case simt::LodSource::kZero: lod = 0; break;
     case simt::LodSource::kExplicit: lod = request.lod; break;
     case simt::LodSource::kGradients: {
+      const std::array<double, 3> coord{request.coord[0], request.coord[1], request.coord[2]};
       const std::array<double, 3> ddx{request.ddx[0], request.ddx[1], request.ddx[2]};
       const std::array<double, 3> ddy{request.ddy[0], request.ddy[1], request.ddy[2]};
-      lod = LodFromGradients(image_, ddx, ddy);
+      lod = LodFromGradients(image_, coord, ddx, ddy);
       break;
     }
   }

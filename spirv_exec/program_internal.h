@@ -91,6 +91,8 @@ struct ImageOperation {
   uint32_t coord_components = 0;
   uint32_t dims = 2;                 // coordinates addressing a texel (1, 2 or 3)
   bool arrayed = false;              // one more coordinate: the array layer
+  bool cube = false;                 // Dim Cube: sampling takes a direction (dims 3); texel
+                                     // access and size queries see faces as layers (dims 2)
   bool proj = false;                 // one more coordinate: q, which divides the others
   uint32_t dref = kNoOperand;
   uint32_t bias = kNoOperand, lod = kNoOperand, min_lod = kNoOperand;

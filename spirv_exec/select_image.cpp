@@ -18,8 +18,13 @@
 // writes there are dropped (the texture unit's rule); OpImageTexelPointer gives null for such a
 // texel, and atomics on it do nothing and return 0 (select_atomic.cpp).
 //
-// Refused by name: cube images (seamless cube filtering is not implemented), multisampled
-// images, sparse residency, subpass inputs, 16-bit or 64-bit texel types.
+// Cube images: sampling and gathers pass the direction (three coordinates, and the cube for
+// cube arrays) and the texture unit selects the face; OpImageRead/Write and image atomics
+// address a face as a layer (x, y, 6 * cube + face), and OpImageQuerySize gives (w, h) and the
+// number of cubes, as the spec's "Image Query Instructions" define for Dim Cube.
+//
+// Refused by name: multisampled images, sparse residency, subpass inputs, 16-bit or 64-bit
+// texel types.
 #include <cmath>
 #include <cstring>
 
@@ -280,7 +285,7 @@ bool QuerySizeHandler(const Instr& in, Warp& w) {
     const std::array<uint32_t, 3> size{e.width, e.height, e.depth};
     simt::TexelWords t;
     for (uint32_t d = 0; d < op.dims; ++d) t.words[d] = size[d];
-    if (op.arrayed) t.words[op.dims] = e.layers;
+    if (op.arrayed) t.words[op.dims] = op.cube ? e.layers / 6 : e.layers;
     return t;
   });
 }
@@ -314,7 +319,9 @@ bool DescribeImage(ProgramBuilder& b, const Inst& inst, uint32_t image_type, Ima
     case spv::Dim::Dim3D: op.dims = 3; break;
     case spv::Dim::Buffer: op.dims = 1; break;
     case spv::Dim::Cube:
-      return b.Unsupported(inst, "on cube images (cube face selection and seamless filtering are not implemented)");
+      op.dims = 3;
+      op.cube = true;
+      break;
     default:
       return b.Unsupported(inst, "on images of dimension " + std::to_string(info.dim));
   }
@@ -326,6 +333,13 @@ bool DescribeImage(ProgramBuilder& b, const Inst& inst, uint32_t image_type, Ima
   op.arrayed = info.arrayed;
   op.fragment = b.program().info.stage == ShaderStage::kFragment;
   return true;
+}
+
+// Texel access (read, write, texel pointer) of a cube image sees its faces as array layers of a 2-D image: (x, y, face) or (x, y, 6 * cube + face).
+void FacesAsLayers(ImageOperation& op) {
+  if (!op.cube) return;
+  op.dims = 2;
+  op.arrayed = true;
 }
 
 bool IsOpaqueKind(const TypeTable& types, uint32_t type, OpaqueKind kind) {
@@ -421,7 +435,7 @@ bool SelectSample(ProgramBuilder& b, const Inst& inst, bool dref, bool proj, boo
 bool SelectGather(ProgramBuilder& b, const Inst& inst, bool dref) {
   ImageOperation op;
   if (!DescribeImage(b, inst, ImageTypeOf(b.types(), b.ValueType(inst.word(3))), op)) return false;
-  if (op.dims != 2) return b.Fail(inst, "gathers need a 2-D image");
+  if (op.dims != 2 && !op.cube) return b.Fail(inst, "gathers need a 2-D or cube image");
   op.image = b.Reg(inst.word(3));
   op.coord = b.Reg(inst.word(4));
   op.result_components = ResultComponents(b, inst);
@@ -444,6 +458,8 @@ bool SelectLoad(ProgramBuilder& b, const Inst& inst, bool fetch) {
   if (!DescribeImage(b, inst, image_type, op)) return false;
   if (b.types().Scalar(inst.word(1)).width != 32) return b.Unsupported(inst, "with a result that is not 32-bit");
   if (!Is32BitValue(b, inst.word(4))) return b.Unsupported(inst, "with coordinates that are not 32-bit integers");
+  if (fetch && op.cube) return b.Fail(inst, "OpImageFetch cannot read a cube image");
+  FacesAsLayers(op);
   op.image = b.Reg(inst.word(3));
   op.coord = b.Reg(inst.word(4));
   op.result_components = ResultComponents(b, inst);
@@ -465,6 +481,7 @@ bool SelectWrite(ProgramBuilder& b, const Inst& inst) {
   if (!Is32BitValue(b, inst.word(2)) || !Is32BitValue(b, inst.word(3))) {
     return b.Unsupported(inst, "with coordinates or texels that are not 32-bit");
   }
+  FacesAsLayers(op);
   op.image = b.Reg(inst.word(1));
   op.coord = b.Reg(inst.word(2));
   op.texel = b.Reg(inst.word(3));
@@ -481,6 +498,7 @@ bool SelectTexelPointer(ProgramBuilder& b, const Inst& inst) {
   ImageOperation op;
   if (!DescribeImage(b, inst, ImageTypeOf(b.types(), image_pointer->pointee), op)) return false;
   if (!Is32BitValue(b, inst.word(4))) return b.Unsupported(inst, "with coordinates that are not 32-bit integers");
+  FacesAsLayers(op);
   op.coord = b.Reg(inst.word(4));
   Instr& in = EmitOperation(b, inst, TexelPointerHandler, op);
   in.r = b.Reg(inst.word(2));
@@ -505,6 +523,7 @@ bool SelectQuery(ProgramBuilder& b, const Inst& inst, spv::Op op_code) {
       op.lod = b.Reg(inst.word(4));
       [[fallthrough]];
     case spv::Op::OpImageQuerySize: {
+      if (op.cube) op.dims = 2;  // (w, h), and the number of cubes for cube arrays
       Instr& in = EmitOperation(b, inst, QuerySizeHandler, op);
       in.r = b.Reg(inst.word(2));
       return true;

@@ -280,6 +280,7 @@ graphics::SampledImage SampledImageOf(const Image& image, const graphics::Format
              : (range.aspectMask & VK_IMAGE_ASPECT_STENCIL_BIT) ? graphics::kAspectStencil
                                                                 : graphics::kAspectColor;
   s.dimensions = DimensionsOf(info.viewType);
+  s.cube = info.viewType == VK_IMAGE_VIEW_TYPE_CUBE || info.viewType == VK_IMAGE_VIEW_TYPE_CUBE_ARRAY;
   s.level_count = std::min(range.levelCount, graphics::kMaxLevels);
   s.layer_count = range.layerCount;
   for (uint32_t l = 0; l < s.level_count; ++l) {

@@ -235,6 +235,8 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   features_.shaderStorageImageArrayDynamicIndexing = VK_TRUE;
   features_.shaderImageGatherExtended = VK_TRUE;  // Offset (not only ConstOffset) in gathers
   features_.shaderResourceMinLod = VK_TRUE;       // the MinLod image operand
+  // Cube and cube-array views: face selection and seamless filtering (graphics/cube_map.h).
+  features_.imageCubeArray = VK_TRUE;
 
   vulkan11_features_.storageBuffer16BitAccess = VK_TRUE;
   vulkan11_features_.uniformAndStorageBuffer16BitAccess = VK_TRUE;

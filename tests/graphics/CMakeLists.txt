@@ -4,6 +4,7 @@ add_executable(vksim_graphics_test
   astc_decoder_test.cpp
   attachments_test.cpp
   clipping_test.cpp
+  cube_map_test.cpp
   depth_blend_test.cpp
   draw_test.cpp
   early_tests_test.cpp

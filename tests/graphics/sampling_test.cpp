@@ -163,8 +163,8 @@ TEST(LodTest, LevelSelectionBiasAndClampsFollowTheSpec) {
   s.max_lod = 1.0;
   EXPECT_NEAR(sample(3.0), 10.0, 1e-12);
   // Gradients: a derivative of one level-0 texel per pixel is lambda 0; of four, lambda 2.
-  EXPECT_NEAR(LodFromGradients(tex.image, {1.0 / 8, 0, 0}, {0, 1.0 / 8, 0}), 0.0, 1e-12);
-  EXPECT_NEAR(LodFromGradients(tex.image, {4.0 / 8, 0, 0}, {0, 1.0 / 8, 0}), 2.0, 1e-12);
+  EXPECT_NEAR(LodFromGradients(tex.image, {0.5, 0.5, 0}, {1.0 / 8, 0, 0}, {0, 1.0 / 8, 0}), 0.0, 1e-12);
+  EXPECT_NEAR(LodFromGradients(tex.image, {0.5, 0.5, 0}, {4.0 / 8, 0, 0}, {0, 1.0 / 8, 0}), 2.0, 1e-12);
 }
 
 TEST(LodTest, MagnificationAndMinificationPickTheirFilters) {

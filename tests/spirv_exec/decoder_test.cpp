@@ -74,13 +74,13 @@ TEST(Decoder, RecursionIsRejectedClearly) {
 }
 
 TEST(Decoder, UnimplementedInstructionFailsAtBuildNamingIt) {
-  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "cube_sample.comp");
+  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "sparse_sample.comp");
   ASSERT_FALSE(words.empty());
   spirv_exec::ProgramOptions options;
   auto built = spirv_exec::BuildComputeProgram(words, "main", {}, options);
   EXPECT_EQ(built.program, nullptr);
   EXPECT_NE(built.error.find("vksim does not support"), std::string::npos) << built.error;
-  EXPECT_NE(built.error.find("OpImageSampleExplicitLod on cube images"), std::string::npos) << built.error;
+  EXPECT_NE(built.error.find("OpImageSparseSampleExplicitLod"), std::string::npos) << built.error;
 }
 
 TEST(Decoder, FlushToZeroExecutionModeIsRefusedByName) {
