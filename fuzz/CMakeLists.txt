@@ -19,9 +19,9 @@ foreach(library vksim_simt vksim_spirv_exec vksim_ptx_exec vksim_graphics vksim_
 endforeach()
 
 add_custom_target(vksim_fuzzers)
-foreach(name spirv_module pipeline_cache)
+foreach(name spirv_module pipeline_cache image)
   set(target vksim_fuzz_${name})
-  add_executable(${target} ${name}_fuzzer.cpp fuzz_inputs.cpp)
+  add_executable(${target} ${name}_fuzzer.cpp fuzz_inputs.cpp image_inputs.cpp)
   target_link_libraries(${target} PRIVATE vksim_vulkan)
   vksim_set_default_options(${target})
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)

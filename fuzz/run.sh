@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets (fuzz/CMakeLists.txt) with ASan+UBSan and runs each for a while.
 #   fuzz/run.sh [SECONDS_PER_TARGET [TARGET...]]     default: 60 s, every target
 # Targets: spirv_module, pipeline_cache, ptx_module (PTX text through ptx_exec's parser), draw
-# (hostile draw parameters and vertex data through graphics/).
+# (hostile draw parameters and vertex data through graphics/), image (images, transfer regions
+# and texel coordinates: fuzz/image_inputs.cpp).
 # CI runs the bounded default; run longer on demand, e.g. `fuzz/run.sh 3600`. Environment:
 #   VKSIM_FUZZ_BUILD  build folder (default: build-fuzz)   VKSIM_JOBS  build jobs (default: nproc)
 #   VKSIM_FUZZ_SEEDS  extra folders whose *.spv seed the SPIR-V corpus (default: build-*/)
@@ -16,7 +17,7 @@ seconds=${1:-60}
 shift || true
 [[ $seconds -gt 0 ]] || exit 0  # 0: skip (libFuzzer would take it as "forever")
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(spirv_module pipeline_cache ptx_module draw)
+[[ ${#targets[@]} -gt 0 ]] || targets=(spirv_module pipeline_cache ptx_module draw image)
 build=${VKSIM_FUZZ_BUILD:-$root/build-fuzz}
 jobs=${VKSIM_JOBS:-$(nproc)}
 

@@ -241,8 +241,19 @@ bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled) {
   // Memory semantics follow the scope: word 5 (word 3 for stores); compare-exchange has the
   // semantics of a failing compare after them.
   const uint32_t semantics_word = op == spv::Op::OpAtomicStore ? 3 : 5;
+  const PointerInfo* pointer_info = b.Pointer(pointer);
+  const bool image_texel =
+      pointer_info != nullptr && pointer_info->storage == static_cast<uint32_t>(spv::StorageClass::Image);
   auto emit = [&](Handler h, uint32_t value_word, uint32_t comparator_word) -> bool {
     const Type& t = types.Get(result_type);
+    if (image_texel && t.cls == TypeClass::kFloat) {
+      return b.Unsupported(inst, "on float image texels (shaderImageFloat32Atomics and "
+                                 "shaderImageFloat32AtomicAdd are not advertised)");
+    }
+    if (image_texel && t.width != 32) {
+      return b.Unsupported(inst, "on " + std::to_string(t.width) +
+                                     "-bit image texels (shaderImageInt64Atomics is not advertised)");
+    }
     if (h == nullptr) return b.Unsupported(inst, "on " + types.Describe(result_type));
     if (t.cls != TypeClass::kInt && t.cls != TypeClass::kFloat) return b.Unsupported(inst, "on " + types.Describe(result_type));
     if (b.Pointer(pointer) == nullptr) return b.Fail(inst, "atomic on a pointer vksim cannot trace to a variable");
@@ -265,11 +276,7 @@ bool SelectAtomic(ProgramBuilder& b, const Inst& inst, bool& handled) {
     in.c = comparator_word ? b.Reg(inst.word(comparator_word)) : in.r;
     return true;
   };
-  const Type& t = types.Get(result_type);
-  const uint32_t width = t.width;
-  const PointerInfo* pointer_info = b.Pointer(pointer);
-  const bool image_texel =
-      pointer_info != nullptr && pointer_info->storage == static_cast<uint32_t>(spv::StorageClass::Image);
+  const uint32_t width = types.Get(result_type).width;
   using enum AtomicKind;
   switch (op) {
     case spv::Op::OpAtomicLoad: return emit(ForBits<kLoad>(width, image_texel), 0, 0);

@@ -123,7 +123,7 @@ std::string ResolveRange(const Image& image, VkImageSubresourceRange* range) {
   if (range->levelCount == VK_REMAINING_MIP_LEVELS) {
     range->levelCount = image.mip_levels() - range->baseMipLevel;
   }
-  if (range->levelCount == 0 || range->baseMipLevel + range->levelCount > image.mip_levels()) {
+  if (range->levelCount == 0 || uint64_t{range->baseMipLevel} + range->levelCount > image.mip_levels()) {
     return "VUID-VkImageSubresourceRange-levelCount-01720: the mip levels must lie inside the image";
   }
   if (range->baseArrayLayer >= image.array_layers()) {
@@ -134,7 +134,7 @@ std::string ResolveRange(const Image& image, VkImageSubresourceRange* range) {
     range->layerCount = image.array_layers() - range->baseArrayLayer;
   }
   if (range->layerCount == 0 ||
-      range->baseArrayLayer + range->layerCount > image.array_layers()) {
+      uint64_t{range->baseArrayLayer} + range->layerCount > image.array_layers()) {
     return "VUID-VkImageSubresourceRange-layerCount-01724: the array layers must lie inside the image";
   }
   return {};

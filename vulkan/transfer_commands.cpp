@@ -5,6 +5,7 @@
 #include "vulkan/transfer_commands.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 
 #include "vulkan/buffer.h"
@@ -45,7 +46,11 @@ Slice SliceOf(const Image& image, const VkImageSubresourceLayers& sub, int32_t o
   return {image.View(sub.mipLevel, sub.baseArrayLayer + i), 0};
 }
 
+// Blocks covering `texels`, in 64 bits so that no extent near 2^32 wraps around.
+uint64_t Blocks64(uint64_t texels, uint32_t block) { return (texels + block - 1) / block; }
+
 // Checks that `sub` at `offset` with `extent` (texels) lies inside `image`, in whole blocks.
+// Sums are taken in 64 bits: a region whose base plus count wraps a 32-bit field is refused.
 std::string CheckImageRegion(const Image& image, const VkImageSubresourceLayers& sub,
                              VkOffset3D offset, VkExtent3D extent) {
   const FormatInfo& format = image.format();
@@ -56,7 +61,7 @@ std::string CheckImageRegion(const Image& image, const VkImageSubresourceLayers&
   if (sub.mipLevel >= image.mip_levels()) {
     return "VUID-vkCmdCopyImage-srcSubresource-07967: mipLevel must be less than the image's mipLevels";
   }
-  if (sub.layerCount == 0 || sub.baseArrayLayer + sub.layerCount > image.array_layers()) {
+  if (sub.layerCount == 0 || uint64_t{sub.baseArrayLayer} + sub.layerCount > image.array_layers()) {
     return "VUID-vkCmdCopyImage-srcSubresource-07968: the array layers must lie inside the image";
   }
   if (extent.width == 0 || extent.height == 0 || extent.depth == 0) {
@@ -73,9 +78,9 @@ std::string CheckImageRegion(const Image& image, const VkImageSubresourceLayers&
     return "VUID-VkBufferImageCopy-bufferOffset-07737: offsets of compressed images must be "
            "multiples of the block size";
   }
-  if (x / bw + Blocks(extent.width, bw) > Blocks(level.width, bw) ||
-      y / bh + Blocks(extent.height, bh) > Blocks(level.height, bh) ||
-      z + extent.depth > level.depth) {
+  if (x / bw + Blocks64(extent.width, bw) > Blocks(level.width, bw) ||
+      y / bh + Blocks64(extent.height, bh) > Blocks(level.height, bh) ||
+      uint64_t{z} + extent.depth > level.depth) {
     return "VUID-VkBufferImageCopy-imageOffset-00197/00198/00200: the region must lie inside the "
            "image subresource";
   }
@@ -102,32 +107,6 @@ uint32_t SliceCount(const Image& image, const VkImageSubresourceLayers& sub, VkE
   return image.type() == VK_IMAGE_TYPE_3D ? extent.depth : sub.layerCount;
 }
 
-std::string CheckBufferImageCopy(const Buffer& buffer, const Image& image, const VkBufferImageCopy& r) {
-  if (std::string why = CheckImageRegion(image, r.imageSubresource, r.imageOffset, r.imageExtent);
-      !why.empty()) {
-    return why;
-  }
-  const FormatInfo& format = image.format();
-  if ((format.has_depth() || format.has_stencil()) &&
-      EachAspect(r.imageSubresource.aspectMask).size() != 1) {
-    return "VUID-vkCmdCopyBufferToImage-aspectMask-00212: a buffer copy names exactly one aspect";
-  }
-  if ((r.bufferRowLength != 0 && r.bufferRowLength < r.imageExtent.width) ||
-      (r.bufferImageHeight != 0 && r.bufferImageHeight < r.imageExtent.height)) {
-    return "VUID-VkBufferImageCopy-bufferRowLength-09101/09102: bufferRowLength and "
-           "bufferImageHeight must be 0 or at least the extent";
-  }
-  const FormatInfo& copy_format = graphics::CopyFormatOfAspect(format, r.imageSubresource.aspectMask);
-  const BufferLayout layout = BufferLayoutOf(r, copy_format);
-  const uint32_t slices = SliceCount(image, r.imageSubresource, r.imageExtent);
-  const VkDeviceSize last = r.bufferOffset + (slices - 1) * layout.slice_pitch +
-                            (Blocks(r.imageExtent.height, copy_format.block_height) - 1) * layout.row_pitch +
-                            Blocks(r.imageExtent.width, copy_format.block_width) * layout.texel_bytes;
-  if (last > buffer.size()) {
-    return "VUID-vkCmdCopyBufferToImage-pRegions-00171: the region must lie inside the buffer";
-  }
-  return {};
-}
 
 // Moves `count` blocks between a buffer and an image row, in either direction, converting
 // between the buffer's aspect layout and the image's texel when they differ.
@@ -158,6 +137,39 @@ std::string Plural(size_t n, const char* what) {
 }
 
 }  // namespace
+
+std::string CheckBufferImageCopy(const Buffer& buffer, const Image& image, const VkBufferImageCopy& r) {
+  if (std::string why = CheckImageRegion(image, r.imageSubresource, r.imageOffset, r.imageExtent);
+      !why.empty()) {
+    return why;
+  }
+  const FormatInfo& format = image.format();
+  if ((format.has_depth() || format.has_stencil()) &&
+      EachAspect(r.imageSubresource.aspectMask).size() != 1) {
+    return "VUID-vkCmdCopyBufferToImage-aspectMask-00212: a buffer copy names exactly one aspect";
+  }
+  if ((r.bufferRowLength != 0 && r.bufferRowLength < r.imageExtent.width) ||
+      (r.bufferImageHeight != 0 && r.bufferImageHeight < r.imageExtent.height)) {
+    return "VUID-VkBufferImageCopy-bufferRowLength-09101/09102: bufferRowLength and "
+           "bufferImageHeight must be 0 or at least the extent";
+  }
+  const FormatInfo& copy_format = graphics::CopyFormatOfAspect(format, r.imageSubresource.aspectMask);
+  const uint32_t slices = SliceCount(image, r.imageSubresource, r.imageExtent);
+  // The end of the region's last block in the buffer, in 128 bits: row lengths, image heights
+  // and offsets near the top of their types must not wrap around to something small.
+  using Wide = unsigned __int128;
+  const uint32_t row_length = r.bufferRowLength != 0 ? r.bufferRowLength : r.imageExtent.width;
+  const uint32_t image_height = r.bufferImageHeight != 0 ? r.bufferImageHeight : r.imageExtent.height;
+  const Wide row_pitch = Wide{Blocks64(row_length, copy_format.block_width)} * copy_format.texel_bytes;
+  const Wide slice_pitch = row_pitch * Blocks64(image_height, copy_format.block_height);
+  const Wide last = Wide{r.bufferOffset} + Wide{slices - 1} * slice_pitch +
+                    Wide{Blocks64(r.imageExtent.height, copy_format.block_height) - 1} * row_pitch +
+                    Wide{Blocks64(r.imageExtent.width, copy_format.block_width)} * copy_format.texel_bytes;
+  if (last > buffer.size()) {
+    return "VUID-vkCmdCopyBufferToImage-pRegions-00171: the region must lie inside the buffer";
+  }
+  return {};
+}
 
 void CopyBufferToImageCommand::Execute(ExecutionContext&) const {
   for (const VkBufferImageCopy& r : regions_) {
@@ -356,6 +368,8 @@ void RecordBufferImageCopy(VkCommandBuffer commandBuffer, VkBuffer buffer, VkIma
   cb->Record<CopyBufferToImageCommand>(b, img, std::move(kept), to_image);
 }
 
+}  // namespace
+
 std::string CheckImageCopy(const Image& src, const Image& dst, const VkImageCopy& r) {
   if (std::string why = CheckImageRegion(src, r.srcSubresource, r.srcOffset, r.extent); !why.empty()) {
     return "source: " + why;
@@ -388,9 +402,9 @@ std::string CheckImageCopy(const Image& src, const Image& dst, const VkImageCopy
 std::string CheckBlit(const Image& src, const Image& dst, const VkImageBlit& r, VkFilter filter) {
   auto check_side = [](const Image& image, const VkImageSubresourceLayers& sub, const VkOffset3D* o) -> std::string {
     VkOffset3D lo{std::min(o[0].x, o[1].x), std::min(o[0].y, o[1].y), std::min(o[0].z, o[1].z)};
-    VkExtent3D e{static_cast<uint32_t>(std::abs(o[1].x - o[0].x)),
-                 static_cast<uint32_t>(std::abs(o[1].y - o[0].y)),
-                 static_cast<uint32_t>(std::abs(o[1].z - o[0].z))};
+    // Differences in 64 bits: two offsets of opposite sign may be 2^32 - 1 apart.
+    auto span = [](int32_t a, int32_t b) { return static_cast<uint32_t>(std::llabs(int64_t{b} - int64_t{a})); };
+    VkExtent3D e{span(o[0].x, o[1].x), span(o[0].y, o[1].y), span(o[0].z, o[1].z)};
     if (image.type() != VK_IMAGE_TYPE_3D) {
       if (lo.z != 0 || e.depth != 1) return "VUID-vkCmdBlitImage-srcImage-00247: z offsets of a 1-D or 2-D image are 0 and 1";
     }
@@ -420,8 +434,6 @@ std::string CheckBlit(const Image& src, const Image& dst, const VkImageBlit& r, 
   }
   return {};
 }
-
-}  // namespace
 
 void vkCmdCopyBufferToImage(VkCommandBuffer commandBuffer, VkBuffer srcBuffer, VkImage dstImage,
                             VkImageLayout, uint32_t regionCount, const VkBufferImageCopy* pRegions) {

@@ -76,6 +76,12 @@ class ClearImageCommand final : public Command {
   const char* name_;
 };
 
+// The valid-usage checks of each region, as recording runs them: an empty string when the
+// region lies inside its resources and the formats allow it, else the rule that fails.
+std::string CheckBufferImageCopy(const Buffer& buffer, const Image& image, const VkBufferImageCopy& region);
+std::string CheckImageCopy(const Image& src, const Image& dst, const VkImageCopy& region);
+std::string CheckBlit(const Image& src, const Image& dst, const VkImageBlit& region, VkFilter filter);
+
 class Device;
 // Checks the image memory barriers of a pipeline barrier or event wait: valid images, ranges
 // inside them, legal new layouts. Layout transitions change nothing in vksim's storage, so the

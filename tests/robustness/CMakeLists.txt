@@ -16,7 +16,8 @@ set(exec_shader_dir ${CMAKE_BINARY_DIR}/tests/spirv_exec/shaders)
 add_executable(vksim_robustness_exec_test determinism_test.cpp fuzz_regression_test.cpp watchdog_test.cpp
                                           draw_fuzz_test.cpp
                                           ${PROJECT_SOURCE_DIR}/fuzz/fuzz_inputs.cpp
-                                          ${PROJECT_SOURCE_DIR}/fuzz/draw_inputs.cpp)
+                                          ${PROJECT_SOURCE_DIR}/fuzz/draw_inputs.cpp
+                                          ${PROJECT_SOURCE_DIR}/fuzz/image_inputs.cpp)
 target_link_libraries(vksim_robustness_exec_test PRIVATE vksim_vulkan GTest::gtest_main)
 target_compile_definitions(vksim_robustness_exec_test PRIVATE
   VKSIM_ROBUSTNESS_EXEC_SHADER_DIR="${exec_shader_dir}"

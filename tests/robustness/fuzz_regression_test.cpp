@@ -51,6 +51,35 @@ TEST(FuzzRegression, PipelineCacheCrashersStayHarmless) {
   }
 }
 
+TEST(FuzzRegression, ImageCrashersStayHarmless) {
+  for (const auto& path : FilesIn(kInputs / "image")) {
+    SCOPED_TRACE(path.string());
+    const std::vector<uint8_t> bytes = ReadFile(path);
+    RunImageInput(bytes.data(), bytes.size());
+  }
+}
+
+// The image harness on a few thousand reproducible random inputs, so the ordinary suite holds
+// transfer regions and texel coordinates to their resources without libFuzzer (a broken guard
+// byte, an unnamed refusal or an atomic address outside its image traps).
+TEST(FuzzRegression, RandomImageInputsStayInsideTheirResources) {
+  uint64_t state = 0x9e3779b97f4a7c15u;
+  auto next = [&] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  std::vector<uint8_t> bytes;
+  size_t executed = 0;
+  for (int n = 0; n < 3000; ++n) {
+    bytes.resize(16 + next() % 700);
+    for (uint8_t& b : bytes) b = static_cast<uint8_t>(next());
+    executed += RunImageInput(bytes.data(), bytes.size());
+  }
+  EXPECT_GE(executed, 3000u) << "most inputs should get some operation past its checks";
+}
+
 // Inputs of findings not fixed yet (FINDINGS.md): move each up a folder once fixed.
 TEST(FuzzRegression, OpenFindingsStayHarmless) {
   for (const auto& path : FilesIn(kInputs / "spirv_module" / "open")) {

@@ -7,6 +7,7 @@ vksim_add_shaders(vksim_spirv_exec_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINAR
     shaders/endless_loop.comp
     shaders/histogram.comp
     shaders/sparse_sample.comp
+    shaders/float_image_atomic.comp
     shaders/long_fixed_arrays.comp
     shaders/math_mix.comp
     shaders/out_of_bounds.comp

@@ -83,6 +83,15 @@ TEST(Decoder, UnimplementedInstructionFailsAtBuildNamingIt) {
   EXPECT_NE(built.error.find("OpImageSparseSampleExplicitLod"), std::string::npos) << built.error;
 }
 
+TEST(Decoder, FloatImageAtomicsAreRefusedNamingTheFeature) {
+  const std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "float_image_atomic.comp");
+  ASSERT_FALSE(words.empty());
+  auto built = spirv_exec::BuildComputeProgram(words, "main", {}, spirv_exec::ProgramOptions{});
+  EXPECT_EQ(built.program, nullptr);
+  EXPECT_NE(built.error.find("OpAtomicFAddEXT on float image texels"), std::string::npos) << built.error;
+  EXPECT_NE(built.error.find("shaderImageFloat32AtomicAdd"), std::string::npos) << built.error;
+}
+
 TEST(Decoder, FlushToZeroExecutionModeIsRefusedByName) {
   // The float-controls modes vksim cannot honour fail at build time, named.
   std::vector<uint32_t> words = LoadSpirv(VKSIM_TEST_SHADER_DIR, "histogram.comp");

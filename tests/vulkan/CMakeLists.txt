@@ -11,7 +11,8 @@
 # The loader tests also run with VK_LAYER_KHRONOS_validation, which must stay silent.
 include(GoogleTest)
 
-add_executable(vksim_vulkan_unit_test handle_test.cpp descriptor_test.cpp format_map_test.cpp)
+add_executable(vksim_vulkan_unit_test handle_test.cpp descriptor_test.cpp format_map_test.cpp
+                                      transfer_checks_test.cpp)
 target_link_libraries(vksim_vulkan_unit_test PRIVATE vksim_vulkan GTest::gtest_main)
 # format_map_test compares with vulkan_format_traits.hpp, which pulls in vulkan.hpp (no dispatch).
 target_compile_definitions(vksim_vulkan_unit_test PRIVATE VULKAN_HPP_DISPATCH_LOADER_DYNAMIC=1

@@ -333,5 +333,36 @@ TEST_F(ImageTest, BadCopyRegionsAreDroppedNotExecuted) {
   vkFreeMemory(device_, memory, nullptr);
 }
 
+// VK_EXT_image_robustness is core in 1.3 (robustImageAccess); vksim lists the extension too,
+// with its feature structure, and a device can be created with both enabled.
+TEST_F(ImageTest, ImageRobustnessExtensionIsListedWithItsFeature) {
+  uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &count, extensions.data());
+  EXPECT_TRUE(std::any_of(extensions.begin(), extensions.end(), [](const VkExtensionProperties& e) {
+    return std::strcmp(e.extensionName, VK_EXT_IMAGE_ROBUSTNESS_EXTENSION_NAME) == 0;
+  }));
+  VkPhysicalDeviceImageRobustnessFeatures robustness{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_IMAGE_ROBUSTNESS_FEATURES};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  features.pNext = &robustness;
+  vkGetPhysicalDeviceFeatures2(physical_, &features);
+  EXPECT_TRUE(robustness.robustImageAccess);
+  const float priority = 1;
+  VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue.queueCount = 1;
+  queue.pQueuePriorities = &priority;
+  const char* name = VK_EXT_IMAGE_ROBUSTNESS_EXTENSION_NAME;
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  info.pNext = &robustness;
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queue;
+  info.enabledExtensionCount = 1;
+  info.ppEnabledExtensionNames = &name;
+  VkDevice device = VK_NULL_HANDLE;
+  ASSERT_EQ(vkCreateDevice(physical_, &info, nullptr, &device), VK_SUCCESS);
+  vkDestroyDevice(device, nullptr);
+}
+
 }  // namespace
 }  // namespace vksim::test
