@@ -83,8 +83,10 @@ Image::Image(const VkImageCreateInfo& info, const graphics::FormatInfo& format)
 }
 
 VkExtent3D Image::LevelExtent(uint32_t level) const {
-  return {std::max(1u, extent_.width >> level), std::max(1u, extent_.height >> level),
-          std::max(1u, extent_.depth >> level)};
+  // Callers validate the level against mipLevels, but some ask before refusing a bad region: a
+  // level past any chain (>= 32) must not shift out of range (undefined behaviour).
+  auto at = [level](uint32_t size) { return level >= 32 ? 1u : std::max(1u, size >> level); };
+  return {at(extent_.width), at(extent_.height), at(extent_.depth)};
 }
 
 VkSubresourceLayout Image::Layout(uint32_t level, uint32_t layer) const {
