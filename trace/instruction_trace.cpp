@@ -82,6 +82,14 @@ InstructionTrace::WarpTrace* InstructionTrace::Find(const simt::WarpId& warp) {
   return &warps_[key];
 }
 
+// The record of `instruction` that this warp is running, if it is kept (an event after it).
+InstructionTrace::Record* InstructionTrace::CurrentRecord(const simt::WarpId& warp, uint32_t instruction) {
+  WarpTrace* t = Find(warp);
+  if (t == nullptr || t->records.empty() || t->dropped != 0) return nullptr;
+  Record& r = t->records.back();
+  return r.instruction == instruction ? &r : nullptr;
+}
+
 void InstructionTrace::OnInstruction(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active) {
   WarpTrace* t = Find(warp);
   if (t == nullptr) return;
@@ -95,10 +103,9 @@ void InstructionTrace::OnInstruction(const simt::WarpId& warp, uint32_t instruct
 void InstructionTrace::OnRegisters(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active,
                                    const std::byte* registers) {
   if (instruction >= listing_.instructions.size() || !listing_.instructions[instruction].result.present) return;
-  WarpTrace* t = Find(warp);
-  if (t == nullptr || t->records.empty() || t->dropped != 0) return;
-  Record& r = t->records.back();
-  if (r.instruction != instruction) return;
+  Record* current = CurrentRecord(warp, instruction);
+  if (current == nullptr) return;
+  Record& r = *current;
   const spirv_exec::RegisterSlot& result = listing_.instructions[instruction].result;
   uint32_t prefix = 0;
   std::vector<uint32_t> prefixes;
@@ -118,10 +125,8 @@ void InstructionTrace::OnRegisters(const simt::WarpId& warp, uint32_t instructio
 
 void InstructionTrace::OnMemoryAccess(const simt::WarpId& warp, uint32_t instruction,
                                       const simt::MemoryAccess& access) {
-  WarpTrace* t = Find(warp);
-  if (t == nullptr || t->records.empty() || t->dropped != 0) return;
-  Record& r = t->records.back();
-  if (r.instruction != instruction) return;
+  Record* r = CurrentRecord(warp, instruction);
+  if (r == nullptr) return;
   Access a;
   a.kind = access.kind;
   a.root = access.root;
@@ -136,7 +141,7 @@ void InstructionTrace::OnMemoryAccess(const simt::WarpId& warp, uint32_t instruc
       a.values.push_back(at + b < access.values.size() ? access.values[at + b] : std::byte{0});
     }
   });
-  r.accesses.push_back(std::move(a));
+  r->accesses.push_back(std::move(a));
 }
 
 std::string InstructionTrace::Format() const {

@@ -71,6 +71,7 @@ class InstructionTrace : public simt::Observer {
  private:
   bool Selected(const WarpKey& key) const;
   WarpTrace* Find(const simt::WarpId& warp);
+  Record* CurrentRecord(const simt::WarpId& warp, uint32_t instruction);
 
   const ProgramListing& listing_;
   uint32_t width_;
