@@ -7,6 +7,7 @@
 // attached observer of the access (ReportAccess).
 #include <atomic>
 #include <bit>
+#include <string>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
@@ -387,6 +388,21 @@ void ReportAccess(const Warp& w, simt::MemoryAccessKind kind, uint32_t bytes_per
   simt::ReportMemoryAccess(w, w.program->code[w.pc - 1], kind, bytes_per_lane, lanes, out_of_bounds, pointers);
 }
 
+// MachineConfig::fault_on_out_of_bounds (VKSIM_ROBUSTNESS): the access completes for the lanes
+// inside their range, then the lowest lane outside it faults the warp, as on the SPIR-V path.
+bool OutOfBoundsFault(Warp& w, const MemoryOp& m, simt::LaneMask out_of_bounds) {
+  const auto lane = static_cast<uint32_t>(std::countr_zero(out_of_bounds));
+  const uint64_t p = LaneBase(w, m, lane);
+  return simt::RaiseFault(w, w.program->code[w.pc - 1], simt::FaultKind::kOutOfBoundsAccess, lane,
+                          "lane " + std::to_string(lane) + " accessed offset " + std::to_string(p & simt::kOffsetMask) +
+                              " of memory root " + std::to_string(p >> simt::kRootShift) + ", outside its binding");
+}
+
+// Whether the warp goes on after an access with these out-of-bounds lanes.
+bool AfterAccess(Warp& w, const MemoryOp& m, simt::LaneMask out_of_bounds) {
+  return out_of_bounds == 0 || !w.fault_on_out_of_bounds || OutOfBoundsFault(w, m, out_of_bounds);
+}
+
 bool Load(const Instr& in, Warp& w) {
   const MemoryOp& m = ProgramOf(w).memory_ops[in.aux];
   const bool observed = w.observer != nullptr;
@@ -412,7 +428,7 @@ bool Load(const Instr& in, Warp& w) {
     }
   }
   if (observed) ReportAccess(w, simt::MemoryAccessKind::kLoad, m.element_bytes * m.count, w.active, out_of_bounds, pointers);
-  return true;
+  return AfterAccess(w, m, out_of_bounds);
 }
 
 bool Store(const Instr& in, Warp& w) {
@@ -439,7 +455,7 @@ bool Store(const Instr& in, Warp& w) {
   if (observed && lanes != 0) {
     ReportAccess(w, simt::MemoryAccessKind::kStore, m.element_bytes * m.count, lanes, out_of_bounds, pointers);
   }
-  return true;
+  return AfterAccess(w, m, out_of_bounds);
 }
 
 template <typename T>
@@ -478,8 +494,9 @@ T AtomicApply(std::atomic_ref<T> cell, AtomicOp op, T b, T c) {
 
 // The lanes of an atomic: those that may store make the access (simt/warp.h); the others'
 // result is 0. `apply(lane, cell)` does one lane's operation and returns the old value.
+// Returns whether the warp goes on (AfterAccess).
 template <typename T, typename Apply>
-void AtomicLanes(const AtomicOpInfo& a, Warp& w, Apply apply) {
+bool AtomicLanes(const AtomicOpInfo& a, Warp& w, Apply apply) {
   const bool observed = w.observer != nullptr;
   uint64_t pointers[simt::kMaxWarpWidth];
   simt::LaneMask lanes = 0, out_of_bounds = 0;
@@ -501,17 +518,17 @@ void AtomicLanes(const AtomicOpInfo& a, Warp& w, Apply apply) {
     if (a.has_result) *w.Reg<T>(a.dest + static_cast<uint32_t>(l * sizeof(T))) = old;
   }
   if (observed && lanes != 0) ReportAccess(w, simt::MemoryAccessKind::kAtomic, sizeof(T), lanes, out_of_bounds, pointers);
+  return AfterAccess(w, a.memory, out_of_bounds);
 }
 
 template <typename T>
 bool Atomic(const Instr& in, Warp& w) {
   const AtomicOpInfo& a = ProgramOf(w).atomics[in.aux];
-  AtomicLanes<T>(a, w, [&](uint32_t l, std::atomic_ref<T> cell) {
+  return AtomicLanes<T>(a, w, [&](uint32_t l, std::atomic_ref<T> cell) {
     const T b = *w.Reg<T>(a.b + static_cast<uint32_t>(l * sizeof(T)));
     const T c = a.op == AtomicOp::kCas ? *w.Reg<T>(a.c + static_cast<uint32_t>(l * sizeof(T))) : T{0};
     return AtomicApply<T>(cell, a.op, b, c);
   });
-  return true;
 }
 
 // atom/red.add.f32/.f64 (PTX ISA 9.7.13.5): a read-modify-write of the float, rounded to nearest
@@ -519,10 +536,9 @@ bool Atomic(const Instr& in, Warp& w) {
 template <typename F>
 bool AtomicFloatAdd(const Instr& in, Warp& w) {
   const AtomicOpInfo& a = ProgramOf(w).atomics[in.aux];
-  AtomicLanes<F>(a, w, [&](uint32_t l, std::atomic_ref<F> cell) {
+  return AtomicLanes<F>(a, w, [&](uint32_t l, std::atomic_ref<F> cell) {
     return cell.fetch_add(*w.Reg<F>(a.b + static_cast<uint32_t>(l * sizeof(F))));
   });
-  return true;
 }
 
 // cvta.space: window address (in.a, in.n = its bytes) -> generic pointer (root << 48 | offset).

@@ -50,6 +50,7 @@ class ProgramBuilder {
     p_->warps_per_workgroup = static_cast<uint32_t>((threads + p_->width - 1) / p_->width);
     p_->info.entry_point = function_.name;
     p_->info.block_size = options_.block_size;
+    p_->info.warp_width = options_.warp_width;
     p_->param_root = kParamRoot;
     p_->shared_root = kSharedRoot;
     p_->local_root = kLocalRoot;

@@ -60,6 +60,7 @@ struct PtxProgramInfo {
   uint32_t shared_bytes = 0;
   bool uses_barriers = false;
   uint32_t instruction_count = 0;
+  uint32_t warp_width = 32;  // lanes per warp it was built for
 };
 
 struct PtxBuildResult {

@@ -198,6 +198,14 @@ void CopyValue(Warp& w, uint32_t dst, uint32_t src, const RegLayout& layout, Lan
   }
 }
 
+namespace {
+WarpPause PauseReason(const Warp& w) {
+  return w.state == WarpState::kFaulted    ? WarpPause::kFault
+         : w.state == WarpState::kAtBarrier ? WarpPause::kBarrier
+                                            : WarpPause::kDone;
+}
+}  // namespace
+
 void RunWarp(Warp& w) {
   const Instr* code = w.program->code.data();
   w.state = WarpState::kRunning;
@@ -210,6 +218,22 @@ void RunWarp(Warp& w) {
   Observer& observer = *w.observer;
   const bool registers = observer.WantsRegisters();
   observer.OnWarpResume(w.id);
+  if (!registers && observer.WantsInstructionBatches()) {
+    InstructionEvent batch[kInstructionBatch];
+    uint32_t n = 0;
+    for (;;) {
+      batch[n] = InstructionEvent{w.pc, w.active};
+      if (++n == kInstructionBatch) {
+        observer.OnInstructions(w.id, std::span<const InstructionEvent>(batch, n));
+        n = 0;
+      }
+      const Instr& in = code[w.pc++];
+      if (!in.run(in, w)) break;
+    }
+    if (n != 0) observer.OnInstructions(w.id, std::span<const InstructionEvent>(batch, n));
+    observer.OnWarpPause(w.id, PauseReason(w));
+    return;
+  }
   for (;;) {
     const uint32_t pc = w.pc;
     const LaneMask active = w.active;
@@ -220,9 +244,7 @@ void RunWarp(Warp& w) {
     if (registers) observer.OnRegisters(w.id, pc, active, w.regs);
     if (!more) break;
   }
-  observer.OnWarpPause(w.id, w.state == WarpState::kFaulted    ? WarpPause::kFault
-                             : w.state == WarpState::kAtBarrier ? WarpPause::kBarrier
-                                                                : WarpPause::kDone);
+  observer.OnWarpPause(w.id, PauseReason(w));
 }
 
 namespace handlers {

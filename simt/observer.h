@@ -36,6 +36,15 @@ enum class MemorySpace : uint8_t {
   kInvocation,  // private to one invocation (function, private, input and output variables)
 };
 
+// One instruction a warp ran, as OnInstructions delivers it.
+struct InstructionEvent {
+  uint32_t instruction;  // the executor's instruction index
+  LaneMask active;       // the lanes that ran it
+};
+
+// How many instruction events a warp gathers before OnInstructions is called.
+inline constexpr uint32_t kInstructionBatch = 128;
+
 struct WarpId {
   Dim3 workgroup;   // id of the workgroup (RunWarps: {warp index, 0, 0})
   uint32_t warp;    // index of the warp inside its workgroup
@@ -92,6 +101,15 @@ class Observer {
   virtual void OnWarpPause(const WarpId&, WarpPause) {}
   // `instruction` is the executor's instruction index, `active` the lanes about to run it.
   virtual void OnInstruction(const WarpId& warp, uint32_t instruction, LaneMask active) = 0;
+  // Observers that need instruction events only in order among themselves, not interleaved
+  // with the warp's other events (statistics: sums), may take them in batches: a virtual call
+  // per instruction is most of what observing a short shader costs. A batch holds consecutive
+  // instructions of one warp run, at most kInstructionBatch, and the last batch of a run
+  // arrives before its OnWarpPause. Asked once per warp run; OnInstruction is then not called.
+  virtual bool WantsInstructionBatches() const { return false; }
+  virtual void OnInstructions(const WarpId& warp, std::span<const InstructionEvent> batch) {
+    for (const InstructionEvent& e : batch) OnInstruction(warp, e.instruction, e.active);
+  }
   // After `instruction` ran with `active` lanes: the warp's register file (kernel.h's layout),
   // for observers that show values. Asked once per warp run: WantsRegisters.
   virtual bool WantsRegisters() const { return false; }

@@ -36,6 +36,16 @@ class ObserverList : public simt::Observer {
   void OnInstruction(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active) override {
     for (simt::Observer* o : observers_) o->OnInstruction(warp, instruction, active);
   }
+  // Batches only when every observer takes them; else each gets OnInstruction in order.
+  bool WantsInstructionBatches() const override {
+    for (const simt::Observer* o : observers_) {
+      if (!o->WantsInstructionBatches()) return false;
+    }
+    return !observers_.empty();
+  }
+  void OnInstructions(const simt::WarpId& warp, std::span<const simt::InstructionEvent> batch) override {
+    for (simt::Observer* o : observers_) o->OnInstructions(warp, batch);
+  }
   bool WantsRegisters() const override {
     for (const simt::Observer* o : observers_) {
       if (o->WantsRegisters()) return true;

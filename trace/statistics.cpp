@@ -203,6 +203,21 @@ void StatisticsCollector::OnInstruction(const simt::WarpId& warp, uint32_t instr
   w.active_lanes += lanes;
 }
 
+void StatisticsCollector::OnInstructions(const simt::WarpId& warp, std::span<const simt::InstructionEvent> batch) {
+  Shard& s = Local();
+  uint64_t lanes_total = 0;
+  for (const simt::InstructionEvent& e : batch) {
+    InstructionCounters& c = s.At(e.instruction);
+    const uint32_t lanes = simt::LaneCount(e.active);
+    ++c.executions;
+    c.active_lanes += lanes;
+    lanes_total += lanes;
+  }
+  WarpCounters& w = s.Warp(warp);
+  w.instructions += batch.size();
+  w.active_lanes += lanes_total;
+}
+
 void StatisticsCollector::OnMemoryAccess(const simt::WarpId&, uint32_t instruction, const simt::MemoryAccess& access) {
   Shard& s = Local();
   const MemoryCounters c = CountAccess(access);

@@ -92,6 +92,8 @@ class StatisticsCollector : public simt::Observer {
   ~StatisticsCollector() override;
 
   void OnInstruction(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active) override;
+  bool WantsInstructionBatches() const override { return true; }
+  void OnInstructions(const simt::WarpId& warp, std::span<const simt::InstructionEvent> batch) override;
   void OnMemoryAccess(const simt::WarpId& warp, uint32_t instruction, const simt::MemoryAccess& access) override;
   void OnBarrier(const simt::WarpId& warp, uint32_t instruction) override;
   void OnDivergence(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active,

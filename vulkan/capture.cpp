@@ -10,6 +10,7 @@
 #include <fstream>
 #include <mutex>
 #include <optional>
+#include <utility>
 
 #include "spirv_exec/introspection.h"
 #include "trace/instruction_trace.h"
@@ -122,18 +123,25 @@ void Write(const std::string& path, const std::string& text) {
 
 class Capture : public DispatchCapture {
  public:
-  Capture(const CaptureSettings& settings, const spirv_exec::Program& program, const std::string& pipeline_name,
-          uint64_t index, simt::Dim3 group_count)
+  // What a capture needs of the program, whichever executor runs it.
+  struct Subject {
+    trace::ProgramListing listing;
+    uint32_t instruction_count = 0;
+    uint32_t warp_width = 32;
+    simt::Dim3 workgroup_size{1, 1, 1};
+  };
+
+  Capture(const CaptureSettings& settings, Subject subject, const std::string& pipeline_name, uint64_t index,
+          simt::Dim3 group_count)
       : settings_(settings),
         index_(index),
-        listing_(trace::ListProgram(program)),
-        statistics_(spirv_exec::InstructionCount(program), spirv_exec::GetProgramInfo(program).warp_width),
-        instruction_trace_(listing_, spirv_exec::GetProgramInfo(program).warp_width, trace::TraceSelection{{trace::WarpKey{}}, ~uint64_t{0}, 2000}) {
-    const spirv_exec::ProgramInfo& info = spirv_exec::GetProgramInfo(program);
+        listing_(std::move(subject.listing)),
+        statistics_(subject.instruction_count, subject.warp_width),
+        instruction_trace_(listing_, subject.warp_width, trace::TraceSelection{{trace::WarpKey{}}, ~uint64_t{0}, 2000}) {
     dispatch_.label = "dispatch " + std::to_string(index) + " of the process, pipeline " + pipeline_name;
     dispatch_.group_count = group_count;
-    dispatch_.workgroup_size = info.workgroup_size;
-    dispatch_.warp_width = info.warp_width;
+    dispatch_.workgroup_size = subject.workgroup_size;
+    dispatch_.warp_width = subject.warp_width;
     observers_.Add(&statistics_);
     if (settings.timeline) observers_.Add(&timeline_);
     if (settings.trace) observers_.Add(&instruction_trace_);
@@ -170,18 +178,40 @@ class Capture : public DispatchCapture {
   trace::ObserverList observers_;
 };
 
+// Counts the dispatch; its index when the settings choose it.
+std::optional<uint64_t> Choose(const CaptureSettings& s, const std::string& pipeline_name) {
+  if (!s.enabled) return std::nullopt;
+  const uint64_t index = next_dispatch.fetch_add(1);
+  if (index < s.first_dispatch || index > s.last_dispatch) return std::nullopt;
+  if (!s.pipeline.empty() && pipeline_name.find(s.pipeline) == std::string::npos) return std::nullopt;
+  if (!s.shader.empty() && pipeline_name.find("module 0x" + s.shader) == std::string::npos) return std::nullopt;
+  if (captured.fetch_add(1) >= s.max) return std::nullopt;
+  return index;
+}
+
 }  // namespace
 
 std::unique_ptr<DispatchCapture> StartCapture(const spirv_exec::Program& program, const std::string& pipeline_name,
                                               simt::Dim3 group_count) {
   const CaptureSettings& s = Settings();
-  if (!s.enabled) return nullptr;
-  const uint64_t index = next_dispatch.fetch_add(1);
-  if (index < s.first_dispatch || index > s.last_dispatch) return nullptr;
-  if (!s.pipeline.empty() && pipeline_name.find(s.pipeline) == std::string::npos) return nullptr;
-  if (!s.shader.empty() && pipeline_name.find("module 0x" + s.shader) == std::string::npos) return nullptr;
-  if (captured.fetch_add(1) >= s.max) return nullptr;
-  return std::make_unique<Capture>(s, program, pipeline_name, index, group_count);
+  const std::optional<uint64_t> index = Choose(s, pipeline_name);
+  if (!index) return nullptr;
+  const spirv_exec::ProgramInfo& info = spirv_exec::GetProgramInfo(program);
+  return std::make_unique<Capture>(
+      s, Capture::Subject{trace::ListProgram(program), spirv_exec::InstructionCount(program), info.warp_width, info.workgroup_size},
+      pipeline_name, *index, group_count);
+}
+
+std::unique_ptr<DispatchCapture> StartPtxCapture(const ptx_exec::Program& program, std::string_view ptx_text,
+                                                 const std::string& pipeline_name, simt::Dim3 group_count) {
+  const CaptureSettings& s = Settings();
+  const std::optional<uint64_t> index = Choose(s, pipeline_name);
+  if (!index) return nullptr;
+  const ptx_exec::PtxProgramInfo& info = ptx_exec::GetPtxProgramInfo(program);
+  const auto count = static_cast<uint32_t>(ptx_exec::DescribePtxInstructions(program).size());
+  return std::make_unique<Capture>(
+      s, Capture::Subject{trace::ListPtxProgram(program, ptx_text), count, info.warp_width, info.block_size},
+      pipeline_name, *index, group_count);
 }
 
 }  // namespace vksim::icd

@@ -1,5 +1,5 @@
 // Capture mode: statistics (and, when asked, timelines and instruction traces) of chosen
-// dispatches of an unmodified application, written to a folder. Turned on by one environment
+// dispatches of an unmodified application, on either path (SPIR-V or PTX), written to a folder. Turned on by one environment
 // variable, read once per process:
 //   VKSIM_CAPTURE=dir=FOLDER[,pipeline=TEXT][,shader=HEX][,dispatch=N|N-M][,max=K][,outputs=LIST]
 //     dir       the folder the files go to (created if missing)
@@ -17,9 +17,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "simt/dim3.h"
 #include "simt/observer.h"
+#include "ptx_exec/program.h"
 #include "spirv_exec/program.h"
 
 namespace vksim::icd {
@@ -37,5 +39,9 @@ class DispatchCapture {
 // `pipeline_name` is the Pipeline's report name, "module 0x<hash>:<entry point>".
 std::unique_ptr<DispatchCapture> StartCapture(const spirv_exec::Program& program, const std::string& pipeline_name,
                                               simt::Dim3 group_count);
+// The same for a dispatch on the PTX path (a PTX shader module, or VKSIM_EXECUTOR=ptx): the
+// listing and the per-line figures are by line of `ptx_text`, the kernel's PTX.
+std::unique_ptr<DispatchCapture> StartPtxCapture(const ptx_exec::Program& program, std::string_view ptx_text,
+                                                 const std::string& pipeline_name, simt::Dim3 group_count);
 
 }  // namespace vksim::icd

@@ -34,6 +34,14 @@ simt::BufferView AllocationMap::Find(uint64_t address) const {
   return {reinterpret_cast<std::byte*>(it->first), it->second};
 }
 
+std::vector<simt::BufferView> AllocationMap::All() const {
+  std::shared_lock lock(mutex_);
+  std::vector<simt::BufferView> all;
+  all.reserve(allocations_.size());
+  for (const auto& [base, size] : allocations_) all.push_back({reinterpret_cast<std::byte*>(base), size});
+  return all;
+}
+
 Device::Device(PhysicalDevice* physical_device, const VkDeviceCreateInfo& info,
                const VkAllocationCallbacks*)
     : physical_device_(physical_device) {

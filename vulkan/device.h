@@ -35,6 +35,8 @@ class AllocationMap final : public simt::DeviceAddressMap {
   void Add(std::byte* base, uint64_t size);
   void Remove(std::byte* base);
   simt::BufferView Find(uint64_t address) const override;
+  // Every live allocation, in address order (VKSIM_EXECUTOR=both snapshots them).
+  std::vector<simt::BufferView> All() const;
 
  private:
   mutable std::shared_mutex mutex_;

@@ -27,9 +27,13 @@ namespace {
 struct Snapshot {
   std::byte* data = nullptr;
   uint64_t size = 0;
-  const PtxPipelineProgram::Parameter* parameter = nullptr;
+  const PtxPipelineProgram::Parameter* parameter = nullptr;  // null: a whole allocation
   std::vector<std::byte> before, spirv;
 };
+
+// Above this many bytes of device memory a kernel that reaches device addresses is not run
+// twice (its memory would be copied three times per dispatch): the SPIR-V path runs alone.
+constexpr uint64_t kMaxSnapshotBytes = uint64_t{256} << 20;
 
 std::string Word(const std::byte* bytes, uint64_t size, uint64_t offset) {
   const uint64_t start = offset & ~uint64_t{3};
@@ -48,16 +52,18 @@ void WriteBytes(const std::string& path, const std::byte* data, uint64_t size) {
 }
 
 // One launch record: <n>.ptx, <n>.launch (one line per fact, arguments in parameter order) and
-// <n>.<i>.in / <n>.<i>.spirv for buffer argument i. Dispatches reaching more than 64 MiB are
-// not recorded (a line on stderr says so).
+// <n>.<i>.in / <n>.<i>.spirv for buffer argument i. Dispatches reaching more than 64 MiB or
+// device addresses are not recorded (a line on stderr says so).
 void Record(const char* dir, const PtxPipelineProgram& ptx, const ComputeBinding& binding, simt::Dim3 base,
             simt::Dim3 count, const std::vector<ptx_exec::PtxArgument>& arguments,
             const std::vector<Snapshot>& snapshots) {
   static std::atomic<uint32_t> next{0};
   uint64_t total = 0;
   for (const Snapshot& s : snapshots) total += s.size;
-  if (total > (uint64_t{64} << 20) || base.x != 0 || base.y != 0 || base.z != 0) {
-    std::fprintf(stderr, "vksim: VKSIM_PTX_RECORD_DIR: %s not recorded (over 64 MiB of buffers, or a base group)\n",
+  if (total > (uint64_t{64} << 20) || base.x != 0 || base.y != 0 || base.z != 0 || ptx.reaches_device_addresses) {
+    std::fprintf(stderr,
+                 "vksim: VKSIM_PTX_RECORD_DIR: %s not recorded (over 64 MiB of buffers, a base group, or buffer device "
+                 "addresses, which are host addresses a replay cannot reproduce)\n",
                  binding.pipeline_name.c_str());
     return;
   }
@@ -116,6 +122,29 @@ void RunDispatchBothWays(ExecutionContext& context, const ComputeBinding& bindin
     s.before.assign(s.data, s.data + s.size);
     snapshots.push_back(std::move(s));
   }
+  // Memory reached through device addresses is in no argument: snapshot every allocation, so
+  // that the PTX path starts from the same memory and its results there are compared too.
+  if (ptx.reaches_device_addresses) {
+    const std::vector<simt::BufferView> allocations = context.device->allocations().All();
+    uint64_t total = 0;
+    for (const simt::BufferView& a : allocations) total += a.size;
+    if (total > kMaxSnapshotBytes) {
+      std::fprintf(stderr,
+                   "vksim: VKSIM_EXECUTOR=both: %s reaches device addresses and the device holds %llu MiB "
+                   "(over %llu MiB): this dispatch runs on the SPIR-V path only, not compared\n",
+                   binding.pipeline_name.c_str(), static_cast<unsigned long long>(total >> 20),
+                   static_cast<unsigned long long>(kMaxSnapshotBytes >> 20));
+      run_spirv();
+      return;
+    }
+    for (const simt::BufferView& a : allocations) {
+      Snapshot s;
+      s.data = a.data;
+      s.size = a.size;
+      s.before.assign(s.data, s.data + s.size);
+      snapshots.push_back(std::move(s));
+    }
+  }
   run_spirv();
   if (context.device->lost()) return;
   for (Snapshot& s : snapshots) s.spirv.assign(s.data, s.data + s.size);
@@ -140,11 +169,20 @@ void RunDispatchBothWays(ExecutionContext& context, const ComputeBinding& bindin
     if (std::memcmp(s.data, s.spirv.data(), s.size) == 0) continue;
     uint64_t offset = 0;
     while (offset < s.size && s.data[offset] == s.spirv[offset]) ++offset;
-    const PtxPipelineProgram::Parameter& p = *s.parameter;
-    difference = "set " + std::to_string(p.set) + " binding " + std::to_string(p.binding) +
-                 (p.element != 0 ? " element " + std::to_string(p.element) : "") + " differs at byte " +
-                 std::to_string(offset) + ": SPIR-V wrote " + Word(s.spirv.data(), s.size, offset) +
-                 ", PTX wrote " + Word(s.data, s.size, offset);
+    std::string where;
+    if (s.parameter != nullptr) {
+      const PtxPipelineProgram::Parameter& p = *s.parameter;
+      where = "set " + std::to_string(p.set) + " binding " + std::to_string(p.binding) +
+              (p.element != 0 ? " element " + std::to_string(p.element) : "");
+    } else {
+      char address[80];
+      std::snprintf(address, sizeof(address), "the allocation at device address 0x%llx (%llu bytes)",
+                    static_cast<unsigned long long>(reinterpret_cast<uintptr_t>(s.data)),
+                    static_cast<unsigned long long>(s.size));
+      where = address;
+    }
+    difference = where + " differs at byte " + std::to_string(offset) + ": SPIR-V wrote " +
+                 Word(s.spirv.data(), s.size, offset) + ", PTX wrote " + Word(s.data, s.size, offset);
   }
   for (Snapshot& s : snapshots) std::memcpy(s.data, s.spirv.data(), s.size);
   if (!difference.empty()) {

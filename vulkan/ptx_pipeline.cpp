@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "spirv_to_ptx/translate.h"
+#include "vulkan/capture.h"
 #include "vulkan/commands.h"
 #include "vulkan/debug.h"
 #include "vulkan/descriptor.h"
@@ -22,6 +23,24 @@
 #include "vulkan/shader_module.h"
 
 namespace vksim::icd {
+
+namespace {
+
+// Whether the module declares `capability`. Capabilities come first (the logical layout:
+// OpCapability, OpExtension, OpExtInstImport, then OpMemoryModel), so the scan stops there.
+bool DeclaresCapability(const std::vector<uint32_t>& words, uint32_t capability) {
+  constexpr uint32_t kOpCapability = 17, kOpExtension = 10, kOpExtInstImport = 11, kHeaderWords = 5;
+  for (size_t i = kHeaderWords; i < words.size();) {
+    const uint32_t count = words[i] >> 16, opcode = words[i] & 0xffffu;
+    if (count == 0) return false;
+    if (opcode == kOpCapability && count >= 2 && i + 1 < words.size() && words[i + 1] == capability) return true;
+    if (opcode != kOpCapability && opcode != kOpExtension && opcode != kOpExtInstImport) return false;
+    i += count;
+  }
+  return false;
+}
+
+}  // namespace
 
 bool IsPtxText(const void* code, size_t bytes) {
   constexpr uint32_t kSpirvMagic = 0x07230203u;
@@ -98,6 +117,7 @@ VkResult CreatePtxComputePipeline(Device* device, const ShaderModule& module,
 
   auto ptx = std::make_shared<PtxPipelineProgram>();
   ptx->program = built.program;
+  ptx->ptx_text = std::string(text);
   const auto* layout = FromHandle<PipelineLayout>(info.layout);
   const DescriptorSetLayoutInfo* set0 =
       layout != nullptr && !layout->sets().empty() ? layout->sets()[0].get() : nullptr;
@@ -185,6 +205,8 @@ std::shared_ptr<const PtxPipelineProgram> CreateTranslatedPtxProgram(
   ptx->program = built.program;
   ptx->mode = mode;
   ptx->ptx_text = translated.ptx;
+  constexpr uint32_t kCapabilityPhysicalStorageBufferAddresses = 5347;
+  ptx->reaches_device_addresses = DeclaresCapability(module.words(), kCapabilityPhysicalStorageBufferAddresses);
   for (const spirv_to_ptx::KernelParameter& p : translated.parameters) {
     PtxPipelineProgram::Parameter mapped;
     mapped.set = p.set;
@@ -251,7 +273,12 @@ void RunPtxDispatch(ExecutionContext& context, const ComputeBinding& binding, si
   launch.base_block = base;
   launch.arguments = PtxArguments(ptx, binding);
   launch.addresses = &context.device->allocations();
+  // VKSIM_CAPTURE (capture.h): chosen dispatches run observed; results are the same.
+  const std::unique_ptr<DispatchCapture> capture =
+      StartPtxCapture(*ptx.program, ptx.ptx_text, binding.pipeline_name, count);
+  if (capture) launch.observer = capture->observer();
   const ptx_exec::PtxLaunchResult result = ptx_exec::RunPtxKernel(launch);
+  if (capture) capture->Finish(!result.error.empty() ? result.error : result.fault ? result.fault.Describe() : "");
   if (!result.error.empty()) {
     context.device->Lose("vkCmdDispatch of " + binding.pipeline_name + ": " + result.error);
   } else if (result.fault) {

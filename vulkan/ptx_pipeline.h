@@ -63,7 +63,11 @@ struct PtxPipelineProgram {
   };
   std::vector<Parameter> parameters;
   ExecutorMode mode = ExecutorMode::kPtx;  // a translated SPIR-V pipeline: ptx or both
-  std::string ptx_text;                    // what the translator wrote (for reports)
+  std::string ptx_text;                    // the kernel's PTX: the module's or the translator's
+  // The module may reach memory through buffer device addresses (capability
+  // PhysicalStorageBufferAddresses): under VKSIM_EXECUTOR=both every allocation is then
+  // snapshotted, not only the bound buffers.
+  bool reaches_device_addresses = false;
 };
 
 // Whether `bytes` of shader code are PTX text (see above).

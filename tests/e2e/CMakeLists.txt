@@ -229,4 +229,16 @@ if(VKSIM_E2E_DRIVER STREQUAL "${CMAKE_BINARY_DIR}/vksim_icd.json")
                          -DCAPTURE_DIR=${CMAKE_CURRENT_BINARY_DIR}/capture_matmul -DCAPTURE=pipeline=main
                          "-DEXPECT=\"warp_width\": 32;\"simd_efficiency\": 1.0"
                          -P ${check_capture})
+  # On the PTX path: the thesis's PTX module (not under the validation layer, which knows only
+  # SPIR-V modules), and a SPIR-V sample translated (VKSIM_EXECUTOR=ptx); figures by PTX line.
+  vksim_e2e_test(e2e.capture.ptx_module
+                 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:ptx_vecadd> "-DARGS="
+                         -DCAPTURE_DIR=${CMAKE_CURRENT_BINARY_DIR}/capture_ptx_module -DCAPTURE=outputs=listing+json+html+trace
+                         "-DEXPECT=\"source\": \"[^\"]*ld\\.global;\"executions\": [1-9]"
+                         -P ${check_capture})
+  vksim_e2e_test(e2e.capture.reduction_on_ptx
+                 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:reduction> "-DARGS=--validate;--size;300001"
+                         -DCAPTURE_DIR=${CMAKE_CURRENT_BINARY_DIR}/capture_reduction_ptx -DCAPTURE=dispatch=0 -DEXECUTOR=ptx
+                         "-DEXPECT=\"barrier_arrivals\": [1-9];\"source\": \"[^\"]*bar(rier)?\\.sync"
+                         -P ${check_capture})
 endif()

@@ -5,10 +5,13 @@
 #   cmake -DPROGRAM=<exe> "-DARGS=a;b" -DCAPTURE_DIR=<dir> -DCAPTURE=<settings> \
 #         "-DEXPECT=regex;regex" -P check_capture.cmake
 # CAPTURE is VKSIM_CAPTURE without dir= (added from CAPTURE_DIR). Each EXPECT regex must match
-# the captured dispatch-0.json.
+# the captured dispatch-0.json. -DEXECUTOR=ptx runs both with VKSIM_EXECUTOR=ptx.
 cmake_minimum_required(VERSION 3.25)
 
 file(REMOVE_RECURSE "${CAPTURE_DIR}")
+if(EXECUTOR)
+  set(ENV{VKSIM_EXECUTOR} "${EXECUTOR}")
+endif()
 execute_process(COMMAND "${PROGRAM}" ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE plain ERROR_VARIABLE plain_err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${PROGRAM} exited with ${rc}\n${plain}\n${plain_err}")

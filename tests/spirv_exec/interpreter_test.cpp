@@ -1,13 +1,15 @@
 // End-to-end tests of the SPIR-V SIMT interpreter (no Vulkan): control flow under divergence,
 // barriers and shared memory, atomics, subgroups, builtins, robust access and the watchdog.
-// Each runs over several warp widths and with and without the SPIR-V optimizer; expected
-// values come from plain CPU loops here.
+// Each runs over several warp widths and with and without the SPIR-V optimizer, and once on the
+// PTX path (translated by spirv_to_ptx/, run by ptx_exec/, warps of 32: issue 15's dual-path
+// rule for every test shader); expected values come from plain CPU loops here.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numeric>
 #include <tuple>
 
+#include "tests/support/ptx_shader_run.h"
 #include "tests/support/shader_runner.h"
 
 namespace vksim::testing {
@@ -16,6 +18,7 @@ namespace {
 struct Config {
   uint32_t warp_width;
   bool optimize;
+  bool ptx = false;  // translate to PTX and run on the PTX executor
 };
 
 class Interpreter : public ::testing::TestWithParam<Config> {
@@ -26,6 +29,10 @@ class Interpreter : public ::testing::TestWithParam<Config> {
     run.warp_width = GetParam().warp_width;
     run.optimize = GetParam().optimize;
     return run;
+  }
+  // Runs `shader` on the executor the parameter names.
+  static bool Run(ShaderRun& run, const std::string& shader) {
+    return GetParam().ptx ? RunOnPtx(run, shader) : run.Run(shader);
   }
 };
 
@@ -67,7 +74,7 @@ TEST_P(Interpreter, DivergentLoopsReconvergeWithPerLaneResults) {
   run.Bind(out);
   run.Push(n);
   run.groups = {(n + 63) / 64, 1, 1};
-  ASSERT_TRUE(run.Run("divergent_loops.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "divergent_loops.comp")) << run.build_error;
   ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
   for (uint32_t i = 0; i < n; ++i) ASSERT_EQ(out[i], DivergentReference(i)) << "invocation " << i;
   for (uint32_t i = n; i < out.size(); ++i) EXPECT_EQ(out[i], -7);
@@ -84,7 +91,7 @@ TEST_P(Interpreter, SharedMemoryTreeReductionWithBarriers) {
     run.Bind(in);
     run.Bind(out);
     run.groups = {groups, 1, 1};
-    ASSERT_TRUE(run.Run("shared_reduction.comp")) << run.build_error;
+    ASSERT_TRUE(Run(run, "shared_reduction.comp")) << run.build_error;
     ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
     uint64_t total = 0;
     for (uint32_t g = 0; g < groups; ++g) {
@@ -109,7 +116,7 @@ TEST_P(Interpreter, HistogramWithSharedAndBufferAtomics) {
   run.Bind(in);
   run.Bind(bins);
   run.groups = {(n + 127) / 128, 1, 1};
-  ASSERT_TRUE(run.Run("histogram.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "histogram.comp")) << run.build_error;
   ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
   std::vector<uint32_t> expect(64, 0);
   int smallest = 0x7fffffff, largest = -0x7fffffff;
@@ -129,7 +136,7 @@ TEST_P(Interpreter, SubgroupOperationsSeeExactlyTheActiveLanes) {
   ShaderRun run = NewRun();
   run.Bind(out);
   run.groups = {invocations / 64, 1, 1};
-  ASSERT_TRUE(run.Run("subgroup_ops.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "subgroup_ops.comp")) << run.build_error;
   ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
   const uint32_t w = run.warp_width;
   for (uint32_t i = 0; i < invocations; ++i) {
@@ -165,7 +172,7 @@ TEST_P(Interpreter, BuiltinIdsFor3DWorkgroupsAndGrid) {
   ShaderRun run = NewRun();
   run.Bind(out);
   run.groups = groups;
-  ASSERT_TRUE(run.Run("builtins_3d.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "builtins_3d.comp")) << run.build_error;
   ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
   for (uint32_t z = 0; z < nz; ++z) {
     for (uint32_t y = 0; y < ny; ++y) {
@@ -191,7 +198,7 @@ TEST_P(Interpreter, OutOfBoundsLoadsReadZeroAndStoresAreDropped) {
   run.buffers.emplace_back(reinterpret_cast<std::byte*>(memory.data() + 16), 64 * sizeof(uint32_t));
   run.Push(uint32_t{48});  // invocations 16..31 read and write past the end
   run.groups = {1, 1, 1};    // one workgroup: no ordering between workgroups to depend on
-  ASSERT_TRUE(run.Run("out_of_bounds.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "out_of_bounds.comp")) << run.build_error;
   ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
   for (uint32_t i = 0; i < 16; ++i) EXPECT_EQ(memory[i], 0x5a5a5a5au) << "guard before";
   for (uint32_t i = 80; i < memory.size(); ++i) EXPECT_EQ(memory[i], 0x5a5a5a5au) << "guard after";
@@ -208,7 +215,7 @@ TEST_P(Interpreter, OutOfBoundsFaultsWhenAskedTo) {
   run.Bind(data);
   run.Push(uint32_t{48});
   run.fault_on_out_of_bounds = true;
-  ASSERT_TRUE(run.Run("out_of_bounds.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "out_of_bounds.comp")) << run.build_error;
   ASSERT_EQ(run.result.fault.kind, simt::FaultKind::kOutOfBoundsAccess);
   const std::string report = run.result.fault.Describe();
   EXPECT_NE(report.find("out_of_bounds.comp"), std::string::npos) << report;
@@ -222,7 +229,7 @@ TEST_P(Interpreter, EndlessLoopHitsTheInstructionBudget) {
   ShaderRun run = NewRun();
   run.Bind(data);
   run.budget = 200000;
-  ASSERT_TRUE(run.Run("endless_loop.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "endless_loop.comp")) << run.build_error;
   ASSERT_EQ(run.result.fault.kind, simt::FaultKind::kInstructionBudgetExceeded);
   const std::string report = run.result.fault.Describe();
   EXPECT_NE(report.find("endless_loop.comp"), std::string::npos) << report;
@@ -243,7 +250,7 @@ TEST_P(Interpreter, FloatMathVectorsMatricesAndStructLoads) {
   run.Bind(out);
   run.Bind(items);
   run.groups = {n / 16, 1, 1};
-  ASSERT_TRUE(run.Run("math_mix.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "math_mix.comp")) << run.build_error;
   ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
   for (uint32_t i = 0; i < n; ++i) {
     const float x = items[i * 4], y = items[i * 4 + 1], z = items[i * 4 + 2], wgt = items[i * 4 + 3];
@@ -297,7 +304,7 @@ TEST_P(Interpreter, BufferDeviceAddressesAreFollowedAndBoundsChecked) {
   run.Bind(out);
   run.Push(push);
   run.addresses = &map;
-  ASSERT_TRUE(run.Run("device_address.comp")) << run.build_error;
+  ASSERT_TRUE(Run(run, "device_address.comp")) << run.build_error;
   ASSERT_FALSE(run.result.fault) << run.result.fault.Describe();
   for (uint32_t i = 0; i < 32; ++i) {
     uint32_t sum = 0;
@@ -310,8 +317,10 @@ TEST_P(Interpreter, BufferDeviceAddressesAreFollowedAndBoundsChecked) {
 
 INSTANTIATE_TEST_SUITE_P(WarpWidths, Interpreter,
                          ::testing::Values(Config{32, true}, Config{32, false}, Config{4, true}, Config{8, false},
-                                           Config{16, true}, Config{64, true}, Config{64, false}),
+                                           Config{16, true}, Config{64, true}, Config{64, false},
+                                           Config{32, false, true}),
                          [](const ::testing::TestParamInfo<Config>& param_info) {
+                           if (param_info.param.ptx) return "W" + std::to_string(param_info.param.warp_width) + "_ptx";
                            return "W" + std::to_string(param_info.param.warp_width) + (param_info.param.optimize ? "_opt" : "_noopt");
                          });
 

@@ -43,4 +43,11 @@ if(TARGET vksim_case_runner OR EXISTS ${PROJECT_SOURCE_DIR}/tests/cases/case_run
     ENVIRONMENT "VK_DRIVER_FILES=${CMAKE_BINARY_DIR}/vksim_icd.json;VKSIM_WARP_SIZE=32;VKSIM_EXECUTOR=both;VKSIM_CASES_DIR=${CMAKE_CURRENT_SOURCE_DIR}/both_mode"
     PASS_REGULAR_EXPRESSION "device lost: VKSIM_EXECUTOR=both: vkCmdDispatch 1x1x1 of [^:]+:main: the SPIR-V and PTX paths disagree: set 0 binding 0 differs at byte 0: SPIR-V wrote 0x00000064 \\(u32 100[^)]*\\), PTX wrote 0x0000006c \\(u32 108"
     TIMEOUT 120)
+  # ... and starts the PTX path from the same memory also where the shader reaches it only
+  # through buffer device addresses (both_mode/address): the case's expectations must hold.
+  add_test(NAME spirv_to_ptx.both_mode_restores_device_address_memory
+           COMMAND vksim_case_runner --gtest_filter=address.* --gtest_brief=1)
+  set_tests_properties(spirv_to_ptx.both_mode_restores_device_address_memory PROPERTIES
+    ENVIRONMENT "VK_DRIVER_FILES=${CMAKE_BINARY_DIR}/vksim_icd.json;VKSIM_WARP_SIZE=32;VKSIM_EXECUTOR=both;VKSIM_CASES_DIR=${CMAKE_CURRENT_SOURCE_DIR}/both_mode"
+    TIMEOUT 120)
 endif()

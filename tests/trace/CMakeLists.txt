@@ -5,6 +5,7 @@ vksim_add_shaders(vksim_trace_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR
   SOURCES
     shaders/bank_conflicts.comp
     shaders/contended_atomic.comp
+    shaders/divergent_loop.comp
     shaders/half_branch.comp
     shaders/shared_atomic.comp
     shaders/store_lane.comp

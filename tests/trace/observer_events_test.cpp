@@ -25,8 +25,8 @@ std::string Hex(uint64_t v) {
 // Every event as one line of text, per warp (the launch and workgroup events under warp ~0).
 class Recorder : public simt::Observer {
  public:
-  explicit Recorder(const spirv_exec::ProgramDescription& program, bool registers = false)
-      : program_(program), registers_(registers) {}
+  explicit Recorder(const spirv_exec::ProgramDescription& program, bool registers = false, bool batches = false)
+      : program_(program), registers_(registers), batches_(batches) {}
 
   void OnLaunchBegin(const simt::LaunchInfo& l) override {
     Add(kLaunch, "launch-begin " + std::to_string(l.id) + " " + std::string(l.label) + " groups " +
@@ -42,6 +42,11 @@ class Recorder : public simt::Observer {
   }
   void OnInstruction(const simt::WarpId& w, uint32_t i, simt::LaneMask active) override {
     Add(w, "%" + std::to_string(i) + " " + Hex(active));
+  }
+  bool WantsInstructionBatches() const override { return batches_; }
+  void OnInstructions(const simt::WarpId& w, std::span<const simt::InstructionEvent> batch) override {
+    Add(w, "batch " + std::to_string(batch.size()));
+    for (const simt::InstructionEvent& e : batch) OnInstruction(w, e.instruction, e.active);
   }
   bool WantsRegisters() const override { return registers_; }
   void OnRegisters(const simt::WarpId& w, uint32_t i, simt::LaneMask, const std::byte* regs) override {
@@ -97,6 +102,7 @@ class Recorder : public simt::Observer {
 
   const spirv_exec::ProgramDescription& program_;
   bool registers_;
+  bool batches_;
   std::mutex mutex_;
   std::map<uint32_t, std::vector<std::string>> events_;
 };
@@ -108,7 +114,8 @@ struct Observed {
 };
 
 template <typename Setup>
-std::unique_ptr<Observed> RunObserved(const std::string& shader, Setup&& setup, bool registers = false, bool optimize = false) {
+std::unique_ptr<Observed> RunObserved(const std::string& shader, Setup&& setup, bool registers = false, bool optimize = false,
+                                      bool batches = false) {
   auto o = std::make_unique<Observed>();
   o->run.shader_dir = VKSIM_TRACE_TEST_SHADER_DIR;
   o->run.optimize = optimize;
@@ -117,7 +124,7 @@ std::unique_ptr<Observed> RunObserved(const std::string& shader, Setup&& setup, 
   EXPECT_TRUE(o->run.Build(shader)) << o->run.build_error;
   if (!o->run.program) return o;
   o->program = spirv_exec::DescribeProgram(*o->run.program);
-  o->recorder = std::make_unique<Recorder>(o->program, registers);
+  o->recorder = std::make_unique<Recorder>(o->program, registers, batches);
   o->run.observer = o->recorder.get();
   o->run.Dispatch();
   EXPECT_FALSE(o->run.result.fault) << o->run.result.fault.Describe();
@@ -231,6 +238,47 @@ TEST(ObserverEvents, RegisterValuesAfterEachInstruction) {
   ASSERT_NE(add, ~0u);
   const std::vector<std::string> values = o->recorder->Of(0, {"value %" + std::to_string(add) + " "});
   EXPECT_EQ(values, (std::vector<std::string>{"value %" + std::to_string(add) + " lane1=8"}));
+}
+
+// An observer that takes instruction events in batches (statistics) sees the same instructions
+// in the same order as one that takes them one by one, in batches of at most kInstructionBatch,
+// the last one before the warp pauses (at the barrier and at the end).
+TEST(ObserverEvents, InstructionBatchesHoldTheSameInstructionsInOrder) {
+  std::vector<uint32_t> one(128), batched(128);
+  auto single = RunObserved("divergent_loop.comp", [&](ShaderRun& r) { r.Bind(one); r.groups = {2, 1, 1}; });
+  auto batches = RunObserved("divergent_loop.comp", [&](ShaderRun& r) { r.Bind(batched); r.groups = {2, 1, 1}; },
+                             false, false, true);
+  EXPECT_EQ(one, batched);
+  for (uint32_t warp : {0u, 1u, 1000u, 1001u}) {
+    SCOPED_TRACE(warp);
+    const std::vector<std::string> expected = single->recorder->Of(warp, {"%", "resume", "pause"});
+    EXPECT_TRUE(single->recorder->Of(warp, {"batch"}).empty());
+    const std::vector<std::string> seen = batches->recorder->Of(warp, {"%", "resume", "pause", "batch"});
+    std::vector<std::string> without_batches;
+    size_t batch_count = 0, expected_in_batch = 0, full_batches = 0;
+    for (const std::string& e : seen) {
+      if (e.rfind("batch ", 0) == 0) {
+        EXPECT_EQ(expected_in_batch, 0u) << "a batch began before the last one's instructions were listed";
+        expected_in_batch = std::stoul(e.substr(6));
+        EXPECT_GT(expected_in_batch, 0u);
+        EXPECT_LE(expected_in_batch, simt::kInstructionBatch);
+        full_batches += expected_in_batch == simt::kInstructionBatch;
+        ++batch_count;
+        continue;
+      }
+      if (e[0] == '%') {
+        EXPECT_GT(expected_in_batch, 0u) << "an instruction outside a batch: " << e;
+        --expected_in_batch;
+      } else {
+        EXPECT_EQ(expected_in_batch, 0u) << e << " came before its run's last batch ended";
+      }
+      without_batches.push_back(e);
+    }
+    EXPECT_EQ(without_batches, expected);
+    // Each warp runs twice (before and after the barrier); the loop fills more than one batch.
+    EXPECT_GE(batch_count, 3u);
+    EXPECT_GE(full_batches, 1u);
+  }
 }
 
 }  // namespace

@@ -171,6 +171,37 @@ TEST(Statistics, SameForAnyNumberOfThreads) {
   EXPECT_EQ(one, json_of(1));
 }
 
+// The collector takes instruction events in batches (simt/observer.h); fed one by one it must
+// count exactly the same.
+class UnbatchedCollector : public trace::StatisticsCollector {
+ public:
+  using StatisticsCollector::StatisticsCollector;
+  bool WantsInstructionBatches() const override { return false; }
+};
+
+TEST(Statistics, SameWithInstructionBatchesAsOneByOne) {
+  auto json_of = [](bool batched) {
+    std::vector<uint32_t> data(64 * 8);
+    ShaderRun run;
+    run.shader_dir = VKSIM_TRACE_TEST_SHADER_DIR;
+    run.optimize = false;
+    run.Bind(data);
+    run.groups = {8, 1, 1};
+    EXPECT_TRUE(run.Build("divergent_loop.comp")) << run.build_error;
+    const uint32_t count = spirv_exec::InstructionCount(*run.program);
+    trace::StatisticsCollector batches(count, run.warp_width);
+    UnbatchedCollector single(count, run.warp_width);
+    EXPECT_TRUE(batches.WantsInstructionBatches());
+    run.observer = batched ? static_cast<simt::Observer*>(&batches) : &single;
+    run.Dispatch();
+    EXPECT_FALSE(run.result.fault) << run.result.fault.Describe();
+    const trace::DispatchStatistics stats = batched ? batches.Result() : single.Result();
+    EXPECT_EQ(stats.totals.executions, run.result.stats.warp_instructions);
+    return trace::StatisticsJson(trace::ListProgram(*run.program), {}, stats).dump();
+  };
+  EXPECT_EQ(json_of(true), json_of(false));
+}
+
 TEST(Statistics, CostModelOfOneAccess) {
   uint64_t offsets[32];
   simt::MemoryAccess access{};
