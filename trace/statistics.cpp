@@ -6,6 +6,7 @@
 #include <atomic>
 #include <bit>
 #include <cstddef>
+#include <optional>
 
 namespace vksim::trace {
 namespace {
@@ -85,6 +86,24 @@ void AddSpans(UnitSet& units, const simt::MemoryAccess& access, simt::LaneMask l
   });
 }
 
+// The number of distinct units the lanes touch when the lanes' spans come in address order
+// (each lane's first unit at or past the previous lane's last: coalesced and broadcast
+// accesses, nearly every access of real shaders), counted without a set; nullopt otherwise.
+std::optional<uint64_t> CountOrderedUnits(const simt::MemoryAccess& access, simt::LaneMask lanes, uint64_t size,
+                                          uint64_t unit_bytes) {
+  uint64_t count = 0, previous_last = 0;
+  bool first_lane = true;
+  for (simt::LaneMask m = lanes; m != 0; m &= m - 1) {
+    const uint64_t offset = access.offsets[static_cast<uint32_t>(std::countr_zero(m))];
+    const uint64_t first = offset / unit_bytes, last = (offset + size - 1) / unit_bytes;
+    if (!first_lane && first < previous_last) return std::nullopt;
+    count += last - first + 1 - (!first_lane && first == previous_last ? 1 : 0);
+    previous_last = last;
+    first_lane = false;
+  }
+  return count;
+}
+
 }  // namespace
 
 void MemoryCounters::Add(const MemoryCounters& o) {
@@ -134,8 +153,12 @@ MemoryCounters CountAccess(const simt::MemoryAccess& access) {
   if (lanes == 0 || size == 0) return c;
   UnitSet units;
   if (IsSectored(access.space)) {
-    AddSpans(units, access, inside, size, kSectorBytes);
-    c.sectors = units.MakeDistinct();
+    if (const std::optional<uint64_t> ordered = CountOrderedUnits(access, inside, size, kSectorBytes)) {
+      c.sectors = *ordered;
+    } else {
+      AddSpans(units, access, inside, size, kSectorBytes);
+      c.sectors = units.MakeDistinct();
+    }
   } else if (access.space == simt::MemorySpace::kWorkgroup) {
     // Distinct 4-byte words, then the most any one bank holds.
     AddSpans(units, access, inside, size, kSharedBankBytes);
@@ -248,17 +271,30 @@ DispatchStatistics StatisticsCollector::Result() const {
   DispatchStatistics r;
   r.warp_width = warp_width_;
   r.instructions.resize(instruction_count_);
+  // Every shard's warp runs, sorted by warp, then summed per warp: the map is built in key order
+  // (one hinted insertion per warp, no lookups), which matters at 100,000s of warps.
+  std::vector<std::pair<WarpKey, WarpCounters>> runs;
+  size_t run_count = 0;
+  for (const auto& [thread, shard] : shards_) run_count += shard->warp_runs.size();
+  runs.reserve(run_count);
   for (const auto& [thread, shard] : shards_) {
     if (shard->instructions.size() > r.instructions.size()) r.instructions.resize(shard->instructions.size());
     for (size_t i = 0; i < shard->instructions.size(); ++i) r.instructions[i].Add(shard->instructions[i]);
     for (size_t k = 0; k < kMemorySpaceCount; ++k) r.spaces[k].Add(shard->spaces[k]);
-    for (const auto& [key, w] : shard->warp_runs) {
-      WarpCounters& into = r.warps[key];
-      into.instructions += w.instructions;
-      into.active_lanes += w.active_lanes;
-      into.divergences += w.divergences;
-      into.barrier_arrivals += w.barrier_arrivals;
+    runs.insert(runs.end(), shard->warp_runs.begin(), shard->warp_runs.end());
+  }
+  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t i = 0; i < runs.size();) {
+    WarpCounters sum;
+    const WarpKey key = runs[i].first;
+    for (; i < runs.size() && runs[i].first == key; ++i) {
+      const WarpCounters& w = runs[i].second;
+      sum.instructions += w.instructions;
+      sum.active_lanes += w.active_lanes;
+      sum.divergences += w.divergences;
+      sum.barrier_arrivals += w.barrier_arrivals;
     }
+    r.warps.emplace_hint(r.warps.end(), key, sum);
   }
   for (const InstructionCounters& c : r.instructions) r.totals.Add(c);
   return r;
