@@ -104,6 +104,7 @@ struct Lookup {
   Texel OnCube(int64_t i, int64_t j) const {
     const SubresourceView view = View();
     const int64_t size = view.width;  // cube faces are square
+    if (size <= 0) return BorderTexel(sampler.border);
     const uint32_t face = layer % kCubeFaces;
     const int64_t ci = std::clamp<int64_t>(i, 0, size - 1), cj = std::clamp<int64_t>(j, 0, size - 1);
     const bool out_i = ci != i, out_j = cj != j;
@@ -190,6 +191,9 @@ Placed Place(const SampledImage& image, const SampleCoordinates& at) {
 }  // namespace
 
 int64_t WrapTexel(int64_t i, int64_t size, AddressMode mode) {
+  // A level without texels in this dimension (a zero-element texel buffer's view, say) has no
+  // texel to wrap onto: the coordinate stays outside, and the lookup reads the border.
+  if (size <= 0) return -1;
   switch (mode) {
     case AddressMode::kRepeat:
       return PositiveModulo(i, size);
@@ -242,6 +246,7 @@ double LodFromGradients(const SampledImage& image, const std::array<double, 3>& 
 
 Texel Sample(const SamplerState& sampler, const SampledImage& image, const SampleCoordinates& at,
              double lod, std::optional<double> dref) {
+  if (image.level_count == 0) return BorderTexel(BorderColor::kTransparentBlack);
   const Placed placed = Place(image, at);
   const uint32_t layer = placed.layer;
   if (!sampler.compare_enable) dref.reset();
@@ -269,6 +274,7 @@ Texel Sample(const SamplerState& sampler, const SampledImage& image, const Sampl
 Texel Gather(const SamplerState& sampler, const SampledImage& image, const SampleCoordinates& at,
              uint32_t component, std::optional<double> dref) {
   if (!sampler.compare_enable) dref.reset();
+  if (image.level_count == 0) return BorderTexel(BorderColor::kTransparentBlack);
   const Placed placed = Place(image, at);
   const Lookup lookup{sampler, image, 0, placed.layer, dref, true};
   const SubresourceView view = lookup.View();

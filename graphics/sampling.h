@@ -87,7 +87,8 @@ Texel Gather(const SamplerState& sampler, const SampledImage& image, const Sampl
 // of the two results robustImageAccess allows, and never touches memory outside the image.
 Texel Fetch(const SampledImage& image, std::array<int64_t, 3> texel, int64_t layer, int64_t level);
 
-// Helpers exposed for tests: the wrapping operation and the compare.
+// Helpers exposed for tests: the wrapping operation (a dimension of size 0 wraps every
+// coordinate to -1, outside) and the compare.
 int64_t WrapTexel(int64_t i, int64_t size, AddressMode mode);
 bool Compare(CompareOp op, double reference, double texel);
 

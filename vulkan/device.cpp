@@ -45,6 +45,11 @@ std::vector<simt::BufferView> AllocationMap::All() const {
 Device::Device(PhysicalDevice* physical_device, const VkDeviceCreateInfo& info,
                const VkAllocationCallbacks*)
     : physical_device_(physical_device) {
+  if (info.pEnabledFeatures != nullptr) enabled_features_ = *info.pEnabledFeatures;
+  if (const auto* features2 = FindInChain<VkPhysicalDeviceFeatures2>(
+          info.pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2)) {
+    enabled_features_ = features2->features;
+  }
   for (uint32_t i = 0; i < info.queueCreateInfoCount; ++i) {
     const VkDeviceQueueCreateInfo& q = info.pQueueCreateInfos[i];
     for (uint32_t index = 0; index < q.queueCount; ++index) {

@@ -54,6 +54,10 @@ class Device : public Dispatchable {
   Device& operator=(const Device&) = delete;
 
   PhysicalDevice* physical_device() const { return physical_device_; }
+  // The Vulkan 1.0 features the application enabled (pEnabledFeatures or a chained
+  // VkPhysicalDeviceFeatures2), for the rules that depend on them (a CUBE_ARRAY view needs
+  // imageCubeArray).
+  const VkPhysicalDeviceFeatures& enabled_features() const { return enabled_features_; }
   Queue* GetQueue(uint32_t family, uint32_t index) const;
   VkResult WaitIdle();
 
@@ -94,6 +98,7 @@ class Device : public Dispatchable {
 
  private:
   PhysicalDevice* physical_device_;
+  VkPhysicalDeviceFeatures enabled_features_{};
   std::vector<std::unique_ptr<Queue>> queues_;
   std::atomic<bool> lost_{false};
   std::atomic<bool> loss_reported_{false};

@@ -470,6 +470,13 @@ VkResult vkCreateImageView(VkDevice device, const VkImageViewCreateInfo* pCreate
     Report(FromHandle<Device>(device), MessageKind::kInvalidUsage, "vkCreateImageView: " + why);
     return VK_ERROR_VALIDATION_FAILED_EXT;
   }
+  if (pCreateInfo->viewType == VK_IMAGE_VIEW_TYPE_CUBE_ARRAY &&
+      !FromHandle<Device>(device)->enabled_features().imageCubeArray) {
+    Report(FromHandle<Device>(device), MessageKind::kInvalidUsage,
+           "vkCreateImageView: VUID-VkImageViewCreateInfo-viewType-01004: a CUBE_ARRAY view needs "
+           "the imageCubeArray feature, which the device was not created with");
+    return VK_ERROR_VALIDATION_FAILED_EXT;
+  }
   return CreateObject<ImageView>(pAllocator, pView, *pCreateInfo,
                                  *FormatOf(pCreateInfo->format));
 }

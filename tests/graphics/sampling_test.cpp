@@ -57,6 +57,38 @@ TEST(WrapTest, AddressModesFollowTheSpecsPatterns) {
   }
 }
 
+// Regression: a dimension of size 0 divided by zero in REPEAT and MIRRORED_REPEAT (SIGFPE) and
+// clamped to an empty range in the others. Now every coordinate stays outside (-1).
+TEST(WrapTest, AZeroSizeDimensionWrapsEveryCoordinateOutside) {
+  for (AddressMode mode : {AddressMode::kRepeat, AddressMode::kMirroredRepeat, AddressMode::kClampToEdge,
+                           AddressMode::kClampToBorder, AddressMode::kMirrorClampToEdge}) {
+    for (int64_t i : {-5, -1, 0, 1, 7}) EXPECT_EQ(WrapTexel(i, 0, mode), -1) << static_cast<int>(mode) << " " << i;
+  }
+}
+
+TEST(WrapTest, SamplingAZeroSizeViewReadsTheBorderWithoutTouchingMemory) {
+  // A texel buffer of no elements viewed as a sampled image (what a zero-range view gives), and
+  // a view without levels: both sample and gather to transparent black, linear and nearest.
+  const FormatInfo& format = LookUpFormat(FormatId::kR8G8B8A8_UNORM);
+  SampledImage empty;
+  empty.format = &format;
+  empty.dimensions = 2;
+  empty.levels[0] = {&format, nullptr, 0, 0, 1, 0, 0};
+  SampledImage no_levels = empty;
+  no_levels.level_count = 0;
+  for (const SampledImage* image : {&empty, &no_levels}) {
+    for (Filter filter : {Filter::kNearest, Filter::kLinear}) {
+      SamplerState sampler;
+      sampler.mag_filter = sampler.min_filter = filter;
+      SampleCoordinates at;
+      at.coord = {0.3, 0.6, 0};
+      const Texel t = Sample(sampler, *image, at, 0.0);
+      EXPECT_EQ(t.f, (std::array<double, 4>{0, 0, 0, 0}));
+      EXPECT_EQ(Gather(sampler, *image, at, 1).f, (std::array<double, 4>{0, 0, 0, 0}));
+    }
+  }
+}
+
 // f(i, j) at texel centers, tent-filtered over the whole level with clamp-to-edge: the reference
 // for bilinear filtering (weights max(0, 1 - |u - 0.5 - i|) per axis).
 double TentReference(const std::function<double(int, int)>& f, int w, int h, double u, double v) {

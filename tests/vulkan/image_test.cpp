@@ -247,6 +247,32 @@ TEST_F(ImageTest, ShaderViewsNeedTheirFormatFeatures) {
   vkDestroyImage(device_, image, nullptr);
 }
 
+// A CUBE_ARRAY view needs imageCubeArray enabled (VUID-VkImageViewCreateInfo-viewType-01004);
+// this fixture's device does not enable it. CUBE views of the same image are fine.
+TEST_F(ImageTest, CubeArrayViewsNeedTheImageCubeArrayFeature) {
+  if (ValidationRequested()) GTEST_SKIP() << "the validation layer reports this itself";
+  VkImageCreateInfo info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 1);
+  info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+  info.arrayLayers = 12;
+  info.usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
+  VkImage image;
+  ASSERT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_SUCCESS);
+  BindMemory(image);
+  VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view_info.image = image;
+  view_info.viewType = VK_IMAGE_VIEW_TYPE_CUBE;
+  view_info.format = VK_FORMAT_R8G8B8A8_UNORM;
+  view_info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6};
+  VkImageView view;
+  ASSERT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_SUCCESS);
+  vkDestroyImageView(device_, view, nullptr);
+  view_info.viewType = VK_IMAGE_VIEW_TYPE_CUBE_ARRAY;
+  view_info.subresourceRange.layerCount = 12;
+  EXPECT_EQ(vkCreateImageView(device_, &view_info, nullptr, &view), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "VUID-VkImageViewCreateInfo-viewType-01004"));
+  vkDestroyImage(device_, image, nullptr);
+}
+
 TEST_F(ImageTest, InvalidImagesAreRefusedByRule) {
   if (ValidationRequested()) GTEST_SKIP() << "the validation layer reports these itself";
   VkImage image;
