@@ -38,6 +38,13 @@ vksim_require(VKSIM_SPIRV_CROSS_INCLUDE_DIR libspirv-cross-c-shared-dev "SPIRV-C
 # ASTC textures are decoded by ARM's reference codec (graphics/astc_decoder.cpp).
 find_package(astcenc CONFIG QUIET)
 vksim_require(astcenc_FOUND libastcenc-dev "ARM's ASTC codec (astcenc)")
+# BC1-BC5 are decoded by graphics/bc_decoder.cpp; its test compares the block layouts with
+# libsquish's decoder (which rounds to 8 bits, so it is a check, not the decoder).
+# (Debian's libsquish.pc has an empty prefix, so the header and library are found directly.)
+find_path(VKSIM_SQUISH_INCLUDE_DIR squish.h)
+find_library(VKSIM_SQUISH_LIBRARY squish)
+vksim_require(VKSIM_SQUISH_LIBRARY libsquish-dev "libsquish (BC decoding check in tests/graphics)")
+vksim_require(VKSIM_SQUISH_INCLUDE_DIR libsquish-dev "libsquish's header")
 
 find_package(VulkanHeaders CONFIG QUIET)
 find_path(VKSIM_VULKAN_INCLUDE_DIR vulkan/vulkan.h)

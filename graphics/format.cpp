@@ -96,6 +96,18 @@ size_t IndexOf(Component c) {
   return 0;
 }
 
+Encoding EncodingOf(const RegistryFormat& registry) {
+  const std::string_view name = registry.name;
+  if (registry.id == FormatId::kE5B9G9R9_UFLOAT_PACK32) return Encoding::kSharedExponent;
+  if (name.starts_with("ASTC_")) return Encoding::kAstc;
+  if (name.starts_with("BC1_")) return Encoding::kBc1;
+  if (name.starts_with("BC2_")) return Encoding::kBc2;
+  if (name.starts_with("BC3_")) return Encoding::kBc3;
+  if (name.starts_with("BC4_")) return Encoding::kBc4;
+  if (name.starts_with("BC5_")) return Encoding::kBc5;
+  return Encoding::kChannels;
+}
+
 FormatInfo BuildInfo(const RegistryFormat& registry) {
   FormatInfo info{};
   info.id = registry.id;
@@ -106,8 +118,7 @@ FormatInfo BuildInfo(const RegistryFormat& registry) {
   info.block_height = registry.block_height;
   info.packed = registry.packed_bits != 0;
   info.storage_format = registry.storage_format;
-  info.encoding = info.compressed() ? Encoding::kAstc : Encoding::kChannels;
-  if (registry.id == FormatId::kE5B9G9R9_UFLOAT_PACK32) info.encoding = Encoding::kSharedExponent;
+  info.encoding = EncodingOf(registry);
   info.channel_count = registry.component_count;
   unsigned next_offset = registry.packed_bits;
   for (uint8_t i = 0; i < info.channel_count; ++i) {

@@ -44,6 +44,11 @@ enum class Encoding : uint8_t {
   kChannels,        // independent channels at fixed bit positions
   kSharedExponent,  // E5B9G9R9_UFLOAT_PACK32
   kAstc,            // ASTC LDR blocks (decoded by ARM's astcenc, astc_decoder.h)
+  kBc1,             // BC1 (S3TC DXT1) RGB / RGBA blocks (bc_decoder.h)
+  kBc2,             // BC2 (DXT3): explicit 4-bit alpha, BC1 colors
+  kBc3,             // BC3 (DXT5): interpolated alpha, BC1 colors
+  kBc4,             // BC4 (RGTC1): one interpolated channel, unsigned or signed
+  kBc5,             // BC5 (RGTC2): two BC4 channels
 };
 // What a shader reads from an aspect of the format: floats or 32/64-bit integers.
 enum class TexelClass : uint8_t { kFloat, kUint, kSint };

@@ -50,6 +50,10 @@ SUPPORTED = (
        for size in ("4x4", "5x4", "5x5", "6x5", "6x6", "8x5", "8x6", "8x8", "10x5", "10x6", "10x8",
                     "10x10", "12x10", "12x12")
        for kind in ("UNORM", "SRGB")]
+    # BC1-BC5 (graphics/bc_decoder.h); BC6H and BC7 have no decoder yet and stay unsupported.
+    + ["BC1_RGB_UNORM_BLOCK", "BC1_RGB_SRGB_BLOCK", "BC1_RGBA_UNORM_BLOCK", "BC1_RGBA_SRGB_BLOCK",
+       "BC2_UNORM_BLOCK", "BC2_SRGB_BLOCK", "BC3_UNORM_BLOCK", "BC3_SRGB_BLOCK", "BC4_UNORM_BLOCK",
+       "BC4_SNORM_BLOCK", "BC5_UNORM_BLOCK", "BC5_SNORM_BLOCK"]
 )
 
 
@@ -80,8 +84,17 @@ def main():
         components = []
         for c in f.iter("component"):
             bits = c.get("bits")
+            numeric = c.get("numericFormat")
+            # Debian 12's vk.xml (1.3.239) lists the components of BC4/BC5_SNORM_BLOCK as SRGB, a
+            # registry error fixed later; the format's name and the spec say SNORM.
+            if name.endswith("_SNORM_BLOCK") and numeric == "SRGB":
+                numeric = "SNORM"
+            # The same vk.xml gives B10G11R11_UFLOAT_PACK32's R 10 bits; the name and the spec's
+            # format description say 11 (R in bits 0-10).
+            if name == "B10G11R11_UFLOAT_PACK32" and c.get("name") == "R":
+                bits = "11"
             components.append(
-                f"VKSIM_COMPONENT({c.get('name')}, {c.get('numericFormat')}, "
+                f"VKSIM_COMPONENT({c.get('name')}, {numeric}, "
                 f"{0 if bits == 'compressed' else int(bits)})")
         spirv = f.find("spirvimageformat")
         storage = spirv.get("name") if spirv is not None else ""

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "graphics/astc_decoder.h"
+#include "graphics/bc_decoder.h"
 
 namespace vksim::graphics {
 
@@ -18,6 +19,7 @@ Texel ReadTexel(const SubresourceView& view, uint32_t x, uint32_t y, uint32_t z,
     if (!DecodeAstcBlock(format, view.BlockAt(x, y, z), block)) return Texel{};
     return block[(y % format.block_height) * format.block_width + x % format.block_width];
   }
+  if (IsBcEncoding(format.encoding)) return DecodeBcTexel(format, view.BlockAt(x, y, z), x % 4, y % 4);
   return DecodeTexel(format, view.BlockAt(x, y, z), aspect);
 }
 

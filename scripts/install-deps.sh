@@ -10,7 +10,7 @@ packages=(
   spirv-headers spirv-tools spirv-cross libspirv-cross-c-shared-dev glslang-tools glslang-dev
   libvulkan-dev vulkan-tools vulkan-validationlayers mesa-vulkan-drivers
   libtbb-dev libgtest-dev libgmock-dev libbenchmark-dev libstb-dev
-  libcli11-dev nlohmann-json3-dev libmpfr-dev libastcenc-dev
+  libcli11-dev nlohmann-json3-dev libmpfr-dev libastcenc-dev libsquish-dev
   clang clang-format
 )
 

@@ -238,6 +238,10 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   features_.shaderResourceMinLod = VK_TRUE;       // the MinLod image operand
   // Cube and cube-array views: face selection and seamless filtering (graphics/cube_map.h).
   features_.imageCubeArray = VK_TRUE;
+  // Every ASTC LDR format is sampled, filtered linearly and blitted from (graphics/astc_decoder.h),
+  // the feature's definition. textureCompressionBC needs BC6H and BC7 too, which vksim does not
+  // decode (BC1-BC5 are supported format by format: graphics/bc_decoder.h).
+  features_.textureCompressionASTC_LDR = VK_TRUE;
 
   vulkan11_features_.storageBuffer16BitAccess = VK_TRUE;
   vulkan11_features_.uniformAndStorageBuffer16BitAccess = VK_TRUE;
@@ -272,13 +276,14 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   // device's AllocationMap (device.h). Capture/replay would need fixed addresses: not offered.
   vulkan12_features_.bufferDeviceAddress = VK_TRUE;
   // Descriptor indexing, only the parts that work (tests/vulkan/compute_features_test.cpp,
-  // bindless_test.cpp): set contents are read when a dispatch executes, so updates after binding
-  // are seen; unwritten descriptors read as null descriptors; variable-count bindings get their
-  // count; runtime-sized buffer arrays indexed per lane (non-uniform) by each pointer's element
-  // bits (spirv_exec/program_internal.h). Not offered: updateUnusedWhilePending (a dispatch reads
-  // every descriptor its program declares when it starts, so a host update of one it does not
-  // use would race with that read), image and texel-buffer arrays (no images yet), and the
-  // aggregate descriptorIndexing, which needs all of them.
+  // bindless_test.cpp, bindless_images_test.cpp): set contents are read when a dispatch
+  // executes, so updates after binding are seen; unwritten descriptors read as null descriptors;
+  // variable-count bindings get their count; runtime-sized buffer arrays indexed per lane
+  // (non-uniform) by each pointer's element bits (spirv_exec/program_internal.h), image and
+  // texel-buffer arrays by the lane's element of the binding's root. Not offered:
+  // updateUnusedWhilePending (a dispatch reads every descriptor its program declares when it
+  // starts, so a host update of one it does not use would race with that read), input
+  // attachment arrays (no SubpassData images), and so the aggregate descriptorIndexing.
   vulkan12_features_.descriptorBindingUniformBufferUpdateAfterBind = VK_TRUE;
   vulkan12_features_.descriptorBindingStorageBufferUpdateAfterBind = VK_TRUE;
   vulkan12_features_.descriptorBindingPartiallyBound = VK_TRUE;
@@ -286,6 +291,16 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   vulkan12_features_.runtimeDescriptorArray = VK_TRUE;
   vulkan12_features_.shaderStorageBufferArrayNonUniformIndexing = VK_TRUE;
   vulkan12_features_.shaderUniformBufferArrayNonUniformIndexing = VK_TRUE;
+  vulkan12_features_.shaderSampledImageArrayNonUniformIndexing = VK_TRUE;
+  vulkan12_features_.shaderStorageImageArrayNonUniformIndexing = VK_TRUE;
+  vulkan12_features_.shaderUniformTexelBufferArrayNonUniformIndexing = VK_TRUE;
+  vulkan12_features_.shaderStorageTexelBufferArrayNonUniformIndexing = VK_TRUE;
+  vulkan12_features_.shaderUniformTexelBufferArrayDynamicIndexing = VK_TRUE;
+  vulkan12_features_.shaderStorageTexelBufferArrayDynamicIndexing = VK_TRUE;
+  vulkan12_features_.descriptorBindingSampledImageUpdateAfterBind = VK_TRUE;
+  vulkan12_features_.descriptorBindingStorageImageUpdateAfterBind = VK_TRUE;
+  vulkan12_features_.descriptorBindingUniformTexelBufferUpdateAfterBind = VK_TRUE;
+  vulkan12_features_.descriptorBindingStorageTexelBufferUpdateAfterBind = VK_TRUE;
 
   vulkan13_features_.privateData = VK_TRUE;
   // Dynamic rendering (vkCmdBeginRendering) and imageless framebuffers (views named at

@@ -1,8 +1,10 @@
-# Unit tests of graphics/: the spec's texel conversions, the format table, ASTC decoding, and the
+# Unit tests of graphics/: the spec's texel conversions, the format table, ASTC and BC decoding
+# (BC against the spec's formulas and libsquish), and the
 # fixed-function stages (each against an independent CPU reference).
 add_executable(vksim_graphics_test
   astc_decoder_test.cpp
   attachments_test.cpp
+  bc_decoder_test.cpp
   clipping_test.cpp
   cube_map_test.cpp
   depth_blend_test.cpp
@@ -23,7 +25,8 @@ add_executable(vksim_graphics_test
   tiles_test.cpp
   vertex_input_test.cpp)
 target_link_libraries(vksim_graphics_test PRIVATE vksim_graphics vksim_graphics_shading astcenc::astcenc
-                                                  GTest::gtest_main)
+                                                  ${VKSIM_SQUISH_LIBRARY} GTest::gtest_main)
+target_include_directories(vksim_graphics_test PRIVATE ${VKSIM_SQUISH_INCLUDE_DIR})
 vksim_add_shaders(vksim_graphics_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
   SOURCES
     shaders/thesis_triangle.frag

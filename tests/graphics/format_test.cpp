@@ -25,8 +25,8 @@ std::vector<std::byte> Bytes(T value) {
 
 TEST(FormatTableTest, ListsEveryAdvertisedFamily) {
   // Which VkFormats are (not) supported is vulkan/format_map's test; here: the ids are dense.
-  EXPECT_EQ(SupportedFormats().size(), 157u);
-  EXPECT_EQ(kFormatCount, 157u);
+  EXPECT_EQ(SupportedFormats().size(), 169u);
+  EXPECT_EQ(kFormatCount, 169u);
   for (size_t i = 0; i < SupportedFormats().size(); ++i) {
     EXPECT_EQ(SupportedFormats()[i].id, static_cast<FormatId>(i)) << SupportedFormats()[i].name;
   }
@@ -100,6 +100,13 @@ TEST(FormatLayoutTest, PackedChannelsFollowNameOrderFromTheTopBit) {
   EXPECT_EQ(f.f[1], 0.5);
   EXPECT_EQ(f.f[2], 2.0);
   EXPECT_EQ(f.f[3], 1.0);
+  // Regression: R has 11 bits (Debian 12's vk.xml says 10, which read R from bits 1-10): the
+  // lowest mantissa bit of R counts, and G's field starts at bit 11.
+  const uint32_t odd = (15u << 6) | 1u;  // 1 + 1/64
+  EXPECT_EQ(DecodeTexel(Info(FormatId::kB10G11R11_UFLOAT_PACK32), Bytes(odd).data(), kAspectColor).f[0],
+            1.0 + 1.0 / 64);
+  EXPECT_EQ(Info(FormatId::kB10G11R11_UFLOAT_PACK32).channels[2].bit_width, 11);
+  EXPECT_EQ(Info(FormatId::kB10G11R11_UFLOAT_PACK32).channels[2].bit_offset, 0);
 }
 
 TEST(FormatLayoutTest, SrgbAlphaIsLinear) {

@@ -31,7 +31,10 @@ vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DI
                           shaders/message_passing_glsl450.comp shaders/spin_lock_vmm.comp
                           shaders/spin_lock_glsl450.comp shaders/bindless.comp shaders/image_ops.comp
                           shaders/graphics_color.vert shaders/graphics_color.frag
-                          shaders/image_cube.comp)
+                          shaders/image_cube.comp shaders/image_bc.comp
+                          shaders/image_depth_compare.comp shaders/bindless_images.comp
+                          shaders/storage_roundtrip_float.comp shaders/storage_roundtrip_uint.comp
+                          shaders/storage_roundtrip_sint.comp)
 
 # The features Vulkan 1.0-1.3 make mandatory, from the Khronos profiles file (core_features_test).
 set(mandatory_features ${CMAKE_CURRENT_BINARY_DIR}/generated/mandatory_features.h)
@@ -53,7 +56,9 @@ foreach(name loader compute combined_program stress image memory_model graphics)
   add_executable(${target} ${name}_test.cpp)
   if(name STREQUAL "compute")
     target_sources(${target} PRIVATE compute_features_test.cpp client_features_test.cpp bindless_test.cpp
-                                     image_shader_test.cpp image_cube_test.cpp)
+                                     bindless_images_test.cpp storage_formats_test.cpp
+                                     image_shader_test.cpp image_cube_test.cpp image_bc_test.cpp
+                                     image_depth_compare_test.cpp)
   endif()
   if(name STREQUAL "loader")
     target_sources(${target} PRIVATE core_features_test.cpp ${mandatory_features})

@@ -214,7 +214,9 @@ TEST_F(DescriptorIndexing, FeaturesAreAdvertised) {
   EXPECT_TRUE(indexing.runtimeDescriptorArray);  // bindless_test.cpp
   EXPECT_TRUE(indexing.shaderStorageBufferArrayNonUniformIndexing);
   EXPECT_FALSE(indexing.descriptorBindingUpdateUnusedWhilePending);
-  EXPECT_FALSE(indexing.descriptorBindingSampledImageUpdateAfterBind);  // no images
+  EXPECT_TRUE(indexing.descriptorBindingSampledImageUpdateAfterBind);  // bindless_images_test.cpp
+  EXPECT_TRUE(indexing.shaderSampledImageArrayNonUniformIndexing);
+  EXPECT_FALSE(indexing.shaderInputAttachmentArrayNonUniformIndexing);  // no SubpassData images
 }
 
 // --- Shader features of issue 10 (items 4 and 15): advertised with their extensions ---------

@@ -79,13 +79,16 @@ TEST(FormatMap, EveryVkFormatWithFeaturesMapsAndRoundTrips) {
   for (const FormatInfo& info : graphics::SupportedFormats()) {
     EXPECT_EQ(FormatOf(VkFormatOf(info.id)), &info) << info.name;
   }
-  // Not supported: BC (no exact decoder), ETC2/EAC, multi-planar, D16_UNORM_S8_UINT, extensions.
-  for (VkFormat f : {VK_FORMAT_UNDEFINED, VK_FORMAT_BC1_RGB_UNORM_BLOCK, VK_FORMAT_BC7_SRGB_BLOCK,
+  // Not supported: BC6H and BC7 (no decoder), ETC2/EAC, multi-planar, D16_UNORM_S8_UINT,
+  // extensions.
+  for (VkFormat f : {VK_FORMAT_UNDEFINED, VK_FORMAT_BC6H_UFLOAT_BLOCK, VK_FORMAT_BC7_SRGB_BLOCK,
                      VK_FORMAT_ETC2_R8G8B8_UNORM_BLOCK, VK_FORMAT_G8_B8R8_2PLANE_420_UNORM,
                      VK_FORMAT_D16_UNORM_S8_UINT, VK_FORMAT_A4R4G4B4_UNORM_PACK16}) {
     EXPECT_EQ(FormatOf(f), nullptr) << f;
   }
-  EXPECT_EQ(FormatName(VK_FORMAT_BC1_RGB_UNORM_BLOCK), "VkFormat 131");
+  EXPECT_EQ(FormatName(VK_FORMAT_BC7_UNORM_BLOCK), "VkFormat 145");
+  EXPECT_NE(FormatOf(VK_FORMAT_BC1_RGB_UNORM_BLOCK), nullptr);
+  EXPECT_NE(FormatOf(VK_FORMAT_BC5_SNORM_BLOCK), nullptr);
 }
 
 TEST(FormatMap, GraphicsTraitsAgreeWithTheVulkanHeaders) {
@@ -107,8 +110,12 @@ TEST(FormatMap, GraphicsTraitsAgreeWithTheVulkanHeaders) {
     for (uint8_t i = 0; i < info.channel_count; ++i) {
       const graphics::Channel& ch = info.channels[i];
       EXPECT_EQ(ComponentLetter(ch.component), vk::componentName(vf, i)[0]) << int{i};
-      EXPECT_EQ(ch.bit_width, vk::componentBits(vf, i)) << int{i};
-      const std::string_view expected = vk::componentNumericFormat(vf, i);
+      // The same registry gives B10G11R11's R 10 bits instead of 11 (generate_format_traits.py).
+      const bool short_red = info.id == graphics::FormatId::kB10G11R11_UFLOAT_PACK32 && i == 2;
+      EXPECT_EQ(ch.bit_width, short_red ? 11 : vk::componentBits(vf, i)) << int{i};
+      std::string_view expected = vk::componentNumericFormat(vf, i);
+      // Debian 12's registry calls BC4/BC5_SNORM's components SRGB (generate_format_traits.py).
+      if (std::string_view(info.name).ends_with("_SNORM_BLOCK") && expected == "SRGB") expected = "SNORM";
       const bool srgb_alpha = expected == "SRGB" && ch.component == graphics::Component::kA;
       EXPECT_EQ(NumericName(ch.numeric), srgb_alpha ? "UNORM" : expected) << int{i};
     }

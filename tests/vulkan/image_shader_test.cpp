@@ -9,92 +9,12 @@
 #include <cstring>
 #include <vector>
 
-#include "compute_fixture.h"
+#include "image_fixture.h"
 
 namespace vksim::test {
 namespace {
 
-struct TestImage {
-  VkImage image = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VkImageView view = VK_NULL_HANDLE;
-  VkFormat format = VK_FORMAT_UNDEFINED;
-  uint32_t width = 0, height = 0, levels = 1;
-};
-
-class ImageShaderTest : public Compute {
- protected:
-  void TearDown() override {
-    for (const TestImage& i : images_) {
-      vkDestroyImageView(device_, i.view, nullptr);
-      vkDestroyImage(device_, i.image, nullptr);
-      vkFreeMemory(device_, i.memory, nullptr);
-    }
-    for (VkBufferView v : buffer_views_) vkDestroyBufferView(device_, v, nullptr);
-    for (VkSampler s : samplers_) vkDestroySampler(device_, s, nullptr);
-    if (pool_for_images_ != VK_NULL_HANDLE) vkDestroyDescriptorPool(device_, pool_for_images_, nullptr);
-    Compute::TearDown();
-  }
-
-  TestImage MakeImage(VkFormat format, uint32_t width, uint32_t height, uint32_t levels, VkImageUsageFlags usage) {
-    TestImage t{VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, format, width, height, levels};
-    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    info.imageType = VK_IMAGE_TYPE_2D;
-    info.format = format;
-    info.extent = {width, height, 1};
-    info.mipLevels = levels;
-    info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
-    info.tiling = VK_IMAGE_TILING_OPTIMAL;
-    info.usage = usage | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &t.image), VK_SUCCESS);
-    VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(device_, t.image, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex = MemoryType(0);
-    EXPECT_EQ(vkAllocateMemory(device_, &alloc, nullptr, &t.memory), VK_SUCCESS);
-    EXPECT_EQ(vkBindImageMemory(device_, t.image, t.memory, 0), VK_SUCCESS);
-    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view.image = t.image;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view.format = format;
-    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
-    EXPECT_EQ(vkCreateImageView(device_, &view, nullptr, &t.view), VK_SUCCESS);
-    images_.push_back(t);
-    return t;
-  }
-
-  VkBufferView MakeBufferView(const Buffer& buffer, VkFormat format, VkDeviceSize range) {
-    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-    info.buffer = buffer.buffer;
-    info.format = format;
-    info.range = range;
-    VkBufferView view = VK_NULL_HANDLE;
-    EXPECT_EQ(vkCreateBufferView(device_, &info, nullptr, &view), VK_SUCCESS);
-    buffer_views_.push_back(view);
-    return view;
-  }
-
-  static void Barrier(VkCommandBuffer cb, VkImage image, uint32_t levels, VkImageLayout from, VkImageLayout to,
-                      VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags src_stage,
-                      VkPipelineStageFlags dst_stage) {
-    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    b.srcAccessMask = src;
-    b.dstAccessMask = dst;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
-    vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
-  }
-
-  std::vector<TestImage> images_;
-  std::vector<VkBufferView> buffer_views_;
-  std::vector<VkSampler> samplers_;
-  VkDescriptorPool pool_for_images_ = VK_NULL_HANDLE;
-};
+class ImageShaderTest : public ImageFixture {};
 
 // Texel c of RGBA8 texel (i, j) of level l of texture_in.
 uint8_t TextureByte(uint32_t l, uint32_t i, uint32_t j, uint32_t c) {

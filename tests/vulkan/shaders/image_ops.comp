@@ -2,8 +2,8 @@
 // them against a CPU reference): storage reads in and out of bounds, fetch of a mip level,
 // nearest sampling with a constant offset, gathers (plain, with an offset), size and level
 // queries, uniform and storage texel buffers, and atomics on an R32_UINT storage image. One
-// workgroup of 64 invocations. (Depth-compare sampling is not here: filling a depth image needs
-// a graphics queue, which vksim does not have yet; tests/graphics/sampling_test.cpp checks it.)
+// workgroup of 64 invocations. (Depth-compare sampling: image_depth_compare.comp; BC textures:
+// image_bc.comp.)
 #version 450
 
 layout(local_size_x = 64) in;
