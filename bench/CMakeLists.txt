@@ -33,7 +33,12 @@ vksim_add_shaders(vksim_bench_shaders
     shaders/bench_textured.frag
     ${PROJECT_SOURCE_DIR}/shaders/thesis_triangle.vert
     ${PROJECT_SOURCE_DIR}/shaders/thesis_triangle.frag
-    shaders/large_grid.comp)
+    shaders/large_grid.comp
+    accuracy/shaders/nbody.comp
+    accuracy/shaders/blackscholes.comp
+    accuracy/shaders/dot.comp
+    accuracy/shaders/fft2d.comp
+    accuracy/shaders/jacobi.comp)
 
 add_executable(vksim-bench
   side_by_side/main.cpp
@@ -42,7 +47,8 @@ add_executable(vksim-bench
   side_by_side/host_stream.cpp
   side_by_side/report.cpp
   side_by_side/vulkan_harness.cpp
-  side_by_side/workloads.cpp)
+  side_by_side/workloads.cpp
+  accuracy/workloads.cpp)
 target_include_directories(vksim-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vksim-bench PRIVATE PkgConfig::VULKAN_LOADER CLI11::CLI11 Threads::Threads)
 # The build tree's shaders and vksim manifest are the defaults; --shader-dir and --driver

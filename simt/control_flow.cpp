@@ -217,6 +217,8 @@ void RunWarp(Warp& w) {
   }
   Observer& observer = *w.observer;
   const bool registers = observer.WantsRegisters();
+  // Superinstructions run as their parts, so every instruction is seen (kernel.h).
+  const Handler* plain = w.program->plain_handlers.empty() ? nullptr : w.program->plain_handlers.data();
   observer.OnWarpResume(w.id);
   if (!registers && observer.WantsInstructionBatches()) {
     InstructionEvent batch[kInstructionBatch];
@@ -240,7 +242,7 @@ void RunWarp(Warp& w) {
     const Instr& in = code[pc];
     observer.OnInstruction(w.id, pc, active);
     ++w.pc;
-    const bool more = in.run(in, w);
+    const bool more = (plain != nullptr ? plain[pc] : in.run)(in, w);
     if (registers) observer.OnRegisters(w.id, pc, active, w.regs);
     if (!more) break;
   }

@@ -193,6 +193,12 @@ class Kernel {
   std::vector<CallSite> calls;
   std::vector<uint32_t> extra;  // handler-specific operand lists
   std::vector<SourceRef> sources;
+  // Superinstructions (issue 17; simt/superinstruction.h): where code[i].run runs both code[i] and
+  // code[i + 1] (the second stays in `code`, so instruction indices, block lengths and the
+  // instruction budget are unchanged), plain_handlers[i] is code[i]'s own handler. An observed
+  // warp runs plain_handlers, one instruction at a time, so an observer sees one event per
+  // instruction with its own index. Empty when no instruction is fused.
+  std::vector<Handler> plain_handlers;
 };
 
 }  // namespace vksim::simt

@@ -34,6 +34,20 @@
 //
 // A value that must keep its slot for the whole kernel (constants copied once into each pooled
 // warp, anything read outside the instruction stream) is not given to this allocator.
+//
+// Coalescing (issue 17): an executor names the copies it would emit (a phi's incoming value into
+// the phi's result, on an edge) and the allocator gives both values one slot when their exact
+// live sets are disjoint, so the copy reads and writes the same slot and the executor drops it.
+// The exact live set of a value is computed per position, with each position split in two: every
+// read and every ordinary write happens in the first half (so a result still never shares with
+// an operand), and the "late" writes in the second: a parallel copy's writes (phi copies happen
+// after every read of the terminator they belong to) and the results of instructions the
+// executor declares in place (each lane's operands are read before that lane's result is written,
+// component by component: elementwise operations), whose result may then share a slot with an
+// operand of the same size, such as `i = i + 1` with the phi of `i`. Coalesced values form a class
+// that the linear scan places as one value over the hull of their ranges; the values of one
+// class never interfere, so per-lane exactness (above) holds for them as for any shared slot.
+// With reuse off nothing is coalesced.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +65,14 @@ struct AllocationValue {
   uint32_t alignment = 1;  // a power of two
   std::vector<uint32_t> defs;  // positions where lanes write the value (fully, for those lanes)
   std::vector<uint32_t> uses;  // positions where lanes read it
+  // Positions where a parallel copy writes the value after every read there (phi copies at a
+  // predecessor's terminator). They count as defs for the dataflow and the ranges.
+  std::vector<uint32_t> late_defs;
+};
+
+// `dst` takes `src`'s value by a copy the executor emits only if their slots differ.
+struct AllocationCopy {
+  uint32_t dst = 0, src = 0;  // indices into RegisterAllocationProblem::values
 };
 
 struct RegisterAllocationProblem {
@@ -58,6 +80,10 @@ struct RegisterAllocationProblem {
   std::vector<AllocationValue> values;
   uint32_t base = 0;   // the first offset to hand out (aligned for every value)
   bool reuse = true;   // false: one slot per value for the whole function (for comparison)
+  // Copies to coalesce where the values allow, most important first (loop back edges).
+  std::vector<AllocationCopy> copies;
+  // Positions whose instruction is in place (see "Coalescing" above); sorted or not.
+  std::vector<uint32_t> in_place;
 };
 
 struct LiveRange {
@@ -69,6 +95,7 @@ struct RegisterAllocation {
   std::vector<uint32_t> offsets;  // per value: its slot's offset
   std::vector<LiveRange> ranges;  // per value
   uint32_t end = 0;               // one past the last byte handed out (>= base)
+  uint32_t coalesced = 0;         // copies of problem.copies whose two values share a slot
 };
 
 // Whether VKSIM_REGISTER_REUSE asks for shared slots (read at each call, so a test can build
@@ -77,6 +104,13 @@ bool ReuseRegistersByDefault();
 
 // Each value's live range, from the dataflow described above.
 std::vector<LiveRange> ComputeLiveRanges(const RegisterAllocationProblem& problem);
+
+// A closed interval of half-positions: 2p is the first half of position p, 2p + 1 the second.
+struct HalfInterval {
+  uint32_t first = 0, last = 0;
+};
+// Each value's exact live set (see "Coalescing"), as sorted disjoint intervals.
+std::vector<std::vector<HalfInterval>> ComputeExactLiveSets(const RegisterAllocationProblem& problem);
 
 // Slots for every value: disjoint for values whose live ranges overlap (all of them when
 // problem.reuse is false).

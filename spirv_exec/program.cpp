@@ -2,6 +2,8 @@
 // parsing and decoding into a Program (program_builder.cpp).
 #include "spirv_exec/program.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <unordered_map>
 
@@ -94,6 +96,15 @@ std::string Specialize(std::vector<uint32_t>& words, std::span<const Specializat
   return {};
 }
 
+// VKSIM_SUPERINSTRUCTIONS: "on" (the default) or "off", read at each build.
+bool SuperinstructionsByDefault() {
+  const char* text = std::getenv("VKSIM_SUPERINSTRUCTIONS");
+  if (text == nullptr || *text == '\0' || std::strcmp(text, "on") == 0) return true;
+  if (std::strcmp(text, "off") == 0) return false;
+  std::fprintf(stderr, "vksim: ignoring VKSIM_SUPERINSTRUCTIONS=%s (use on or off)\n", text);
+  return true;
+}
+
 }  // namespace
 
 BuildResult BuildComputeProgram(std::span<const uint32_t> words, std::string_view entry_point,
@@ -156,6 +167,7 @@ BuildResult BuildProgram(std::span<const uint32_t> words, std::string_view entry
   program->name = options.name;
   program->info.stage = stage;
   ProgramBuilder builder(module, types, *program, simt::ReuseRegistersByDefault());
+  builder.SetSuperinstructions(options.superinstructions && SuperinstructionsByDefault());
   if (!builder.Build(*entry)) {
     result.error = builder.error();
     return result;

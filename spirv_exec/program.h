@@ -32,6 +32,10 @@ struct ProgramOptions {
   // lets the optimizer fuse multiply-adds and evaluates fp32 functions in single precision.
   simt::Precision precision = simt::DefaultMachineConfig().precision;
   std::string name;          // for reports: e.g. the shader module's debug name or hash
+  // Fuse measured instruction pairs into superinstructions (simt/superinstruction.h); results
+  // and observed events are the same either way. VKSIM_SUPERINSTRUCTIONS=off turns it off for
+  // every program built afterwards (to measure what it buys).
+  bool superinstructions = true;
 };
 
 // A descriptor the shader declares, for checking against the pipeline layout.

@@ -707,9 +707,21 @@ uint32_t ProgramBuilder::MakeEdge(const Function& fn, uint32_t from, uint32_t to
     for (uint32_t i = 3; i + 1 < inst.in.count; i += 2) {
       if (inst.word(i + 1) != from) continue;
       const uint32_t src = inst.word(i);
+      if (Reg(inst.word(2)) == Reg(src)) continue;  // coalesced (program_builder_registers.cpp): nothing to copy
       if (phi_results.count(src)) e.copies_overlap = true;
       program_.phi_copies.push_back(PhiCopy{Reg(inst.word(2)), Reg(src), RegLayoutIndex(inst.word(1))});
       ++e.copy_count;
+    }
+  }
+  // Coalescing may also give a copy's source the slot of another copy's destination on this
+  // edge: such copies are parallel, read through scratch like phis that read each other.
+  for (uint32_t i = 0; i < e.copy_count && !e.copies_overlap; ++i) {
+    const PhiCopy& x = program_.phi_copies[e.first_copy + i];
+    const uint32_t x_end = x.src + program_.reg_layouts[x.layout].lane_bytes() * width();
+    for (uint32_t j = 0; j < e.copy_count; ++j) {
+      const PhiCopy& y = program_.phi_copies[e.first_copy + j];
+      const uint32_t y_end = y.dst + program_.reg_layouts[y.layout].lane_bytes() * width();
+      if (i != j && x.src < y_end && y.dst < x_end) e.copies_overlap = true;
     }
   }
   if (e.copies_overlap) {
@@ -950,7 +962,39 @@ bool ProgramBuilder::Build(const EntryPoint& entry) {
   program_.info.workgroup_memory_bytes = static_cast<uint32_t>(program_.workgroup_bytes);
   program_.info.instruction_count = static_cast<uint32_t>(program_.code.size());
   RecordResultRegisters();
+  if (superinstructions_) FuseSuperinstructions();
   return error_.empty();
+}
+
+// Pairs of consecutive instructions become superinstructions (simt/superinstruction.h) where a
+// table knows their two handlers, best-ranked pairs first, each instruction in one pair at most.
+// The instructions, their indices and their block lengths stay as they are; only the first
+// one's handler changes, and plain_handlers keeps every instruction's own handler for
+// observed warps.
+void ProgramBuilder::FuseSuperinstructions() {
+  std::vector<Instr>& code = program_.code;
+  if (code.size() < 2) return;
+  std::vector<FusedPair> table = ArithmeticSuperinstructions();
+  table.insert(table.end(), MemorySuperinstructions().begin(), MemorySuperinstructions().end());
+  uint32_t worst_rank = 0;
+  for (const FusedPair& pair : table) worst_rank = std::max(worst_rank, pair.rank);
+  std::vector<Handler> plain(code.size());
+  for (size_t i = 0; i < code.size(); ++i) plain[i] = code[i].run;
+  std::vector<uint8_t> taken(code.size(), 0);
+  bool any = false;
+  for (uint32_t rank = 0; rank <= worst_rank; ++rank) {
+    for (size_t i = 0; i + 1 < code.size(); ++i) {
+      if (taken[i] || taken[i + 1]) continue;
+      for (const FusedPair& pair : table) {
+        if (pair.rank != rank || pair.first != plain[i] || pair.second != plain[i + 1]) continue;
+        code[i].run = pair.fused;
+        taken[i] = taken[i + 1] = 1;
+        any = true;
+        break;
+      }
+    }
+  }
+  if (any) program_.plain_handlers = std::move(plain);
 }
 
 // Introspection (introspection.h): the register each instruction's result is in, once all are

@@ -78,6 +78,8 @@ class ProgramBuilder {
 
   // Builds everything; returns false with error() set.
   bool Build(const EntryPoint& entry);
+  // Whether Build fuses measured instruction pairs into superinstructions (the default).
+  void SetSuperinstructions(bool on) { superinstructions_ = on; }
 
   static constexpr uint32_t kNoReg = ~0u;
 
@@ -137,6 +139,8 @@ class ProgramBuilder {
   std::vector<std::vector<uint32_t>> block_pcs_;  // per function index, per block index
   std::vector<BlockOrder> block_orders_;          // per function index
   bool reuse_registers_ = true;
+  bool superinstructions_ = true;
+  void FuseSuperinstructions();
   uint32_t next_reg_ = 0;
   std::vector<std::pair<uint32_t, uint32_t>> source_results_;  // per SourceRef: result id, type (0: none)
   void RecordResultRegisters();
@@ -153,6 +157,23 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectSubgroup(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectIntegerDot(ProgramBuilder& b, const Inst& inst, bool& handled);
 bool SelectFragment(ProgramBuilder& b, const Inst& inst, bool& handled);
+
+// Whether the handler SelectArithmetic picks for opcode `opcode` is elementwise (simt's Apply* helpers):
+// each lane's operands are read before that lane's result is written, component by component,
+// so its result may share a slot with an operand of the same layout (register coalescing).
+bool ReadsOperandsBeforeWritingResult(uint32_t opcode);
+
+// Superinstructions (simt/superinstruction.h): `fused` runs an instruction whose handler is
+// `first` and the next one, whose handler is `second`. Lower `rank` is fused first where pairs
+// compete for an instruction.
+struct FusedPair {
+  Handler first = nullptr, second = nullptr, fused = nullptr;
+  uint32_t rank = 0;
+};
+// The pairs of select_arithmetic.cpp (compare + branch, chains of elementwise operations).
+const std::vector<FusedPair>& ArithmeticSuperinstructions();
+// The pairs of select_memory.cpp (an element's address and its load or store).
+const std::vector<FusedPair>& MemorySuperinstructions();
 
 // Images (select_image.cpp): the descriptor kind a UniformConstant variable of type `type`
 // binds (none when it is no image, sampler or sampled image), and OpLoad of such a variable.

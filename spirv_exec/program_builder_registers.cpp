@@ -10,7 +10,10 @@
 // the predecessor (where simt's CopyPhis runs); every other result is written at its own
 // instruction, and every operand word naming a value is a read there (literals that happen to
 // equal an id only lengthen a range). A value that shares its register with part of another
-// (an extract read in place, a folding guard) counts as a read of that other value.
+// (an extract read in place, a folding guard) counts as a read of that other value. Each phi
+// and its incoming values are offered to the allocator's coalescing (register_allocation.h): an
+// edge whose copy reads and writes one slot emits no copy (MakeEdge), and elementwise
+// instructions are declared in place, so a loop counter `i + 1` can take the slot of `i`.
 #include <algorithm>
 #include <cstring>
 
@@ -277,22 +280,31 @@ bool ProgramBuilder::AllocateFunctionRegisters(const Function& fn, uint32_t func
     for (uint32_t s : bo.successors[bi]) block.successors.push_back(bo.order[s]);
   }
   for (uint32_t id : fn.params) problem.values[value_index.at(id)].defs.push_back(0);
+  std::vector<simt::AllocationCopy> back_copies, forward_copies;
   for (uint32_t bi = 0; bi < n; ++bi) {
     uint32_t p = begin[bi];
     for (const Inst& inst : fn.blocks[bi].body) {
       const grammar::InstructionInfo* info = grammar::FindInstruction(inst.opcode());
       const bool has_result = info != nullptr && info->has_result && info->has_result_type;
       if (static_cast<spv::Op>(inst.opcode()) == spv::Op::OpPhi) {
-        // Written and read at each predecessor's terminator (the edge's phi copies).
+        // Written and read at each predecessor's terminator (the edge's phi copies, which write
+        // after every read there). A phi and an incoming value of its own may share a slot
+        // (coalescing), which makes that edge's copy a no-op: back edges are offered first.
         const uint32_t result = value_of(inst.word(2));
         for (uint32_t i = 3; i + 1 < inst.in.count; i += 2) {
           auto pred = bo.block_index.find(inst.word(i + 1));
           if (pred == bo.block_index.end()) continue;
           const uint32_t at = terminator[pred->second];
-          if (result != ~0u) problem.values[result].defs.push_back(at);
-          if (const uint32_t v = value_of(inst.word(i)); v != ~0u) problem.values[v].uses.push_back(at);
+          if (result != ~0u) problem.values[result].late_defs.push_back(at);
+          const uint32_t v = value_of(inst.word(i));
+          if (v != ~0u) problem.values[v].uses.push_back(at);
+          if (result != ~0u && v != ~0u && value_index.count(inst.word(i)) != 0 && value_index.count(inst.word(2)) != 0) {
+            const bool back_edge = bo.order[pred->second] >= bo.order[bi];
+            (back_edge ? back_copies : forward_copies).push_back(simt::AllocationCopy{result, v});
+          }
         }
       } else {
+        if (ReadsOperandsBeforeWritingResult(inst.opcode())) problem.in_place.push_back(p);
         const uint32_t first = has_result ? 3 : 1;
         for (uint32_t i = first; i < inst.in.count; ++i) {
           if (const uint32_t v = value_of(inst.word(i)); v != ~0u) problem.values[v].uses.push_back(p);
@@ -304,6 +316,8 @@ bool ProgramBuilder::AllocateFunctionRegisters(const Function& fn, uint32_t func
       ++p;
     }
   }
+  problem.copies = std::move(back_copies);
+  problem.copies.insert(problem.copies.end(), forward_copies.begin(), forward_copies.end());
   problem.base = AlignUp(next_reg_, kRegAlign);
   const simt::RegisterAllocation allocation = simt::AllocateRegisters(problem);
   for (size_t v = 0; v < value_ids.size(); ++v) regs_[value_ids[v]] = allocation.offsets[v];

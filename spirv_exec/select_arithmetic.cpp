@@ -6,7 +6,9 @@
 
 #include <spirv/unified1/spirv.hpp11>
 
+#include "simt/control_flow.h"
 #include "simt/op_table.h"
+#include "simt/superinstruction.h"
 #include "spirv_exec/program_builder.h"
 #include "spirv_exec/type_dispatch.h"
 #include "spirv_exec/program_internal.h"
@@ -425,7 +427,73 @@ template <typename T> struct SubBorrowOf { static constexpr Handler value = Exte
 template <typename T> struct UMulExtOf { static constexpr Handler value = ExtendedOp<T, 2>; };
 template <typename T> struct SMulExtOf { static constexpr Handler value = ExtendedOp<std::make_signed_t<T>, 2>; };
 
+// ---- Superinstructions (simt/superinstruction.h), at the default warp width ----
+template <typename Op>
+using OperandOf = std::conditional_t<Op::kDomain == ops::Domain::kUint, uint32_t,
+                  std::conditional_t<Op::kDomain == ops::Domain::kSint, int32_t,
+                  std::conditional_t<Op::kDomain == ops::Domain::kFloat, float, uint8_t>>>;
+
+// A comparison (or logical operation) on 32-bit operands or bools whose result a conditional
+// branch reads next: the common end of a block (loop tests, if conditions).
+template <typename Op>
+void AddCompareBranch(std::vector<FusedPair>& pairs) {
+  if constexpr (Op::kBoolResult && Op::kArity == 2) {
+    constexpr Handler compare = BinaryOp<OperandOf<Op>, Op, 32>;
+    pairs.push_back({compare, simt::handlers::BranchConditional, simt::Fused<compare, simt::handlers::BranchConditional>, 0});
+  }
+}
+
+// Two elementwise operations of one 32-bit type in a row (address and loop arithmetic,
+// multiply-add chains of precise code, where each stays rounded on its own).
+template <typename Op1, typename Op2>
+void AddChain(std::vector<FusedPair>& pairs) {
+  static_assert(std::is_same_v<OperandOf<Op1>, OperandOf<Op2>>);
+  constexpr Handler first = BinaryOp<OperandOf<Op1>, Op1, 32>, second = BinaryOp<OperandOf<Op2>, Op2, 32>;
+  pairs.push_back({first, second, simt::Fused<first, second>, 1});
+}
+
+template <typename... Ops>
+void AddChains(std::vector<FusedPair>& pairs) {
+  (AddChain<Ops, ops::FAdd>(pairs), ...);
+  (AddChain<Ops, ops::FSub>(pairs), ...);
+  (AddChain<Ops, ops::FMul>(pairs), ...);
+}
+
+template <typename... Ops>
+void AddIntegerChains(std::vector<FusedPair>& pairs) {
+  (AddChain<Ops, ops::IAdd>(pairs), ...);
+  (AddChain<Ops, ops::IMul>(pairs), ...);
+}
+
 }  // namespace
+
+const std::vector<FusedPair>& ArithmeticSuperinstructions() {
+  static const std::vector<FusedPair> pairs = [] {
+    std::vector<FusedPair> v;
+#define VKSIM_ADD(name, domain, arity, is_bool, properties, expr) AddCompareBranch<ops::name>(v);
+    VKSIM_ELEMENTWISE_OPS(VKSIM_ADD)
+#undef VKSIM_ADD
+    AddChains<ops::FAdd, ops::FSub, ops::FMul>(v);
+    AddIntegerChains<ops::IAdd, ops::IMul>(v);
+    return v;
+  }();
+  return pairs;
+}
+
+bool ReadsOperandsBeforeWritingResult(uint32_t opcode) {
+  switch (static_cast<spv::Op>(opcode)) {
+#define VKSIM_CASE(name, domain, arity, is_bool, properties, expr) case spv::Op::Op##name:
+    VKSIM_ELEMENTWISE_OPS(VKSIM_CASE)
+#undef VKSIM_CASE
+    // ShiftOp and ConvertOp: ApplyBinary and ApplyUnary too.
+    case spv::Op::OpShiftLeftLogical: case spv::Op::OpShiftRightLogical: case spv::Op::OpShiftRightArithmetic:
+    case spv::Op::OpConvertFToU: case spv::Op::OpConvertFToS: case spv::Op::OpConvertSToF:
+    case spv::Op::OpConvertUToF: case spv::Op::OpUConvert: case spv::Op::OpSConvert: case spv::Op::OpFConvert:
+      return true;
+    default:
+      return false;
+  }
+}
 
 bool SelectArithmetic(ProgramBuilder& b, const Inst& inst, bool& handled) {
   handled = true;

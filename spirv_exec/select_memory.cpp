@@ -7,6 +7,7 @@
 
 #include <spirv/unified1/spirv.hpp11>
 
+#include "simt/superinstruction.h"
 #include "spirv_exec/builtins.h"
 #include "spirv_exec/program_builder.h"
 #include "spirv_exec/type_dispatch.h"
@@ -518,6 +519,30 @@ Handler SelectLoad(const MemLayout& layout, bool static_root) {
 Handler SelectStore(const MemLayout& layout, bool static_root) {
   return PickAccess<StoreScalarStaticOf, StoreScalarOf>(layout, static_root, StoreHandler);
 }
+
+// An element's address and its 4-byte load or store right after it (`buffer[i]`), and a uniform
+// push-constant or uniform-buffer member: its address, then its load.
+template <bool kSigned, typename T>
+void AddElementAccess(std::vector<FusedPair>& pairs) {
+  constexpr Handler chain = AccessChainOneIndexHandler<kSigned>;
+  pairs.push_back({chain, LoadScalarStaticHandler<T>, simt::Fused<chain, LoadScalarStaticHandler<T>>, 0});
+  pairs.push_back({chain, StoreScalarStaticHandler<T>, simt::Fused<chain, StoreScalarStaticHandler<T>>, 0});
+}
+
+}  // namespace
+
+const std::vector<FusedPair>& MemorySuperinstructions() {
+  static const std::vector<FusedPair> pairs = [] {
+    std::vector<FusedPair> v;
+    AddElementAccess<false, uint32_t>(v);
+    AddElementAccess<true, uint32_t>(v);
+    v.push_back({AccessChainConstantHandler, LoadUniformHandler, simt::Fused<AccessChainConstantHandler, LoadUniformHandler>, 0});
+    return v;
+  }();
+  return pairs;
+}
+
+namespace {
 
 bool IsPhysicalPointer(const TypeTable& types, uint32_t type) {
   const Type& t = types.Get(type);

@@ -15,6 +15,7 @@ vksim_add_shaders(vksim_accuracy_bench_shaders
 
 add_executable(vksim-accuracy-bench
   main.cpp
+  workloads.cpp
   ../side_by_side/child_process.cpp
   ../side_by_side/vulkan_harness.cpp)
 target_include_directories(vksim-accuracy-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -18,3 +18,10 @@ target_link_libraries(vksim-trace-bench PRIVATE vksim_trace benchmark::benchmark
 target_compile_definitions(vksim-trace-bench PRIVATE VKSIM_BENCH_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 add_dependencies(vksim-trace-bench vksim_micro_bench_shaders)
 vksim_set_default_options(vksim-trace-bench)
+
+# Dynamic instruction pairs of vksim-bench's compute workloads (superinstruction candidates).
+add_executable(vksim-pair-count pair_count.cpp)
+target_link_libraries(vksim-pair-count PRIVATE vksim_spirv_exec)
+target_compile_definitions(vksim-pair-count PRIVATE VKSIM_BENCH_SHADER_DIR="${CMAKE_BINARY_DIR}/bench/shaders")
+add_dependencies(vksim-pair-count vksim_bench_shaders)
+vksim_set_default_options(vksim-pair-count)

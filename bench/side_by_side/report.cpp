@@ -188,6 +188,10 @@ std::string FormatReport(const ReportSettings& settings, const std::map<CellKey,
   ratio_target("reduce_shared, reduce_subgroup, prefix_sum" + per,
                {"reduce_shared", "reduce_subgroup", "prefix_sum"}, 1.5);
   ratio_target("first_result" + per, {"first_result"}, 0.5);
+  // Issue 17's.
+  ratio_target("large_grid" + per, {"large_grid"}, 1.0);
+  ratio_target("nbody, blackscholes, dot, fft2d, jacobi" + per, {"nbody", "blackscholes", "dot", "fft2d", "jacobi"},
+               2.0);
 
   if (const auto ms = passing_ms("vector_add", subject, settings.threads)) {
     if (const auto loop = passing_ms("vector_add", settings.host_loop, settings.threads)) {

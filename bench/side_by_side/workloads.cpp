@@ -2,6 +2,7 @@
 // bench/shaders/ and arrive compiled as <name>.comp.spv in the harness's shader directory.
 #include "side_by_side/workloads.h"
 
+#include "accuracy/workloads.h"
 #include "side_by_side/graphics_workloads.h"
 
 #include <algorithm>
@@ -375,6 +376,11 @@ const std::vector<WorkloadInfo>& Workloads() {
       {"reduce_subgroup", "uint sum: subgroupAdd + one atomic per subgroup"},
       {"prefix_sum", "exclusive scan, work-efficient (Blelloch), 3 levels + add-back"},
       {"large_grid", "one-invocation workgroups, one atomic each: per-workgroup overhead"},
+      {"nbody", "accuracy-vs-time: all-pairs n-body step, 2048 bodies (fixed size)"},
+      {"blackscholes", "accuracy-vs-time: Black-Scholes, 262144 options (fixed size)"},
+      {"dot", "accuracy-vs-time: dot product of 2^22 floats, tree reduction (fixed size)"},
+      {"fft2d", "accuracy-vs-time: 256 x 256 complex 2-D FFT in shared memory (fixed size)"},
+      {"jacobi", "accuracy-vs-time: 200 Jacobi sweeps, 256 x 256 (fixed size)"},
       {"first_result", "shader module + pipeline + first 64x64 matmul_tiled, to fence"},
       {"triangle", "the thesis's red triangle, 256x256, render pass + draw + copy"},
       {"scene_depth", "20,000 triangles (rectangles on whole pixels), depth test, 1024x1024"},
@@ -418,6 +424,19 @@ PreparedWorkload Prepare(Harness& harness, const std::string& name, const Sizes&
   } else if (name == "large_grid") {
     prepared = PrepareLargeGrid(harness, sizes);
     prepared.lane_ops = 54.0 * static_cast<double>(prepared.invocations);
+  } else if (accuracy::IsWorkload(name)) {
+    // docs/accuracy-vs-time.md's workloads, checked by their relative error against a long
+    // double reference (accuracy/workloads.h).
+    accuracy::Prepared run = accuracy::Prepare(harness, name);
+    prepared.commands = run.commands;
+    prepared.before_run = run.before_run;
+    prepared.check = [error = run.error]() -> std::string {
+      const double e = error();
+      if (e <= accuracy::kErrorBound) return "";
+      char text[120];
+      std::snprintf(text, sizeof(text), "relative error %.3g above %.0e", e, accuracy::kErrorBound);
+      return text;
+    };
   } else if (IsGraphicsWorkload(name)) {
     prepared = PrepareGraphics(harness, name, GraphicsSizes{});
   } else {

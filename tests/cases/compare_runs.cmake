@@ -1,6 +1,8 @@
-# Runs the case suite twice on vksim, with register slots shared by liveness
-# (VKSIM_REGISTER_REUSE=on, the default) and with one slot per value (off), and requires every
-# buffer of every test to be bit-identical between the two runs (simt/register_allocation.h).
+# Runs the case suite twice on vksim, with register slots shared by liveness and phi copies
+# coalesced (VKSIM_REGISTER_REUSE=on, the default) and superinstructions (on by default), and
+# with one slot per value and no fusion (VKSIM_REGISTER_REUSE=off, VKSIM_SUPERINSTRUCTIONS=off),
+# and requires every buffer of every test to be bit-identical between the two runs
+# (simt/register_allocation.h, simt/superinstruction.h).
 # Both runs use one worker thread, so results that depend on the order workgroups run in
 # (atomic counters handing out slots) are the same too. Each run must also pass on its own.
 #   -DRUNNER=<vksim_case_runner> -DOUT=<scratch folder> -DFILTER=<gtest filter>
@@ -9,7 +11,8 @@ foreach(mode IN ITEMS on off)
   file(REMOVE_RECURSE ${OUT}/${mode})
   file(MAKE_DIRECTORY ${OUT}/${mode})
   execute_process(
-    COMMAND ${CMAKE_COMMAND} -E env VKSIM_REGISTER_REUSE=${mode} VKSIM_THREADS=1 VKSIM_CASES_DUMP=${OUT}/${mode}
+    COMMAND ${CMAKE_COMMAND} -E env VKSIM_REGISTER_REUSE=${mode} VKSIM_SUPERINSTRUCTIONS=${mode} VKSIM_THREADS=1
+            VKSIM_CASES_DUMP=${OUT}/${mode}
             ${RUNNER} --gtest_filter=${FILTER} --gtest_brief=1
     RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
   if(NOT result EQUAL 0)
@@ -36,6 +39,6 @@ foreach(dump IN LISTS dumps)
   endif()
 endforeach()
 if(differing)
-  message(FATAL_ERROR "results differ with and without register reuse: ${differing}")
+  message(FATAL_ERROR "results differ with and without register reuse and superinstructions: ${differing}")
 endif()
-message(STATUS "${count} tests: bit-identical results with and without register reuse")
+message(STATUS "${count} tests: bit-identical results with and without register reuse and superinstructions")

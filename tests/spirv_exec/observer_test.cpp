@@ -1,10 +1,13 @@
 // The observer seam: what an attached observer hears must agree with the dispatch's own
-// statistics, and divergence, reconvergence, barriers and out-of-bounds accesses are reported.
+// statistics, and divergence, reconvergence, barriers and out-of-bounds accesses are reported;
+// superinstructions are seen one instruction at a time.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <numeric>
+#include <vector>
 
+#include "spirv_exec/program_internal.h"
 #include "tests/support/shader_runner.h"
 
 namespace vksim::testing {
@@ -98,6 +101,58 @@ TEST(Observer, UnobservedRunsGiveTheSameResults) {
   ASSERT_TRUE(b.Run("divergent_loops.comp"));
   EXPECT_EQ(observed, plain);
   EXPECT_EQ(a.result.stats.warp_instructions, b.result.stats.warp_instructions);
+}
+
+// Records every OnInstruction event in order (one host thread).
+class SequenceObserver : public CountingObserver {
+ public:
+  void OnInstruction(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active) override {
+    events.push_back({warp.workgroup.x, warp.warp, instruction, active});
+  }
+  struct Event {
+    uint32_t workgroup, warp, instruction;
+    simt::LaneMask active;
+    bool operator==(const Event&) const = default;
+  };
+  std::vector<Event> events;
+};
+
+// Superinstructions (simt/superinstruction.h) fuse compare + branch and arithmetic chains of
+// divergent_loops; an observer must still see each instruction with its own index, exactly as
+// without fusion, and the results and counts must not change, observed or not.
+TEST(Observer, SuperinstructionsAreObservedAsTheirParts) {
+  const uint32_t n = 700;
+  std::vector<int32_t> out[3] = {std::vector<int32_t>(n), std::vector<int32_t>(n), std::vector<int32_t>(n)};
+  SequenceObserver observers[2];
+  ShaderRun runs[3];
+  for (int k = 0; k < 3; ++k) {
+    runs[k].shader_dir = VKSIM_TEST_SHADER_DIR;
+    runs[k].threads = 1;
+    runs[k].superinstructions = k != 1;  // 0: fused, observed; 1: unfused, observed; 2: fused, unobserved
+    if (k < 2) runs[k].observer = &observers[k];
+    runs[k].Bind(out[k]);
+    runs[k].Push(n);
+    runs[k].groups = {(n + 63) / 64, 1, 1};
+    ASSERT_TRUE(runs[k].Run("divergent_loops.comp")) << runs[k].build_error;
+    ASSERT_FALSE(runs[k].result.fault) << runs[k].result.fault.Describe();
+  }
+  const auto& fused = static_cast<const spirv_exec::Program&>(*runs[0].program);
+  const auto& unfused = static_cast<const spirv_exec::Program&>(*runs[1].program);
+  ASSERT_EQ(fused.plain_handlers.size(), fused.code.size());
+  EXPECT_TRUE(unfused.plain_handlers.empty());
+  size_t fused_count = 0;
+  for (size_t i = 0; i < fused.code.size(); ++i) {
+    EXPECT_EQ(fused.plain_handlers[i], unfused.code[i].run) << i;
+    if (fused.code[i].run != fused.plain_handlers[i]) ++fused_count;
+  }
+  EXPECT_GT(fused_count, 0u);
+  EXPECT_EQ(observers[0].events, observers[1].events);
+  EXPECT_GT(observers[0].events.size(), 1000u);
+  EXPECT_EQ(out[0], out[1]);
+  EXPECT_EQ(out[0], out[2]);
+  EXPECT_EQ(runs[0].result.stats.warp_instructions, runs[1].result.stats.warp_instructions);
+  EXPECT_EQ(runs[0].result.stats.warp_instructions, runs[2].result.stats.warp_instructions);
+  EXPECT_EQ(runs[0].result.stats.lane_instructions, runs[2].result.stats.lane_instructions);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // one slot per value, for every shader the repository compiles (samples, benchmarks, tests): it
 // must never grow, and it must shrink for shaders with more than a few values. The table it
 // prints is the one in docs/performance.md ("Register file"). Results staying bit-identical is
-// the case suite's job (tests/cases/compare_runs.cmake).
+// the case suite's job (tests/cases/compare_runs.cmake). Coalescing must drop phi copies.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,6 +24,7 @@ namespace fs = std::filesystem;
 struct Sizes {
   std::string name;
   uint32_t shared = 0, separate = 0;
+  size_t copies_shared = 0, copies_separate = 0;  // phi copies the program runs on its edges
 };
 
 bool StageOf(const std::string& file, spirv_exec::ShaderStage& stage) {
@@ -63,6 +64,7 @@ TEST(RegisterFile, SharingSlotsNeverGrowsTheFileAndShrinksLargeOnes) {
         }
         const spirv_exec::Program& program = *result.program;
         (reuse ? s.shared : s.separate) = program.register_bytes + program.scratch_bytes;
+        (reuse ? s.copies_shared : s.copies_separate) = program.phi_copies.size();
       }
       unsetenv("VKSIM_REGISTER_REUSE");
       if (built) sizes.push_back(s);
@@ -81,6 +83,19 @@ TEST(RegisterFile, SharingSlotsNeverGrowsTheFileAndShrinksLargeOnes) {
   }
   EXPECT_GT(large, 10u);
   EXPECT_EQ(shrunk, large) << "every shader with a register file of 6 KiB or more shares some slots";
+  // Coalescing (simt/register_allocation.h) gives phis the slots of their incoming values where
+  // the live sets allow, and those edges copy nothing: never more copies, fewer for the loops.
+  size_t copies_shared = 0, copies_separate = 0;
+  for (const Sizes& s : sizes) {
+    EXPECT_LE(s.copies_shared, s.copies_separate) << s.name;
+    if (s.name == "tests/spirv_exec/divergent_loops") {
+      EXPECT_LT(s.copies_shared, s.copies_separate);
+    }
+    copies_shared += s.copies_shared;
+    copies_separate += s.copies_separate;
+  }
+  std::printf("phi copies: %zu with coalescing, %zu with one slot per value\n", copies_shared, copies_separate);
+  EXPECT_LT(copies_shared * 2, copies_separate) << "most loop-carried copies are coalesced";
 }
 
 }  // namespace

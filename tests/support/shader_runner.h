@@ -28,6 +28,7 @@ inline std::vector<uint32_t> LoadSpirv(const std::string& directory, const std::
 struct ShaderRun {
   uint32_t warp_width = 32;
   bool optimize = true;
+  bool superinstructions = true;  // ProgramOptions::superinstructions
   // Passed to ProgramOptions; the default is the process's (VKSIM_PRECISION).
   simt::Precision precision = simt::DefaultMachineConfig().precision;
   std::vector<spirv_exec::SpecializationConstant> specialization;
@@ -75,6 +76,7 @@ struct ShaderRun {
     spirv_exec::ProgramOptions options;
     options.warp_width = warp_width;
     options.optimize = optimize;
+    options.superinstructions = superinstructions;
     options.precision = precision;
     options.name = shader;
     spirv_exec::BuildResult built = spirv_exec::BuildComputeProgram(words, "main", specialization, options);
