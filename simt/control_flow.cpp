@@ -229,8 +229,9 @@ void RunWarp(Warp& w) {
         observer.OnInstructions(w.id, std::span<const InstructionEvent>(batch, n));
         n = 0;
       }
-      const Instr& in = code[w.pc++];
-      if (!in.run(in, w)) break;
+      const uint32_t pc = w.pc++;
+      const Instr& in = code[pc];
+      if (!(plain != nullptr ? plain[pc] : in.run)(in, w)) break;
     }
     if (n != 0) observer.OnInstructions(w.id, std::span<const InstructionEvent>(batch, n));
     observer.OnWarpPause(w.id, PauseReason(w));
