@@ -883,6 +883,11 @@ PtxBuildResult BuildPtxProgram(std::string_view ptx_text, std::string_view entry
   return result;
 }
 
+std::optional<uint32_t> BufferParameterOfRoot(const Program& program, uint32_t root) {
+  if (root < kFirstBufferRoot || root - kFirstBufferRoot >= program.info.parameters.size()) return std::nullopt;
+  return root - kFirstBufferRoot;
+}
+
 const PtxProgramInfo& GetPtxProgramInfo(const Program& program) { return program.info; }
 
 const std::vector<PtxInstructionSource>& DescribePtxInstructions(const Program& program) { return program.instruction_sources; }

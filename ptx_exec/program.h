@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -72,6 +73,9 @@ PtxBuildResult BuildPtxProgram(std::string_view ptx_text, std::string_view entry
                                const PtxProgramOptions& options);
 
 const PtxProgramInfo& GetPtxProgramInfo(const Program& program);
+// The kernel parameter (an index into PtxProgramInfo::parameters) whose buffer a memory root of
+// observer events is (simt/observer.h MemoryAccess::root), or nullopt for the other roots.
+std::optional<uint32_t> BufferParameterOfRoot(const Program& program, uint32_t root);
 
 // Introspection for tools (the trace library, vksim-run): what the machine instruction that
 // observer events name by index (simt/observer.h) came from in the PTX text. A block's end (its

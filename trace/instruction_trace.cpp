@@ -10,7 +10,6 @@
 namespace vksim::trace {
 namespace {
 
-WarpKey KeyOf(const simt::WarpId& id) { return WarpKey{id.workgroup.z, id.workgroup.y, id.workgroup.x, id.warp}; }
 
 std::string FormatValue(uint64_t bits, uint8_t size, bool is_float) {
   char text[64];
@@ -76,7 +75,7 @@ bool InstructionTrace::Selected(const WarpKey& key) const {
 }
 
 InstructionTrace::WarpTrace* InstructionTrace::Find(const simt::WarpId& warp) {
-  const WarpKey key = KeyOf(warp);
+  const WarpKey key = WarpKey::Of(warp);
   if (!Selected(key)) return nullptr;
   std::lock_guard<std::mutex> lock(mutex_);
   return &warps_[key];

@@ -20,7 +20,6 @@ struct CachedShard {
 };
 thread_local CachedShard cached_shard;
 
-WarpKey KeyOf(const simt::WarpId& id) { return WarpKey{id.workgroup.z, id.workgroup.y, id.workgroup.x, id.warp}; }
 
 // The units (sectors, bank words, addresses) one warp access touches, sorted and made distinct
 // in place. Counted on every observed access, so it must not allocate: up to kInlineUnits units
@@ -190,7 +189,7 @@ struct StatisticsCollector::Shard {
   std::vector<std::pair<WarpKey, WarpCounters>> warp_runs;
 
   WarpCounters& Warp(const simt::WarpId& id) {
-    const WarpKey key = KeyOf(id);
+    const WarpKey key = WarpKey::Of(id);
     if (warp_runs.empty() || warp_runs.back().first != key) warp_runs.emplace_back(key, WarpCounters{});
     return warp_runs.back().second;
   }

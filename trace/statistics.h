@@ -74,6 +74,7 @@ struct WarpCounters {
 struct WarpKey {
   uint32_t z = 0, y = 0, x = 0, warp = 0;
   friend auto operator<=>(const WarpKey&, const WarpKey&) = default;
+  static WarpKey Of(const simt::WarpId& id) { return WarpKey{id.workgroup.z, id.workgroup.y, id.workgroup.x, id.warp}; }
 };
 
 struct DispatchStatistics {

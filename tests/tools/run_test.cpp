@@ -134,6 +134,45 @@ TEST(VksimRun, BothPathsSideBySide) {
   EXPECT_NE(RunTool(o).err.find("--executor cuda is not one of spirv, ptx, both"), std::string::npos);
 }
 
+// A shader whose result SPIR-V leaves undefined (a shuffle from a lane past the subgroup: the
+// SPIR-V executor reads lane 0, PTX's shfl.sync.idx the index modulo 32): the comparison names
+// the first word the paths wrote differently, the lane, and both instructions.
+TEST(VksimRun, BothPathsNameTheirFirstDifferentWrite) {
+  RunOptions o;
+  o.shader = TempFile("shuffle_past.comp", R"(#version 450
+#extension GL_KHR_shader_subgroup_shuffle : require
+layout(local_size_x = 32) in;
+layout(set = 0, binding = 3) buffer Out { uint o[]; };
+void main() {
+  o[gl_LocalInvocationIndex] = 7u;
+  o[gl_LocalInvocationIndex] = subgroupShuffle(gl_LocalInvocationIndex + 100u, gl_LocalInvocationIndex + 40u);
+}
+)");
+  o.buffers = {Buffer("binding=3,count=32")};
+  o.executor = "both";
+  o.listing = "-";
+  const Outcome r = RunTool(o);
+  EXPECT_EQ(r.status, 3) << r.err << r.out;
+  EXPECT_NE(r.out.find("set 0 binding 3: the paths differ from byte 0"), std::string::npos) << r.out;
+  // Lane 0 reads index 40: lane 0's 100 on the SPIR-V path, lane 8's 108 on PTX. Its first
+  // word (7) agrees, its second does not.
+  EXPECT_NE(r.out.find("first different write: workgroup (0,0,0) warp 0 lane 0, its word write #1: "
+                       "SPIR-V wrote 0x00000064 to set 0 binding 3 offset 0"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("PTX wrote 0x0000006c to set 0 binding 3 offset 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("line 7: o[gl_LocalInvocationIndex] = subgroupShuffle"), std::string::npos) << r.out;
+
+  // The doubler agrees word for word.
+  RunOptions d = Doubler();
+  d.executor = "both";
+  d.listing = "-";
+  const Outcome same = RunTool(d);
+  EXPECT_EQ(same.status, 0) << same.err;
+  EXPECT_NE(same.out.find("every lane wrote the same words in the same order on both paths (64 words)"), std::string::npos)
+      << same.out;
+}
+
 TEST(VksimRun, WritesBuffersToFiles) {
   RunOptions o = Doubler();
   o.buffers[1].out = TempFile("doubler.bin", "");

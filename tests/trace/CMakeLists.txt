@@ -27,7 +27,8 @@ add_custom_command(
   VERBATIM)
 add_custom_target(vksim_trace_test_debug_variants ALL DEPENDS ${nodebug} ${debuginfo})
 
-add_executable(vksim_trace_tests observer_events_test.cpp report_test.cpp source_lines_test.cpp statistics_test.cpp)
+add_executable(vksim_trace_tests observer_events_test.cpp report_test.cpp source_lines_test.cpp statistics_test.cpp
+  write_log_test.cpp)
 target_link_libraries(vksim_trace_tests PRIVATE vksim_trace GTest::gtest_main)
 target_compile_definitions(vksim_trace_tests PRIVATE VKSIM_TRACE_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 add_dependencies(vksim_trace_tests vksim_trace_test_shaders vksim_trace_test_debug_variants)

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 
 #include "spirv_exec/compute_runner.h"
 #include "spirv_exec/introspection.h"
@@ -18,6 +19,7 @@
 #include "trace/observer_list.h"
 #include "trace/report.h"
 #include "trace/timeline.h"
+#include "trace/write_log.h"
 
 namespace vksim::run {
 namespace {
@@ -182,6 +184,12 @@ int RunShader(const RunOptions& options, std::ostream& out, std::ostream& err) {
   trace::InstructionTrace instruction_trace(listing, info.warp_width, selection);
   trace::ObserverList observers;
   observers.Add(&statistics);
+  // --executor both: each path's writes, to name the first one where they differ.
+  trace::WriteLog spirv_writes([&listing](uint32_t root) -> std::optional<trace::BindingName> {
+    if (root >= listing.roots.size() || !listing.roots[root].is_binding) return std::nullopt;
+    return trace::BindingName{listing.roots[root].set, listing.roots[root].binding};
+  });
+  if (on_both) observers.Add(&spirv_writes);
   if (!options.timeline.empty()) observers.Add(&timeline);
   if (!options.trace.empty()) observers.Add(&instruction_trace);
 
@@ -217,7 +225,16 @@ int RunShader(const RunOptions& options, std::ostream& out, std::ostream& err) {
     std::vector<std::vector<std::byte>> ptx_contents = initial_contents;
     trace::StatisticsCollector ptx_statistics(static_cast<uint32_t>(ptx_exec::DescribePtxInstructions(*ptx.program).size()),
                                               info.warp_width);
-    const std::string problem = RunPtxKernelOn(ptx, options, ptx_contents, &ptx_statistics);
+    trace::WriteLog ptx_writes([&ptx](uint32_t root) -> std::optional<trace::BindingName> {
+      const std::optional<uint32_t> parameter = ptx_exec::BufferParameterOfRoot(*ptx.program, root);
+      if (!parameter || *parameter >= ptx.translation.parameters.size()) return std::nullopt;
+      const spirv_to_ptx::KernelParameter& p = ptx.translation.parameters[*parameter];
+      return trace::BindingName{p.set, p.binding};
+    });
+    trace::ObserverList ptx_observers;
+    ptx_observers.Add(&ptx_statistics);
+    ptx_observers.Add(&ptx_writes);
+    const std::string problem = RunPtxKernelOn(ptx, options, ptx_contents, &ptx_observers);
     if (!problem.empty()) {
       err << "vksim-run: on the PTX path: " << problem << "\n";
       status = 2;
@@ -235,6 +252,13 @@ int RunShader(const RunOptions& options, std::ostream& out, std::ostream& err) {
         status = std::max(status, 3);
       }
       agreement.push_back(line);
+    }
+    if (const std::optional<trace::WriteDifference> d = trace::FirstWriteDifference(spirv_writes, ptx_writes)) {
+      agreement.push_back(trace::FormatWriteDifference(*d, listing, "SPIR-V", trace::ListPtxProgram(*ptx.program, ptx.translation.ptx), "PTX"));
+    } else {
+      agreement.push_back("every lane wrote the same words in the same order on both paths (" +
+                          std::to_string(spirv_writes.words()) + " words" +
+                          (spirv_writes.truncated() || ptx_writes.truncated() ? ", the logs were cut short" : "") + ")");
     }
     comparison = FormatPathComparison(statistics.Result(), ptx_statistics.Result(), agreement);
   }
