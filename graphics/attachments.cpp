@@ -7,6 +7,26 @@
 
 namespace vksim::graphics {
 
+namespace {
+
+// The kWrite* bits of the components `format` has (its color channels).
+uint8_t ChannelMask(const FormatInfo& format) {
+  uint8_t mask = 0;
+  for (uint8_t i = 0; i < format.channel_count; ++i) {
+    switch (format.channels[i].component) {
+      case Component::kR: mask |= kWriteR; break;
+      case Component::kG: mask |= kWriteG; break;
+      case Component::kB: mask |= kWriteB; break;
+      case Component::kA: mask |= kWriteA; break;
+      case Component::kDepth:
+      case Component::kStencil: break;
+    }
+  }
+  return mask;
+}
+
+}  // namespace
+
 bool IsBlendable(const FormatInfo& format) {
   return format.texel_class(kAspectColor) == TexelClass::kFloat;
 }
@@ -32,7 +52,11 @@ void WriteColorFragment(const ColorTarget& target, uint32_t x, uint32_t y, uint3
   const FormatInfo& format = *view.format;
   const uint8_t mask = target.blend.write_mask;
   if ((mask & kWriteAll) == 0) return;
-  const Texel old = ReadTexel(view, x, y, target.layer, kAspectColor);
+  // Without blending, a write mask that keeps none of the format's channels replaces the texel
+  // whole: the old value is not needed (its components are all overwritten or absent).
+  const Texel old = !target.blend.blend_enable && (mask & ChannelMask(format)) == ChannelMask(format)
+                        ? Texel{}
+                        : ReadTexel(view, x, y, target.layer, kAspectColor);
   Texel value = old;
   switch (format.texel_class(kAspectColor)) {
     case TexelClass::kFloat: {

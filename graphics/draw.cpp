@@ -34,6 +34,7 @@ struct DrawPlan {
   bool hierarchical = false;    // quads may be rejected by the tile's depth bounds
   bool per_sample = false;      // shading once per sample
   bool skips = true;
+  BarycentricNeeds needs;       // the weights the fragment shader's inputs interpolate with
 };
 
 DrawPlan MakePlan(const DrawInput& input, const DrawTargets& targets, const FragmentStage& stage,
@@ -48,6 +49,14 @@ DrawPlan MakePlan(const DrawInput& input, const DrawTargets& targets, const Frag
   if (plan.depth) plan.representation = DepthRepresentationOf(*plan.depth->view.format);
   plan.writes_depth = stage.WritesDepth();
   plan.skips = options.skips;
+  plan.needs = {false, false};
+  for (const VaryingSource& v : input.varyings) {
+    switch (v.mode) {
+      case InterpolationMode::kSmooth: plan.needs.perspective = true; break;
+      case InterpolationMode::kNoPerspective: plan.needs.linear = true; break;
+      case InterpolationMode::kFlat: break;
+    }
+  }
   const FragmentShaderInfo& shader = input.fragment_shader;
   const MultisampleState& ms = input.multisample;
   const bool inferred = !plan.writes_depth && !shader.may_discard && !shader.has_side_effects &&
@@ -79,6 +88,7 @@ class TileBatcher {
       : plan_(plan), input_(*plan.input), targets_(*plan.targets), stage_(stage) {
     batch_.varying_count = static_cast<uint32_t>(input_.varyings.size());
     batch_.varyings.resize(size_t{kLanesPerBatch} * batch_.varying_count);
+    vertex_values_.resize(batch_.varying_count);
     batch_.color_count = static_cast<uint32_t>(targets_.color.size());
     batch_.color.resize(size_t{kLanesPerBatch} * batch_.color_count);
     batch_.color1.resize(batch_.color.size());
@@ -228,13 +238,20 @@ class TileBatcher {
     batch_.quad[q] = quad;
     batch_.triangle[q] = &triangle;
     const bool at_sample = sample != kAllSamples;
+    // Each varying's words at the primitive's three vertices, the same for the quad's pixels.
+    for (uint32_t c = 0; c < batch_.varying_count; ++c) {
+      for (size_t k = 0; k < 3; ++k) {
+        vertex_values_[c][k] = input_.vertex_words[size_t{triangle.vertex[k]} * input_.words_per_vertex +
+                                                   input_.varyings[c].vertex_word];
+      }
+    }
     for (uint32_t pixel = 0; pixel < 4; ++pixel) {
       const uint32_t lane = 4 * q + pixel;
       const int32_t x = quad.x + static_cast<int32_t>(pixel & 1),
                     y = quad.y + static_cast<int32_t>(pixel >> 1);
       const int64_t px = at_sample ? SampleX(plan_.pattern, x, sample) : PixelCentre(x);
       const int64_t py = at_sample ? SampleY(plan_.pattern, y, sample) : PixelCentre(y);
-      const Barycentrics b = BarycentricsAt(triangle.setup, triangle.interpolants, px, py);
+      const Barycentrics b = BarycentricsAt(triangle.setup, triangle.interpolants, px, py, plan_.needs);
       FragmentLane& l = batch_.lane[lane];
       l.frag_coord = {static_cast<float>(static_cast<double>(px) / kSubpixelScale),
                       static_cast<float>(static_cast<double>(py) / kSubpixelScale),
@@ -255,13 +272,7 @@ class TileBatcher {
       lane_z_[lane] = z[pixel];
       uint32_t* out = batch_.varyings.data() + size_t{lane} * batch_.varying_count;
       for (uint32_t c = 0; c < batch_.varying_count; ++c) {
-        const VaryingSource& source = input_.varyings[c];
-        std::array<uint32_t, 3> values{};
-        for (size_t k = 0; k < 3; ++k) {
-          values[k] = input_.vertex_words[size_t{triangle.vertex[k]} * input_.words_per_vertex +
-                                          source.vertex_word];
-        }
-        out[c] = InterpolateComponent(source.mode, values, triangle.provoking, b);
+        out[c] = InterpolateComponent(input_.varyings[c].mode, vertex_values_[c], triangle.provoking, b);
       }
     }
     if (batch_.quad_count == kQuadsPerBatch) return Flush();
@@ -334,6 +345,7 @@ class TileBatcher {
   FragmentBatch batch_;
   std::array<uint32_t, kLanesPerBatch> lane_samples_{};
   std::array<std::array<double, kMaxSamples>, kLanesPerBatch> lane_z_{};
+  std::vector<std::array<uint32_t, 3>> vertex_values_;  // per varying (Prepare)
   std::unique_ptr<TileDepthBounds> bounds_;
   FragmentTestCounters tests_;
   DrawCounters counters_;

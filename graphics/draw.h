@@ -31,6 +31,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -70,6 +71,14 @@ struct FragmentLane {
   std::array<float, 2> point_coord{};  // PointCoord (point primitives; points.h)
 };
 
+// What a fragment stage keeps with a batch from one use to the next (SeamFragmentStage: its
+// machine session). A batch belongs to one tile, whose batches are shaded one after another on
+// one thread, so the state needs no locking.
+class FragmentStageState {
+ public:
+  virtual ~FragmentStageState() = default;
+};
+
 // One warp of fragment work. The draw fills the quads, lanes and varyings; the fragment stage
 // fills the outputs and clears `kept` bits of lanes it discards.
 struct FragmentBatch {
@@ -89,6 +98,7 @@ struct FragmentBatch {
   std::array<uint32_t, kLanesPerBatch> sample_mask{};
   uint32_t kept = 0;                               // lanes whose fragments go on
   bool per_sample = false;  // every lane is one sample's invocation (sample shading)
+  std::unique_ptr<FragmentStageState> stage_state;  // the stage's own, null until it sets it
 
   uint32_t LaneCount() const { return 4 * quad_count; }
   uint32_t LaunchedMask() const {

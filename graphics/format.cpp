@@ -174,19 +174,16 @@ uint64_t ReadBits(const std::byte* texel, unsigned offset, unsigned width) {
 }
 
 void WriteBits(std::byte* texel, unsigned offset, unsigned width, uint64_t value) {
-  // Channels of the supported formats never straddle more than 8 bytes.
+  // Channels of the supported formats never straddle more than 8 bytes. Each byte the channel
+  // touches keeps its bits outside [offset, offset + width).
   const unsigned first = offset / 8, last = (offset + width - 1) / 8;
   for (unsigned b = first; b <= last; ++b) {
     const unsigned low = b * 8;  // first bit of this byte in the texel
-    uint8_t mask = 0;
-    uint8_t byte_bits = 0;
-    for (unsigned bit = 0; bit < 8; ++bit) {
-      const unsigned at = low + bit;
-      if (at < offset || at >= offset + width) continue;
-      mask = static_cast<uint8_t>(mask | (1u << bit));
-      if ((value >> (at - offset)) & 1u) byte_bits = static_cast<uint8_t>(byte_bits | (1u << bit));
-    }
-    texel[b] = static_cast<std::byte>((std::to_integer<uint8_t>(texel[b]) & ~mask) | byte_bits);
+    const unsigned from = std::max(offset, low) - low, to = std::min(offset + width, low + 8) - low;
+    const unsigned mask = ((1u << (to - from)) - 1u) << from;
+    const unsigned byte_bits =
+        static_cast<unsigned>((value >> (low + from - offset)) << from) & mask;
+    texel[b] = static_cast<std::byte>((std::to_integer<unsigned>(texel[b]) & ~mask) | byte_bits);
   }
 }
 

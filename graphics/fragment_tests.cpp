@@ -1,6 +1,8 @@
 // Depth bounds, stencil and depth tests of one sample (see fragment_tests.h).
 #include "graphics/fragment_tests.h"
 
+#include <cstring>
+
 #include "graphics/multisample.h"
 
 namespace vksim::graphics {
@@ -15,6 +17,38 @@ void WriteStencil(const SubresourceView& view, uint32_t x, uint32_t y, uint32_t 
   WriteTexel(view, x, y, layer, kAspectStencil, t);
 }
 
+// Whether the depth of `format` is a whole 32-bit float at the texel's start (D32_SFLOAT,
+// D32_SFLOAT_S8_UINT): then it is read and written as one float, which is exactly what
+// DecodeTexel and EncodeTexel do with it channel by channel.
+bool IsWholeFloatDepth(const FormatInfo& format) {
+  for (uint8_t i = 0; i < format.channel_count; ++i) {
+    const Channel& ch = format.channels[i];
+    if (ch.component == Component::kDepth) {
+      return ch.numeric == NumericFormat::kSfloat && ch.bit_width == 32 && ch.bit_offset == 0;
+    }
+  }
+  return false;
+}
+
+double ReadDepth(const SubresourceView& view, bool whole_float, uint32_t x, uint32_t y, uint32_t layer) {
+  if (!whole_float) return ReadTexel(view, x, y, layer, kAspectDepth).f[0];
+  float value;
+  std::memcpy(&value, view.BlockAt(x, y, layer), sizeof(value));
+  return value;
+}
+
+void WriteDepth(const SubresourceView& view, bool whole_float, uint32_t x, uint32_t y, uint32_t layer,
+                double value) {
+  if (!whole_float) {
+    Texel texel;
+    texel.f[0] = value;
+    WriteTexel(view, x, y, layer, kAspectDepth, texel);
+    return;
+  }
+  const float f = static_cast<float>(value);
+  std::memcpy(view.BlockAt(x, y, layer), &f, sizeof(f));
+}
+
 }  // namespace
 
 SampleTestResult TestSample(const DepthTarget* depth, const StencilTarget* stencil,
@@ -22,11 +56,13 @@ SampleTestResult TestSample(const DepthTarget* depth, const StencilTarget* stenc
                             uint32_t sample, double z, bool front_facing,
                             FragmentTestCounters& counters) {
   SubresourceView depth_view;
+  bool whole_float = false;
   double stored_depth = 0;
   const bool has_depth = depth != nullptr && (depth->state.test_enable || depth->state.bounds_test_enable);
   if (has_depth) {
     depth_view = SamplePlane(depth->view, sample);
-    stored_depth = ReadTexel(depth_view, x, y, depth->layer, kAspectDepth).f[0];
+    whole_float = IsWholeFloatDepth(*depth_view.format);
+    stored_depth = ReadDepth(depth_view, whole_float, x, y, depth->layer);
     if (!DepthBoundsPass(depth->state, stored_depth)) {
       ++counters.depth_bounds_failed;
       return SampleTestResult{false, false};
@@ -61,9 +97,7 @@ SampleTestResult TestSample(const DepthTarget* depth, const StencilTarget* stenc
       return SampleTestResult{false, false};
     }
     if (outcome.write) {
-      Texel value;
-      value.f[0] = fragment;
-      WriteTexel(depth_view, x, y, depth->layer, kAspectDepth, value);
+      WriteDepth(depth_view, whole_float, x, y, depth->layer, fragment);
       result.depth_written = true;
     }
   }

@@ -23,24 +23,30 @@ TriangleInterpolants MakeInterpolants(const std::array<const PolygonVertex*, 3>&
 }
 
 Barycentrics BarycentricsAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants,
-                            int64_t x, int64_t y) {
+                            int64_t x, int64_t y, BarycentricNeeds needs) {
   const double area = static_cast<double>(triangle.double_area);
   std::array<double, 3> l{};
   for (size_t i = 0; i < 3; ++i) l[i] = static_cast<double>(triangle.edge[i].Evaluate(x, y)) / area;
-  std::array<double, 3> q{};
-  double q_sum = 0;
-  for (size_t i = 0; i < 3; ++i) {
-    q[i] = l[i] * interpolants.inv_w[i];
-    q_sum += q[i];
-  }
   Barycentrics b;
   for (size_t i = 0; i < 3; ++i) {
-    const double qi = q[i] / q_sum;
     b.z += l[i] * interpolants.z[i];
     b.inv_w += l[i] * interpolants.inv_w[i];
-    for (size_t k = 0; k < 3; ++k) {
-      b.perspective[k] += qi * interpolants.clip_weight[i][k];
-      b.linear[k] += l[i] * interpolants.screen_weight[i][k];
+  }
+  if (needs.perspective) {
+    std::array<double, 3> q{};
+    double q_sum = 0;
+    for (size_t i = 0; i < 3; ++i) {
+      q[i] = l[i] * interpolants.inv_w[i];
+      q_sum += q[i];
+    }
+    for (size_t i = 0; i < 3; ++i) {
+      const double qi = q[i] / q_sum;
+      for (size_t k = 0; k < 3; ++k) b.perspective[k] += qi * interpolants.clip_weight[i][k];
+    }
+  }
+  if (needs.linear) {
+    for (size_t i = 0; i < 3; ++i) {
+      for (size_t k = 0; k < 3; ++k) b.linear[k] += l[i] * interpolants.screen_weight[i][k];
     }
   }
   return b;

@@ -47,9 +47,18 @@ struct Barycentrics {
   double inv_w = 0;                     // 1 / w_c, linear in window space (FragCoord.w)
 };
 
-// Barycentrics at sub-pixel point (x, y) (also outside the triangle, for helper pixels).
+// Which weights of Barycentrics a caller reads: a draw whose fragment shader has no
+// perspective-correct (or no NoPerspective) input skips computing them. z and inv_w are always
+// computed, and every value computed is the same bits either way.
+struct BarycentricNeeds {
+  bool perspective = true;
+  bool linear = true;
+};
+
+// Barycentrics at sub-pixel point (x, y) (also outside the triangle, for helper pixels); the
+// weights `needs` leaves out stay zero.
 Barycentrics BarycentricsAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants,
-                            int64_t x, int64_t y);
+                            int64_t x, int64_t y, BarycentricNeeds needs = {});
 
 // The interpolated window depth at sub-pixel point (x, y): BarycentricsAt(...).z, bit for bit,
 // without the attribute weights (per-sample depth).

@@ -142,7 +142,20 @@ void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool reg
   const int32_t qx0 = region.x0 & ~1, qy0 = region.y0 & ~1;
   const std::array<EdgeFunction, 3>& edge = triangle.edge;
   const uint32_t all_samples = (1u << pattern.count) - 1;
+  // Edge values are stepped, not evaluated: E(x + d, y) = E(x, y) + a * d exactly (integers), so
+  // at[s][i] is edge i at sample s of the quad's top-left pixel, and a pixel adds its offset.
+  std::array<int64_t, 3> step_x{}, step_y{};
+  for (size_t i = 0; i < 3; ++i) {
+    step_x[i] = edge[i].a * kSubpixelScale;
+    step_y[i] = edge[i].b * kSubpixelScale;
+  }
+  std::array<std::array<int64_t, 3>, kMaxSamples> at{};
   for (int32_t qy = qy0; qy < region.y1; qy += 2) {
+    for (uint32_t s = 0; s < pattern.count; ++s) {
+      const int64_t x = int64_t{qx0} * kSubpixelScale + pattern.offset[s].x,
+                    y = int64_t{qy} * kSubpixelScale + pattern.offset[s].y;
+      for (size_t i = 0; i < 3; ++i) at[s][i] = edge[i].Evaluate(x, y);
+    }
     for (int32_t qx = qx0; qx < region.x1; qx += 2) {
       uint8_t coverage = 0;
       uint32_t samples = 0;
@@ -155,12 +168,12 @@ void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool reg
           pixel_samples = all_samples;
         } else {
           for (uint32_t s = 0; s < pattern.count; ++s) {
-            const int64_t x = int64_t{px} * kSubpixelScale + pattern.offset[s].x,
-                          y = int64_t{py} * kSubpixelScale + pattern.offset[s].y;
-            if (edge[0].Inside(edge[0].Evaluate(x, y)) && edge[1].Inside(edge[1].Evaluate(x, y)) &&
-                edge[2].Inside(edge[2].Evaluate(x, y))) {
-              pixel_samples |= 1u << s;
+            bool inside = true;
+            for (size_t i = 0; i < 3; ++i) {
+              const int64_t value = at[s][i] + ((bit & 1) ? step_x[i] : 0) + ((bit >> 1) ? step_y[i] : 0);
+              inside = inside && edge[i].Inside(value);
             }
+            if (inside) pixel_samples |= 1u << s;
           }
         }
         if (pixel_samples != 0) {
@@ -169,6 +182,9 @@ void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool reg
         }
       }
       if (coverage != 0) out.push_back(Quad{qx, qy, coverage, static_cast<uint16_t>(samples)});
+      for (uint32_t s = 0; s < pattern.count; ++s) {
+        for (size_t i = 0; i < 3; ++i) at[s][i] += 2 * step_x[i];
+      }
     }
   }
 }

@@ -159,18 +159,43 @@ SeamFragmentStage::SeamFragmentStage(const spirv_exec::Program& program,
   }
 }
 
+namespace {
+
+// A tile's machine session and interface buffers, kept with its batch (FragmentStageState).
+struct SeamTileState final : FragmentStageState {
+  SeamTileState(const spirv_exec::StageLaunch& launch, const spirv_exec::ProgramInfo& info)
+      : session(launch) {
+    const uint32_t warp_count = (kLanesPerBatch + info.warp_width - 1) / info.warp_width;
+    for (uint32_t w = 0; w < warp_count; ++w) {
+      inputs.emplace_back(info.inputs, info.warp_width);
+      outputs.emplace_back(info.outputs, info.warp_width);
+    }
+    warps.resize(warp_count);
+  }
+  spirv_exec::StageSession session;
+  std::vector<WarpInterface> inputs, outputs;
+  std::vector<spirv_exec::StageWarp> warps;
+};
+
+}  // namespace
+
 bool SeamFragmentStage::Shade(FragmentBatch& batch) {
+  if (batch.stage_state == nullptr) {
+    spirv_exec::StageLaunch stage;
+    stage.program = &program_;
+    stage.resources = resources_;
+    stage.machine = machine_;
+    batch.stage_state = std::make_unique<SeamTileState>(stage, info_);
+  }
+  SeamTileState& tile = static_cast<SeamTileState&>(*batch.stage_state);
   const uint32_t width = info_.warp_width;
   const uint32_t lanes_total = batch.LaneCount();
   const uint32_t warp_count = (lanes_total + width - 1) / width;
-  std::vector<WarpInterface> inputs, outputs;
-  inputs.reserve(warp_count);
-  outputs.reserve(warp_count);
-  std::vector<spirv_exec::StageWarp> warps(warp_count);
+  std::vector<WarpInterface>& inputs = tile.inputs;
+  std::vector<WarpInterface>& outputs = tile.outputs;
+  const std::span<spirv_exec::StageWarp> warps(tile.warps.data(), warp_count);
   const uint32_t covered = batch.CoveredMask();
   for (uint32_t w = 0; w < warp_count; ++w) {
-    inputs.emplace_back(info_.inputs, width);
-    outputs.emplace_back(info_.outputs, width);
     const uint32_t first = w * width, lanes = std::min(width, lanes_total - first);
     for (uint32_t l = 0; l < lanes; ++l) {
       const uint32_t lane = first + l;
@@ -190,8 +215,11 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
           }
           case InterfaceBuiltin::kNone: {
             const uint32_t words = (slot.bytes + 3) / 4;
-            std::memcpy(at, batch.varyings.data() + size_t{lane} * batch.varying_count + varying,
-                        slot.bytes);
+            simt::CopySlotValue(
+                at,
+                reinterpret_cast<const std::byte*>(batch.varyings.data() +
+                                                   size_t{lane} * batch.varying_count + varying),
+                slot.bytes);
             varying += words;
             break;
           }
@@ -209,12 +237,7 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
     warps[w].inputs = inputs[w].data();
     warps[w].outputs = outputs[w].data();
   }
-  spirv_exec::StageLaunch stage;
-  stage.program = &program_;
-  stage.resources = resources_;
-  stage.warps = warps;
-  stage.machine = machine_;
-  const spirv_exec::DispatchResult result = spirv_exec::RunStage(stage);
+  const spirv_exec::DispatchResult result = tile.session.Run(warps);
   if (result.fault) {
     std::lock_guard lock(fault_mutex_);
     if (fault_.empty()) fault_ = result.fault.Describe();
@@ -234,8 +257,8 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
         } else if (slot.builtin == InterfaceBuiltin::kNone && slot.location < batch.color_count) {
           std::array<uint32_t, 4>& color =
               batch.color[size_t{lane} * batch.color_count + slot.location];
-          std::memcpy(color.data() + slot.component, at,
-                      std::min<size_t>(slot.bytes, 4 * (4 - slot.component)));
+          simt::CopySlotValue(reinterpret_cast<std::byte*>(color.data() + slot.component), at,
+                              std::min<uint32_t>(slot.bytes, 4 * (4 - slot.component)));
         }
       }
     }

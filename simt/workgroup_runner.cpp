@@ -280,9 +280,10 @@ bool RunWorkgroup(DispatchContext& ctx, WorkerState& ws, const Dim3& group) {
 
 // One warp of a WarpLaunch: lanes and masks from the launch, inputs placed into each lane's
 // invocation memory, the warp run to its end, outputs copied back for every launched lane.
-bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, const WarpLaunch& launch, uint32_t index) {
+bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, std::span<const InvocationSlot> inputs,
+                       std::span<const InvocationSlot> outputs, std::span<WarpInvocations> warps, uint32_t index) {
   const Kernel& p = *ctx.program;
-  WarpInvocations& desc = launch.warps[index];
+  WarpInvocations& desc = warps[index];
   Warp& w = ws.warps[0];
   const uint32_t width = p.width;
   const uint32_t lanes = static_cast<uint32_t>(std::bit_width(desc.launched));
@@ -300,9 +301,9 @@ bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, const WarpLaunch& 
   LaunchWarp(ctx, w, desc.launched, desc.may_store & desc.launched, used >= ctx.budget ? 0 : ctx.budget - used,
              WarpId{Dim3{index, 0, 0}, 0}, arena);
   uint64_t base = 0;
-  for (const InvocationSlot& slot : launch.inputs) {
+  for (const InvocationSlot& slot : inputs) {
     for (uint32_t l = 0; l < lanes; ++l) {
-      std::memcpy(arena + l * lane_bytes + slot.offset, desc.inputs + base + uint64_t{l} * slot.bytes, slot.bytes);
+      CopySlotValue(arena + l * lane_bytes + slot.offset, desc.inputs + base + uint64_t{l} * slot.bytes, slot.bytes);
     }
     base += uint64_t{slot.bytes} * width;
   }
@@ -326,9 +327,9 @@ bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, const WarpLaunch& 
     return false;
   }
   base = 0;
-  for (const InvocationSlot& slot : launch.outputs) {
+  for (const InvocationSlot& slot : outputs) {
     for (uint32_t l = 0; l < lanes; ++l) {
-      std::memcpy(desc.outputs + base + uint64_t{l} * slot.bytes, arena + l * lane_bytes + slot.offset, slot.bytes);
+      CopySlotValue(desc.outputs + base + uint64_t{l} * slot.bytes, arena + l * lane_bytes + slot.offset, slot.bytes);
     }
     base += uint64_t{slot.bytes} * width;
   }
@@ -387,30 +388,45 @@ GridResult RunGrid(const GridLaunch& request) {
 
 namespace vksim::simt {
 
-GridResult RunWarps(const WarpLaunch& launch) {
-  GridResult result;
-  if (launch.kernel == nullptr || launch.kernel->warps_per_workgroup != 1) {
-    result.fault.kind = FaultKind::kInternal;
-    result.fault.detail = "a warp launch needs a kernel of one-warp workgroups";
-    return result;
-  }
-  const Kernel& p = *launch.kernel;
-  const MachineConfig& machine = launch.machine ? *launch.machine : DefaultMachineConfig();
-  GridLaunch grid;  // what the per-thread state is prepared from
+namespace {
+
+// The dispatch context of a warp launch (what RunWarps and a WarpSession share). `grid` is
+// what the per-thread state is prepared from; it must outlive `ctx`.
+void PrepareWarpContext(const WarpLaunch& launch, const MachineConfig& machine, GridLaunch& grid,
+                        DispatchContext& ctx) {
   grid.kernel = launch.kernel;
   grid.bound_roots = launch.bound_roots;
   grid.addresses = launch.addresses;
   grid.observer = launch.observer;
   grid.machine = launch.machine;
   grid.group_count = Dim3{static_cast<uint32_t>(launch.warps.size()), 1, 1};
-  DispatchContext ctx;
-  ctx.program = &p;
+  ctx.program = launch.kernel;
   ctx.request = &grid;
   ctx.total_groups = grid.group_count;
   ctx.budget = machine.instruction_budget;
   ctx.fault_on_out_of_bounds = machine.fault_on_out_of_bounds;
   ctx.descriptor_roots = launch.bound_roots;
-  ctx.descriptor_roots.resize(p.roots.size());
+  ctx.descriptor_roots.resize(launch.kernel->roots.size());
+}
+
+bool IsWarpKernel(const Kernel* kernel) { return kernel != nullptr && kernel->warps_per_workgroup == 1; }
+
+constexpr const char* kNotAWarpKernel = "a warp launch needs a kernel of one-warp workgroups";
+
+}  // namespace
+
+GridResult RunWarps(const WarpLaunch& launch) {
+  GridResult result;
+  if (!IsWarpKernel(launch.kernel)) {
+    result.fault.kind = FaultKind::kInternal;
+    result.fault.detail = kNotAWarpKernel;
+    return result;
+  }
+  const Kernel& p = *launch.kernel;
+  const MachineConfig& machine = launch.machine ? *launch.machine : DefaultMachineConfig();
+  GridLaunch grid;
+  DispatchContext ctx;
+  PrepareWarpContext(launch, machine, grid, ctx);
   if (launch.warps.empty()) return result;
   const uint32_t threads = std::max(1u, machine.worker_threads);
   std::vector<WorkerState> workers(threads);
@@ -420,9 +436,9 @@ GridResult RunWarps(const WarpLaunch& launch) {
   RunWorkgroups(Dim3{0, 0, 0}, grid.group_count, threads, [&](const Dim3& group, uint32_t worker) {
     WorkerState& ws = workers[std::min(worker, threads - 1)];
     if (!ws.ready) PrepareWorker(ctx, ws);
-    if (launch.observer == nullptr) return RunInvocationWarp(ctx, ws, launch, group.x);
+    if (launch.observer == nullptr) return RunInvocationWarp(ctx, ws, launch.inputs, launch.outputs, launch.warps, group.x);
     launch.observer->OnWorkgroupBegin(group);
-    const bool ok = RunInvocationWarp(ctx, ws, launch, group.x);
+    const bool ok = RunInvocationWarp(ctx, ws, launch.inputs, launch.outputs, launch.warps, group.x);
     launch.observer->OnWorkgroupEnd(group);
     return ok;
   });
@@ -432,6 +448,67 @@ GridResult RunWarps(const WarpLaunch& launch) {
     result.lane_instructions += ws.lane_instructions;
     if (ws.fault && !result.fault) result.fault = ws.fault;
   }
+  return result;
+}
+
+struct WarpSession::State {
+  WarpLaunch launch;  // without warps
+  std::vector<InvocationSlot> inputs, outputs;
+  const MachineConfig* machine = nullptr;
+  GridLaunch grid;
+  DispatchContext ctx;
+  WorkerState worker;
+};
+
+WarpSession::WarpSession(const WarpLaunch& launch) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.launch = launch;
+  s.launch.warps = {};
+  s.inputs.assign(launch.inputs.begin(), launch.inputs.end());
+  s.outputs.assign(launch.outputs.begin(), launch.outputs.end());
+  s.launch.inputs = s.inputs;
+  s.launch.outputs = s.outputs;
+  s.machine = launch.machine ? launch.machine : &DefaultMachineConfig();
+  if (IsWarpKernel(launch.kernel)) PrepareWarpContext(s.launch, *s.machine, s.grid, s.ctx);
+}
+
+WarpSession::~WarpSession() = default;
+
+GridResult WarpSession::Run(std::span<WarpInvocations> warps) {
+  State& s = *state_;
+  GridResult result;
+  if (!IsWarpKernel(s.launch.kernel)) {
+    result.fault.kind = FaultKind::kInternal;
+    result.fault.detail = kNotAWarpKernel;
+    return result;
+  }
+  if (warps.empty()) return result;
+  // Each run is a launch of its own, as RunWarps would make it: its own instruction budget,
+  // counters and observer events; only the machine state is kept.
+  WorkerState& ws = s.worker;
+  if (!ws.ready) PrepareWorker(s.ctx, ws);
+  s.ctx.instructions.store(0, std::memory_order_relaxed);
+  s.ctx.total_groups = s.grid.group_count = Dim3{static_cast<uint32_t>(warps.size()), 1, 1};
+  ws.unreported = 0;
+  ws.instructions = 0;
+  ws.lane_instructions = 0;
+  ws.fault = Fault{};
+  Observer* observer = s.launch.observer;
+  const LaunchInfo info = DescribeLaunch(*s.launch.kernel, s.launch.launch_id,
+                                         s.launch.label != nullptr ? s.launch.label : "warps", Dim3{0, 0, 0},
+                                         s.grid.group_count);
+  if (observer != nullptr) observer->OnLaunchBegin(info);
+  for (uint32_t index = 0; index < warps.size(); ++index) {
+    const Dim3 group{index, 0, 0};
+    if (observer != nullptr) observer->OnWorkgroupBegin(group);
+    const bool ok = RunInvocationWarp(s.ctx, ws, s.inputs, s.outputs, warps, index);
+    if (observer != nullptr) observer->OnWorkgroupEnd(group);
+    if (!ok) break;
+  }
+  if (observer != nullptr) observer->OnLaunchEnd(info);
+  result.warp_instructions = ws.instructions;
+  result.lane_instructions = ws.lane_instructions;
+  result.fault = ws.fault;
   return result;
 }
 

@@ -8,9 +8,12 @@
 //             stages): which lanes exist, which may store (fragment helpers may not), the
 //             input values placed into each lane's invocation memory before the warp runs,
 //             and the output values read back after it, with the lanes whose outputs count.
+//   WarpSession  RunWarps again and again on one thread, the machine state kept between runs.
 #pragma once
 
 #include <cstdint>
+#include <cstring>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -57,6 +60,19 @@ struct InvocationSlot {
   uint32_t bytes = 0;
 };
 
+// Copies one lane's value of an interface slot. Slots are small (a scalar up to a vec4, or an
+// array of them): the common sizes are copied with constant-size copies the compiler inlines,
+// where a copy of a size known only at run time would be a library call per lane and slot.
+inline void CopySlotValue(std::byte* to, const std::byte* from, uint32_t bytes) {
+  switch (bytes) {
+    case 4: std::memcpy(to, from, 4); return;
+    case 8: std::memcpy(to, from, 8); return;
+    case 12: std::memcpy(to, from, 12); return;
+    case 16: std::memcpy(to, from, 16); return;
+    default: std::memcpy(to, from, bytes); return;
+  }
+}
+
 // One warp of independent invocations. Values are slot-major: slot s of lane l lies at
 // (sum of slots[i].bytes * width for i < s) + l * slots[s].bytes from `inputs` (or `outputs`).
 struct WarpInvocations {
@@ -74,5 +90,24 @@ struct WarpLaunch : LaunchBase {  // kernel->warps_per_workgroup must be 1
 };
 
 GridResult RunWarps(const WarpLaunch& launch);
+
+// RunWarps for a caller that launches warp after warp of the same kernel and bindings on one
+// thread (graphics: a tile's fragment batches). The warp's register file, arenas and root table
+// are set up once, at the first run, instead of once per launch, which is most of what a launch
+// of one small warp costs. Each Run is otherwise a launch of its own, as RunWarps makes it: its
+// warps run in order on the calling thread, with their own instruction budget, counters and
+// observer events. One session is used by one thread at a time.
+class WarpSession {
+ public:
+  explicit WarpSession(const WarpLaunch& launch);  // launch.warps is not used
+  ~WarpSession();
+  WarpSession(const WarpSession&) = delete;
+  WarpSession& operator=(const WarpSession&) = delete;
+  GridResult Run(std::span<WarpInvocations> warps);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace vksim::simt

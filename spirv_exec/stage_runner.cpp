@@ -4,6 +4,8 @@
 #include "spirv_exec/stage_runner.h"
 
 #include <algorithm>
+#include <memory>
+#include <string>
 
 #include "spirv_exec/program_internal.h"
 
@@ -74,6 +76,24 @@ std::vector<simt::InvocationSlot> MachineSlots(const std::vector<InterfaceSlot>&
   return out;
 }
 
+// What every launch of `launch` names (simt::LaunchBase) from its bound roots.
+void Bind(const StageLaunch& launch, const BoundRoots& bound, simt::LaunchBase& base) {
+  base.kernel = launch.program;
+  base.bound_roots = bound.views;
+  base.addresses = launch.resources.addresses;
+  base.observer = launch.observer;
+  base.machine = launch.machine;
+  base.launch_id = launch.launch_id;
+  base.label = launch.label;
+}
+
+void CopyRun(const simt::GridResult& run, DispatchResult& result) {
+  result.fault = run.fault;
+  result.stats.warp_instructions = run.warp_instructions;
+  result.stats.lane_instructions = run.lane_instructions;
+  result.stats.peak_workgroup_warp_instructions = run.peak_workgroup_warp_instructions;
+}
+
 }  // namespace
 
 uint64_t InterfaceOffset(std::span<const InterfaceSlot> slots, size_t slot, uint32_t width) {
@@ -91,15 +111,7 @@ DispatchResult RunStage(const StageLaunch& launch) {
   }
   const Program& p = *launch.program;
   const BoundRoots bound = BindRoots(p, launch.resources);
-  auto bind = [&](simt::LaunchBase& base) {
-    base.kernel = &p;
-    base.bound_roots = bound.views;
-    base.addresses = launch.resources.addresses;
-    base.observer = launch.observer;
-    base.machine = launch.machine;
-    base.launch_id = launch.launch_id;
-    base.label = launch.label;
-  };
+  auto bind = [&](simt::LaunchBase& base) { Bind(launch, bound, base); };
   simt::GridResult run;
   if (p.info.stage == ShaderStage::kCompute) {
     simt::GridLaunch grid;
@@ -120,10 +132,50 @@ DispatchResult RunStage(const StageLaunch& launch) {
     run = simt::RunWarps(warps);
     for (const StageWarp& w : launch.warps) result.stats.invocations += simt::LaneCount(w.launched);
   }
-  result.fault = run.fault;
-  result.stats.warp_instructions = run.warp_instructions;
-  result.stats.lane_instructions = run.lane_instructions;
-  result.stats.peak_workgroup_warp_instructions = run.peak_workgroup_warp_instructions;
+  CopyRun(run, result);
+  return result;
+}
+
+struct StageSession::State {
+  BoundRoots bound;
+  std::vector<simt::InvocationSlot> inputs, outputs;
+  std::unique_ptr<simt::WarpSession> session;
+  std::string error;  // why the session cannot run (a compute program, no program)
+};
+
+StageSession::StageSession(const StageLaunch& launch) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  if (launch.program == nullptr) {
+    s.error = "no program";
+    return;
+  }
+  const Program& p = *launch.program;
+  if (p.info.stage == ShaderStage::kCompute) {
+    s.error = "a stage session runs vertex or fragment warps, not a compute grid";
+    return;
+  }
+  s.bound = BindRoots(p, launch.resources);
+  s.inputs = MachineSlots(p.info.inputs);
+  s.outputs = MachineSlots(p.info.outputs);
+  simt::WarpLaunch warps;
+  Bind(launch, s.bound, warps);
+  warps.inputs = s.inputs;
+  warps.outputs = s.outputs;
+  s.session = std::make_unique<simt::WarpSession>(warps);
+}
+
+StageSession::~StageSession() = default;
+
+DispatchResult StageSession::Run(std::span<StageWarp> warps) {
+  DispatchResult result;
+  State& s = *state_;
+  if (!s.session) {
+    result.fault.kind = simt::FaultKind::kInternal;
+    result.fault.detail = s.error;
+    return result;
+  }
+  CopyRun(s.session->Run(warps), result);
+  for (const StageWarp& w : warps) result.stats.invocations += simt::LaneCount(w.launched);
   return result;
 }
 

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -37,6 +38,23 @@ struct StageLaunch {
 };
 
 DispatchResult RunStage(const StageLaunch& launch);
+
+// RunStage's vertex and fragment half for a caller that runs warp after warp of one launch on
+// one thread (graphics: the fragment batches of a tile). The resources are bound and the warp
+// state set up once (simt::WarpSession); each Run is a launch of its own (budget, counters,
+// observer events) that runs `warps` in order on the calling thread. `launch.warps` is not used.
+class StageSession {
+ public:
+  explicit StageSession(const StageLaunch& launch);
+  ~StageSession();
+  StageSession(const StageSession&) = delete;
+  StageSession& operator=(const StageSession&) = delete;
+  DispatchResult Run(std::span<StageWarp> warps);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // Where a warp's values of `slots` lie (slot-major: slot s of lane l at
 // InterfaceOffset(slots, s, width) + l * slots[s].bytes); InterfaceOffset(slots, slots.size(),

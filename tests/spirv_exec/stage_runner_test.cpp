@@ -254,6 +254,69 @@ TEST_P(StageRunnerTest, FragmentQuadsHaveDerivativesHelpersDemoteAndDiscard) {
   }
 }
 
+// A StageSession keeps the machine state between runs: launch after launch on it gives what
+// RunStage gives each launch alone (nothing of one run's inputs, outputs or instruction count
+// leaks into the next), and a session without a program says so when it is run.
+TEST_P(StageRunnerTest, StageSessionRunsLaunchAfterLaunchLikeRunStage) {
+  std::string error;
+  const auto program = Build("stage_vertex.vert", ShaderStage::kVertex, GetParam(), &error);
+  ASSERT_TRUE(program) << error;
+  const ProgramInfo& info = GetProgramInfo(*program);
+  const uint32_t width = GetParam().warp_width;
+  WarpValues probe(info.inputs, width);
+  const InterfaceSlot* position_in = probe.Find(InterfaceBuiltin::kNone, 0);
+  const InterfaceSlot* uv_in = probe.Find(InterfaceBuiltin::kNone, 1);
+  const InterfaceSlot* vertex_index = probe.Find(InterfaceBuiltin::kVertexIndex);
+  const InterfaceSlot* instance_index = probe.Find(InterfaceBuiltin::kInstanceIndex);
+  ASSERT_TRUE(position_in && uv_in && vertex_index && instance_index);
+  // Launch `seed`: one warp of `lanes` vertices whose inputs depend on the seed.
+  struct Launch {
+    std::vector<WarpValues> in, out;
+    std::vector<StageWarp> warps;
+  };
+  auto make = [&](uint32_t seed, uint32_t lanes) {
+    Launch launch;
+    launch.in.emplace_back(info.inputs, width);
+    launch.out.emplace_back(info.outputs, width);
+    launch.warps.resize(1);
+    for (uint32_t l = 0; l < lanes; ++l) {
+      launch.in[0].Set(*position_in, l, Vec3{float(l + seed), float(seed), 0.25f});
+      launch.in[0].Set(*uv_in, l, Vec2{float(seed), float(l)});
+      launch.in[0].Set(*vertex_index, l, l * seed);
+      launch.in[0].Set(*instance_index, l, seed);
+    }
+    launch.warps[0].launched = simt::FullMask(lanes);
+    launch.warps[0].may_store = launch.warps[0].launched;
+    launch.warps[0].inputs = launch.in[0].data();
+    launch.warps[0].outputs = launch.out[0].data();
+    return launch;
+  };
+  const uint64_t output_bytes = InterfaceOffset(info.outputs, info.outputs.size(), width);
+  StageLaunch base;
+  base.program = program.get();
+  StageSession session(base);
+  for (uint32_t seed : {7u, 2u, 11u}) {
+    const uint32_t lanes = seed == 2 ? width : width / 2;
+    Launch alone = make(seed, lanes), reused = make(seed, lanes);
+    StageLaunch launch = base;
+    launch.warps = alone.warps;
+    const DispatchResult expected = RunStage(launch);
+    const DispatchResult got = session.Run(reused.warps);
+    ASSERT_FALSE(expected.fault) << expected.fault.Describe();
+    ASSERT_FALSE(got.fault) << got.fault.Describe();
+    EXPECT_EQ(got.stats.invocations, expected.stats.invocations);
+    EXPECT_EQ(got.stats.warp_instructions, expected.stats.warp_instructions);
+    EXPECT_EQ(reused.warps[0].kept, alone.warps[0].kept);
+    EXPECT_EQ(std::memcmp(reused.out[0].data(), alone.out[0].data(), output_bytes), 0) << "seed " << seed;
+  }
+  StageLaunch none;
+  StageSession empty(none);
+  std::vector<StageWarp> warps(1);
+  const DispatchResult refused = empty.Run(warps);
+  EXPECT_TRUE(refused.fault);
+  EXPECT_NE(refused.fault.detail.find("no program"), std::string::npos) << refused.fault.detail;
+}
+
 TEST_P(StageRunnerTest, EntryPointMustMatchTheStage) {
   std::string error;
   EXPECT_FALSE(Build("stage_vertex.vert", ShaderStage::kFragment, GetParam(), &error));
