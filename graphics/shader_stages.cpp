@@ -226,6 +226,15 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
           case InterfaceBuiltin::kPointCoord:
             std::memcpy(at, fragment.point_coord.data(), std::min<size_t>(slot.bytes, 8));
             break;
+          case InterfaceBuiltin::kSampleId:
+            std::memcpy(at, &fragment.sample_id, std::min<size_t>(slot.bytes, 4));
+            break;
+          case InterfaceBuiltin::kSamplePosition:
+            std::memcpy(at, fragment.sample_position.data(), std::min<size_t>(slot.bytes, 8));
+            break;
+          case InterfaceBuiltin::kSampleMask:  // SampleMaskIn: one word (maxSampleMaskWords 1)
+            std::memcpy(at, &fragment.sample_mask_in, std::min<size_t>(slot.bytes, 4));
+            break;
           default:
             break;  // not a fragment input
         }
@@ -254,6 +263,8 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
         const std::byte* at = outputs[w].At(s, l);
         if (slot.builtin == InterfaceBuiltin::kFragDepth) {
           std::memcpy(&batch.frag_depth[lane], at, 4);
+        } else if (slot.builtin == InterfaceBuiltin::kSampleMask) {
+          std::memcpy(&batch.sample_mask[lane], at, 4);
         } else if (slot.builtin == InterfaceBuiltin::kNone && slot.location < batch.color_count) {
           std::array<uint32_t, 4>& color =
               batch.color[size_t{lane} * batch.color_count + slot.location];

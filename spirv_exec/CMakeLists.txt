@@ -17,6 +17,7 @@ add_custom_command(
 add_library(vksim_spirv_exec STATIC
   ${VKSIM_GRAMMAR_OUT}/grammar_tables.cpp
   compute_runner.cpp
+  fragment_traits.cpp
   introspection.cpp
   module.cpp
   module_validation.cpp

@@ -11,6 +11,7 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "simt/register_allocation.h"
+#include "spirv_exec/fragment_traits.h"
 #include "spirv_exec/module.h"
 #include "spirv_exec/optimizer_guards.h"
 #include "spirv_exec/program_builder.h"
@@ -172,6 +173,7 @@ BuildResult BuildProgram(std::span<const uint32_t> words, std::string_view entry
     result.error = builder.error();
     return result;
   }
+  if (stage == ShaderStage::kFragment) program->info.fragment = ReadFragmentTraits(module, *entry);
   program->entry_point = program->info.entry_point;
   program->workgroup_size = program->info.workgroup_size;
   program->words = module.words;

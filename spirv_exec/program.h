@@ -67,6 +67,9 @@ enum class InterfaceBuiltin : uint8_t {
   kFrontFacing,
   kPointCoord,
   kFragDepth,
+  kSampleId,        // fragment input: the sample this invocation shades (sample shading)
+  kSamplePosition,  // fragment input: that sample's position within the pixel
+  kSampleMask,      // fragment input (SampleMaskIn: the covered samples) or output (coverage kept)
 };
 
 // One value of the stage interface: its place in each invocation's memory.
@@ -83,6 +86,23 @@ struct InterfaceSlot {
   bool no_perspective = false;
 };
 
+// What a fragment entry point may do that decides when the fragment tests may run (graphics/
+// draw.h, FragmentShaderInfo), read from the module (fragment_traits.cpp). Conservative: every
+// function of the module counts, reachable or not.
+struct FragmentTraits {
+  bool early_fragment_tests = false;  // OpExecutionMode EarlyFragmentTests
+  bool depth_replacing = false;       // OpExecutionMode DepthReplacing (or any depth layout mode)
+  bool may_discard = false;           // OpKill, OpTerminateInvocation, OpDemoteToHelperInvocation
+  // Stores, atomics or image writes to memory other invocations can see (storage buffers,
+  // physical storage buffers, storage images and texel buffers, any non-private pointer).
+  bool has_side_effects = false;
+  bool writes_frag_depth = false;   // an Output decorated BuiltIn FragDepth
+  bool writes_sample_mask = false;  // an Output decorated BuiltIn SampleMask
+  // Reads SampleId or SamplePosition, or has a Sample-decorated input: shades once per sample.
+  bool per_sample = false;
+  bool centroid_inputs = false;  // has Centroid-decorated inputs
+};
+
 struct ProgramInfo {
   std::string entry_point;
   ShaderStage stage = ShaderStage::kCompute;
@@ -96,6 +116,7 @@ struct ProgramInfo {
   uint32_t workgroup_memory_bytes = 0;
   bool uses_barriers = false;
   uint32_t instruction_count = 0;
+  FragmentTraits fragment;  // fragment entry points only
 };
 
 struct BuildResult {

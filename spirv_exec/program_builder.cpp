@@ -351,6 +351,9 @@ std::optional<InterfaceBuiltin> InterfaceBuiltinOf(uint32_t spirv_builtin, Shade
     case spv::BuiltIn::FrontFacing: return !output && stage == ShaderStage::kFragment ? std::optional(B::kFrontFacing) : std::nullopt;
     case spv::BuiltIn::PointCoord: return !output && stage == ShaderStage::kFragment ? std::optional(B::kPointCoord) : std::nullopt;
     case spv::BuiltIn::FragDepth: return output && stage == ShaderStage::kFragment ? std::optional(B::kFragDepth) : std::nullopt;
+    case spv::BuiltIn::SampleId: return !output && stage == ShaderStage::kFragment ? std::optional(B::kSampleId) : std::nullopt;
+    case spv::BuiltIn::SamplePosition: return !output && stage == ShaderStage::kFragment ? std::optional(B::kSamplePosition) : std::nullopt;
+    case spv::BuiltIn::SampleMask: return stage == ShaderStage::kFragment ? std::optional(B::kSampleMask) : std::nullopt;
     default: return std::nullopt;  // spv::BuiltIn is SPIR-V's enum: anything else is refused
   }
 }

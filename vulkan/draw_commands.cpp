@@ -135,6 +135,22 @@ void DrawCommand::Run(ExecutionContext& context, const DrawParameters& p) const 
     return;
   }
   const SubpassTargets& targets = context.rendering->subpasses[context.subpass];
+  for (const ImageView* view : targets.color) {
+    if (view == nullptr || view->image().samples() == pipeline.multisample.samples) continue;
+    Report(device, MessageKind::kInvalidUsage,
+           std::string(command) + ": VUID-vkCmdDraw-multisampledRenderToSingleSampled-07284: a color "
+                                  "attachment has " + std::to_string(view->image().samples()) +
+               " samples, the pipeline rasterizes " + std::to_string(pipeline.multisample.samples) +
+               "; the draw is skipped");
+    return;
+  }
+  if (targets.depth_stencil != nullptr && targets.depth_stencil->image().samples() != pipeline.multisample.samples) {
+    Report(device, MessageKind::kInvalidUsage,
+           std::string(command) + ": VUID-vkCmdDraw-multisampledRenderToSingleSampled-07285: the depth/stencil "
+                                  "attachment's sample count is not the pipeline's rasterizationSamples; the draw "
+                                  "is skipped");
+    return;
+  }
 
   std::array<spirv_exec::DescriptorSetContents, spirv_exec::kMaxBoundDescriptorSets> scratch;
   spirv_exec::BoundResources resources = ResolveBoundSets(state_.sets, scratch);
@@ -184,9 +200,20 @@ void DrawCommand::Run(ExecutionContext& context, const DrawParameters& p) const 
     depth.state.write_enable = values.depth_write;
     depth.state.compare_op = CompareOpOf(values.depth_compare);
     depth.state.clamp_enable = pipeline.depth_clamp;
+    depth.state.bounds_test_enable = values.depth_bounds_test;
+    depth.state.bounds_min = values.min_depth_bounds;
+    depth.state.bounds_max = values.max_depth_bounds;
     draw_targets.depth = depth;
   }
+  if (targets.depth_stencil != nullptr && targets.depth_stencil->format().has_stencil()) {
+    graphics::StencilTarget stencil;
+    stencil.view = AttachmentView(*targets.depth_stencil);
+    stencil.state = StencilStateOf(values);
+    draw_targets.stencil = stencil;
+  }
   draw_targets.blend_constants = values.blend_constants;
+  draw_targets.logic_op_enable = pipeline.logic_op_enable;
+  draw_targets.logic_op = pipeline.logic_op;
 
   graphics::DrawInput input;
   if (!values.viewports.empty()) {
@@ -215,12 +242,18 @@ void DrawCommand::Run(ExecutionContext& context, const DrawParameters& p) const 
   input.raster.front_face = values.front_face == VK_FRONT_FACE_CLOCKWISE ? graphics::FrontFace::kClockwise
                                                                          : graphics::FrontFace::kCounterClockwise;
   input.raster.depth_clip = !pipeline.depth_clamp;
+  input.raster.polygon_mode = pipeline.polygon_mode;
+  input.raster.line_width = values.line_width;
   input.raster.clip_distance_count = pipeline.clip_distance_count;
   input.raster.cull_distance_count = pipeline.cull_distance_count;
   const std::vector<graphics::VaryingSource> varyings =
       pipeline.fragment != nullptr ? graphics::FragmentVaryings(*pipeline.fragment)
                                    : std::vector<graphics::VaryingSource>{};
   input.varyings = varyings;
+  input.fragment_shader = pipeline.fragment_info;
+  input.multisample = pipeline.multisample;
+  input.depth_bias = {values.depth_bias, values.depth_bias_constant, values.depth_bias_clamp,
+                      values.depth_bias_slope};
 
   std::optional<graphics::SeamFragmentStage> seam;
   NoFragmentShader no_shader;
@@ -301,6 +334,11 @@ void BeginRenderingCommand::Execute(ExecutionContext& context) const {
 
 void AdvanceRenderingCommand::Execute(ExecutionContext& context) const {
   if (context.rendering == nullptr) return;
+  // The subpass ends: its multisampled color attachments resolve (a suspended dynamic rendering
+  // instance resolves when it ends for good: vkCmdBeginRendering records no resolve then).
+  if (context.subpass < context.rendering->subpasses.size() && !context.rendering->suspending) {
+    ResolveAttachments(context.rendering->subpasses[context.subpass]);
+  }
   if (next_ && context.subpass + 1 < context.rendering->subpasses.size()) {
     ++context.subpass;
   } else if (!next_) {

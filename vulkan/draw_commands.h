@@ -56,6 +56,7 @@ struct GraphicsBinding {
 // current subpass is ExecutionContext::subpass).
 struct RenderingInstance {
   std::vector<SubpassTargets> subpasses;
+  bool suspending = false;  // VK_RENDERING_SUSPENDING_BIT: resolves wait for the resumed end
 };
 
 // What a draw captures when recorded.

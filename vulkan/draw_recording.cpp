@@ -44,6 +44,7 @@ void BeginRenderPass(VkCommandBuffer commandBuffer, const VkRenderPassBeginInfo&
   for (const SubpassDescription& subpass : pass->subpasses()) {
     SubpassTargets targets;
     for (uint32_t a : subpass.color) targets.color.push_back(a == VK_ATTACHMENT_UNUSED ? nullptr : views[a]);
+    for (uint32_t a : subpass.resolve) targets.resolve.push_back(a == VK_ATTACHMENT_UNUSED ? nullptr : views[a]);
     if (subpass.depth_stencil != VK_ATTACHMENT_UNUSED) targets.depth_stencil = views[subpass.depth_stencil];
     targets.render_area = begin.renderArea;
     targets.layer_count = framebuffer->layers();
@@ -104,13 +105,9 @@ void vkCmdBeginRendering(VkCommandBuffer commandBuffer, const VkRenderingInfo* p
   targets.render_area = info.renderArea;
   targets.layer_count = info.layerCount;
   std::vector<AttachmentLoad> loads;
+  instance->suspending = (info.flags & VK_RENDERING_SUSPENDING_BIT) != 0;
   auto add = [&](const VkRenderingAttachmentInfo& a, bool stencil) {
     const ImageView* view = FromHandle<ImageView>(a.imageView);
-    if (a.resolveMode != VK_RESOLVE_MODE_NONE && view != nullptr) {
-      Report(cb->device(), MessageKind::kUnsupported,
-             "vkCmdBeginRendering: resolve attachments need multisampled images, which vksim does "
-             "not have (issue 14)");
-    }
     if (view == nullptr || resuming) return view;
     AttachmentLoad load{view, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_LOAD_OP_LOAD, a.clearValue};
     (stencil ? load.stencil_load_op : load.load_op) = a.loadOp;
@@ -118,7 +115,21 @@ void vkCmdBeginRendering(VkCommandBuffer commandBuffer, const VkRenderingInfo* p
     loads.push_back(load);
     return view;
   };
-  for (uint32_t i = 0; i < info.colorAttachmentCount; ++i) targets.color.push_back(add(info.pColorAttachments[i], false));
+  for (uint32_t i = 0; i < info.colorAttachmentCount; ++i) {
+    const VkRenderingAttachmentInfo& a = info.pColorAttachments[i];
+    targets.color.push_back(add(a, false));
+    // Color resolves: the mode is AVERAGE for float formats and SAMPLE_ZERO for integer ones
+    // (the only valid choices), which is what graphics::ResolveRegion does.
+    targets.resolve.push_back(a.resolveMode != VK_RESOLVE_MODE_NONE ? FromHandle<ImageView>(a.resolveImageView)
+                                                                    : nullptr);
+  }
+  for (const VkRenderingAttachmentInfo* a : {info.pDepthAttachment, info.pStencilAttachment}) {
+    if (a != nullptr && a->imageView != VK_NULL_HANDLE && a->resolveMode != VK_RESOLVE_MODE_NONE) {
+      Report(cb->device(), MessageKind::kUnsupported,
+             "vkCmdBeginRendering: depth/stencil resolve is not implemented (no resolve modes in "
+             "VkPhysicalDeviceDepthStencilResolveProperties); the attachment is not resolved");
+    }
+  }
   if (info.pDepthAttachment != nullptr) targets.depth_stencil = add(*info.pDepthAttachment, false);
   if (info.pStencilAttachment != nullptr) {
     const ImageView* stencil = add(*info.pStencilAttachment, true);

@@ -63,9 +63,8 @@ VkFormatFeatureFlags2 ImageFormatFeatures(const graphics::FormatInfo& format, Vk
     features |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   }
   // Attachments (graphics/attachments.h writes them through the format table): color formats of
-  // independent channels of at most 32 bits, blended when float class; depth formats (the
-  // stencil aspect of a combined format is loaded, cleared and stored, never tested: stencil
-  // tests are refused by pipelines until issue 14).
+  // independent channels of at most 32 bits, blended when float class; depth formats, and the
+  // stencil aspect of the combined ones (graphics/stencil.h tests and writes it).
   if (ColorAttachmentCapable(format)) {
     features |= VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT;
     if (float_color) features |= VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BLEND_BIT;
@@ -211,7 +210,19 @@ VkResult ImageFormatLimits(VkFormat vk_format, VkImageType type, VkImageTiling t
   }
   out->maxMipLevels = MipLevelsFor(std::max({out->maxExtent.width, out->maxExtent.height,
                                              out->maxExtent.depth}));
+  // Multisampled images (graphics/multisample.h: 2 and 4 samples, one plane a sample) serve as
+  // attachments and transfer sources and destinations (resolves, copies, clears); shaders do
+  // not read them (no Sample image operand), so a sampled, storage or input-attachment usage
+  // keeps one sample.
   out->sampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  const bool attachment = (features & (VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT |
+                                       VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT)) != 0;
+  constexpr VkImageUsageFlags kShaderUsages =
+      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
+  if (attachment && type == VK_IMAGE_TYPE_2D && tiling == VK_IMAGE_TILING_OPTIMAL &&
+      (flags & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) == 0 && (usage & kShaderUsages) == 0) {
+    out->sampleCounts |= kAttachmentSampleCounts;
+  }
   out->maxResourceSize = kMaxImageResourceSize;
   return VK_SUCCESS;
 }

@@ -39,6 +39,11 @@ inline constexpr VkImageCreateFlags kSupportedImageCreateFlags =
 
 // vkGetPhysicalDeviceImageFormatProperties: the limits of images with these parameters, or
 // VK_ERROR_FORMAT_NOT_SUPPORTED.
+// The sample counts of multisampled attachments (graphics/multisample.h's standard patterns):
+// the framebuffer sample-count limits and the sampleCounts of attachment images.
+inline constexpr VkSampleCountFlags kAttachmentSampleCounts =
+    VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_2_BIT | VK_SAMPLE_COUNT_4_BIT;
+
 VkResult ImageFormatLimits(VkFormat format, VkImageType type, VkImageTiling tiling,
                            VkImageUsageFlags usage, VkImageCreateFlags flags,
                            VkImageFormatProperties* out);

@@ -8,6 +8,7 @@
 #include "vulkan/graphics_pipeline.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "graphics/shader_stages.h"
 #include "simt/machine_config.h"
@@ -122,6 +123,22 @@ DynamicValues EffectiveValues(const DynamicValues& pipeline, const DynamicValues
   return v;
 }
 
+graphics::FragmentShaderInfo FragmentShaderInfoOf(const spirv_exec::Program* fragment) {
+  graphics::FragmentShaderInfo info;
+  if (fragment == nullptr) {  // fragments go straight to the tests: nothing to wait for
+    info.may_discard = false;
+    info.has_side_effects = false;
+    return info;
+  }
+  const spirv_exec::FragmentTraits& traits = spirv_exec::GetProgramInfo(*fragment).fragment;
+  info.early_fragment_tests = traits.early_fragment_tests;
+  info.may_discard = traits.may_discard;
+  info.has_side_effects = traits.has_side_effects;
+  info.writes_sample_mask = traits.writes_sample_mask;
+  info.per_sample = traits.per_sample;
+  return info;
+}
+
 graphics::Topology TopologyOf(VkPrimitiveTopology topology) {
   switch (topology) {
     case VK_PRIMITIVE_TOPOLOGY_POINT_LIST: return graphics::Topology::kPointList;
@@ -147,19 +164,39 @@ graphics::CompareOp CompareOpOf(VkCompareOp op) {
   return static_cast<graphics::CompareOp>(std::min<uint32_t>(op, VK_COMPARE_OP_ALWAYS));
 }
 
+graphics::StencilState StencilStateOf(const DynamicValues& values) {
+  auto face = [](const StencilFaceValues& f) {
+    graphics::StencilFaceState out;
+    // VkStencilOp and graphics::StencilOp list the same operations in the same order.
+    auto op = [](VkStencilOp o) {
+      return static_cast<graphics::StencilOp>(std::min<uint32_t>(o, VK_STENCIL_OP_DECREMENT_AND_WRAP));
+    };
+    out.fail_op = op(f.fail);
+    out.pass_op = op(f.pass);
+    out.depth_fail_op = op(f.depth_fail);
+    out.compare_op = CompareOpOf(f.compare);
+    out.compare_mask = f.compare_mask;
+    out.write_mask = f.write_mask;
+    out.reference = f.reference;
+    return out;
+  };
+  graphics::StencilState state;
+  state.test_enable = values.stencil_test;
+  state.front = face(values.stencil_front);
+  state.back = face(values.stencil_back);
+  return state;
+}
+
 namespace {
 
 const char* TopologyName(VkPrimitiveTopology topology) {
   switch (topology) {
-    case VK_PRIMITIVE_TOPOLOGY_POINT_LIST: return "point lists";
-    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST: return "line lists";
-    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP: return "line strips";
     case VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY: return "line lists with adjacency";
     case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP_WITH_ADJACENCY: return "line strips with adjacency";
     case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY: return "triangle lists with adjacency";
     case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY: return "triangle strips with adjacency";
     case VK_PRIMITIVE_TOPOLOGY_PATCH_LIST: return "patch lists";
-    default: return nullptr;  // the triangle topologies render
+    default: return nullptr;  // points, lines and triangles render
   }
 }
 
@@ -167,11 +204,8 @@ const char* TopologyName(VkPrimitiveTopology topology) {
 
 std::string UnsupportedDrawState(const DynamicValues& values) {
   if (const char* name = TopologyName(values.topology)) {
-    return std::string(name) + " are not rasterized yet (issue 14)";
+    return std::string(name) + " are not rasterized (no geometry or tessellation shaders)";
   }
-  if (values.stencil_test) return "the stencil test is not implemented yet (issue 14)";
-  if (values.depth_bias) return "depth bias is not implemented yet (issue 14)";
-  if (values.depth_bounds_test) return "the depth bounds test is not implemented (depthBounds is not offered)";
   if (values.viewports.size() > 1 || values.scissors.size() > 1) {
     return "more than one viewport or scissor (multiViewport is not offered)";
   }
@@ -279,6 +313,7 @@ struct Builder {
       if (slot.builtin == spirv_exec::InterfaceBuiltin::kClipDistance) state.clip_distance_count = slot.bytes / 4;
       if (slot.builtin == spirv_exec::InterfaceBuiltin::kCullDistance) state.cull_distance_count = slot.bytes / 4;
     }
+    state.fragment_info = FragmentShaderInfoOf(state.fragment.get());
     if (state.fragment != nullptr) {
       const uint32_t words = graphics::VertexOutputWords(*state.vertex);
       for (const graphics::VaryingSource& varying : graphics::FragmentVaryings(*state.fragment)) {
@@ -328,7 +363,8 @@ struct Builder {
       state.values.primitive_restart = ia->primitiveRestartEnable != VK_FALSE;
       // With a dynamic topology, the one a draw sets is checked at the draw.
       if (!Dynamic(DynamicState::kPrimitiveTopology) && TopologyName(ia->topology) != nullptr) {
-        Refuse(std::string(TopologyName(ia->topology)) + " are not rasterized yet (issue 14)");
+        Refuse(std::string(TopologyName(ia->topology)) +
+               " are not rasterized (no geometry or tessellation shaders)");
       }
     }
     const VkPipelineRasterizationStateCreateInfo* rs = info.pRasterizationState;
@@ -338,9 +374,14 @@ struct Builder {
     }
     state.values.rasterizer_discard = rs->rasterizerDiscardEnable != VK_FALSE;
     state.depth_clamp = rs->depthClampEnable != VK_FALSE;
-    if (rs->polygonMode != VK_POLYGON_MODE_FILL) {
-      Refuse("polygon mode " + std::to_string(rs->polygonMode) +
-             " is not implemented (only VK_POLYGON_MODE_FILL; issue 14)");
+    switch (rs->polygonMode) {
+      case VK_POLYGON_MODE_FILL: state.polygon_mode = graphics::PolygonMode::kFill; break;
+      case VK_POLYGON_MODE_LINE: state.polygon_mode = graphics::PolygonMode::kLine; break;
+      case VK_POLYGON_MODE_POINT: state.polygon_mode = graphics::PolygonMode::kPoint; break;
+      default:
+        Refuse("polygon mode " + std::to_string(rs->polygonMode) +
+               " is not implemented (fill, line and point are; VK_NV_fill_rectangle is not offered)");
+        break;
     }
     state.values.cull_mode = rs->cullMode;
     state.values.front_face = rs->frontFace;
@@ -349,9 +390,6 @@ struct Builder {
     state.values.depth_bias_clamp = rs->depthBiasClamp;
     state.values.depth_bias_slope = rs->depthBiasSlopeFactor;
     state.values.line_width = rs->lineWidth;
-    if (state.values.depth_bias && !Dynamic(DynamicState::kDepthBiasEnable)) {
-      Refuse("depth bias is not implemented yet (issue 14)");
-    }
     // Without rasterizer discard (static or dynamic), the rasterization states must be there.
     const bool may_rasterize = !state.values.rasterizer_discard || Dynamic(DynamicState::kRasterizerDiscardEnable);
     if (!may_rasterize) return;
@@ -373,15 +411,21 @@ struct Builder {
       }
     }
     if (const auto* ms = info.pMultisampleState) {
-      if (ms->rasterizationSamples != VK_SAMPLE_COUNT_1_BIT) {
-        Refuse("rasterizationSamples " + std::to_string(ms->rasterizationSamples) +
-               ": multisampling is not implemented yet (issue 14)");
+      const auto samples = static_cast<uint32_t>(ms->rasterizationSamples);
+      if ((samples & kAttachmentSampleCounts) == 0 || std::popcount(samples) != 1) {
+        Refuse("rasterizationSamples " + std::to_string(samples) + ": vksim rasterizes 1, 2 or 4 samples");
       }
-      if (ms->sampleShadingEnable || ms->alphaToCoverageEnable || ms->alphaToOneEnable) {
-        Refuse("sample shading, alpha to coverage and alpha to one are not implemented (issue 14)");
-      }
-      if (ms->pSampleMask != nullptr && (ms->pSampleMask[0] & 1u) == 0) {
-        Refuse("a sample mask without sample 0 is not implemented (issue 14)");
+      graphics::MultisampleState& m = state.multisample;
+      m.samples = samples;
+      m.sample_mask = ms->pSampleMask != nullptr ? ms->pSampleMask[0] : ~0u;
+      m.sample_shading_enable = ms->sampleShadingEnable != VK_FALSE;
+      m.min_sample_shading = ms->minSampleShading;
+      m.alpha_to_coverage = ms->alphaToCoverageEnable != VK_FALSE;
+      m.alpha_to_one = ms->alphaToOneEnable != VK_FALSE;
+      if (samples > 1 && state.fragment != nullptr &&
+          spirv_exec::GetProgramInfo(*state.fragment).fragment.centroid_inputs) {
+        Refuse("Centroid-decorated fragment inputs with more than one sample are not implemented (vksim "
+               "interpolates at the pixel centre)");
       }
     }
     if (const auto* ds = info.pDepthStencilState) {
@@ -396,12 +440,6 @@ struct Builder {
                               std::pair{&state.values.stencil_back, &ds->back}}) {
         *to = {from->failOp, from->passOp, from->depthFailOp, from->compareOp,
                from->compareMask, from->writeMask, from->reference};
-      }
-      if (state.values.stencil_test && !Dynamic(DynamicState::kStencilTestEnable)) {
-        Refuse("the stencil test is not implemented yet (issue 14)");
-      }
-      if (state.values.depth_bounds_test && !Dynamic(DynamicState::kDepthBoundsTestEnable)) {
-        Refuse("the depth bounds test is not implemented (depthBounds is not offered)");
       }
     }
   }
@@ -439,7 +477,9 @@ struct Builder {
     const VkPipelineColorBlendStateCreateInfo* cb = info.pColorBlendState;
     state.blend.assign(formats.size(), graphics::AttachmentBlendState{});
     if (cb == nullptr || !may_rasterize) return;
-    if (cb->logicOpEnable) Refuse("logic ops are not implemented yet (issue 14)");
+    state.logic_op_enable = cb->logicOpEnable != VK_FALSE;
+    // VkLogicOp and graphics::LogicOp list the same operations in the same order.
+    state.logic_op = static_cast<graphics::LogicOp>(std::min<uint32_t>(cb->logicOp, VK_LOGIC_OP_SET));
     std::copy(cb->blendConstants, cb->blendConstants + 4, state.values.blend_constants.begin());
     for (uint32_t i = 0; i < cb->attachmentCount && i < formats.size(); ++i) {
       const VkPipelineColorBlendAttachmentState& a = cb->pAttachments[i];

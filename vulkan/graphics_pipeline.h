@@ -8,14 +8,14 @@
 // each value from the command buffer where the pipeline names it dynamic, else from the pipeline
 // (DynamicState, EffectiveValues).
 //
-// What the graphics/ layer cannot render yet is refused when the pipeline is created, with
-// VK_ERROR_FEATURE_NOT_PRESENT and a message naming the feature: point and line topologies,
-// polygon modes other than fill, more than one sample, stencil tests, logic ops, depth bias,
-// depth bounds, tessellation and geometry stages, more than one viewport. Dynamic state whose
-// value only such features read (line width, stencil masks and references, depth bias and
-// bounds values) is recorded and never read; a pipeline that turns the feature on with dynamic
-// state (stencil test, depth bias, depth bounds test enables) is refused at the draw that would
-// use it (the draw is skipped, with the message).
+// Fixed-function state the graphics/ layer renders is passed on: stencil (front and back),
+// depth bounds, depth bias and its clamp, depth clamp, points, lines of any width in
+// lines.h's range, polygon modes fill/line/point, 1, 2 or 4 samples with the sample mask, sample
+// shading, alpha to coverage and alpha to one, logic ops. What it cannot render is refused when
+// the pipeline is created, with VK_ERROR_FEATURE_NOT_PRESENT and a message naming the feature:
+// topologies with adjacency and patch lists, tessellation and geometry stages, more than one
+// viewport, dual-source blending, Centroid-decorated fragment inputs at more than one sample. A
+// topology only dynamic state chooses is checked at the draw (skipped, with the message).
 #pragma once
 
 #include <array>
@@ -26,6 +26,7 @@
 
 #include "graphics/blend.h"
 #include "graphics/depth.h"
+#include "graphics/draw.h"
 #include "graphics/primitive_assembly.h"
 #include "graphics/rasterizer.h"
 #include "graphics/vertex_input.h"
@@ -116,18 +117,30 @@ struct GraphicsPipelineState {
   std::vector<graphics::VertexAttribute> attributes;    // `binding` is the Vulkan binding number
   graphics::ProvokingVertexMode provoking = graphics::ProvokingVertexMode::kFirst;
   bool depth_clamp = false;
+  graphics::PolygonMode polygon_mode = graphics::PolygonMode::kFill;
+  graphics::MultisampleState multisample;  // samples, sample mask, sample shading, alpha to coverage/one
   std::vector<graphics::AttachmentBlendState> blend;    // per color attachment
+  bool logic_op_enable = false;  // logicOpEnable: blending off, the logic op on integer formats
+  graphics::LogicOp logic_op = graphics::LogicOp::kCopy;
   uint32_t color_attachment_count = 0;
   uint32_t fragment_output_mask = 0;  // Locations the fragment shader writes
   uint32_t clip_distance_count = 0, cull_distance_count = 0;
+  // What the fragment shader may do (from its module: FragmentShaderInfoOf), which decides
+  // whether the draw may test fragments before shading them.
+  graphics::FragmentShaderInfo fragment_info;
   DynamicValues values;
   DynamicStateSet dynamic;
 };
+
+// What `fragment` (null: no fragment shader) may do, as graphics/draw.h needs to know it.
+graphics::FragmentShaderInfo FragmentShaderInfoOf(const spirv_exec::Program* fragment);
 
 // Translations of Vulkan enums into graphics/'s.
 graphics::Topology TopologyOf(VkPrimitiveTopology topology);
 graphics::CullMode CullModeOf(VkCullModeFlags cull);
 graphics::CompareOp CompareOpOf(VkCompareOp op);
+// The stencil test of a draw with these effective values (front and back faces).
+graphics::StencilState StencilStateOf(const DynamicValues& values);
 
 // Why a draw with these effective values cannot be rendered (empty: it can): state only
 // dynamic state can turn on (stencil test, depth bias, depth bounds test, point and line

@@ -65,18 +65,28 @@ std::string Image::Validate(const VkImageCreateInfo& info) {
            "PREINITIALIZED";
   }
   if (info.usage == 0) return "VUID-VkImageCreateInfo-usage-requiredbitmask: usage must not be 0";
+  if (info.samples != VK_SAMPLE_COUNT_1_BIT &&
+      (info.imageType != VK_IMAGE_TYPE_2D || (info.flags & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) ||
+       info.mipLevels != 1 || info.tiling != VK_IMAGE_TILING_OPTIMAL)) {
+    return "VUID-VkImageCreateInfo-samples-02257: a multisampled image is 2-D, not cube-compatible, "
+           "optimally tiled, with one mip level";
+  }
   return {};
 }
 
 Image::Image(const VkImageCreateInfo& info, const graphics::FormatInfo& format)
     : format_(&format), type_(info.imageType), extent_(info.extent), mip_levels_(info.mipLevels),
       array_layers_(info.arrayLayers), tiling_(info.tiling), usage_(info.usage),
-      flags_(info.flags) {
+      flags_(info.flags), samples_(static_cast<uint32_t>(info.samples)) {
   VkDeviceSize offset = 0;
   for (uint32_t level = 0; level < mip_levels_; ++level) {
     level_offsets_.push_back(offset);
     const VkSubresourceLayout layout = Layout(level, 0);
     offset = AlignUp(offset + layout.size, kSubresourceAlignment);
+  }
+  if (samples_ > 1) {  // one level (Validate): its plane once per sample
+    sample_pitch_ = offset;
+    offset *= samples_;
   }
   layer_size_ = offset;
   size_ = layer_size_ * array_layers_;
@@ -106,7 +116,8 @@ graphics::SubresourceView Image::View(uint32_t level, uint32_t layer) const {
   const VkSubresourceLayout layout = Layout(level, layer);
   const VkExtent3D e = LevelExtent(level);
   return {format_, data_ + layout.offset, e.width, e.height, e.depth,
-          static_cast<size_t>(layout.rowPitch), static_cast<size_t>(layout.depthPitch)};
+          static_cast<size_t>(layout.rowPitch), static_cast<size_t>(layout.depthPitch),
+          static_cast<size_t>(sample_pitch_)};
 }
 
 bool AspectsValid(const graphics::FormatInfo& format, VkImageAspectFlags mask) {
@@ -355,11 +366,6 @@ VkResult CheckImage(const Device* device, const VkImageCreateInfo& info,
            "and block-texel-view-compatible images are not supported");
     return VK_ERROR_FEATURE_NOT_PRESENT;
   }
-  if (info.samples != VK_SAMPLE_COUNT_1_BIT) {
-    Report(device, MessageKind::kUnsupported,
-           "vkCreateImage: multisampled images are not supported (sampleCounts is 1)");
-    return VK_ERROR_FEATURE_NOT_PRESENT;
-  }
   if (std::string why = Image::Validate(info); !why.empty()) {
     Report(device, MessageKind::kInvalidUsage, "vkCreateImage: " + why);
     return VK_ERROR_VALIDATION_FAILED_EXT;
@@ -374,6 +380,14 @@ VkResult CheckImage(const Device* device, const VkImageCreateInfo& info,
                " with this type, tiling, usage and flags is not supported (see "
                "vkGetPhysicalDeviceImageFormatProperties; input attachment usage and "
                "multisampled images are not supported yet)");
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  if ((limits.sampleCounts & info.samples) == 0) {
+    Report(device, MessageKind::kUnsupported,
+           "vkCreateImage: " + std::to_string(static_cast<uint32_t>(info.samples)) + " samples of " +
+               FormatName(info.format) + " with this usage are not supported (sampleCounts " +
+               std::to_string(limits.sampleCounts) + "; multisampled images are attachments, not "
+               "read by shaders)");
     return VK_ERROR_FEATURE_NOT_PRESENT;
   }
   if (info.extent.width > limits.maxExtent.width || info.extent.height > limits.maxExtent.height ||

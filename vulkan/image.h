@@ -37,13 +37,17 @@ class Image {
   VkImageUsageFlags usage() const { return usage_; }
   VkImageCreateFlags flags() const { return flags_; }
   VkDeviceSize size() const { return size_; }
+  // Samples per texel; a multisampled image (one level) holds, per layer, one plane per sample
+  // (graphics/multisample.h), each laid out like level 0 of a single-sampled image.
+  uint32_t samples() const { return samples_; }
 
   void Bind(std::byte* first) { data_ = first; }
   std::byte* data() const { return data_; }
 
   // Where subresource (level, layer) lives, relative to the bound memory offset.
   VkSubresourceLayout Layout(uint32_t level, uint32_t layer) const;
-  // Texel access to (level, layer) of the bound image; for 3-D images all depth slices.
+  // Texel access to (level, layer) of the bound image; for 3-D images all depth slices; for
+  // multisampled images every sample plane (SubresourceView::sample_pitch).
   graphics::SubresourceView View(uint32_t level, uint32_t layer) const;
 
  private:
@@ -54,6 +58,8 @@ class Image {
   VkImageTiling tiling_;
   VkImageUsageFlags usage_;
   VkImageCreateFlags flags_;
+  uint32_t samples_ = 1;
+  VkDeviceSize sample_pitch_ = 0;           // bytes between sample planes (multisampled images)
   std::vector<VkDeviceSize> level_offsets_;  // within one layer
   VkDeviceSize layer_size_ = 0;
   VkDeviceSize size_ = 0;

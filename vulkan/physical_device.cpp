@@ -16,6 +16,8 @@
 #include <cstring>
 #include <type_traits>
 
+#include "graphics/lines.h"
+#include "graphics/points.h"
 #include "simt/machine_config.h"
 #include "spirv_exec/resources.h"
 #include "vulkan/descriptor.h"
@@ -120,8 +122,8 @@ void MakeUuid(const char* text, uint8_t out[VK_UUID_SIZE]) {
 }
 
 void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
-  // Graphics (graphics/ and vulkan/draw_commands.cpp): one viewport and scissor, one sample,
-  // 8 sub-pixel bits, the framebuffer as large as the largest image.
+  // Graphics (graphics/ and vulkan/draw_commands.cpp): one viewport and scissor, 1, 2 or 4
+  // samples, 8 sub-pixel bits, the framebuffer as large as the largest image.
   l.maxViewports = 1;
   l.maxViewportDimensions[0] = l.maxViewportDimensions[1] = 16384;
   l.viewportBoundsRange[0] = -32768.0f;  // at least 2 x maxViewportDimensions
@@ -130,10 +132,10 @@ void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
   l.subPixelPrecisionBits = 8;
   l.maxFramebufferWidth = l.maxFramebufferHeight = 16384;
   l.maxFramebufferLayers = 2048;
-  l.framebufferColorSampleCounts = VK_SAMPLE_COUNT_1_BIT;
-  l.framebufferDepthSampleCounts = VK_SAMPLE_COUNT_1_BIT;
-  l.framebufferStencilSampleCounts = VK_SAMPLE_COUNT_1_BIT;
-  l.framebufferNoAttachmentsSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.framebufferColorSampleCounts = kAttachmentSampleCounts;
+  l.framebufferDepthSampleCounts = kAttachmentSampleCounts;
+  l.framebufferStencilSampleCounts = kAttachmentSampleCounts;
+  l.framebufferNoAttachmentsSampleCounts = kAttachmentSampleCounts;
   l.maxColorAttachments = 8;
   l.maxSampleMaskWords = 1;
   l.maxVertexInputAttributes = 32;
@@ -148,8 +150,16 @@ void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
   l.maxClipDistances = 8;
   l.maxCullDistances = 8;
   l.maxCombinedClipAndCullDistances = 8;
-  l.pointSizeRange[0] = l.pointSizeRange[1] = 1.0f;
-  l.lineWidthRange[0] = l.lineWidthRange[1] = 1.0f;
+  // Points are squares of any size in kPointSizeRange, lines rectangles of any width in
+  // kLineWidthRange (graphics/points.h, graphics/lines.h): sizes are kept as floats, so the
+  // granularity is the sub-pixel grid's.
+  l.pointSizeRange[0] = graphics::kPointSizeRange[0];
+  l.pointSizeRange[1] = graphics::kPointSizeRange[1];
+  l.lineWidthRange[0] = graphics::kLineWidthRange[0];
+  l.lineWidthRange[1] = graphics::kLineWidthRange[1];
+  l.pointSizeGranularity = 1.0f / 256;
+  l.lineWidthGranularity = 1.0f / 256;
+  l.strictLines = VK_TRUE;  // rectangular lines, as the spec's strict line rasterization
   l.standardSampleLocations = VK_TRUE;
   l.maxUniformBufferRange = 1u << 31;
   l.maxStorageBufferRange = 1u << 31;
@@ -219,9 +229,26 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   features_.drawIndirectFirstInstance = VK_TRUE;
   features_.independentBlend = VK_TRUE;
   features_.depthClamp = VK_TRUE;
+  // Depth bounds on the stored value, depth bias with its clamp (graphics/fragment_tests.h,
+  // graphics/depth_bias.h; tests/vulkan/graphics_state_test.cpp).
+  features_.depthBounds = VK_TRUE;
+  features_.depthBiasClamp = VK_TRUE;
+  // Polygon modes line and point, wide lines, large points (graphics/triangle_setup.h,
+  // lines.h, points.h), logic ops (graphics/logic_op.h).
+  features_.fillModeNonSolid = VK_TRUE;
+  features_.wideLines = VK_TRUE;
+  features_.largePoints = VK_TRUE;
+  features_.logicOp = VK_TRUE;
+  // Multisampling (graphics/multisample.h): shading once per sample, alpha to one.
+  features_.sampleRateShading = VK_TRUE;
+  features_.alphaToOne = VK_TRUE;
   features_.shaderClipDistance = VK_TRUE;
   features_.shaderCullDistance = VK_TRUE;
   features_.pipelineStatisticsQuery = VK_TRUE;
+  // Fragment shaders store and run atomics under the may-store mask (helpers never write); such
+  // side effects keep the draw from testing before shading unless the shader declares
+  // EarlyFragmentTests (spirv_exec/fragment_traits.h, tests/vulkan/graphics_state_test.cpp).
+  features_.fragmentStoresAndAtomics = VK_TRUE;
   features_.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;
   features_.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;
   features_.shaderFloat64 = VK_TRUE;
@@ -383,6 +410,8 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   p12.shaderRoundingModeRTEFloat32 = VK_TRUE;
   p12.shaderRoundingModeRTEFloat64 = VK_TRUE;
   p12.maxTimelineSemaphoreValueDifference = UINT64_MAX;
+  // Integer color attachments render 1, 2 or 4 samples too (their resolves take sample 0).
+  p12.framebufferIntegerColorSampleCounts = kAttachmentSampleCounts;
   // These limits count descriptors of sets with or without UPDATE_AFTER_BIND (the validation
   // layer applies them to every pipeline layout), so they equal the plain ones.
   const VkPhysicalDeviceLimits& l = properties_.limits;

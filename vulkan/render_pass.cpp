@@ -1,7 +1,7 @@
 // Render passes, framebuffers and load-op clears (see render_pass.h). vkCreateRenderPass and
 // vkCreateRenderPass2 both become a RenderPass; what vksim cannot render is refused at creation
-// with VK_ERROR_FEATURE_NOT_PRESENT and a message naming it: multisampled attachments (issue 14)
-// and multiview (view masks). Input attachments are accepted in the pass; a fragment shader that
+// with VK_ERROR_FEATURE_NOT_PRESENT and a message naming it: sample counts other than 1, 2 and 4,
+// depth/stencil resolve, and multiview (view masks). Input attachments are accepted in the pass; a fragment shader that
 // reads one (subpassLoad) is refused when its pipeline is built, as the interpreter has no
 // SubpassData images yet.
 #include "vulkan/render_pass.h"
@@ -11,7 +11,9 @@
 #include "vulkan/debug.h"
 #include "vulkan/device.h"
 #include "vulkan/entry_points.h"
+#include "graphics/multisample.h"
 #include "vulkan/format_map.h"
+#include "vulkan/format_properties.h"
 #include "vulkan/image.h"
 
 namespace vksim::icd {
@@ -22,10 +24,10 @@ namespace {
 std::string Unsupported(const std::vector<AttachmentDescription>& attachments,
                         const std::vector<SubpassDescription>& subpasses) {
   for (size_t i = 0; i < attachments.size(); ++i) {
-    if (attachments[i].samples != VK_SAMPLE_COUNT_1_BIT) {
+    if ((attachments[i].samples & kAttachmentSampleCounts) == 0) {
       return "attachment " + std::to_string(i) + " has " +
              std::to_string(static_cast<uint32_t>(attachments[i].samples)) +
-             " samples: multisampled rendering is not implemented (issue 14)";
+             " samples: vksim renders 1, 2 or 4 (framebufferColorSampleCounts)";
     }
     if (FormatOf(attachments[i].format) == nullptr) {
       return "attachment " + std::to_string(i) + " has a format vksim does not know";
@@ -109,8 +111,8 @@ VkResult vkCreateRenderPass2(VkDevice device, const VkRenderPassCreateInfo2* pCr
     if (FindInChain<VkSubpassDescriptionDepthStencilResolve>(
             d.pNext, VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_DEPTH_STENCIL_RESOLVE) != nullptr) {
       Report(FromHandle<Device>(device), MessageKind::kUnsupported,
-             "vkCreateRenderPass2: depth/stencil resolve needs multisampled attachments, which "
-             "vksim does not have (issue 14)");
+             "vkCreateRenderPass2: depth/stencil resolve is not implemented (no resolve modes in "
+             "VkPhysicalDeviceDepthStencilResolveProperties; color resolve attachments are)");
       *pRenderPass = VK_NULL_HANDLE;
       return VK_ERROR_FEATURE_NOT_PRESENT;
     }
@@ -179,13 +181,41 @@ void ClearViewRect(const ImageView& view, uint32_t aspects, const VkClearValue& 
     const int64_t x0 = std::max<int64_t>(rect.offset.x, 0), y0 = std::max<int64_t>(rect.offset.y, 0);
     const int64_t x1 = std::min<int64_t>(int64_t{rect.offset.x} + rect.extent.width, sub.width);
     const int64_t y1 = std::min<int64_t>(int64_t{rect.offset.y} + rect.extent.height, sub.height);
-    for (int64_t y = y0; y < y1; ++y) {
-      for (int64_t x = x0; x < x1; ++x) {
-        std::byte* at = sub.BlockAt(static_cast<uint32_t>(x), static_cast<uint32_t>(y), 0);
-        for (uint32_t aspect : {graphics::kAspectColor, graphics::kAspectDepth, graphics::kAspectStencil}) {
-          if ((aspects & aspect & format.aspects) != 0) graphics::EncodeTexel(format, texel, at, aspect);
+    for (uint32_t sample = 0; sample < view.image().samples(); ++sample) {
+      const graphics::SubresourceView plane = graphics::SamplePlane(sub, sample);
+      for (int64_t y = y0; y < y1; ++y) {
+        for (int64_t x = x0; x < x1; ++x) {
+          std::byte* at = plane.BlockAt(static_cast<uint32_t>(x), static_cast<uint32_t>(y), 0);
+          for (uint32_t aspect : {graphics::kAspectColor, graphics::kAspectDepth, graphics::kAspectStencil}) {
+            if ((aspects & aspect & format.aspects) != 0) graphics::EncodeTexel(format, texel, at, aspect);
+          }
         }
       }
+    }
+  }
+}
+
+void ResolveAttachments(const SubpassTargets& targets) {
+  const VkRect2D& area = targets.render_area;
+  for (size_t i = 0; i < targets.resolve.size() && i < targets.color.size(); ++i) {
+    const ImageView* from = targets.color[i];
+    const ImageView* to = targets.resolve[i];
+    if (from == nullptr || to == nullptr || from->image().samples() == 1) continue;
+    for (uint32_t layer = 0; layer < targets.layer_count; ++layer) {
+      if (from->range().baseArrayLayer + layer >= from->image().array_layers() ||
+          to->range().baseArrayLayer + layer >= to->image().array_layers()) {
+        break;
+      }
+      const graphics::SubresourceView src = AttachmentView(*from, layer), dst = AttachmentView(*to, layer);
+      // The render area, inside both views.
+      const int64_t x0 = std::max<int64_t>(area.offset.x, 0), y0 = std::max<int64_t>(area.offset.y, 0);
+      const int64_t x1 = std::min<int64_t>({int64_t{area.offset.x} + area.extent.width, src.width, dst.width});
+      const int64_t y1 = std::min<int64_t>({int64_t{area.offset.y} + area.extent.height, src.height, dst.height});
+      if (x1 <= x0 || y1 <= y0) continue;
+      graphics::ResolveRegion(src, 0, from->image().samples(), dst, 0, static_cast<uint32_t>(x0),
+                              static_cast<uint32_t>(y0), static_cast<uint32_t>(x1 - x0),
+                              static_cast<uint32_t>(y1 - y0), graphics::kAspectColor,
+                              graphics::ResolveMode::kAverage);
     }
   }
 }

@@ -94,6 +94,9 @@ class Framebuffer {
 // the render area, and the layers rendered.
 struct SubpassTargets {
   std::vector<const ImageView*> color;
+  // Per color attachment, the single-sampled view its samples resolve into when the subpass
+  // ends (null: none): pResolveAttachments, or VkRenderingAttachmentInfo::resolveImageView.
+  std::vector<const ImageView*> resolve;
   const ImageView* depth_stencil = nullptr;
   VkRect2D render_area{};
   uint32_t layer_count = 1;
@@ -116,6 +119,11 @@ graphics::SubresourceView AttachmentView(const ImageView& view, uint32_t layer =
 // vkCmdClearAttachments. The rectangle is clamped to the view's extent.
 void ClearViewRect(const ImageView& view, uint32_t aspects, const VkClearValue& value,
                    const VkRect2D& rect, uint32_t base_layer, uint32_t layer_count);
+
+// Resolves the multisampled color attachments of `targets` into their resolve attachments over
+// the render area (graphics::ResolveRegion: float formats average, integer formats take sample
+// 0): what the end of a subpass, or of a dynamic rendering instance, does.
+void ResolveAttachments(const SubpassTargets& targets);
 
 // Performs the load operations of a rendering instance over `render_area`.
 void ApplyLoadOps(const std::vector<AttachmentLoad>& loads, const VkRect2D& render_area,

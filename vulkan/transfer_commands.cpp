@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "graphics/multisample.h"
 #include "vulkan/buffer.h"
 #include "vulkan/command_buffer.h"
 #include "vulkan/debug.h"
@@ -139,6 +140,9 @@ std::string Plural(size_t n, const char* what) {
 }  // namespace
 
 std::string CheckBufferImageCopy(const Buffer& buffer, const Image& image, const VkBufferImageCopy& r) {
+  if (image.samples() != 1) {
+    return "VUID-vkCmdCopyBufferToImage-dstImage-07973: buffer copies need a single-sampled image";
+  }
   if (std::string why = CheckImageRegion(image, r.imageSubresource, r.imageOffset, r.imageExtent);
       !why.empty()) {
     return why;
@@ -213,11 +217,14 @@ void CopyImageCommand::Execute(ExecutionContext&) const {
       for (uint32_t i = 0; i < slices; ++i) {
         const Slice s = SliceOf(*src_, r.srcSubresource, r.srcOffset.z, i);
         const Slice d = SliceOf(*dst_, r.dstSubresource, r.dstOffset.z, i);
-        for (uint32_t row = 0; row < rows; ++row) {
-          std::byte* from = s.view.BlockAt(static_cast<uint32_t>(r.srcOffset.x),
-                                           static_cast<uint32_t>(r.srcOffset.y) + row * sf.block_height, s.z);
-          std::byte* to = d.view.BlockAt(static_cast<uint32_t>(r.dstOffset.x),
-                                         static_cast<uint32_t>(r.dstOffset.y) + row * df.block_height, d.z);
+        for (uint32_t row = 0; row < rows * src_->samples(); ++row) {  // every sample's rows
+          const uint32_t sample = row / rows, y = row % rows;
+          std::byte* from = graphics::SamplePlane(s.view, sample)
+                                .BlockAt(static_cast<uint32_t>(r.srcOffset.x),
+                                         static_cast<uint32_t>(r.srcOffset.y) + y * sf.block_height, s.z);
+          std::byte* to = graphics::SamplePlane(d.view, sample)
+                              .BlockAt(static_cast<uint32_t>(r.dstOffset.x),
+                                       static_cast<uint32_t>(r.dstOffset.y) + y * df.block_height, d.z);
           if (!per_texel) {
             std::memmove(to, from, size_t{blocks} * sf.texel_bytes);
             continue;
@@ -270,7 +277,8 @@ void ClearImageCommand::Execute(ExecutionContext&) const {
   for (const VkImageSubresourceRange& range : ranges_) {
     for (uint32_t level = range.baseMipLevel; level < range.baseMipLevel + range.levelCount; ++level) {
       for (uint32_t layer = range.baseArrayLayer; layer < range.baseArrayLayer + range.layerCount; ++layer) {
-        const SubresourceView view = image_->View(level, layer);
+        for (uint32_t sample = 0; sample < image_->samples(); ++sample) {
+        const SubresourceView view = graphics::SamplePlane(image_->View(level, layer), sample);
         for (uint32_t z = 0; z < view.depth; ++z) {
           for (uint32_t y = 0; y < view.height; ++y) {
             for (uint32_t x = 0; x < view.width; ++x) {
@@ -279,6 +287,7 @@ void ClearImageCommand::Execute(ExecutionContext&) const {
               }
             }
           }
+        }
         }
       }
     }
@@ -376,6 +385,9 @@ std::string CheckImageCopy(const Image& src, const Image& dst, const VkImageCopy
   }
   const FormatInfo& sf = src.format();
   const FormatInfo& df = dst.format();
+  if (src.samples() != dst.samples()) {
+    return "VUID-vkCmdCopyImage-srcImage-00136: both images must have the same sample count";
+  }
   if (sf.texel_bytes != df.texel_bytes) {
     return "VUID-vkCmdCopyImage-srcImage-01548: the formats must be size-compatible";
   }
@@ -411,6 +423,9 @@ std::string CheckBlit(const Image& src, const Image& dst, const VkImageBlit& r, 
     if (e.width == 0 || e.height == 0 || e.depth == 0) return {};  // an empty region blits nothing
     return CheckImageRegion(image, sub, lo, e);
   };
+  if (src.samples() != 1 || dst.samples() != 1) {
+    return "VUID-vkCmdBlitImage-srcImage-00233/dstImage-00234: blits need single-sampled images";
+  }
   if (std::string why = check_side(src, r.srcSubresource, r.srcOffsets); !why.empty()) return "source: " + why;
   if (std::string why = check_side(dst, r.dstSubresource, r.dstOffsets); !why.empty()) return "destination: " + why;
   const FormatInfo& sf = src.format();
@@ -506,18 +521,77 @@ void vkCmdBlitImage2(VkCommandBuffer commandBuffer, const VkBlitImageInfo2* pInf
                  pInfo->dstImageLayout, pInfo->regionCount, regions.data(), pInfo->filter);
 }
 
-// Resolves need a multisampled source; vksim's images are single-sampled (sampleCounts is
-// VK_SAMPLE_COUNT_1_BIT everywhere), so no call can be valid: it is reported and records nothing.
-void vkCmdResolveImage(VkCommandBuffer commandBuffer, VkImage, VkImageLayout, VkImage, VkImageLayout,
-                       uint32_t, const VkImageResolve*) {
-  Report(FromHandle<CommandBuffer>(commandBuffer)->device(), MessageKind::kInvalidUsage,
-         "vkCmdResolveImage: VUID-vkCmdResolveImage-srcImage-00257: the source must be "
-         "multisampled, and vksim has only single-sampled images");
+namespace {
+
+std::string CheckResolve(const Image& src, const Image& dst, const VkImageResolve& r) {
+  if (src.samples() == 1) return "VUID-vkCmdResolveImage-srcImage-00257: the source must be multisampled";
+  if (dst.samples() != 1) return "VUID-vkCmdResolveImage-dstImage-00259: the destination must be single-sampled";
+  if (&src.format() != &dst.format()) {
+    return "VUID-vkCmdResolveImage-srcImage-01386: source and destination must have the same format";
+  }
+  if (r.srcSubresource.aspectMask != VK_IMAGE_ASPECT_COLOR_BIT ||
+      r.dstSubresource.aspectMask != VK_IMAGE_ASPECT_COLOR_BIT) {
+    return "VUID-VkImageResolve-aspectMask-00266: resolves are of the color aspect";
+  }
+  if (r.srcSubresource.layerCount != r.dstSubresource.layerCount) {
+    return "VUID-VkImageResolve-layerCount-08803: source and destination layer counts must match";
+  }
+  if (std::string why = CheckImageRegion(src, r.srcSubresource, r.srcOffset, r.extent); !why.empty()) {
+    return "source: " + why;
+  }
+  if (std::string why = CheckImageRegion(dst, r.dstSubresource, r.dstOffset, r.extent); !why.empty()) {
+    return "destination: " + why;
+  }
+  return {};
 }
 
-void vkCmdResolveImage2(VkCommandBuffer commandBuffer, const VkResolveImageInfo2*) {
-  vkCmdResolveImage(commandBuffer, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_UNDEFINED, VK_NULL_HANDLE,
-                    VK_IMAGE_LAYOUT_UNDEFINED, 0, nullptr);
+// The part of `view` from texel (x, y) on (inside the view).
+SubresourceView From(const SubresourceView& view, uint32_t x, uint32_t y) {
+  SubresourceView part = view;
+  part.data = view.BlockAt(x, y, 0);
+  part.width = view.width - x;
+  part.height = view.height - y;
+  return part;
+}
+
+}  // namespace
+
+void ResolveImageCommand::Execute(ExecutionContext&) const {
+  for (const VkImageResolve& r : regions_) {
+    for (uint32_t i = 0; i < r.srcSubresource.layerCount; ++i) {
+      const SubresourceView src = From(src_->View(r.srcSubresource.mipLevel, r.srcSubresource.baseArrayLayer + i),
+                                       static_cast<uint32_t>(r.srcOffset.x), static_cast<uint32_t>(r.srcOffset.y));
+      const SubresourceView dst = From(dst_->View(r.dstSubresource.mipLevel, r.dstSubresource.baseArrayLayer + i),
+                                       static_cast<uint32_t>(r.dstOffset.x), static_cast<uint32_t>(r.dstOffset.y));
+      graphics::ResolveRegion(src, 0, src_->samples(), dst, 0, 0, 0, r.extent.width, r.extent.height,
+                              graphics::kAspectColor, graphics::ResolveMode::kAverage);
+    }
+  }
+}
+
+std::string ResolveImageCommand::Describe() const {
+  return std::string("vkCmdResolveImage(") + FormatName(src_->format()) + ", " + std::to_string(src_->samples()) +
+         " samples, " + Plural(regions_.size(), "region") + ")";
+}
+
+void vkCmdResolveImage(VkCommandBuffer commandBuffer, VkImage srcImage, VkImageLayout, VkImage dstImage,
+                       VkImageLayout, uint32_t regionCount, const VkImageResolve* pRegions) {
+  auto* cb = FromHandle<CommandBuffer>(commandBuffer);
+  const Image* src = FromHandle<Image>(srcImage);
+  const Image* dst = FromHandle<Image>(dstImage);
+  auto kept = CheckedRegions(cb, "vkCmdResolveImage", pRegions, regionCount,
+                             [&](const VkImageResolve& r) { return CheckResolve(*src, *dst, r); });
+  cb->Record<ResolveImageCommand>(src, dst, std::move(kept));
+}
+
+void vkCmdResolveImage2(VkCommandBuffer commandBuffer, const VkResolveImageInfo2* pInfo) {
+  std::vector<VkImageResolve> regions;
+  for (uint32_t i = 0; i < pInfo->regionCount; ++i) {
+    const VkImageResolve2& r = pInfo->pRegions[i];
+    regions.push_back({r.srcSubresource, r.srcOffset, r.dstSubresource, r.dstOffset, r.extent});
+  }
+  vkCmdResolveImage(commandBuffer, pInfo->srcImage, pInfo->srcImageLayout, pInfo->dstImage,
+                    pInfo->dstImageLayout, pInfo->regionCount, regions.data());
 }
 
 namespace {

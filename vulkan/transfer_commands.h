@@ -43,6 +43,21 @@ class CopyImageCommand final : public Command {
   std::vector<VkImageCopy> regions_;
 };
 
+// vkCmdResolveImage: each region's samples averaged (float formats) or sample 0 taken (integer
+// formats) into the single-sampled destination (graphics::ResolveRegion).
+class ResolveImageCommand final : public Command {
+ public:
+  ResolveImageCommand(const Image* src, const Image* dst, std::vector<VkImageResolve> regions)
+      : src_(src), dst_(dst), regions_(std::move(regions)) {}
+  void Execute(ExecutionContext& context) const override;
+  std::string Describe() const override;
+
+ private:
+  const Image* src_;
+  const Image* dst_;
+  std::vector<VkImageResolve> regions_;
+};
+
 class BlitImageCommand final : public Command {
  public:
   BlitImageCommand(const Image* src, const Image* dst, std::vector<VkImageBlit> regions,

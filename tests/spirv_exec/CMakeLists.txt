@@ -24,7 +24,7 @@ vksim_add_shaders(vksim_spirv_exec_test_shaders_vk11 OUTPUT_DIR ${CMAKE_CURRENT_
     shaders/stage_fragment.frag)
 
 add_executable(vksim_spirv_exec_tests interpreter_test.cpp decoder_test.cpp observer_test.cpp register_file_test.cpp
-  stage_runner_test.cpp)
+  stage_runner_test.cpp fragment_traits_test.cpp)
 # interpreter_test also runs its shaders on the PTX path (tests/support/ptx_shader_run.h).
 target_link_libraries(vksim_spirv_exec_tests PRIVATE vksim_spirv_exec vksim_spirv_to_ptx vksim_ptx_exec GTest::gtest_main)
 target_compile_definitions(vksim_spirv_exec_tests PRIVATE VKSIM_TEST_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders"

@@ -34,7 +34,12 @@ vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DI
                           shaders/image_cube.comp shaders/image_bc.comp
                           shaders/image_depth_compare.comp shaders/bindless_images.comp
                           shaders/storage_roundtrip_float.comp shaders/storage_roundtrip_uint.comp
-                          shaders/storage_roundtrip_sint.comp)
+                          shaders/storage_roundtrip_sint.comp shaders/graphics_counter.frag
+                          shaders/graphics_counter_early.frag shaders/graphics_discard.frag
+                          shaders/graphics_frag_depth.frag shaders/graphics_private_stores.frag
+                          shaders/graphics_point.vert shaders/graphics_point_coord.frag
+                          shaders/graphics_sample_id.frag shaders/graphics_sample_mask_in.frag
+                          shaders/graphics_sample_mask_out.frag)
 
 # The features Vulkan 1.0-1.3 make mandatory, from the Khronos profiles file (core_features_test).
 set(mandatory_features ${CMAKE_CURRENT_BINARY_DIR}/generated/mandatory_features.h)
@@ -59,6 +64,9 @@ foreach(name loader compute combined_program stress image memory_model graphics)
                                      bindless_images_test.cpp storage_formats_test.cpp
                                      image_shader_test.cpp image_cube_test.cpp image_bc_test.cpp
                                      image_depth_compare_test.cpp)
+  endif()
+  if(name STREQUAL "graphics")
+    target_sources(${target} PRIVATE graphics_state_test.cpp graphics_raster_test.cpp)
   endif()
   if(name STREQUAL "loader")
     target_sources(${target} PRIVATE core_features_test.cpp ${mandatory_features})

@@ -304,8 +304,16 @@ TEST_F(ImageTest, InvalidImagesAreRefusedByRule) {
   EXPECT_TRUE(DriverSaid("vksim-unsupported", "input attachment usage"));
   info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
   info.samples = VK_SAMPLE_COUNT_4_BIT;
+  info.usage |= VK_IMAGE_USAGE_SAMPLED_BIT;  // shaders do not read multisampled images
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "multisampled"));
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "multisampled images are attachments"));
+  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  info.samples = VK_SAMPLE_COUNT_8_BIT;
+  EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
+  info.samples = VK_SAMPLE_COUNT_4_BIT;
+  info.mipLevels = 2;
+  EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_VALIDATION_FAILED_EXT);
+  EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "VUID-VkImageCreateInfo-samples-02257"));
 }
 
 TEST_F(ImageTest, SamplersValidateEveryParameter) {
