@@ -11,7 +11,7 @@ vksim_set_default_options(vksim_sample_common)
 # One list, so that a new sample is built, run by scripts/run-samples.sh and tested by tests/e2e
 # by adding it here. run-samples.sh reads the list from samples/samples.txt in the build tree.
 set(VKSIM_SAMPLES vecadd saxpy matmul mandelbrot reduction subgroup_reduction prefix_sum large_grid
-    texture_mips thesis_triangle textured_scene
+    texture_mips thesis_triangle textured_scene stencil_scene
     CACHE INTERNAL "Sample executables")
 list(JOIN VKSIM_SAMPLES "\n" samples_lines)
 file(WRITE ${CMAKE_BINARY_DIR}/samples/samples.txt "${samples_lines}\n")

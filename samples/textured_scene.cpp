@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "common/reference_raster.h"
 #include "common/render_app.h"
 
 namespace {
@@ -123,39 +124,15 @@ struct Reference {
 // Rasterizes one triangle into the reference (see the top of the file).
 void ReferenceTriangle(const Vertex& v0, const Vertex& v1, const Vertex& v2,
                        const std::vector<uint8_t>& texels, Reference& ref) {
-  const Vertex* v[3] = {&v0, &v1, &v2};
-  int64_t X[3], Y[3];
-  for (int i = 0; i < 3; ++i) {
-    const double fx = (double(v[i]->x) + 1.0) * kSize / 2.0, fy = (double(v[i]->y) + 1.0) * kSize / 2.0;
-    X[i] = static_cast<int64_t>(std::nearbyint(fx * 256));
-    Y[i] = static_cast<int64_t>(std::nearbyint(fy * 256));
-  }
-  const int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
-  if (area == 0) return;
-  const int64_t sign = area > 0 ? 1 : -1;
-  const int64_t min_x = std::max<int64_t>(0, (std::min({X[0], X[1], X[2]}) - 128) / 256 - 1);
-  const int64_t max_x = std::min<int64_t>(kSize - 1, (std::max({X[0], X[1], X[2]}) - 128) / 256 + 1);
-  const int64_t min_y = std::max<int64_t>(0, (std::min({Y[0], Y[1], Y[2]}) - 128) / 256 - 1);
-  const int64_t max_y = std::min<int64_t>(kSize - 1, (std::max({Y[0], Y[1], Y[2]}) - 128) / 256 + 1);
+  const double cx[3] = {v0.x, v1.x, v2.x}, cy[3] = {v0.y, v1.y, v2.y};
+  const samples::SnappedTriangle t = samples::SnapTriangle(cx, cy, kSize, kSize);
+  if (t.degenerate) return;
+  int64_t min_x, min_y, max_x, max_y;
+  samples::PixelBounds(t, kSize, kSize, &min_x, &min_y, &max_x, &max_y);
   for (int64_t py = min_y; py <= max_y; ++py) {
     for (int64_t px = min_x; px <= max_x; ++px) {
-      const int64_t sx = px * 256 + 128, sy = py * 256 + 128;
       int64_t e[3];
-      bool inside = true;
-      for (int k = 0; k < 3 && inside; ++k) {
-        const int a = (k + 1) % 3, b = (k + 2) % 3;  // the edge opposite vertex k
-        const int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
-        e[k] = (dx * (sy - Y[a]) - dy * (sx - X[a])) * sign;
-        if (e[k] > 0) continue;
-        if (e[k] < 0) {
-          inside = false;
-          continue;
-        }
-        const bool top = dy == 0 && Y[k] > Y[a];
-        const bool left = dy != 0 && ((X[k] - X[a]) * dy - dx * (Y[k] - Y[a])) * dy > 0;
-        inside = top || left;
-      }
-      if (!inside) continue;
+      if (!samples::Covers(t, px * 256 + 128, py * 256 + 128, e)) continue;
       const size_t at = size_t(py) * kSize + size_t(px);
       const double z = v0.z;  // constant per layer
       if (!(z < ref.depth[at])) continue;

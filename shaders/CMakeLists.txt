@@ -10,7 +10,8 @@ vksim_add_shaders(vksim_sample_shaders
   SOURCES vecadd.comp saxpy.comp matmul.comp mandelbrot.comp reduction.comp
           subgroup_reduction.comp scan_blocks.comp add_offsets.comp large_grid.comp
           texture_mips.comp thesis_triangle.vert thesis_triangle.frag
-          textured_scene.vert textured_scene.frag)
+          textured_scene.vert textured_scene.frag stencil_scene.vert stencil_scene_color.vert stencil_scene_color.frag
+          stencil_scene_textured.frag)
 
 # CUDA kernels of the PTX path, to PTX by nvcc and clang when they are installed.
 add_subdirectory(cuda)

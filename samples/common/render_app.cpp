@@ -33,7 +33,7 @@ VkShaderModule LoadModule(Context& ctx, const Options& options, const std::strin
 }  // namespace
 
 Image2D CreateImage2D(Context& ctx, VkFormat format, uint32_t width, uint32_t height,
-                      VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+                      VkImageUsageFlags usage, VkImageAspectFlags aspect, VkSampleCountFlagBits samples) {
   VkDevice device = ctx.device();
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
@@ -41,7 +41,7 @@ Image2D CreateImage2D(Context& ctx, VkFormat format, uint32_t width, uint32_t he
   info.extent = {width, height, 1};
   info.mipLevels = 1;
   info.arrayLayers = 1;
-  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.samples = samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
   Image2D image;
@@ -130,6 +130,76 @@ RenderTarget CreateRenderTarget(Context& ctx, VkFormat color_format, VkFormat de
   return target;
 }
 
+RenderTarget CreateMultisampleTarget(Context& ctx, VkFormat color_format, VkFormat depth_format,
+                                     VkSampleCountFlagBits samples, uint32_t width, uint32_t height) {
+  VkDevice device = ctx.device();
+  RenderTarget target;
+  target.samples = samples;
+  target.color = CreateImage2D(ctx, color_format, width, height, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                               VK_IMAGE_ASPECT_COLOR_BIT, samples);
+  target.resolve = CreateImage2D(ctx, color_format, width, height,
+                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                 VK_IMAGE_ASPECT_COLOR_BIT);
+  const bool stencil = depth_format == VK_FORMAT_D24_UNORM_S8_UINT || depth_format == VK_FORMAT_D32_SFLOAT_S8_UINT ||
+                       depth_format == VK_FORMAT_D16_UNORM_S8_UINT;
+  target.depth = CreateImage2D(ctx, depth_format, width, height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                               VK_IMAGE_ASPECT_DEPTH_BIT | (stencil ? VK_IMAGE_ASPECT_STENCIL_BIT : 0), samples);
+  VkAttachmentDescription attachments[3] = {};
+  attachments[0].format = color_format;
+  attachments[0].samples = samples;
+  attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  attachments[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  attachments[1] = attachments[0];
+  attachments[1].format = depth_format;
+  attachments[1].stencilLoadOp = stencil ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  attachments[2] = attachments[0];
+  attachments[2].samples = VK_SAMPLE_COUNT_1_BIT;
+  attachments[2].loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  attachments[2].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  attachments[2].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference resolve_ref{2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = 1;
+  subpass.pColorAttachments = &color_ref;
+  subpass.pResolveAttachments = &resolve_ref;
+  subpass.pDepthStencilAttachment = &depth_ref;
+  VkSubpassDependency dependency{};
+  dependency.srcSubpass = 0;
+  dependency.dstSubpass = VK_SUBPASS_EXTERNAL;
+  dependency.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  dependency.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  dependency.dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  dependency.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  VkRenderPassCreateInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  pass.attachmentCount = 3;
+  pass.pAttachments = attachments;
+  pass.subpassCount = 1;
+  pass.pSubpasses = &subpass;
+  pass.dependencyCount = 1;
+  pass.pDependencies = &dependency;
+  SAMPLE_CHECK(vkCreateRenderPass(device, &pass, nullptr, &target.render_pass));
+  ctx.Defer([device, handle = target.render_pass] { vkDestroyRenderPass(device, handle, nullptr); });
+  VkImageView views[3] = {target.color.view, target.depth.view, target.resolve.view};
+  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fb.renderPass = target.render_pass;
+  fb.attachmentCount = 3;
+  fb.pAttachments = views;
+  fb.width = width;
+  fb.height = height;
+  fb.layers = 1;
+  SAMPLE_CHECK(vkCreateFramebuffer(device, &fb, nullptr, &target.framebuffer));
+  ctx.Defer([device, handle = target.framebuffer] { vkDestroyFramebuffer(device, handle, nullptr); });
+  return target;
+}
+
 GraphicsPipeline CreateGraphicsPipeline(Context& ctx, const Options& options,
                                         const GraphicsPipelineDesc& desc, const RenderTarget& target) {
   VkDevice device = ctx.device();
@@ -180,15 +250,22 @@ GraphicsPipeline CreateGraphicsPipeline(Context& ctx, const Options& options,
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  multisample.rasterizationSamples = target.samples;
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
   depth.depthWriteEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
   depth.depthCompareOp = VK_COMPARE_OP_LESS;
   depth.maxDepthBounds = 1.0f;
+  depth.stencilTestEnable = desc.stencil_test ? VK_TRUE : VK_FALSE;
+  depth.front = depth.back = desc.stencil;
   VkPipelineColorBlendAttachmentState blend_attachment{};
-  blend_attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  blend_attachment.colorWriteMask = desc.color_write_mask;
+  if (desc.alpha_blend) {
+    blend_attachment.blendEnable = VK_TRUE;
+    blend_attachment.srcColorBlendFactor = blend_attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blend_attachment.dstColorBlendFactor = blend_attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend_attachment.colorBlendOp = blend_attachment.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = 1;
   blend.pAttachments = &blend_attachment;

@@ -22,10 +22,11 @@ struct Image2D {
   uint32_t width = 0, height = 0;
 };
 
-// An optimal-tiling image of one level and layer; its memory and view are destroyed with the
-// Context.
+// An optimal-tiling image of one level and layer (and `samples` samples); its memory and view are
+// destroyed with the Context.
 Image2D CreateImage2D(Context& ctx, VkFormat format, uint32_t width, uint32_t height,
-                      VkImageUsageFlags usage, VkImageAspectFlags aspect);
+                      VkImageUsageFlags usage, VkImageAspectFlags aspect,
+                      VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
 // A render pass of one subpass: a color attachment cleared at the start and kept for a transfer
 // afterwards (TRANSFER_SRC_OPTIMAL at the end), and, when depth_format is not UNDEFINED, a depth
@@ -34,9 +35,19 @@ struct RenderTarget {
   VkRenderPass render_pass = VK_NULL_HANDLE;
   VkFramebuffer framebuffer = VK_NULL_HANDLE;
   Image2D color, depth;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  // Multisampled targets: the single-sampled image the color resolves into at the end of the
+  // subpass (the one to copy out; `color` is then only an attachment).
+  Image2D resolve;
+  const Image2D& result() const { return samples == VK_SAMPLE_COUNT_1_BIT ? color : resolve; }
 };
 RenderTarget CreateRenderTarget(Context& ctx, VkFormat color_format, VkFormat depth_format,
                                 uint32_t width, uint32_t height);
+// The same with `samples` samples per pixel: color and depth/stencil attachments multisampled
+// and discarded, a resolve attachment kept for the transfer; a depth_format with stencil gets
+// its stencil cleared too.
+RenderTarget CreateMultisampleTarget(Context& ctx, VkFormat color_format, VkFormat depth_format,
+                                     VkSampleCountFlagBits samples, uint32_t width, uint32_t height);
 
 struct VertexLayout {
   std::vector<VkVertexInputBindingDescription> bindings;
@@ -52,6 +63,11 @@ struct GraphicsPipelineDesc {
   bool depth_test = false;
   std::vector<VkDescriptorSetLayoutBinding> set_bindings;  // one set when not empty
   uint32_t push_constant_size = 0;                         // vertex stage
+  bool stencil_test = false;
+  VkStencilOpState stencil{};  // both faces, when stencil_test
+  bool alpha_blend = false;    // src * alpha + dst * (1 - alpha), for color and alpha
+  VkColorComponentFlags color_write_mask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                           VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
 };
 
 struct GraphicsPipeline {
@@ -59,7 +75,7 @@ struct GraphicsPipeline {
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline = VK_NULL_HANDLE;
 };
-// The viewport and scissor cover the whole target (static state).
+// The viewport and scissor cover the whole target (static state); the target's sample count.
 GraphicsPipeline CreateGraphicsPipeline(Context& ctx, const Options& options,
                                         const GraphicsPipelineDesc& desc, const RenderTarget& target);
 
