@@ -180,7 +180,6 @@ VkFormat DepthStencilFormat(VkPhysicalDevice physical) {
 }
 
 samples::Outcome Run(samples::Context& ctx, const samples::Options& options) {
-  VkDevice device = ctx.device();
   const uint32_t size = samples::SizeOr(options, 256);
   std::vector<Vertex> vertices;
   std::vector<Draw> draws;
@@ -189,18 +188,8 @@ samples::Outcome Run(samples::Context& ctx, const samples::Options& options) {
 
   samples::RenderTarget target = samples::CreateMultisampleTarget(
       ctx, VK_FORMAT_R8G8B8A8_UNORM, DepthStencilFormat(ctx.physical_device()), VK_SAMPLE_COUNT_4_BIT, size, size);
-  samples::Image2D texture = samples::CreateImage2D(ctx, VK_FORMAT_R8G8B8A8_UNORM, kTextureSize, kTextureSize,
-                                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                                    VK_IMAGE_ASPECT_COLOR_BIT);
-  VkSamplerCreateInfo sampler_info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  sampler_info.magFilter = sampler_info.minFilter = VK_FILTER_NEAREST;
-  sampler_info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  sampler_info.addressModeU = sampler_info.addressModeV = sampler_info.addressModeW =
-      VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  sampler_info.maxLod = 0;
-  VkSampler sampler;
-  SAMPLE_CHECK(vkCreateSampler(device, &sampler_info, nullptr, &sampler));
-  ctx.Defer([device, sampler] { vkDestroySampler(device, sampler, nullptr); });
+  const samples::Texture texture = samples::CreateTexture(ctx, texels, kTextureSize, kTextureSize, VK_FILTER_NEAREST,
+                                                          VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
 
   samples::GraphicsPipelineDesc desc;
   desc.vertex_shader = "stencil_scene_color.vert";
@@ -227,58 +216,18 @@ samples::Outcome Run(samples::Context& ctx, const samples::Options& options) {
   desc.set_bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
   const samples::GraphicsPipeline textured = samples::CreateGraphicsPipeline(ctx, options, desc, target);
 
-  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.maxSets = 1;
-  pool_info.poolSizeCount = 1;
-  pool_info.pPoolSizes = &pool_size;
-  VkDescriptorPool descriptor_pool;
-  SAMPLE_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &descriptor_pool));
-  ctx.Defer([device, descriptor_pool] { vkDestroyDescriptorPool(device, descriptor_pool, nullptr); });
-  VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  set_alloc.descriptorPool = descriptor_pool;
-  set_alloc.descriptorSetCount = 1;
-  set_alloc.pSetLayouts = &textured.set_layout;
-  VkDescriptorSet set;
-  SAMPLE_CHECK(vkAllocateDescriptorSets(device, &set_alloc, &set));
-  VkDescriptorImageInfo image_info{sampler, texture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  write.pImageInfo = &image_info;
-  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+  const VkDescriptorSet set = samples::CreateTextureSet(ctx, textured, texture);
 
   samples::HostBuffer vertex_buffer =
       ctx.CreateHostBuffer(vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   std::memcpy(vertex_buffer.mapped, vertices.data(), vertices.size() * sizeof(Vertex));
-  samples::HostBuffer staging = ctx.CreateHostBuffer(texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-  std::memcpy(staging.mapped, texels.data(), texels.size());
-  for (const samples::HostBuffer* b : {&vertex_buffer, &staging}) ctx.FlushToDevice(*b);
+  ctx.FlushToDevice(vertex_buffer);
   samples::HostBuffer pixels = ctx.CreateHostBuffer(VkDeviceSize{size} * size * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
   samples::Outcome outcome;
   outcome.setup_ms = ctx.SinceStartMs();
   outcome.dispatch_ms = ctx.SubmitAndWait([&](VkCommandBuffer commands) {
-    VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.image = texture.image;
-    barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    barrier.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    barrier.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    barrier.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr,
-                         0, nullptr, 1, &barrier);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {kTextureSize, kTextureSize, 1};
-    vkCmdCopyBufferToImage(commands, staging.buffer, texture.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    barrier.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    barrier.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0,
-                         nullptr, 0, nullptr, 1, &barrier);
+    samples::CmdUploadTexture(commands, texture);
 
     VkClearValue clears[3] = {};
     clears[0].color = {{kClear[0], kClear[1], kClear[2], kClear[3]}};

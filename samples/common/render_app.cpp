@@ -4,6 +4,8 @@
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
 
+#include <cstring>
+
 namespace samples {
 
 namespace {
@@ -28,6 +30,23 @@ VkShaderModule LoadModule(Context& ctx, const Options& options, const std::strin
   VkShaderModule module;
   SAMPLE_CHECK(vkCreateShaderModule(ctx.device(), &info, nullptr, &module));
   return module;
+}
+
+// The framebuffer of `pass` over `views`, destroyed with the Context.
+VkFramebuffer CreateFramebuffer(Context& ctx, VkRenderPass pass, const VkImageView* views, uint32_t count,
+                                uint32_t width, uint32_t height) {
+  VkDevice device = ctx.device();
+  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fb.renderPass = pass;
+  fb.attachmentCount = count;
+  fb.pAttachments = views;
+  fb.width = width;
+  fb.height = height;
+  fb.layers = 1;
+  VkFramebuffer framebuffer;
+  SAMPLE_CHECK(vkCreateFramebuffer(device, &fb, nullptr, &framebuffer));
+  ctx.Defer([device, framebuffer] { vkDestroyFramebuffer(device, framebuffer, nullptr); });
+  return framebuffer;
 }
 
 }  // namespace
@@ -117,16 +136,8 @@ RenderTarget CreateRenderTarget(Context& ctx, VkFormat color_format, VkFormat de
   pass.pDependencies = &dependency;
   SAMPLE_CHECK(vkCreateRenderPass(device, &pass, nullptr, &target.render_pass));
   ctx.Defer([device, handle = target.render_pass] { vkDestroyRenderPass(device, handle, nullptr); });
-  VkImageView views[2] = {target.color.view, target.depth.view};
-  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  fb.renderPass = target.render_pass;
-  fb.attachmentCount = has_depth ? 2 : 1;
-  fb.pAttachments = views;
-  fb.width = width;
-  fb.height = height;
-  fb.layers = 1;
-  SAMPLE_CHECK(vkCreateFramebuffer(device, &fb, nullptr, &target.framebuffer));
-  ctx.Defer([device, handle = target.framebuffer] { vkDestroyFramebuffer(device, handle, nullptr); });
+  const VkImageView views[2] = {target.color.view, target.depth.view};
+  target.framebuffer = CreateFramebuffer(ctx, target.render_pass, views, has_depth ? 2 : 1, width, height);
   return target;
 }
 
@@ -187,16 +198,8 @@ RenderTarget CreateMultisampleTarget(Context& ctx, VkFormat color_format, VkForm
   pass.pDependencies = &dependency;
   SAMPLE_CHECK(vkCreateRenderPass(device, &pass, nullptr, &target.render_pass));
   ctx.Defer([device, handle = target.render_pass] { vkDestroyRenderPass(device, handle, nullptr); });
-  VkImageView views[3] = {target.color.view, target.depth.view, target.resolve.view};
-  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  fb.renderPass = target.render_pass;
-  fb.attachmentCount = 3;
-  fb.pAttachments = views;
-  fb.width = width;
-  fb.height = height;
-  fb.layers = 1;
-  SAMPLE_CHECK(vkCreateFramebuffer(device, &fb, nullptr, &target.framebuffer));
-  ctx.Defer([device, handle = target.framebuffer] { vkDestroyFramebuffer(device, handle, nullptr); });
+  const VkImageView views[3] = {target.color.view, target.depth.view, target.resolve.view};
+  target.framebuffer = CreateFramebuffer(ctx, target.render_pass, views, 3, width, height);
   return target;
 }
 
@@ -288,6 +291,74 @@ GraphicsPipeline CreateGraphicsPipeline(Context& ctx, const Options& options,
   SAMPLE_CHECK(created);
   ctx.Defer([device, handle = result.pipeline] { vkDestroyPipeline(device, handle, nullptr); });
   return result;
+}
+
+Texture CreateTexture(Context& ctx, const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height,
+                      VkFilter filter, VkSamplerAddressMode address) {
+  VkDevice device = ctx.device();
+  Texture texture;
+  texture.image = CreateImage2D(ctx, VK_FORMAT_R8G8B8A8_UNORM, width, height,
+                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = info.minFilter = filter;
+  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  info.addressModeU = info.addressModeV = info.addressModeW = address;
+  info.maxLod = 0;
+  SAMPLE_CHECK(vkCreateSampler(device, &info, nullptr, &texture.sampler));
+  ctx.Defer([device, sampler = texture.sampler] { vkDestroySampler(device, sampler, nullptr); });
+  texture.staging = ctx.CreateHostBuffer(rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  std::memcpy(texture.staging.mapped, rgba.data(), rgba.size());
+  ctx.FlushToDevice(texture.staging);
+  return texture;
+}
+
+void CmdUploadTexture(VkCommandBuffer commands, const Texture& texture) {
+  VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = texture.image.image;
+  barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  barrier.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  barrier.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  barrier.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
+                       nullptr, 1, &barrier);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {texture.image.width, texture.image.height, 1};
+  vkCmdCopyBufferToImage(commands, texture.staging.buffer, texture.image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         1, &region);
+  barrier.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+  barrier.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+  barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0, nullptr,
+                       0, nullptr, 1, &barrier);
+}
+
+VkDescriptorSet CreateTextureSet(Context& ctx, const GraphicsPipeline& pipeline, const Texture& texture) {
+  VkDevice device = ctx.device();
+  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.maxSets = 1;
+  pool_info.poolSizeCount = 1;
+  pool_info.pPoolSizes = &pool_size;
+  VkDescriptorPool pool;
+  SAMPLE_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool));
+  ctx.Defer([device, pool] { vkDestroyDescriptorPool(device, pool, nullptr); });
+  VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  allocate.descriptorPool = pool;
+  allocate.descriptorSetCount = 1;
+  allocate.pSetLayouts = &pipeline.set_layout;
+  VkDescriptorSet set;
+  SAMPLE_CHECK(vkAllocateDescriptorSets(device, &allocate, &set));
+  VkDescriptorImageInfo image_info{texture.sampler, texture.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = set;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &image_info;
+  vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+  return set;
 }
 
 void CmdCopyImageToHost(VkCommandBuffer commands, const Image2D& image, const HostBuffer& buffer) {

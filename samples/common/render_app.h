@@ -79,6 +79,22 @@ struct GraphicsPipeline {
 GraphicsPipeline CreateGraphicsPipeline(Context& ctx, const Options& options,
                                         const GraphicsPipelineDesc& desc, const RenderTarget& target);
 
+// An RGBA8 texture of one level for a combined image sampler: the image, its sampler (`filter`
+// for magnification and minification, `address` on every axis, level 0 only) and the staging
+// buffer holding `rgba` (width * height * 4 bytes) until CmdUploadTexture copies it.
+struct Texture {
+  Image2D image;
+  VkSampler sampler = VK_NULL_HANDLE;
+  HostBuffer staging;
+};
+Texture CreateTexture(Context& ctx, const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height,
+                      VkFilter filter, VkSamplerAddressMode address);
+// Records the upload: UNDEFINED -> TRANSFER_DST, the copy, -> SHADER_READ_ONLY for fragment shaders.
+void CmdUploadTexture(VkCommandBuffer commands, const Texture& texture);
+// A descriptor set of `pipeline`'s set layout whose binding 0 is `texture` as a combined image
+// sampler (its own pool, destroyed with the Context).
+VkDescriptorSet CreateTextureSet(Context& ctx, const GraphicsPipeline& pipeline, const Texture& texture);
+
 // Records the copy of `image` (in TRANSFER_SRC_OPTIMAL) into `buffer`, tightly packed, and the
 // barrier that makes it visible to the host.
 void CmdCopyImageToHost(VkCommandBuffer commands, const Image2D& image, const HostBuffer& buffer);
