@@ -699,8 +699,10 @@ bool SelectGlsl450(ProgramBuilder& b, const Inst& inst, bool& handled) {
     case GLSLstd450PackDouble2x32: return emit(PackDouble2x32Op, 1) != nullptr;
     case GLSLstd450UnpackDouble2x32: return emit(UnpackDouble2x32Op, 1) != nullptr;
     default:
+      // Reached by the instructions vksim has not implemented in any stage (InterpolateAtCentroid,
+      // InterpolateAtSample, InterpolateAtOffset: per-sample interpolation of fragment inputs).
       return b.Fail(inst, std::string("vksim does not support GLSL.std.450 ") + grammar::GlslStd450Name(opcode) +
-                              " in compute shaders");
+                              " yet (in any shader stage)");
   }
 }
 
