@@ -215,14 +215,8 @@ StatisticsCollector::Shard& StatisticsCollector::Local() {
 }
 
 void StatisticsCollector::OnInstruction(const simt::WarpId& warp, uint32_t instruction, simt::LaneMask active) {
-  Shard& s = Local();
-  InstructionCounters& c = s.At(instruction);
-  const uint32_t lanes = simt::LaneCount(active);
-  ++c.executions;
-  c.active_lanes += lanes;
-  WarpCounters& w = s.Warp(warp);
-  ++w.instructions;
-  w.active_lanes += lanes;
+  const simt::InstructionEvent event{instruction, active};
+  OnInstructions(warp, std::span<const simt::InstructionEvent>(&event, 1));
 }
 
 void StatisticsCollector::OnInstructions(const simt::WarpId& warp, std::span<const simt::InstructionEvent> batch) {

@@ -48,6 +48,7 @@ void WriteLog::OnMemoryAccess(const simt::WarpId& warp, uint32_t instruction, co
 
 std::optional<WriteDifference> FirstWriteDifference(const WriteLog& first, const WriteLog& second) {
   static const std::vector<std::vector<WordWrite>> kNone;
+  static const std::vector<WordWrite> kNoWords;
   // Every warp either log knows, in order.
   std::vector<WarpKey> warps;
   for (const auto& [key, lanes] : first.lanes()) warps.push_back(key);
@@ -59,9 +60,8 @@ std::optional<WriteDifference> FirstWriteDifference(const WriteLog& first, const
     const auto& a = a_it != first.lanes().end() ? a_it->second : kNone;
     const auto& b = b_it != second.lanes().end() ? b_it->second : kNone;
     for (size_t lane = 0; lane < std::max(a.size(), b.size()); ++lane) {
-      const std::vector<WordWrite> empty;
-      const std::vector<WordWrite>& x = lane < a.size() ? a[lane] : empty;
-      const std::vector<WordWrite>& y = lane < b.size() ? b[lane] : empty;
+      const std::vector<WordWrite>& x = lane < a.size() ? a[lane] : kNoWords;
+      const std::vector<WordWrite>& y = lane < b.size() ? b[lane] : kNoWords;
       for (size_t k = 0; k < std::max(x.size(), y.size()); ++k) {
         if (k < x.size() && k < y.size() && x[k].Matches(y[k])) continue;
         WriteDifference d;

@@ -31,6 +31,16 @@ struct Snapshot {
   std::vector<std::byte> before, spirv;
 };
 
+void TakeSnapshot(std::vector<Snapshot>& snapshots, const simt::BufferView& view,
+                  const PtxPipelineProgram::Parameter* parameter) {
+  Snapshot s;
+  s.data = view.data;
+  s.size = view.size;
+  s.parameter = parameter;
+  s.before.assign(s.data, s.data + s.size);
+  snapshots.push_back(std::move(s));
+}
+
 // Above this many bytes of device memory a kernel that reaches device addresses is not run
 // twice (its memory would be copied three times per dispatch): the SPIR-V path runs alone.
 constexpr uint64_t kMaxSnapshotBytes = uint64_t{256} << 20;
@@ -115,12 +125,7 @@ void RunDispatchBothWays(ExecutionContext& context, const ComputeBinding& bindin
     bool seen = false;
     for (const Snapshot& s : snapshots) seen = seen || (s.data == a.buffer.data && s.size == a.buffer.size);
     if (seen) continue;
-    Snapshot s;
-    s.data = a.buffer.data;
-    s.size = a.buffer.size;
-    s.parameter = &ptx.parameters[i];
-    s.before.assign(s.data, s.data + s.size);
-    snapshots.push_back(std::move(s));
+    TakeSnapshot(snapshots, a.buffer, &ptx.parameters[i]);
   }
   // Memory reached through device addresses is in no argument: snapshot every allocation, so
   // that the PTX path starts from the same memory and its results there are compared too.
@@ -137,13 +142,7 @@ void RunDispatchBothWays(ExecutionContext& context, const ComputeBinding& bindin
       run_spirv();
       return;
     }
-    for (const simt::BufferView& a : allocations) {
-      Snapshot s;
-      s.data = a.data;
-      s.size = a.size;
-      s.before.assign(s.data, s.data + s.size);
-      snapshots.push_back(std::move(s));
-    }
+    for (const simt::BufferView& a : allocations) TakeSnapshot(snapshots, a, nullptr);
   }
   run_spirv();
   if (context.device->lost()) return;

@@ -60,13 +60,8 @@ inline bool RunOnPtx(ShaderRun& run, const std::string& shader) {
       }
     }
   }
-  simt::MachineConfig machine;
-  machine.warp_width = run.warp_width;
-  machine.worker_threads = run.threads;
-  machine.instruction_budget = run.budget;
-  machine.workgroup_budget_per_warp = run.workgroup_budget_per_warp;
-  machine.fault_on_out_of_bounds = run.fault_on_out_of_bounds;
-  machine.precision = run.precision;
+  simt::MachineConfig machine = run.Machine();
+  machine.precision = run.precision;  // the SPIR-V path takes it through ProgramOptions
   launch.program = built.program.get();
   launch.grid = run.groups;
   launch.observer = run.observer;

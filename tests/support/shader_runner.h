@@ -88,17 +88,23 @@ struct ShaderRun {
     return true;
   }
 
-  bool Dispatch() {
-    spirv_exec::DescriptorSetContents set;
-    for (std::span<std::byte> b : buffers) {
-      set.bindings.push_back({spirv_exec::Descriptor{spirv_exec::DescriptorKind::kStorageBuffer, {b.data(), b.size()}}});
-    }
+  // The machine this run asks for (also the PTX path's: ptx_shader_run.h).
+  simt::MachineConfig Machine() const {
     simt::MachineConfig machine;
     machine.warp_width = warp_width;
     machine.worker_threads = threads;
     machine.instruction_budget = budget;
     machine.workgroup_budget_per_warp = workgroup_budget_per_warp;
     machine.fault_on_out_of_bounds = fault_on_out_of_bounds;
+    return machine;
+  }
+
+  bool Dispatch() {
+    spirv_exec::DescriptorSetContents set;
+    for (std::span<std::byte> b : buffers) {
+      set.bindings.push_back({spirv_exec::Descriptor{spirv_exec::DescriptorKind::kStorageBuffer, {b.data(), b.size()}}});
+    }
+    const simt::MachineConfig machine = Machine();
     spirv_exec::DispatchRequest request;
     request.program = program.get();
     request.resources.sets[0] = &set;
