@@ -388,6 +388,7 @@ bool RasterizeDraw(const DrawInput& input, const DrawTargets& targets, FragmentS
                    const DrawOptions& options, DrawCounters& counters) {
   if (!StandardSamplePattern(input.multisample.samples)) return false;
   std::vector<RasterTriangle> triangles;
+  triangles.reserve(input.primitives.size());  // one each unless clipping splits it
   RasterState raster = input.raster;
   raster.samples = input.multisample.samples;
   SetUpPrimitives(raster, input.vertices, input.primitives, triangles, counters.setup);

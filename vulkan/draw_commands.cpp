@@ -85,16 +85,33 @@ bool GraphicsSkipsFromEnvironment() {
   return true;
 }
 
+const char* DrawCommand::IndirectName() const {
+  if (count_ != nullptr) return parameters_.indexed ? "vkCmdDrawIndexedIndirectCount" : "vkCmdDrawIndirectCount";
+  return parameters_.indexed ? "vkCmdDrawIndexedIndirect" : "vkCmdDrawIndirect";
+}
+
 void DrawCommand::Execute(ExecutionContext& context) const {
   if (indirect_ == nullptr) return Run(context, parameters_);
   const bool indexed = parameters_.indexed;
   const VkDeviceSize bytes = indexed ? sizeof(VkDrawIndexedIndirectCommand) : sizeof(VkDrawIndirectCommand);
-  for (uint32_t i = 0; i < draw_count_ && !context.device->lost(); ++i) {
+  uint32_t draw_count = draw_count_;
+  if (count_ != nullptr) {
+    // The count is read when the draw executes (spec: "the actual number of executed draw calls
+    // is the minimum of the count specified in countBuffer and maxDrawCount").
+    if (count_->data() == nullptr || count_offset_ > count_->size() || count_->size() - count_offset_ < 4) {
+      context.device->Lose(std::string(IndirectName()) + ": the count buffer has no draw count at offset " +
+                           std::to_string(count_offset_));
+      return;
+    }
+    uint32_t count = 0;
+    std::memcpy(&count, count_->data() + count_offset_, sizeof(count));
+    draw_count = std::min(count, draw_count_);
+  }
+  for (uint32_t i = 0; i < draw_count && !context.device->lost(); ++i) {
     const VkDeviceSize at = offset_ + VkDeviceSize{i} * stride_;
     if (indirect_->data() == nullptr || at + bytes > indirect_->size()) {
-      context.device->Lose(std::string(indexed ? "vkCmdDrawIndexedIndirect" : "vkCmdDrawIndirect") +
-                           ": the indirect buffer has no command " + std::to_string(i) +
-                           " at offset " + std::to_string(at));
+      context.device->Lose(std::string(IndirectName()) + ": the indirect buffer has no command " +
+                           std::to_string(i) + " at offset " + std::to_string(at));
       return;
     }
     DrawParameters p;
@@ -314,8 +331,9 @@ void DrawCommand::Run(ExecutionContext& context, const DrawParameters& p) const 
 std::string DrawCommand::Describe() const {
   std::string what;
   if (indirect_ != nullptr) {
-    what = std::string(parameters_.indexed ? "vkCmdDrawIndexedIndirect " : "vkCmdDrawIndirect ") +
-           Count(draw_count_, "draws") + " at offset " + std::to_string(offset_);
+    what = std::string(IndirectName()) + (count_ != nullptr ? " at most " : " ") + Count(draw_count_, "draws") +
+           " at offset " + std::to_string(offset_);
+    if (count_ != nullptr) what += ", the count at offset " + std::to_string(count_offset_);
   } else {
     what = std::string(parameters_.indexed ? "vkCmdDrawIndexed " : "vkCmdDraw ") +
            Count(parameters_.count, parameters_.indexed ? "indices" : "vertices") + " x " +

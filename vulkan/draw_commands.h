@@ -85,10 +85,14 @@ class DrawCommand final : public Command {
  public:
   DrawCommand(DrawState state, DrawParameters parameters)
       : state_(std::move(state)), parameters_(parameters) {}
+  // vkCmdDraw(Indexed)Indirect; with `count` also vkCmdDraw(Indexed)IndirectCount, whose draw
+  // count is read from `count` at `count_offset` when the command executes, at most
+  // `draw_count` (maxDrawCount).
   DrawCommand(DrawState state, bool indexed, const Buffer* indirect, VkDeviceSize offset,
-              uint32_t draw_count, uint32_t stride)
+              uint32_t draw_count, uint32_t stride, const Buffer* count = nullptr,
+              VkDeviceSize count_offset = 0)
       : state_(std::move(state)), indirect_(indirect), offset_(offset), draw_count_(draw_count),
-        stride_(stride) {
+        stride_(stride), count_(count), count_offset_(count_offset) {
     parameters_.indexed = indexed;
   }
   void Execute(ExecutionContext& context) const override;
@@ -101,6 +105,9 @@ class DrawCommand final : public Command {
   const Buffer* indirect_ = nullptr;
   VkDeviceSize offset_ = 0;
   uint32_t draw_count_ = 0, stride_ = 0;
+  const Buffer* count_ = nullptr;  // the count buffer of an IndirectCount draw
+  VkDeviceSize count_offset_ = 0;
+  const char* IndirectName() const;
 };
 
 // The start of a rendering instance: load operations, then its subpasses' targets become the

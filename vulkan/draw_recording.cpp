@@ -246,6 +246,22 @@ void vkCmdDrawIndexedIndirect(VkCommandBuffer commandBuffer, VkBuffer buffer, Vk
                             stride);
 }
 
+void vkCmdDrawIndirectCount(VkCommandBuffer commandBuffer, VkBuffer buffer, VkDeviceSize offset,
+                            VkBuffer countBuffer, VkDeviceSize countBufferOffset, uint32_t maxDrawCount,
+                            uint32_t stride) {
+  FromHandle<CommandBuffer>(commandBuffer)
+      ->Record<DrawCommand>(Capture(commandBuffer), false, FromHandle<Buffer>(buffer), offset, maxDrawCount,
+                            stride, FromHandle<Buffer>(countBuffer), countBufferOffset);
+}
+
+void vkCmdDrawIndexedIndirectCount(VkCommandBuffer commandBuffer, VkBuffer buffer, VkDeviceSize offset,
+                                   VkBuffer countBuffer, VkDeviceSize countBufferOffset,
+                                   uint32_t maxDrawCount, uint32_t stride) {
+  FromHandle<CommandBuffer>(commandBuffer)
+      ->Record<DrawCommand>(Capture(commandBuffer), true, FromHandle<Buffer>(buffer), offset, maxDrawCount,
+                            stride, FromHandle<Buffer>(countBuffer), countBufferOffset);
+}
+
 // --- Dynamic state ------------------------------------------------------------------------
 
 namespace {

@@ -220,6 +220,8 @@
   X(vkCmdDrawIndexed) \
   X(vkCmdDrawIndirect) \
   X(vkCmdDrawIndexedIndirect) \
+  X(vkCmdDrawIndirectCount) \
+  X(vkCmdDrawIndexedIndirectCount) \
   X(vkCmdSetViewport) \
   X(vkCmdSetScissor) \
   X(vkCmdSetViewportWithCount) \

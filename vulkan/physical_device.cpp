@@ -336,6 +336,7 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   // (spirv_exec/stage_runner.h); its fragments reach no attachment.
   vulkan13_features_.dynamicRendering = VK_TRUE;
   vulkan12_features_.imagelessFramebuffer = VK_TRUE;
+  vulkan12_features_.drawIndirectCount = VK_TRUE;  // vkCmdDraw(Indexed)IndirectCount
   vulkan12_features_.separateDepthStencilLayouts = VK_TRUE;
   vulkan13_features_.shaderDemoteToHelperInvocation = VK_TRUE;
   // Texel accesses outside an image read zero and drop writes (simt/texture_unit.h,

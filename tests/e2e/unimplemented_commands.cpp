@@ -4,11 +4,11 @@
 //   1. resolves every core 1.0-1.3 command by name (the list the build derives from vk.xml):
 //      device-level ones with vkGetDeviceProcAddr, which hands back the driver's own pointers,
 //      instance-level ones with vkGetInstanceProcAddr; none may be null;
-//   2. calls commands vksim does not have (vkCreateSamplerYcbcrConversion,
-//      vkCmdDrawIndirectCount): each must fail with VK_ERROR_FEATURE_NOT_PRESENT, clear its
-//      output handles and name itself to the debug messenger; a command buffer that recorded
-//      vkCmdDrawIndirectCount must fail vkEndCommandBuffer and vkQueueSubmit the same way, and
-//      work again after a reset. Destroying VK_NULL_HANDLE stays silent.
+//   2. calls a command vksim does not have (vkCreateSamplerYcbcrConversion): it must fail with
+//      VK_ERROR_FEATURE_NOT_PRESENT, clear its output handle and name itself to the debug
+//      messenger. Destroying VK_NULL_HANDLE stays silent. (vksim implements every core vkCmd*
+//      command since vkCmdDraw(Indexed)IndirectCount, so no core command reaches the stand-ins'
+//      marking of a command buffer, unimplemented.h, any more.)
 // With --validate, VK_LAYER_KHRONOS_validation is on and only calls that are valid usage are
 // made (step 2 keeps only the silent destroy); any layer message fails the run. When these
 // commands become implemented this test must pick others.
@@ -78,8 +78,7 @@ int main(int argc, char** argv) {
   checks.Check(heard.driver.empty(), "vkDestroySamplerYcbcrConversion(VK_NULL_HANDLE) is silent");
 
   if (!validate) {
-    // Not valid usage (samplerYcbcrConversion and drawIndirectCount are not enabled): only
-    // without the layer.
+    // Not valid usage (samplerYcbcrConversion is not enabled): only without the layer.
     VkSamplerYcbcrConversionCreateInfo conversion_info{VK_STRUCTURE_TYPE_SAMPLER_YCBCR_CONVERSION_CREATE_INFO};
     conversion_info.format = VK_FORMAT_G8_B8R8_2PLANE_420_UNORM;
     auto conversion = reinterpret_cast<VkSamplerYcbcrConversion>(uintptr_t{0xdead});
@@ -90,45 +89,6 @@ int main(int argc, char** argv) {
     checks.Check(conversion == VK_NULL_HANDLE, "vkCreateSamplerYcbcrConversion leaves a null handle");
     checks.Check(heard.DriverSaid("vkCreateSamplerYcbcrConversion is not implemented"),
                  "the debug messenger hears that vkCreateSamplerYcbcrConversion is not implemented");
-
-    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    pool_info.queueFamilyIndex = instance.ComputeFamily();
-    VkCommandPool pool;
-    CLIENT_CHECK_VK(vkCreateCommandPool(device, &pool_info, nullptr, &pool));
-    VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    allocate.commandPool = pool;
-    allocate.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    allocate.commandBufferCount = 1;
-    VkCommandBuffer commands;
-    CLIENT_CHECK_VK(vkAllocateCommandBuffers(device, &allocate, &commands));
-    VkQueue queue;
-    vkGetDeviceQueue(device, instance.ComputeFamily(), 0, &queue);
-    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &commands;
-
-    const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    CLIENT_CHECK_VK(vkBeginCommandBuffer(commands, &begin));
-    vkCmdDrawIndirectCount(commands, VK_NULL_HANDLE, 0, VK_NULL_HANDLE, 0, 1, 16);
-    checks.Check(heard.DriverSaid("vkCmdDrawIndirectCount is not implemented"),
-                 "the debug messenger hears that vkCmdDrawIndirectCount is not implemented");
-    r = vkEndCommandBuffer(commands);
-    checks.Check(r == VK_ERROR_FEATURE_NOT_PRESENT,
-                 "vkEndCommandBuffer after vkCmdDrawIndirectCount returns VK_ERROR_FEATURE_NOT_PRESENT (" +
-                     std::to_string(r) + ")");
-    r = vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE);
-    checks.Check(r == VK_ERROR_FEATURE_NOT_PRESENT,
-                 "vkQueueSubmit of it returns VK_ERROR_FEATURE_NOT_PRESENT (" + std::to_string(r) +
-                     ")");
-    CLIENT_CHECK_VK(vkResetCommandBuffer(commands, 0));
-    CLIENT_CHECK_VK(vkBeginCommandBuffer(commands, &begin));
-    r = vkEndCommandBuffer(commands);
-    checks.Check(r == VK_SUCCESS, "after a reset the command buffer ends (" + std::to_string(r) + ")");
-    r = vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE);
-    checks.Check(r == VK_SUCCESS, "and submits (" + std::to_string(r) + ")");
-    CLIENT_CHECK_VK(vkQueueWaitIdle(queue));
-    vkDestroyCommandPool(device, pool, nullptr);
   }
 
   vkDestroyDevice(device, nullptr);

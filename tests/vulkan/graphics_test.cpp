@@ -214,6 +214,51 @@ TEST_F(Graphics, IndirectDrawsReadTheirParametersWhenExecuted) {
                {48, 16, 56, 24, Rgba8(kGreen)}});
 }
 
+// vkCmdDraw(Indexed)IndirectCount read their draw count from the count buffer when they execute
+// and run min(count, maxDrawCount) draws: the third non-indexed command (count 2) and the second
+// indexed one (maxDrawCount 1 of a count of 5) draw nothing.
+class GraphicsIndirectCount : public Graphics {
+ protected:
+  void RequestFeatures(VkPhysicalDeviceFeatures& f, VkPhysicalDeviceVulkan12Features& f12) override {
+    Graphics::RequestFeatures(f, f12);
+    f12.drawIndirectCount = VK_TRUE;
+  }
+};
+
+TEST_F(GraphicsIndirectCount, CountDrawsRunTheSmallerOfTheCountAndTheMaximum) {
+  VkRenderPass pass = MakeRenderPass(1, false);
+  VkFramebuffer framebuffer = MakeFramebuffer(pass, {color_.view});
+  PipelineOptions o;
+  o.render_pass = pass;
+  VkPipeline pipeline = MakePipeline(o);
+  Buffer vertices = VertexBuffer<4>({Rect(0, 0, 8, 8, 0, kRed), Rect(0, 16, 8, 24, 0, kGreen)});
+  Buffer indices = MakeBuffer(64, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  const uint16_t strip[4] = {0, 1, 2, 3};
+  std::memcpy(indices.mapped, strip, sizeof(strip));
+  Buffer indirect = MakeBuffer(256, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+  Buffer counts = MakeBuffer(16, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+  VkCommandBuffer cb = BeginCommands();
+  BeginPass(cb, pass, framebuffer, 1);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  Push(cb, 0.5f, 0);
+  VkDeviceSize offset = 0;
+  vkCmdBindVertexBuffers(cb, 0, 1, &vertices.buffer, &offset);
+  vkCmdBindIndexBuffer(cb, indices.buffer, 0, VK_INDEX_TYPE_UINT16);
+  vkCmdDrawIndirectCount(cb, indirect.buffer, 0, counts.buffer, 0, 3, sizeof(VkDrawIndirectCommand));
+  vkCmdDrawIndexedIndirectCount(cb, indirect.buffer, 64, counts.buffer, 4, 1, sizeof(VkDrawIndexedIndirectCommand));
+  vkCmdEndRenderPass(cb);
+  // Written after recording: the draws read commands and counts when they execute.
+  const VkDrawIndirectCommand draws[3] = {{4, 1, 0, 0}, {4, 2, 4, 1}, {4, 1, 0, 3}};  // red 0; green 16, 32; red 48
+  std::memcpy(indirect.mapped, draws, sizeof(draws));
+  const VkDrawIndexedIndirectCommand indexed[2] = {{4, 1, 0, 4, 3}, {4, 1, 0, 0, 2}};  // green 48; red 32
+  std::memcpy(static_cast<std::byte*>(indirect.mapped) + 64, indexed, sizeof(indexed));
+  const uint32_t count_values[2] = {2, 5};
+  std::memcpy(counts.mapped, count_values, sizeof(count_values));
+  ExpectImage(Finish(cb, color_), 0,
+              {{0, 0, 8, 8, Rgba8(kRed)}, {16, 16, 24, 24, Rgba8(kGreen)}, {32, 16, 40, 24, Rgba8(kGreen)},
+               {48, 16, 56, 24, Rgba8(kGreen)}});
+}
+
 TEST_F(Graphics, TwoSubpassesImagelessFramebufferAndSecondaryCommandBuffers) {
   VkRenderPass pass = MakeRenderPass(2, false);
   Image second = MakeImage(VK_FORMAT_R8G8B8A8_UNORM,
