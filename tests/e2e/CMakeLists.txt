@@ -228,7 +228,8 @@ if(VKSIM_E2E_DRIVER STREQUAL "${CMAKE_BINARY_DIR}/vksim_icd.json")
                  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:matmul> "-DARGS=--validate;--size;64"
                          -DCAPTURE_DIR=${CMAKE_CURRENT_BINARY_DIR}/capture_matmul -DCAPTURE=pipeline=main
                          "-DEXPECT=\"warp_width\": 32;\"simd_efficiency\": 1.0"
-                         -P ${check_capture})
+                         -P ${check_capture}
+                 TIMEOUT 900)  # 45 s of CPU: 203 s on a machine with load 10, over the default 300
   # On the PTX path: the thesis's PTX module (not under the validation layer, which knows only
   # SPIR-V modules), and a SPIR-V sample translated (VKSIM_EXECUTOR=ptx); figures by PTX line.
   vksim_e2e_test(e2e.capture.ptx_module
