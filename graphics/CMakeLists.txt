@@ -35,6 +35,10 @@ add_library(vksim_graphics STATIC
 vksim_expose_folder(vksim_graphics graphics)
 target_link_libraries(vksim_graphics PUBLIC vksim_simt PRIVATE astcenc::astcenc)
 vksim_set_default_options(vksim_graphics)
+# Interpolation writes out which products are fused (std::fma) so that one point and a quad's
+# vectorized four give the same bits; contraction by the compiler would make that depend on
+# how it unrolls the loops (interpolation.cpp).
+set_source_files_properties(interpolation.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # The programmable stages on the stage-runner seam (shader_stages.h): a library of its own, so
 # that the fixed-function library above stays free of the SPIR-V executor.

@@ -38,6 +38,36 @@ struct ColorTarget {
 bool IsBlendable(const FormatInfo& format);
 BlendClamp BlendClampOf(const FormatInfo& format);
 
+// Writes fragment outputs into one color target: what WriteColorFragment does, with what it
+// decides from the target alone (the texel class, the blend clamp, whether the old texel is
+// read, which channels exist) decided once, for a draw's many fragments. Formats whose channels
+// are all 8-bit UNORM or SRGB bytes (R8G8B8A8, B8G8R8A8, R8, R8G8, ...) are encoded and decoded
+// byte by byte, with the same per-channel conversions (FloatToUnorm, LinearToSrgb, ...) that
+// EncodeTexel and DecodeTexel apply, so the bits are the same.
+class ColorTargetWriter {
+ public:
+  explicit ColorTargetWriter(const ColorTarget& target);
+  void Write(uint32_t x, uint32_t y, uint32_t sample, const std::array<uint32_t, 4>& output,
+             const std::array<uint32_t, 4>& output1, const Color& blend_constants) const;
+
+ private:
+  Texel ReadOld(const SubresourceView& view, uint32_t x, uint32_t y, const std::byte* texel) const;
+  void Encode(const Texel& value, std::byte* texel) const;
+
+  const ColorTarget* target_;
+  TexelClass texel_class_ = TexelClass::kFloat;
+  BlendClamp clamp_ = BlendClamp::kNone;
+  bool reads_old_ = true;
+  // Byte formats: channel i is byte byte_channel_[i].byte, of component index .component.
+  struct ByteChannel {
+    uint8_t byte = 0, component = 0;
+    bool srgb = false;
+  };
+  bool byte_channels_ = false;
+  uint8_t channel_count_ = 0;
+  std::array<ByteChannel, 4> byte_channel_{};
+};
+
 // Writes one fragment's output (and its second output, for dual-source factors) at (x, y).
 void WriteColorFragment(const ColorTarget& target, uint32_t x, uint32_t y,
                         const std::array<uint32_t, 4>& output,
@@ -60,6 +90,17 @@ struct StencilTarget {
 };
 
 DepthRepresentation DepthRepresentationOf(const FormatInfo& format);
+
+// Whether the depth of `format` is a whole 32-bit float at the texel's start (D32_SFLOAT,
+// D32_SFLOAT_S8_UINT): then it is read and written as one float, which is exactly what
+// DecodeTexel and EncodeTexel do with it channel by channel.
+bool IsWholeFloatDepth(const FormatInfo& format);
+// The stored depth of texel (x, y, layer) of one sample plane, and its write; `whole_float` is
+// IsWholeFloatDepth(*view.format), which takes the one-float path.
+double ReadDepthTexel(const SubresourceView& view, bool whole_float, uint32_t x, uint32_t y,
+                      uint32_t layer);
+void WriteDepthTexel(const SubresourceView& view, bool whole_float, uint32_t x, uint32_t y,
+                     uint32_t layer, double value);
 
 // The depth test of a fragment of window depth `z` at (x, y), with its write when it passes.
 // Returns whether the fragment passed.

@@ -35,6 +35,7 @@ struct DrawPlan {
   bool per_sample = false;      // shading once per sample
   bool skips = true;
   BarycentricNeeds needs;       // the weights the fragment shader's inputs interpolate with
+  std::vector<ColorTargetWriter> color_writers;  // one per color target
 };
 
 DrawPlan MakePlan(const DrawInput& input, const DrawTargets& targets, const FragmentStage& stage,
@@ -48,6 +49,7 @@ DrawPlan MakePlan(const DrawInput& input, const DrawTargets& targets, const Frag
   if (targets.stencil) plan.stencil = &*targets.stencil;
   if (plan.depth) plan.representation = DepthRepresentationOf(*plan.depth->view.format);
   plan.writes_depth = stage.WritesDepth();
+  for (const ColorTarget& target : targets.color) plan.color_writers.emplace_back(target);
   plan.skips = options.skips;
   plan.needs = {false, false};
   for (const VaryingSource& v : input.varyings) {
@@ -88,7 +90,6 @@ class TileBatcher {
       : plan_(plan), input_(*plan.input), targets_(*plan.targets), stage_(stage) {
     batch_.varying_count = static_cast<uint32_t>(input_.varyings.size());
     batch_.varyings.resize(size_t{kLanesPerBatch} * batch_.varying_count);
-    vertex_values_.resize(batch_.varying_count);
     batch_.color_count = static_cast<uint32_t>(targets_.color.size());
     batch_.color.resize(size_t{kLanesPerBatch} * batch_.color_count);
     batch_.color1.resize(batch_.color.size());
@@ -130,12 +131,20 @@ class TileBatcher {
   }
 
  private:
-  // The fragment depth of sample s of pixel (x, y): interpolated (rounded to float, as FragCoord
-  // holds it) plus the primitive's depth bias.
-  double SampleDepth(const RasterTriangle& triangle, int32_t x, int32_t y, uint32_t s) const {
-    const double z = DepthAt(triangle.setup, triangle.interpolants, SampleX(plan_.pattern, x, s),
-                             SampleY(plan_.pattern, y, s));
+  // The fragment depth of a sample whose interpolated depth is `z`: rounded to float, as
+  // FragCoord holds it, plus the primitive's depth bias.
+  static double SampleDepth(const RasterTriangle& triangle, double z) {
     return static_cast<double>(static_cast<float>(z)) + triangle.depth_bias;
+  }
+
+  // Sample s of each pixel of `quad`, in sub-pixel units.
+  QuadPoints QuadSamplePoints(const Quad& quad, uint32_t s) const {
+    QuadPoints points;
+    for (uint32_t p = 0; p < 4; ++p) {
+      points.x[p] = SampleX(plan_.pattern, quad.x + static_cast<int32_t>(p & 1), s);
+      points.y[p] = SampleY(plan_.pattern, quad.y + static_cast<int32_t>(p >> 1), s);
+    }
+    return points;
   }
 
   bool AddQuad(const RasterTriangle& triangle, const Quad& raster_quad) {
@@ -151,12 +160,11 @@ class TileBatcher {
       return true;
     }
     std::array<std::array<double, kMaxSamples>, 4> z{};
-    for (uint32_t p = 0; p < 4; ++p) {
-      for (uint32_t s = 0; s < plan_.pattern.count; ++s) {
-        if ((input_samples[p] >> s) & 1) {
-          z[p][s] = SampleDepth(triangle, raster_quad.x + static_cast<int32_t>(p & 1),
-                                raster_quad.y + static_cast<int32_t>(p >> 1), s);
-        }
+    for (uint32_t s = 0; s < plan_.pattern.count; ++s) {
+      const std::array<double, kQuadPoints> depth =
+          QuadDepthAt(triangle.setup, triangle.interpolants, QuadSamplePoints(raster_quad, s));
+      for (uint32_t p = 0; p < 4; ++p) {
+        if ((input_samples[p] >> s) & 1) z[p][s] = SampleDepth(triangle, depth[p]);
       }
     }
     if (bounds_ && AllSamplesOccluded(raster_quad, input_samples, z)) {
@@ -238,31 +246,33 @@ class TileBatcher {
     batch_.quad[q] = quad;
     batch_.triangle[q] = &triangle;
     const bool at_sample = sample != kAllSamples;
-    // Each varying's words at the primitive's three vertices, the same for the quad's pixels.
-    for (uint32_t c = 0; c < batch_.varying_count; ++c) {
-      for (size_t k = 0; k < 3; ++k) {
-        vertex_values_[c][k] = input_.vertex_words[size_t{triangle.vertex[k]} * input_.words_per_vertex +
-                                                   input_.varyings[c].vertex_word];
+    // The quad's four points: pixel centres, or sample `sample` of each pixel.
+    QuadPoints points;
+    if (at_sample) {
+      points = QuadSamplePoints(quad, sample);
+    } else {
+      for (uint32_t p = 0; p < 4; ++p) {
+        points.x[p] = PixelCentre(quad.x + static_cast<int32_t>(p & 1));
+        points.y[p] = PixelCentre(quad.y + static_cast<int32_t>(p >> 1));
       }
     }
+    QuadBarycentrics b;
+    QuadBarycentricsAt(triangle.setup, triangle.interpolants, points, plan_.needs, b);
+    const FixedPoint offset = plan_.pattern.offset[at_sample ? sample : 0];
+    const std::array<float, 2> sample_position = {static_cast<float>(offset.x) / kSubpixelScale,
+                                                  static_cast<float>(offset.y) / kSubpixelScale};
     for (uint32_t pixel = 0; pixel < 4; ++pixel) {
       const uint32_t lane = 4 * q + pixel;
-      const int32_t x = quad.x + static_cast<int32_t>(pixel & 1),
-                    y = quad.y + static_cast<int32_t>(pixel >> 1);
-      const int64_t px = at_sample ? SampleX(plan_.pattern, x, sample) : PixelCentre(x);
-      const int64_t py = at_sample ? SampleY(plan_.pattern, y, sample) : PixelCentre(y);
-      const Barycentrics b = BarycentricsAt(triangle.setup, triangle.interpolants, px, py, plan_.needs);
+      const int64_t px = points.x[pixel], py = points.y[pixel];
       FragmentLane& l = batch_.lane[lane];
       l.frag_coord = {static_cast<float>(static_cast<double>(px) / kSubpixelScale),
                       static_cast<float>(static_cast<double>(py) / kSubpixelScale),
-                      static_cast<float>(b.z), static_cast<float>(b.inv_w)};
+                      static_cast<float>(b.z[pixel]), static_cast<float>(b.inv_w[pixel])};
       l.front_facing = triangle.setup.front_facing;
       l.helper = samples[pixel] == 0;
       l.primitive_id = triangle.primitive_id;
       l.sample_id = at_sample ? sample : 0;
-      const FixedPoint offset = plan_.pattern.offset[at_sample ? sample : 0];
-      l.sample_position = {static_cast<float>(offset.x) / kSubpixelScale,
-                           static_cast<float>(offset.y) / kSubpixelScale};
+      l.sample_position = sample_position;
       l.sample_mask_in = input_samples[pixel];
       if (triangle.kind == PieceKind::kPoint) {
         l.point_coord = PointCoordAt(triangle, static_cast<double>(px) / kSubpixelScale,
@@ -270,10 +280,18 @@ class TileBatcher {
       }
       lane_samples_[lane] = samples[pixel];
       lane_z_[lane] = z[pixel];
-      uint32_t* out = batch_.varyings.data() + size_t{lane} * batch_.varying_count;
-      for (uint32_t c = 0; c < batch_.varying_count; ++c) {
-        out[c] = InterpolateComponent(input_.varyings[c].mode, vertex_values_[c], triangle.provoking, b);
+    }
+    // Each varying from its words at the primitive's three vertices, for the quad's four lanes.
+    const size_t words = batch_.varying_count;
+    uint32_t* quad_varyings = batch_.varyings.data() + size_t{4 * q} * words;
+    for (uint32_t c = 0; c < batch_.varying_count; ++c) {
+      const VaryingSource& source = input_.varyings[c];
+      std::array<uint32_t, 3> values;
+      for (size_t k = 0; k < 3; ++k) {
+        values[k] = input_.vertex_words[size_t{triangle.vertex[k]} * input_.words_per_vertex +
+                                        source.vertex_word];
       }
+      InterpolateQuadComponent(source.mode, values, triangle.provoking, b, quad_varyings + c, words);
     }
     if (batch_.quad_count == kQuadsPerBatch) return Flush();
     return true;
@@ -329,8 +347,8 @@ class TileBatcher {
             if (targets_.logic_op_enable) {
               WriteLogicOpFragment(targets_.color[t], x, y, s, batch_.color[at], targets_.logic_op);
             } else {
-              WriteColorFragment(targets_.color[t], x, y, s, batch_.color[at], batch_.color1[at],
-                                 targets_.blend_constants);
+              plan_.color_writers[t].Write(x, y, s, batch_.color[at], batch_.color1[at],
+                                           targets_.blend_constants);
             }
           }
         }
@@ -345,7 +363,6 @@ class TileBatcher {
   FragmentBatch batch_;
   std::array<uint32_t, kLanesPerBatch> lane_samples_{};
   std::array<std::array<double, kMaxSamples>, kLanesPerBatch> lane_z_{};
-  std::vector<std::array<uint32_t, 3>> vertex_values_;  // per varying (Prepare)
   std::unique_ptr<TileDepthBounds> bounds_;
   FragmentTestCounters tests_;
   DrawCounters counters_;

@@ -1,8 +1,6 @@
 // Depth bounds, stencil and depth tests of one sample (see fragment_tests.h).
 #include "graphics/fragment_tests.h"
 
-#include <cstring>
-
 #include "graphics/multisample.h"
 
 namespace vksim::graphics {
@@ -15,38 +13,6 @@ void WriteStencil(const SubresourceView& view, uint32_t x, uint32_t y, uint32_t 
   Texel t;
   t.i[0] = new_value;
   WriteTexel(view, x, y, layer, kAspectStencil, t);
-}
-
-// Whether the depth of `format` is a whole 32-bit float at the texel's start (D32_SFLOAT,
-// D32_SFLOAT_S8_UINT): then it is read and written as one float, which is exactly what
-// DecodeTexel and EncodeTexel do with it channel by channel.
-bool IsWholeFloatDepth(const FormatInfo& format) {
-  for (uint8_t i = 0; i < format.channel_count; ++i) {
-    const Channel& ch = format.channels[i];
-    if (ch.component == Component::kDepth) {
-      return ch.numeric == NumericFormat::kSfloat && ch.bit_width == 32 && ch.bit_offset == 0;
-    }
-  }
-  return false;
-}
-
-double ReadDepth(const SubresourceView& view, bool whole_float, uint32_t x, uint32_t y, uint32_t layer) {
-  if (!whole_float) return ReadTexel(view, x, y, layer, kAspectDepth).f[0];
-  float value;
-  std::memcpy(&value, view.BlockAt(x, y, layer), sizeof(value));
-  return value;
-}
-
-void WriteDepth(const SubresourceView& view, bool whole_float, uint32_t x, uint32_t y, uint32_t layer,
-                double value) {
-  if (!whole_float) {
-    Texel texel;
-    texel.f[0] = value;
-    WriteTexel(view, x, y, layer, kAspectDepth, texel);
-    return;
-  }
-  const float f = static_cast<float>(value);
-  std::memcpy(view.BlockAt(x, y, layer), &f, sizeof(f));
 }
 
 }  // namespace
@@ -62,7 +28,7 @@ SampleTestResult TestSample(const DepthTarget* depth, const StencilTarget* stenc
   if (has_depth) {
     depth_view = SamplePlane(depth->view, sample);
     whole_float = IsWholeFloatDepth(*depth_view.format);
-    stored_depth = ReadDepth(depth_view, whole_float, x, y, depth->layer);
+    stored_depth = ReadDepthTexel(depth_view, whole_float, x, y, depth->layer);
     if (!DepthBoundsPass(depth->state, stored_depth)) {
       ++counters.depth_bounds_failed;
       return SampleTestResult{false, false};
@@ -97,7 +63,7 @@ SampleTestResult TestSample(const DepthTarget* depth, const StencilTarget* stenc
       return SampleTestResult{false, false};
     }
     if (outcome.write) {
-      WriteDepth(depth_view, whole_float, x, y, depth->layer, fragment);
+      WriteDepthTexel(depth_view, whole_float, x, y, depth->layer, fragment);
       result.depth_written = true;
     }
   }

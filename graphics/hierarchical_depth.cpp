@@ -2,6 +2,7 @@
 #include "graphics/hierarchical_depth.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "graphics/multisample.h"
 
@@ -29,7 +30,10 @@ bool FailsAgainstRange(CompareOp op, double fragment, double stored_min, double 
 }
 
 TileDepthBounds::TileDepthBounds(const DepthTarget& target, uint32_t samples, const PixelRect& tile)
-    : target_(target), samples_(samples), tile_(tile) {
+    : target_(target),
+      whole_float_(IsWholeFloatDepth(*target.view.format)),
+      samples_(samples),
+      tile_(tile) {
   blocks_x_ = (tile.x1 - tile.x0 + kDepthBlockSize - 1) / kDepthBlockSize + 1;
   const int32_t blocks_y = (tile.y1 - tile.y0 + kDepthBlockSize - 1) / kDepthBlockSize + 1;
   range_.resize(static_cast<size_t>(blocks_x_) * static_cast<size_t>(blocks_y));
@@ -55,10 +59,23 @@ TileDepthBounds::Range TileDepthBounds::BlockRange(int32_t x, int32_t y) {
   for (uint32_t s = 0; s < samples_; ++s) {
     const SubresourceView plane = SamplePlane(target_.view, s);
     for (int32_t py = block.y0; py < block.y1; ++py) {
+      if (whole_float_) {
+        // A row of the block is consecutive texels: read it as floats, not texel by texel.
+        const size_t stride = plane.format->texel_bytes;
+        const std::byte* row = plane.BlockAt(static_cast<uint32_t>(block.x0),
+                                             static_cast<uint32_t>(py), target_.layer);
+        for (int32_t px = block.x0; px < block.x1; ++px, row += stride) {
+          float stored;
+          std::memcpy(&stored, row, sizeof(stored));
+          const double d = stored;
+          r.min = std::min(r.min, d);
+          r.max = std::max(r.max, d);
+        }
+        continue;
+      }
       for (int32_t px = block.x0; px < block.x1; ++px) {
-        const double d = ReadTexel(plane, static_cast<uint32_t>(px), static_cast<uint32_t>(py),
-                                   target_.layer, kAspectDepth)
-                             .f[0];
+        const double d = ReadDepthTexel(plane, false, static_cast<uint32_t>(px),
+                                        static_cast<uint32_t>(py), target_.layer);
         r.min = std::min(r.min, d);
         r.max = std::max(r.max, d);
       }

@@ -45,6 +45,7 @@ class TileDepthBounds {
   size_t BlockIndex(int32_t x, int32_t y) const;
 
   const DepthTarget& target_;
+  bool whole_float_ = false;  // IsWholeFloatDepth: blocks are read as rows of floats
   uint32_t samples_;
   PixelRect tile_;
   int32_t blocks_x_ = 0;

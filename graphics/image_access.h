@@ -26,6 +26,10 @@ struct SubresourceView {
   size_t sample_pitch = 0;
 
   std::byte* BlockAt(uint32_t x, uint32_t y, uint32_t z) const {
+    // Uncompressed formats (1x1 blocks) need no division: a branch costs less than two.
+    if (format->block_width == 1 && format->block_height == 1) {
+      return data + z * slice_pitch + y * row_pitch + size_t{x} * format->texel_bytes;
+    }
     return data + z * slice_pitch + (y / format->block_height) * row_pitch +
            (x / format->block_width) * format->texel_bytes;
   }

@@ -65,10 +65,34 @@ Barycentrics BarycentricsAt(const SetupTriangle& triangle, const TriangleInterpo
 double DepthAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants, int64_t x,
                int64_t y);
 
+// BarycentricsAt and DepthAt at the kQuadPoints points of a quad at once (its four pixel
+// centres, or one sample point of each pixel): loops over the points that the compiler
+// vectorizes, each point computed with the same operations in the same order as the one-point
+// functions, so the same bits. `needs` as for BarycentricsAt.
+inline constexpr size_t kQuadPoints = 4;
+struct QuadPoints {
+  std::array<int64_t, kQuadPoints> x{}, y{};  // sub-pixel
+};
+struct QuadBarycentrics {
+  std::array<std::array<double, kQuadPoints>, 3> perspective{};  // [original vertex][point]
+  std::array<std::array<double, kQuadPoints>, 3> linear{};
+  std::array<double, kQuadPoints> z{};
+  std::array<double, kQuadPoints> inv_w{};
+};
+void QuadBarycentricsAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants,
+                        const QuadPoints& points, BarycentricNeeds needs, QuadBarycentrics& out);
+std::array<double, kQuadPoints> QuadDepthAt(const SetupTriangle& triangle,
+                                            const TriangleInterpolants& interpolants,
+                                            const QuadPoints& points);
+
 // One attribute component at a fragment: `values` are the component's 32-bit words at the three
 // original vertices (float bits for kSmooth/kNoPerspective), `provoking` the provoking vertex's
 // position. Returns the word for the fragment.
 uint32_t InterpolateComponent(InterpolationMode mode, const std::array<uint32_t, 3>& values,
                               uint32_t provoking, const Barycentrics& at);
+// InterpolateComponent at the quad's points: point p's word goes to out[p * out_stride].
+void InterpolateQuadComponent(InterpolationMode mode, const std::array<uint32_t, 3>& values,
+                              uint32_t provoking, const QuadBarycentrics& at, uint32_t* out,
+                              size_t out_stride);
 
 }  // namespace vksim::graphics

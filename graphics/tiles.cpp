@@ -3,11 +3,12 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
 #include <bit>
+
+#include "simt/grid_scheduler.h"
 
 namespace vksim::graphics {
 
@@ -110,11 +111,10 @@ void RunTiles(const TileGrid& grid, std::span<const RasterTriangle> triangles,
                         for (uint32_t t = r.begin(); t != r.end(); ++t) run_tile(t);
                       });
   };
-  if (max_threads == 0) {
-    loop();
+  if (max_threads == 1 || tile_count <= 1) {
+    for (uint32_t t = 0; t < tile_count; ++t) run_tile(t);
   } else {
-    tbb::task_arena arena(static_cast<int>(max_threads));
-    arena.execute(loop);
+    simt::RunInArena(max_threads, loop);
   }
   counters.tiles += tile_count;
   counters.tiles_empty += empty.load();

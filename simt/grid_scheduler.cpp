@@ -24,6 +24,14 @@ tbb::task_arena& ArenaFor(uint32_t threads) {
 
 }  // namespace
 
+void RunInArena(uint32_t threads, const std::function<void()>& work) {
+  if (threads == 0) {
+    work();
+    return;
+  }
+  ArenaFor(threads).execute(work);
+}
+
 bool RunWorkgroups(const Dim3& base, const Dim3& count, uint32_t threads,
                    const std::function<bool(const Dim3& id, uint32_t worker)>& run) {
   const uint64_t total = count.Volume();
@@ -48,7 +56,7 @@ bool RunWorkgroups(const Dim3& base, const Dim3& count, uint32_t threads,
     run_range(0, total, 0);
     return !stopped.load();
   }
-  ArenaFor(threads).execute([&] {
+  RunInArena(threads, [&] {
     // Chunks of several workgroups keep scheduling overhead small for tiny workgroups.
     const uint64_t grain = std::max<uint64_t>(1, total / (uint64_t{threads} * 64));
     tbb::parallel_for(tbb::blocked_range<uint64_t>(0, total, grain),

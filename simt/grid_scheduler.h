@@ -19,4 +19,9 @@ namespace vksim::simt {
 bool RunWorkgroups(const Dim3& base, const Dim3& count, uint32_t threads,
                    const std::function<bool(const Dim3& id, uint32_t worker)>& run);
 
+// Runs `work` inside the process's TBB arena of `threads` threads (0: TBB's default arena), so
+// that parallel loops in it use at most that many threads. One arena per thread count is kept
+// for the life of the process: creating one per call costs more than a small dispatch or draw.
+void RunInArena(uint32_t threads, const std::function<void()>& work);
+
 }  // namespace vksim::simt

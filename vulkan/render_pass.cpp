@@ -7,6 +7,7 @@
 #include "vulkan/render_pass.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "vulkan/debug.h"
 #include "vulkan/device.h"
@@ -181,16 +182,41 @@ void ClearViewRect(const ImageView& view, uint32_t aspects, const VkClearValue& 
     const int64_t x0 = std::max<int64_t>(rect.offset.x, 0), y0 = std::max<int64_t>(rect.offset.y, 0);
     const int64_t x1 = std::min<int64_t>(int64_t{rect.offset.x} + rect.extent.width, sub.width);
     const int64_t y1 = std::min<int64_t>(int64_t{rect.offset.y} + rect.extent.height, sub.height);
+    if (x1 <= x0 || y1 <= y0) continue;
+    // A clear of every aspect of a format whose channels fill its texels writes the same bytes
+    // into every texel: encode the first texel, then copy it along the first row and the row
+    // down the rectangle. A clear of one aspect of a combined depth/stencil texel keeps the
+    // other's bits (and a format with unused bits, X8_D24, keeps those), texel by texel.
+    uint32_t channel_bits = 0;
+    for (uint8_t c = 0; c < format.channel_count; ++c) channel_bits += format.channels[c].bit_width;
+    const bool whole_texels = (aspects & format.aspects) == format.aspects &&
+                              format.encoding == graphics::Encoding::kChannels &&
+                              channel_bits == 8u * format.texel_bytes;
+    const size_t texel_bytes = format.texel_bytes;
+    const size_t row_bytes = static_cast<size_t>(x1 - x0) * texel_bytes;
+    auto encode = [&](std::byte* at) {
+      for (uint32_t aspect : {graphics::kAspectColor, graphics::kAspectDepth, graphics::kAspectStencil}) {
+        if ((aspects & aspect & format.aspects) != 0) graphics::EncodeTexel(format, texel, at, aspect);
+      }
+    };
     for (uint32_t sample = 0; sample < view.image().samples(); ++sample) {
       const graphics::SubresourceView plane = graphics::SamplePlane(sub, sample);
-      for (int64_t y = y0; y < y1; ++y) {
-        for (int64_t x = x0; x < x1; ++x) {
-          std::byte* at = plane.BlockAt(static_cast<uint32_t>(x), static_cast<uint32_t>(y), 0);
-          for (uint32_t aspect : {graphics::kAspectColor, graphics::kAspectDepth, graphics::kAspectStencil}) {
-            if ((aspects & aspect & format.aspects) != 0) graphics::EncodeTexel(format, texel, at, aspect);
-          }
+      auto row_at = [&](int64_t y) {
+        return plane.BlockAt(static_cast<uint32_t>(x0), static_cast<uint32_t>(y), 0);
+      };
+      if (!whole_texels) {
+        for (int64_t y = y0; y < y1; ++y) {
+          std::byte* at = row_at(y);
+          for (int64_t x = x0; x < x1; ++x, at += texel_bytes) encode(at);
         }
+        continue;
       }
+      std::byte* first = row_at(y0);
+      encode(first);
+      for (size_t offset = texel_bytes; offset < row_bytes; offset += texel_bytes) {
+        std::memcpy(first + offset, first, texel_bytes);
+      }
+      for (int64_t y = y0 + 1; y < y1; ++y) std::memcpy(row_at(y), first, row_bytes);
     }
   }
 }
