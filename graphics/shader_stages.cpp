@@ -266,8 +266,9 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
         } else if (slot.builtin == InterfaceBuiltin::kSampleMask) {
           std::memcpy(&batch.sample_mask[lane], at, 4);
         } else if (slot.builtin == InterfaceBuiltin::kNone && slot.location < batch.color_count) {
-          std::array<uint32_t, 4>& color =
-              batch.color[size_t{lane} * batch.color_count + slot.location];
+          // Index 1: the second source of dual-source blending.
+          std::array<uint32_t, 4>& color = (slot.index == 1 ? batch.color1 : batch.color)[
+              size_t{lane} * batch.color_count + slot.location];
           simt::CopySlotValue(reinterpret_cast<std::byte*>(color.data() + slot.component), at,
                               std::min<uint32_t>(slot.bytes, 4 * (4 - slot.component)));
         }

@@ -77,6 +77,7 @@ struct InterfaceSlot {
   InterfaceBuiltin builtin = InterfaceBuiltin::kNone;
   uint32_t location = 0;    // Location variables
   uint32_t component = 0;   // Component decoration
+  uint32_t index = 0;       // Index decoration (fragment outputs: 1 is the second blend source)
   uint32_t offset = 0;      // in the per-invocation memory
   uint32_t bytes = 0;       // the value's size in memory (a vec4 of float: 16)
   std::string name;         // for reports

@@ -413,6 +413,9 @@ bool ProgramBuilder::AddInterfaceSlots(const EntryPoint& entry, uint32_t id, uin
   if (const Decoration* c = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Component))) {
     slot.component = c->args.empty() ? 0 : c->args[0];
   }
+  if (const Decoration* index = module_.FindDecoration(id, static_cast<uint32_t>(spv::Decoration::Index))) {
+    slot.index = index->args.empty() ? 0 : index->args[0];
+  }
   slot.offset = static_cast<uint32_t>(root.offset);
   slot.bytes = static_cast<uint32_t>(root.size);
   slot.name = module_.NameOf(id);
@@ -652,11 +655,50 @@ bool ProgramBuilder::AllocateVariables(const EntryPoint& entry) {
                                       info.space == simt::MemorySpace::kWorkgroup);
     pointers_[id] = info;
   }
+  AddSubpassFragCoord();
   program_.workgroup_image.assign(program_.workgroup_bytes, simt::kUninitializedWorkgroupByte);
   for (const auto& [offset, bytes] : workgroup_initializers) {
     std::memcpy(program_.workgroup_image.data() + offset, bytes.data(), bytes.size());
   }
   return true;
+}
+
+// subpassLoad reads the input attachment at the fragment's own pixel plus an offset (Vulkan
+// spec, "Input Attachments"), so a fragment program with SubpassData images gets a FragCoord
+// input of its own, which the launch fills like any FragCoord (the shader's gl_FragCoord, if it
+// has one, may be a different variable or none).
+void ProgramBuilder::AddSubpassFragCoord() {
+  if (program_.info.stage != ShaderStage::kFragment) return;
+  bool reads_subpass = false;
+  for (const Inst& g : module_.globals) {
+    if (static_cast<spv::Op>(g.opcode()) != spv::Op::OpVariable ||
+        static_cast<spv::StorageClass>(g.word(3)) != spv::StorageClass::UniformConstant) {
+      continue;
+    }
+    uint32_t element = types_.Get(g.word(1)).element;
+    const TypeClass cls = types_.Get(element).cls;
+    if (cls == TypeClass::kArray || cls == TypeClass::kRuntimeArray) element = types_.Get(element).element;
+    const Type& t = types_.Get(element);
+    reads_subpass = reads_subpass || (t.cls == TypeClass::kOpaque && t.opaque == OpaqueKind::kImage &&
+                                      t.image.dim == static_cast<uint32_t>(spv::Dim::SubpassData));
+  }
+  if (!reads_subpass) return;
+  constexpr uint64_t kBytes = 16;  // vec4 of float
+  program_.invocation_bytes = (program_.invocation_bytes + 15) / 16 * 16;
+  RootInfo root;
+  root.kind = RootKind::kInvocation;
+  root.space = simt::MemorySpace::kInvocation;
+  root.offset = program_.invocation_bytes;
+  root.size = kBytes;
+  root.writable = false;
+  program_.invocation_bytes += kBytes;
+  program_.subpass_frag_coord = uint64_t{AddRoot(root)} << kRootShift;
+  InterfaceSlot slot;
+  slot.builtin = InterfaceBuiltin::kFragCoord;
+  slot.offset = static_cast<uint32_t>(root.offset);
+  slot.bytes = static_cast<uint32_t>(kBytes);
+  slot.name = "FragCoord (of subpassLoad)";
+  program_.info.inputs.push_back(slot);
 }
 
 bool ProgramBuilder::CollectFunctions(uint32_t entry_function) {

@@ -86,6 +86,7 @@ class ProgramBuilder {
  private:
   bool AllocateConstants();
   bool AllocateVariables(const EntryPoint& entry);
+  void AddSubpassFragCoord();
   // The facts the pointers `operands` share, for `result` chosen among them (OpPhi, OpSelect).
   bool MergePointers(const Inst& inst, uint32_t result, std::span<const uint32_t> operands);
   // A Block-decorated struct in Workgroup storage: explicitly laid out, aliasing the others.

@@ -106,6 +106,7 @@ struct ImageOperation {
   uint32_t result_components = 4;
   bool implicit_lod = false;         // ImplicitLod: derivatives from the fragment quad (else LOD 0)
   bool fragment = false;
+  bool subpass = false;              // Dim SubpassData: coordinates are relative to the pixel
 };
 
 class Program : public simt::Kernel {
@@ -116,6 +117,9 @@ class Program : public simt::Kernel {
   std::vector<MemLayout> mem_layouts;
   std::vector<AccessChain> access_chains;
   std::vector<ImageOperation> image_ops;
+  // Fragment programs that read input attachments: a pointer to each lane's FragCoord (an
+  // input slot of its own, ProgramBuilder::AddSubpassFragCoord), 0 otherwise.
+  uint64_t subpass_frag_coord = 0;
   // The module as decoded (after specialization and optimizer passes): SourceRef word offsets
   // point into it (introspection.h).
   std::vector<uint32_t> words;

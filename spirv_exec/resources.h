@@ -27,12 +27,13 @@ enum class DescriptorKind : uint8_t {
   kStorageImage,
   kUniformTexelBuffer,
   kStorageTexelBuffer,
+  kInputAttachment,  // an image view the fragment shader reads at its own pixel (subpassLoad)
 };
 
 struct Descriptor {
   DescriptorKind kind = DescriptorKind::kNone;
   simt::BufferView buffer;                       // storage and uniform buffers
-  const simt::ShaderImage* image = nullptr;      // images and texel buffers; null: a null descriptor
+  const simt::ShaderImage* image = nullptr;      // images, texel buffers, input attachments; null: a null descriptor
   const simt::ShaderSampler* sampler = nullptr;  // samplers and combined image samplers
 };
 

@@ -23,8 +23,11 @@
 // address a face as a layer (x, y, 6 * cube + face), and OpImageQuerySize gives (w, h) and the
 // number of cubes, as the spec's "Image Query Instructions" define for Dim Cube.
 //
-// Refused by name: multisampled images, sparse residency, subpass inputs, 16-bit or 64-bit
-// texel types.
+// Input attachments (Dim SubpassData): OpImageRead reads the texel at the fragment's own pixel
+// plus the coordinate operand (SubpassLoadHandler).
+//
+// Refused by name: multisampled images (subpassInputMS included), sparse residency, 16-bit or
+// 64-bit texel types.
 #include <cmath>
 #include <cstring>
 
@@ -235,6 +238,22 @@ bool LoadHandler(const Instr& in, Warp& w) {
   });
 }
 
+// OpImageRead of an input attachment (subpassLoad, Dim SubpassData): the texel at the lane's
+// own pixel, floor(FragCoord.xy), plus the coordinate operand (Vulkan spec, "Input
+// Attachments"), layer 0. FragCoord comes from the program's own input slot
+// (Program::subpass_frag_coord).
+bool SubpassLoadHandler(const Instr& in, Warp& w) {
+  const ImageOperation& op = OperationOf(in, w);
+  const uint64_t frag_coord = ProgramOf(w).subpass_frag_coord;
+  return TexelPerLane<false>(in, w, op, op.result_components, [&](const simt::ShaderImage& image, uint32_t l) {
+    float xy[2] = {0.0f, 0.0f};
+    if (const std::byte* at = LaneAddress(w, frag_coord, l, sizeof(xy), false)) std::memcpy(xy, at, sizeof(xy));
+    const std::array<int32_t, 3> texel{static_cast<int32_t>(std::floor(xy[0])) + IntAt(w, op.coord, 0, l),
+                                       static_cast<int32_t>(std::floor(xy[1])) + IntAt(w, op.coord, 1, l), 0};
+    return image.Load(texel, 0, 0);
+  });
+}
+
 // OpImageWrite: only lanes that may store (fragment helpers may not).
 bool StoreHandler(const Instr& in, Warp& w) {
   const ImageOperation& op = OperationOf(in, w);
@@ -321,6 +340,13 @@ bool DescribeImage(ProgramBuilder& b, const Inst& inst, uint32_t image_type, Ima
     case spv::Dim::Cube:
       op.dims = 3;
       op.cube = true;
+      break;
+    case spv::Dim::SubpassData:
+      if (info.multisampled) {
+        return b.Unsupported(inst, "on multisampled input attachments (subpassInputMS: vksim's input attachments have one sample)");
+      }
+      op.dims = 2;
+      op.subpass = true;
       break;
     default:
       return b.Unsupported(inst, "on images of dimension " + std::to_string(info.dim));
@@ -468,7 +494,10 @@ bool SelectLoad(ProgramBuilder& b, const Inst& inst, bool fetch) {
   if (op.bias != kNo || op.grad_x != kNo || op.min_lod != kNo) {
     return b.Fail(inst, "Bias, Grad and MinLod do not apply to fetches and reads");
   }
-  Instr& in = EmitOperation(b, inst, LoadHandler, op);
+  if (op.subpass && (fetch || b.program().subpass_frag_coord == 0)) {
+    return b.Fail(inst, "input attachments are read with OpImageRead in fragment shaders");
+  }
+  Instr& in = EmitOperation(b, inst, op.subpass ? SubpassLoadHandler : LoadHandler, op);
   in.r = b.Reg(inst.word(2));
   return true;
 }
@@ -555,6 +584,7 @@ std::optional<DescriptorKind> ImageDescriptorKind(const TypeTable& types, uint32
     case OpaqueKind::kSampler: return DescriptorKind::kSampler;
     case OpaqueKind::kSampledImage: return DescriptorKind::kCombinedImageSampler;
     case OpaqueKind::kImage: {
+      if (t.image.dim == static_cast<uint32_t>(spv::Dim::SubpassData)) return DescriptorKind::kInputAttachment;
       const bool buffer = t.image.dim == static_cast<uint32_t>(spv::Dim::Buffer);
       if (t.image.sampled == 2) return buffer ? DescriptorKind::kStorageTexelBuffer : DescriptorKind::kStorageImage;
       return buffer ? DescriptorKind::kUniformTexelBuffer : DescriptorKind::kSampledImage;

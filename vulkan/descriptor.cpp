@@ -1,9 +1,10 @@
 // Descriptor set layouts, pools, sets, updates (writes and copies), update templates
 // (Vulkan spec, "Resource Descriptors"). vksim supports storage and uniform buffers, plain and
 // dynamic, inline uniform blocks (bytes kept in the set, see descriptor.h), samplers (immutable
-// ones too), sampled, combined and storage images, and uniform and storage texel buffers; input
-// attachments are accepted in layouts (vkCreateDescriptorSetLayout cannot fail for them) with a
-// message, stay unbound, and any pipeline that uses them fails to build.
+// ones too), sampled, combined and storage images, uniform and storage texel buffers, and input
+// attachments (an image view, read by subpassLoad at the fragment's pixel). Other types (e.g.
+// acceleration structures) are accepted in layouts (vkCreateDescriptorSetLayout cannot fail for
+// them) with a message, stay unbound, and any pipeline that uses them fails to build.
 // Dynamic descriptors are ordered by binding number, then array element, which is the order of
 // the offsets given to vkCmdBindDescriptorSets.
 #include "vulkan/descriptor.h"
@@ -41,7 +42,8 @@ namespace {
 
 bool TakesImageInfo(VkDescriptorType type) {
   return type == VK_DESCRIPTOR_TYPE_SAMPLER || type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER ||
-         type == VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE || type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+         type == VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE || type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE ||
+         type == VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT;
 }
 
 bool TakesTexelBufferView(VkDescriptorType type) {
@@ -72,6 +74,8 @@ spirv_exec::DescriptorKind KindOf(VkDescriptorType type) {
       return spirv_exec::DescriptorKind::kUniformTexelBuffer;
     case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER:
       return spirv_exec::DescriptorKind::kStorageTexelBuffer;
+    case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:
+      return spirv_exec::DescriptorKind::kInputAttachment;
     default:
       return spirv_exec::DescriptorKind::kNone;  // a Vulkan enum: every other type is unsupported
   }

@@ -42,7 +42,7 @@ bool IsDynamic(VkDescriptorType type);
 // Storage and uniform buffers (plain, dynamic) and inline uniform blocks.
 bool IsBufferDescriptor(VkDescriptorType type);
 // Descriptors vksim has: buffers, inline uniform blocks, samplers, sampled, combined and storage
-// images, uniform and storage texel buffers (not input attachments: no graphics yet).
+// images, uniform and storage texel buffers, input attachments.
 bool IsSupportedDescriptor(VkDescriptorType type);
 spirv_exec::DescriptorKind KindOf(VkDescriptorType type);
 const char* DescriptorTypeName(VkDescriptorType type);

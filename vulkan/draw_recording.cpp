@@ -46,6 +46,11 @@ void BeginRenderPass(VkCommandBuffer commandBuffer, const VkRenderPassBeginInfo&
     for (uint32_t a : subpass.color) targets.color.push_back(a == VK_ATTACHMENT_UNUSED ? nullptr : views[a]);
     for (uint32_t a : subpass.resolve) targets.resolve.push_back(a == VK_ATTACHMENT_UNUSED ? nullptr : views[a]);
     if (subpass.depth_stencil != VK_ATTACHMENT_UNUSED) targets.depth_stencil = views[subpass.depth_stencil];
+    if (subpass.depth_stencil_resolve != VK_ATTACHMENT_UNUSED) {
+      targets.depth_stencil_resolve = views[subpass.depth_stencil_resolve];
+      targets.depth_resolve_mode = subpass.depth_resolve_mode;
+      targets.stencil_resolve_mode = subpass.stencil_resolve_mode;
+    }
     targets.render_area = begin.renderArea;
     targets.layer_count = framebuffer->layers();
     instance->subpasses.push_back(std::move(targets));
@@ -123,12 +128,18 @@ void vkCmdBeginRendering(VkCommandBuffer commandBuffer, const VkRenderingInfo* p
     targets.resolve.push_back(a.resolveMode != VK_RESOLVE_MODE_NONE ? FromHandle<ImageView>(a.resolveImageView)
                                                                     : nullptr);
   }
+  // Depth/stencil resolves: the depth attachment's mode resolves the depth aspect, the stencil
+  // attachment's the stencil aspect, into their resolve view (one view when both resolve).
   for (const VkRenderingAttachmentInfo* a : {info.pDepthAttachment, info.pStencilAttachment}) {
-    if (a != nullptr && a->imageView != VK_NULL_HANDLE && a->resolveMode != VK_RESOLVE_MODE_NONE) {
+    if (a == nullptr || a->imageView == VK_NULL_HANDLE || a->resolveMode == VK_RESOLVE_MODE_NONE) continue;
+    if ((a->resolveMode & (a == info.pDepthAttachment ? kDepthResolveModes : kStencilResolveModes)) == 0) {
       Report(cb->device(), MessageKind::kUnsupported,
-             "vkCmdBeginRendering: depth/stencil resolve is not implemented (no resolve modes in "
-             "VkPhysicalDeviceDepthStencilResolveProperties); the attachment is not resolved");
+             "vkCmdBeginRendering: depth/stencil resolve mode " + std::to_string(static_cast<uint32_t>(a->resolveMode)) +
+                 " is not one of VkPhysicalDeviceDepthStencilResolveProperties' modes; the aspect is not resolved");
+      continue;
     }
+    if (const ImageView* resolve = FromHandle<ImageView>(a->resolveImageView)) targets.depth_stencil_resolve = resolve;
+    (a == info.pDepthAttachment ? targets.depth_resolve_mode : targets.stencil_resolve_mode) = a->resolveMode;
   }
   if (info.pDepthAttachment != nullptr) targets.depth_stencil = add(*info.pDepthAttachment, false);
   if (info.pStencilAttachment != nullptr) {

@@ -102,11 +102,15 @@ VkImageUsageFlags UsagesAllowedBy(VkFormatFeatureFlags2 features) {
   if (features & VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT) usages |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   if (features & VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT) usages |= VK_IMAGE_USAGE_SAMPLED_BIT;
   if (features & VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT) usages |= VK_IMAGE_USAGE_STORAGE_BIT;
+  // Input attachments are attachments the fragment shader reads (subpassLoad): any format that
+  // can be rendered to can be one.
   if (features & VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT) {
-    usages |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+    usages |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT |
+              VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
   }
   if (features & VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT) {
-    usages |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT;
+    usages |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT |
+              VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
   }
   return usages;
 }
@@ -138,6 +142,8 @@ void FillImageLimits(VkPhysicalDeviceLimits& l) {
   l.maxDescriptorSetSamplers = 1u << 16;
   l.maxDescriptorSetSampledImages = 1u << 16;
   l.maxDescriptorSetStorageImages = 1u << 16;
+  l.maxPerStageDescriptorInputAttachments = spirv_exec::kMaxDescriptorArrayElements;
+  l.maxDescriptorSetInputAttachments = 1u << 16;
   l.maxTexelBufferElements = kMaxTexelBufferElements;
   // Offset operands of sampling and gathers (graphics/sampling.h adds them in texel space).
   l.minTexelOffset = -8;

@@ -492,8 +492,9 @@ struct Builder {
       for (VkBlendFactor f : {a.srcColorBlendFactor, a.dstColorBlendFactor, a.srcAlphaBlendFactor,
                               a.dstAlphaBlendFactor}) {
         if (f > VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA) Refuse("blend factor " + std::to_string(f) + " is unknown");
-        if (graphics::IsDualSourceFactor(Factor(std::min(f, VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA)))) {
-          Refuse("dual-source blending is not implemented (dualSrcBlend is not offered)");
+        if (graphics::IsDualSourceFactor(Factor(std::min(f, VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA))) && i > 0) {
+          Fail("VUID-VkPipelineColorBlendAttachmentState-srcColorBlendFactor-00608: dual-source blend "
+               "factors on color attachment " + std::to_string(i) + " (maxFragmentDualSrcAttachments is 1)");
         }
       }
       for (VkBlendOp op : {a.colorBlendOp, a.alphaBlendOp}) {

@@ -378,8 +378,8 @@ VkResult CheckImage(const Device* device, const VkImageCreateInfo& info,
            "vkCreateImage: VUID-VkImageCreateInfo-imageCreateMaxMipLevels-02251: " +
                FormatName(info.format) +
                " with this type, tiling, usage and flags is not supported (see "
-               "vkGetPhysicalDeviceImageFormatProperties; input attachment usage and "
-               "multisampled images are not supported yet)");
+               "vkGetPhysicalDeviceImageFormatProperties; multisampled images are not supported "
+               "yet)");
     return VK_ERROR_FEATURE_NOT_PRESENT;
   }
   if ((limits.sampleCounts & info.samples) == 0) {

@@ -25,6 +25,7 @@
 #include "vulkan/enumerate.h"
 #include "vulkan/format_properties.h"
 #include "vulkan/instance.h"
+#include "vulkan/render_pass.h"
 
 namespace vksim::icd {
 
@@ -137,6 +138,7 @@ void FillLimits(VkPhysicalDeviceLimits& l, VkDeviceSize heap_size) {
   l.framebufferStencilSampleCounts = kAttachmentSampleCounts;
   l.framebufferNoAttachmentsSampleCounts = kAttachmentSampleCounts;
   l.maxColorAttachments = 8;
+  l.maxFragmentDualSrcAttachments = 1;
   l.maxSampleMaskWords = 1;
   l.maxVertexInputAttributes = 32;
   l.maxVertexInputBindings = 32;
@@ -239,6 +241,9 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   features_.wideLines = VK_TRUE;
   features_.largePoints = VK_TRUE;
   features_.logicOp = VK_TRUE;
+  // Dual-source blending (graphics/blend.h's SRC1 factors): the fragment output of Location 0
+  // Index 1 is the second source of attachment 0 (maxFragmentDualSrcAttachments 1).
+  features_.dualSrcBlend = VK_TRUE;
   // Multisampling (graphics/multisample.h): shading once per sample, alpha to one.
   features_.sampleRateShading = VK_TRUE;
   features_.alphaToOne = VK_TRUE;
@@ -413,6 +418,11 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   p12.maxTimelineSemaphoreValueDifference = UINT64_MAX;
   // Integer color attachments render 1, 2 or 4 samples too (their resolves take sample 0).
   p12.framebufferIntegerColorSampleCounts = kAttachmentSampleCounts;
+  // Depth/stencil resolve attachments (render_pass.h): every mode of graphics::ResolveRegion.
+  p12.supportedDepthResolveModes = kDepthResolveModes;
+  p12.supportedStencilResolveModes = kStencilResolveModes;
+  p12.independentResolveNone = VK_TRUE;
+  p12.independentResolve = VK_TRUE;
   // These limits count descriptors of sets with or without UPDATE_AFTER_BIND (the validation
   // layer applies them to every pipeline layout), so they equal the plain ones.
   const VkPhysicalDeviceLimits& l = properties_.limits;
@@ -432,6 +442,8 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   p12.maxDescriptorSetUpdateAfterBindSamplers = l.maxDescriptorSetSamplers;
   p12.maxDescriptorSetUpdateAfterBindSampledImages = l.maxDescriptorSetSampledImages;
   p12.maxDescriptorSetUpdateAfterBindStorageImages = l.maxDescriptorSetStorageImages;
+  p12.maxPerStageDescriptorUpdateAfterBindInputAttachments = l.maxPerStageDescriptorInputAttachments;
+  p12.maxDescriptorSetUpdateAfterBindInputAttachments = l.maxDescriptorSetInputAttachments;
   // Bounds checks use the view a dispatch reads when it starts, whenever the set was updated.
   p12.robustBufferAccessUpdateAfterBind = VK_TRUE;
 
@@ -882,12 +894,27 @@ void PhysicalDevice::FillProperties2(VkPhysicalDeviceProperties2* properties) co
         VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindUniformBuffersDynamic);
         VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindStorageBuffers);
         VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindStorageBuffersDynamic);
+        VKSIM_COPY(d, p12, maxPerStageDescriptorUpdateAfterBindSamplers);
+        VKSIM_COPY(d, p12, maxPerStageDescriptorUpdateAfterBindSampledImages);
+        VKSIM_COPY(d, p12, maxPerStageDescriptorUpdateAfterBindStorageImages);
+        VKSIM_COPY(d, p12, maxPerStageDescriptorUpdateAfterBindInputAttachments);
+        VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindSamplers);
+        VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindSampledImages);
+        VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindStorageImages);
+        VKSIM_COPY(d, p12, maxDescriptorSetUpdateAfterBindInputAttachments);
         VKSIM_COPY(d, p12, robustBufferAccessUpdateAfterBind);
         break;
       }
-      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_STENCIL_RESOLVE_PROPERTIES:
+      case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_STENCIL_RESOLVE_PROPERTIES: {
+        auto* d = reinterpret_cast<VkPhysicalDeviceDepthStencilResolveProperties*>(s);
+        VKSIM_COPY(d, p12, supportedDepthResolveModes);
+        VKSIM_COPY(d, p12, supportedStencilResolveModes);
+        VKSIM_COPY(d, p12, independentResolveNone);
+        VKSIM_COPY(d, p12, independentResolve);
+        break;
+      }
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SAMPLER_FILTER_MINMAX_PROPERTIES:
-        break;  // no images: nothing to report
+        break;  // no min/max filtering: nothing to report
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_TIMELINE_SEMAPHORE_PROPERTIES: {
         auto* d = reinterpret_cast<VkPhysicalDeviceTimelineSemaphoreProperties*>(s);
         VKSIM_COPY(d, p12, maxTimelineSemaphoreValueDifference);

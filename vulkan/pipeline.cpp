@@ -201,6 +201,7 @@ const char* KindName(spirv_exec::DescriptorKind kind) {
     case spirv_exec::DescriptorKind::kStorageImage: return "storage image";
     case spirv_exec::DescriptorKind::kUniformTexelBuffer: return "uniform texel buffer";
     case spirv_exec::DescriptorKind::kStorageTexelBuffer: return "storage texel buffer";
+    case spirv_exec::DescriptorKind::kInputAttachment: return "input attachment";
   }
   return "?";
 }

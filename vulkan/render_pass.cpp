@@ -1,13 +1,14 @@
 // Render passes, framebuffers and load-op clears (see render_pass.h). vkCreateRenderPass and
 // vkCreateRenderPass2 both become a RenderPass; what vksim cannot render is refused at creation
 // with VK_ERROR_FEATURE_NOT_PRESENT and a message naming it: sample counts other than 1, 2 and 4,
-// depth/stencil resolve, and multiview (view masks). Input attachments are accepted in the pass; a fragment shader that
-// reads one (subpassLoad) is refused when its pipeline is built, as the interpreter has no
-// SubpassData images yet.
+// depth/stencil resolve, and multiview (view masks). Input attachments are attachments a later
+// subpass's fragment shader reads through an input-attachment descriptor (subpassLoad); the
+// subpasses of an instance run in order, so an earlier subpass's writes are in memory by then.
 #include "vulkan/render_pass.h"
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 
 #include "vulkan/debug.h"
 #include "vulkan/device.h"
@@ -20,6 +21,18 @@
 namespace vksim::icd {
 
 namespace {
+
+// The graphics resolve mode of a depth/stencil resolve mode; none for NONE (nothing resolves)
+// and for modes vksim does not have.
+std::optional<graphics::ResolveMode> ResolveModeOf(VkResolveModeFlagBits mode) {
+  switch (mode) {
+    case VK_RESOLVE_MODE_SAMPLE_ZERO_BIT: return graphics::ResolveMode::kSampleZero;
+    case VK_RESOLVE_MODE_AVERAGE_BIT: return graphics::ResolveMode::kAverage;
+    case VK_RESOLVE_MODE_MIN_BIT: return graphics::ResolveMode::kMin;
+    case VK_RESOLVE_MODE_MAX_BIT: return graphics::ResolveMode::kMax;
+    default: return std::nullopt;  // a Vulkan enum: other modes are extensions vksim lacks
+  }
+}
 
 // Empty when vksim can render `attachments` and `subpasses`; else what it cannot.
 std::string Unsupported(const std::vector<AttachmentDescription>& attachments,
@@ -37,6 +50,13 @@ std::string Unsupported(const std::vector<AttachmentDescription>& attachments,
   for (size_t s = 0; s < subpasses.size(); ++s) {
     if (subpasses[s].view_mask != 0) {
       return "subpass " + std::to_string(s) + " has a view mask: multiview is not implemented";
+    }
+    for (VkResolveModeFlagBits mode : {subpasses[s].depth_resolve_mode, subpasses[s].stencil_resolve_mode}) {
+      if (mode != VK_RESOLVE_MODE_NONE && !ResolveModeOf(mode)) {
+        return "subpass " + std::to_string(s) + " resolves depth/stencil with mode " +
+               std::to_string(static_cast<uint32_t>(mode)) +
+               " (VkPhysicalDeviceDepthStencilResolveProperties lists the modes vksim has)";
+      }
     }
   }
   return {};
@@ -109,13 +129,12 @@ VkResult vkCreateRenderPass2(VkDevice device, const VkRenderPassCreateInfo2* pCr
     subpass.resolve = Indices(d.colorAttachmentCount, d.pResolveAttachments);
     if (d.pDepthStencilAttachment != nullptr) subpass.depth_stencil = d.pDepthStencilAttachment->attachment;
     subpass.view_mask = d.viewMask;
-    if (FindInChain<VkSubpassDescriptionDepthStencilResolve>(
-            d.pNext, VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_DEPTH_STENCIL_RESOLVE) != nullptr) {
-      Report(FromHandle<Device>(device), MessageKind::kUnsupported,
-             "vkCreateRenderPass2: depth/stencil resolve is not implemented (no resolve modes in "
-             "VkPhysicalDeviceDepthStencilResolveProperties; color resolve attachments are)");
-      *pRenderPass = VK_NULL_HANDLE;
-      return VK_ERROR_FEATURE_NOT_PRESENT;
+    if (const auto* resolve = FindInChain<VkSubpassDescriptionDepthStencilResolve>(
+            d.pNext, VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_DEPTH_STENCIL_RESOLVE);
+        resolve != nullptr && resolve->pDepthStencilResolveAttachment != nullptr) {
+      subpass.depth_stencil_resolve = resolve->pDepthStencilResolveAttachment->attachment;
+      subpass.depth_resolve_mode = resolve->depthResolveMode;
+      subpass.stencil_resolve_mode = resolve->stencilResolveMode;
     }
     subpasses.push_back(std::move(subpass));
   }
@@ -221,28 +240,47 @@ void ClearViewRect(const ImageView& view, uint32_t aspects, const VkClearValue& 
   }
 }
 
-void ResolveAttachments(const SubpassTargets& targets) {
+namespace {
+
+// Resolves `aspect` of the multisampled `from` into `to` over the render area of `targets`'
+// layers.
+void ResolveView(const SubpassTargets& targets, const ImageView* from, const ImageView* to, uint32_t aspect,
+                 graphics::ResolveMode mode) {
   const VkRect2D& area = targets.render_area;
-  for (size_t i = 0; i < targets.resolve.size() && i < targets.color.size(); ++i) {
-    const ImageView* from = targets.color[i];
-    const ImageView* to = targets.resolve[i];
-    if (from == nullptr || to == nullptr || from->image().samples() == 1) continue;
-    for (uint32_t layer = 0; layer < targets.layer_count; ++layer) {
-      if (from->range().baseArrayLayer + layer >= from->image().array_layers() ||
-          to->range().baseArrayLayer + layer >= to->image().array_layers()) {
-        break;
-      }
-      const graphics::SubresourceView src = AttachmentView(*from, layer), dst = AttachmentView(*to, layer);
-      // The render area, inside both views.
-      const int64_t x0 = std::max<int64_t>(area.offset.x, 0), y0 = std::max<int64_t>(area.offset.y, 0);
-      const int64_t x1 = std::min<int64_t>({int64_t{area.offset.x} + area.extent.width, src.width, dst.width});
-      const int64_t y1 = std::min<int64_t>({int64_t{area.offset.y} + area.extent.height, src.height, dst.height});
-      if (x1 <= x0 || y1 <= y0) continue;
-      graphics::ResolveRegion(src, 0, from->image().samples(), dst, 0, static_cast<uint32_t>(x0),
-                              static_cast<uint32_t>(y0), static_cast<uint32_t>(x1 - x0),
-                              static_cast<uint32_t>(y1 - y0), graphics::kAspectColor,
-                              graphics::ResolveMode::kAverage);
+  if (from == nullptr || to == nullptr || from->image().samples() == 1) return;
+  for (uint32_t layer = 0; layer < targets.layer_count; ++layer) {
+    if (from->range().baseArrayLayer + layer >= from->image().array_layers() ||
+        to->range().baseArrayLayer + layer >= to->image().array_layers()) {
+      break;
     }
+    const graphics::SubresourceView src = AttachmentView(*from, layer), dst = AttachmentView(*to, layer);
+    // The render area, inside both views.
+    const int64_t x0 = std::max<int64_t>(area.offset.x, 0), y0 = std::max<int64_t>(area.offset.y, 0);
+    const int64_t x1 = std::min<int64_t>({int64_t{area.offset.x} + area.extent.width, src.width, dst.width});
+    const int64_t y1 = std::min<int64_t>({int64_t{area.offset.y} + area.extent.height, src.height, dst.height});
+    if (x1 <= x0 || y1 <= y0) continue;
+    graphics::ResolveRegion(src, 0, from->image().samples(), dst, 0, static_cast<uint32_t>(x0),
+                            static_cast<uint32_t>(y0), static_cast<uint32_t>(x1 - x0),
+                            static_cast<uint32_t>(y1 - y0), aspect, mode);
+  }
+}
+
+}  // namespace
+
+void ResolveAttachments(const SubpassTargets& targets) {
+  for (size_t i = 0; i < targets.resolve.size() && i < targets.color.size(); ++i) {
+    ResolveView(targets, targets.color[i], targets.resolve[i], graphics::kAspectColor, graphics::ResolveMode::kAverage);
+  }
+  const ImageView* from = targets.depth_stencil;
+  const ImageView* to = targets.depth_stencil_resolve;
+  if (from == nullptr || to == nullptr) return;
+  const std::optional<graphics::ResolveMode> depth = ResolveModeOf(targets.depth_resolve_mode);
+  const std::optional<graphics::ResolveMode> stencil = ResolveModeOf(targets.stencil_resolve_mode);
+  if (depth && from->format().has_depth() && to->format().has_depth()) {
+    ResolveView(targets, from, to, graphics::kAspectDepth, *depth);
+  }
+  if (stencil && from->format().has_stencil() && to->format().has_stencil()) {
+    ResolveView(targets, from, to, graphics::kAspectStencil, *stencil);
   }
 }
 

@@ -32,6 +32,15 @@ namespace vksim::icd {
 class Device;
 class ImageView;
 
+// The depth/stencil resolve modes vksim has (graphics::ResolveRegion), as
+// VkPhysicalDeviceDepthStencilResolveProperties advertises them; each aspect resolves on its own
+// (independentResolve, independentResolveNone).
+inline constexpr VkResolveModeFlags kDepthResolveModes = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT |
+                                                         VK_RESOLVE_MODE_AVERAGE_BIT | VK_RESOLVE_MODE_MIN_BIT |
+                                                         VK_RESOLVE_MODE_MAX_BIT;
+inline constexpr VkResolveModeFlags kStencilResolveModes =
+    VK_RESOLVE_MODE_SAMPLE_ZERO_BIT | VK_RESOLVE_MODE_MIN_BIT | VK_RESOLVE_MODE_MAX_BIT;
+
 struct AttachmentDescription {
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
@@ -46,6 +55,10 @@ struct SubpassDescription {
   std::vector<uint32_t> input;    // attachment indices; VK_ATTACHMENT_UNUSED allowed
   std::vector<uint32_t> resolve;  // empty, or one per color attachment
   uint32_t depth_stencil = VK_ATTACHMENT_UNUSED;
+  // VkSubpassDescriptionDepthStencilResolve: where the depth/stencil samples resolve to, and how.
+  uint32_t depth_stencil_resolve = VK_ATTACHMENT_UNUSED;
+  VkResolveModeFlagBits depth_resolve_mode = VK_RESOLVE_MODE_NONE;
+  VkResolveModeFlagBits stencil_resolve_mode = VK_RESOLVE_MODE_NONE;
   uint32_t view_mask = 0;
 };
 
@@ -98,6 +111,11 @@ struct SubpassTargets {
   // ends (null: none): pResolveAttachments, or VkRenderingAttachmentInfo::resolveImageView.
   std::vector<const ImageView*> resolve;
   const ImageView* depth_stencil = nullptr;
+  // The single-sampled view the depth/stencil samples resolve into (null: none), and the mode of
+  // each aspect (VK_RESOLVE_MODE_NONE: that aspect is not resolved).
+  const ImageView* depth_stencil_resolve = nullptr;
+  VkResolveModeFlagBits depth_resolve_mode = VK_RESOLVE_MODE_NONE;
+  VkResolveModeFlagBits stencil_resolve_mode = VK_RESOLVE_MODE_NONE;
   VkRect2D render_area{};
   uint32_t layer_count = 1;
 };
@@ -122,7 +140,9 @@ void ClearViewRect(const ImageView& view, uint32_t aspects, const VkClearValue& 
 
 // Resolves the multisampled color attachments of `targets` into their resolve attachments over
 // the render area (graphics::ResolveRegion: float formats average, integer formats take sample
-// 0): what the end of a subpass, or of a dynamic rendering instance, does.
+// 0), and the depth and stencil aspects of the depth/stencil attachment by their resolve modes
+// (depth: sample zero, average, min, max; stencil: sample zero, min, max): what the end of a
+// subpass, or of a dynamic rendering instance, does.
 void ResolveAttachments(const SubpassTargets& targets);
 
 // Performs the load operations of a rendering instance over `render_area`.

@@ -39,7 +39,8 @@ vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DI
                           shaders/graphics_frag_depth.frag shaders/graphics_private_stores.frag
                           shaders/graphics_point.vert shaders/graphics_point_coord.frag
                           shaders/graphics_sample_id.frag shaders/graphics_sample_mask_in.frag
-                          shaders/graphics_sample_mask_out.frag)
+                          shaders/graphics_sample_mask_out.frag shaders/graphics_subpass_read.frag
+                          shaders/graphics_subpass_read_ms.frag shaders/graphics_dual_source.frag)
 
 # The features Vulkan 1.0-1.3 make mandatory, from the Khronos profiles file (core_features_test).
 set(mandatory_features ${CMAKE_CURRENT_BINARY_DIR}/generated/mandatory_features.h)
@@ -66,7 +67,8 @@ foreach(name loader compute combined_program stress image memory_model graphics)
                                      image_depth_compare_test.cpp)
   endif()
   if(name STREQUAL "graphics")
-    target_sources(${target} PRIVATE graphics_state_test.cpp graphics_raster_test.cpp)
+    target_sources(${target} PRIVATE graphics_state_test.cpp graphics_raster_test.cpp graphics_subpass_test.cpp
+                                     graphics_blend_test.cpp)
   endif()
   if(name STREQUAL "loader")
     target_sources(${target} PRIVATE core_features_test.cpp ${mandatory_features})

@@ -87,7 +87,7 @@ class Graphics : public LoaderTest {
          {&VkPhysicalDeviceFeatures::fragmentStoresAndAtomics, &VkPhysicalDeviceFeatures::depthBounds,
           &VkPhysicalDeviceFeatures::depthBiasClamp, &VkPhysicalDeviceFeatures::depthClamp,
           &VkPhysicalDeviceFeatures::fillModeNonSolid, &VkPhysicalDeviceFeatures::wideLines,
-          &VkPhysicalDeviceFeatures::largePoints, &VkPhysicalDeviceFeatures::logicOp,
+          &VkPhysicalDeviceFeatures::largePoints, &VkPhysicalDeviceFeatures::logicOp, &VkPhysicalDeviceFeatures::dualSrcBlend,
           &VkPhysicalDeviceFeatures::sampleRateShading, &VkPhysicalDeviceFeatures::alphaToOne}) {
       f.*feature = offered_.*feature;
     }

@@ -105,11 +105,16 @@ TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
                                                      VK_IMAGE_TILING_OPTIMAL,
                                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0, &limits),
             VK_SUCCESS);
-  // Shaders cannot read input attachments yet.
+  // Input attachments are read by fragment shaders (subpassLoad): any attachment format; one sample.
   EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8_UNORM, VK_IMAGE_TYPE_2D,
                                                      VK_IMAGE_TILING_OPTIMAL,
                                                      VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT, 0, &limits),
-            VK_ERROR_FORMAT_NOT_SUPPORTED);
+            VK_SUCCESS);
+  EXPECT_EQ(limits.sampleCounts, VK_SAMPLE_COUNT_1_BIT);
+  EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8G8B8_UNORM, VK_IMAGE_TYPE_2D,
+                                                     VK_IMAGE_TILING_OPTIMAL,
+                                                     VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT, 0, &limits),
+            VK_ERROR_FORMAT_NOT_SUPPORTED);  // not an attachment format
 }
 
 // The spec's "Required Format Support" tables for what vksim advertises (sampling, storage,
@@ -299,9 +304,10 @@ TEST_F(ImageTest, InvalidImagesAreRefusedByRule) {
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_VALIDATION_FAILED_EXT);
   EXPECT_TRUE(DriverSaid("vksim-invalid-usage", "imageType-00954"));
   info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
-  info.usage = VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;  // shaders cannot read input attachments yet
+  info.usage = VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  info.samples = VK_SAMPLE_COUNT_4_BIT;  // input attachments have one sample (no subpassInputMS)
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "input attachment usage"));
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "samples of VK_FORMAT_R8G8B8A8_UNORM with this usage"));
   info = Info2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 1);
   info.samples = VK_SAMPLE_COUNT_4_BIT;
   info.usage |= VK_IMAGE_USAGE_SAMPLED_BIT;  // shaders do not read multisampled images

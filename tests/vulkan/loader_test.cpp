@@ -230,7 +230,7 @@ TEST_F(Vulkan, AllocationBeyondTheHeapFailsCleanly) {
   vkFreeMemory(device_, second, nullptr);
 }
 
-TEST_F(Vulkan, InputAttachmentImagesAreRefusedOutLoud) {
+TEST_F(Vulkan, UnsupportedImagesAreRefusedOutLoud) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = VK_FORMAT_R8G8B8A8_UNORM;
@@ -238,8 +238,9 @@ TEST_F(Vulkan, InputAttachmentImagesAreRefusedOutLoud) {
   info.mipLevels = 1;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
-  // Shaders cannot read input attachments yet (no SubpassData images in the interpreter).
-  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
+  // R8G8B8_UNORM cannot be rendered to (no three-component attachment formats).
+  info.format = VK_FORMAT_R8G8B8_UNORM;
+  info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   VkImage image = VK_NULL_HANDLE;
   if (ValidationRequested()) GTEST_SKIP() << "invalid usage by design (no format supports it)";
   // VK_EXT_debug_report callbacks hear the driver too (the loader forwards their creation).
@@ -271,9 +272,9 @@ TEST_F(Vulkan, InputAttachmentImagesAreRefusedOutLoud) {
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
   ASSERT_EQ(heard.messages.size(), 1u);  // none after the callback was destroyed
   EXPECT_EQ(heard.messages[0].rfind("vksim: vksim: vkCreateImage: VUID-VkImageCreateInfo-"
-                                    "imageCreateMaxMipLevels-02251: VK_FORMAT_R8G8B8A8_UNORM", 0),
+                                    "imageCreateMaxMipLevels-02251: VK_FORMAT_R8G8B8_UNORM", 0),
             0u);
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "input attachment usage and multisampled images are not supported yet"));
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "VK_FORMAT_R8G8B8_UNORM with this type, tiling, usage and flags is not supported"));
 }
 
 TEST_F(Vulkan, FillUpdateCopyRecordedOnceSubmittedTwice) {
