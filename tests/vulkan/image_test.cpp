@@ -111,7 +111,7 @@ TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
                                                      VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT, 0, &limits),
             VK_SUCCESS);
   EXPECT_EQ(limits.sampleCounts, VK_SAMPLE_COUNT_1_BIT);
-  EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8G8B8_UNORM, VK_IMAGE_TYPE_2D,
+  EXPECT_EQ(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_BC1_RGB_UNORM_BLOCK, VK_IMAGE_TYPE_2D,
                                                      VK_IMAGE_TILING_OPTIMAL,
                                                      VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT, 0, &limits),
             VK_ERROR_FORMAT_NOT_SUPPORTED);  // not an attachment format

@@ -233,13 +233,11 @@ TEST_F(Vulkan, AllocationBeyondTheHeapFailsCleanly) {
 TEST_F(Vulkan, UnsupportedImagesAreRefusedOutLoud) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
-  info.format = VK_FORMAT_R8G8B8A8_UNORM;
+  info.format = VK_FORMAT_BC1_RGB_UNORM_BLOCK;  // block-compressed: cannot be rendered to
   info.extent = {8, 8, 1};
   info.mipLevels = 1;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
-  // R8G8B8_UNORM cannot be rendered to (no three-component attachment formats).
-  info.format = VK_FORMAT_R8G8B8_UNORM;
   info.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   VkImage image = VK_NULL_HANDLE;
   if (ValidationRequested()) GTEST_SKIP() << "invalid usage by design (no format supports it)";
@@ -272,9 +270,9 @@ TEST_F(Vulkan, UnsupportedImagesAreRefusedOutLoud) {
   EXPECT_EQ(vkCreateImage(device_, &info, nullptr, &image), VK_ERROR_FEATURE_NOT_PRESENT);
   ASSERT_EQ(heard.messages.size(), 1u);  // none after the callback was destroyed
   EXPECT_EQ(heard.messages[0].rfind("vksim: vksim: vkCreateImage: VUID-VkImageCreateInfo-"
-                                    "imageCreateMaxMipLevels-02251: VK_FORMAT_R8G8B8_UNORM", 0),
+                                    "imageCreateMaxMipLevels-02251: VK_FORMAT_BC1_RGB_UNORM_BLOCK", 0),
             0u);
-  EXPECT_TRUE(DriverSaid("vksim-unsupported", "VK_FORMAT_R8G8B8_UNORM with this type, tiling, usage and flags is not supported"));
+  EXPECT_TRUE(DriverSaid("vksim-unsupported", "VK_FORMAT_BC1_RGB_UNORM_BLOCK with this type, tiling, usage and flags is not supported"));
 }
 
 TEST_F(Vulkan, FillUpdateCopyRecordedOnceSubmittedTwice) {
