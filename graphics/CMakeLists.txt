@@ -1,4 +1,4 @@
-# graphics: texel formats (the one format table), ASTC and BC1-BC5 decoding, sampling, and the fixed-function
+# graphics: texel formats (the one format table), ASTC and BC1-BC7 decoding, sampling, and the fixed-function
 # stages of the graphics pipeline (assembly, clipping, viewport, rasterizer, interpolation, depth,
 # blend, tiles). Knows nothing of Vulkan (the ICD translates Vulkan state into plain
 # structs, and VkFormat into graphics::FormatId: vulkan/format_map.h); the registry's format
@@ -7,6 +7,7 @@ add_library(vksim_graphics STATIC
   astc_decoder.cpp
   attachments.cpp
   bc_decoder.cpp
+  bptc_decoder.cpp
   blend.cpp
   clipping.cpp
   cube_map.cpp

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 
+#include "graphics/bptc_decoder.h"
 #include "graphics/texel_conversion.h"
 
 namespace vksim::graphics {
@@ -83,6 +84,8 @@ bool IsBcEncoding(Encoding encoding) {
     case Encoding::kBc3:
     case Encoding::kBc4:
     case Encoding::kBc5:
+    case Encoding::kBc6h:
+    case Encoding::kBc7:
       return true;
     case Encoding::kChannels:
     case Encoding::kSharedExponent:
@@ -119,6 +122,10 @@ Texel DecodeBcTexel(const FormatInfo& format, const std::byte* block, uint32_t x
       out.f[0] = DecodeChannelBlock(block, texel, IsSigned(format));
       out.f[1] = DecodeChannelBlock(block + 8, texel, IsSigned(format));
       break;
+    case Encoding::kBc6h:
+      return DecodeBc6hTexel(block, texel, format.channels[0].numeric == NumericFormat::kSfloat);
+    case Encoding::kBc7:
+      return DecodeBc7Texel(block, texel, format.is_srgb());
     case Encoding::kChannels:
     case Encoding::kSharedExponent:
     case Encoding::kAstc:

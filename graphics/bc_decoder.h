@@ -1,5 +1,5 @@
-// BC1-BC5 block decoding (S3TC and RGTC; Vulkan's "Block-Compressed Image Formats", defined by
-// the Khronos Data Format Specification, sections "S3TC Compressed Texture Image Formats" and
+// BC1-BC5 block decoding, and the entry point for every BC format (S3TC and RGTC; Vulkan's
+// "Block-Compressed Image Formats", defined by the Khronos Data Format Specification, sections "S3TC Compressed Texture Image Formats" and
 // "RGTC Compressed Texture Image Formats"). Each texel is computed exactly as the specification's
 // formulas write it: endpoints are UNORM (5/6/8-bit) or SNORM (8-bit) values and the interpolated
 // ones are the rational mixes the tables give ((2 RGB0 + RGB1) / 3, ((7 - k) red0 + k red1) / 7,
@@ -15,7 +15,8 @@
 //
 // Choices the specification leaves open, made here: a signed endpoint of -128 is -1.0 before
 // interpolating (as SNORM conversion maps it); the signed comparison red0 > red1 uses the raw
-// two's-complement values. BC6H and BC7 are not decoded (their formats are not in the table).
+// two's-complement values. BC6H and BC7 blocks are decoded by graphics/bptc_decoder.h, through the
+// same entry point.
 #pragma once
 
 #include <cstddef>
@@ -25,7 +26,7 @@
 
 namespace vksim::graphics {
 
-// Whether `format` is one of the BC1-BC5 encodings this file decodes.
+// Whether `format` is one of the BC1-BC7 encodings (BC6H and BC7 by bptc_decoder.h).
 bool IsBcEncoding(Encoding encoding);
 
 // Texel (x, y) (each 0..3) of the BC block at `block` (8 or 16 bytes by the format), as RGBA:

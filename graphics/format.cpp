@@ -105,6 +105,8 @@ Encoding EncodingOf(const RegistryFormat& registry) {
   if (name.starts_with("BC3_")) return Encoding::kBc3;
   if (name.starts_with("BC4_")) return Encoding::kBc4;
   if (name.starts_with("BC5_")) return Encoding::kBc5;
+  if (name.starts_with("BC6H_")) return Encoding::kBc6h;
+  if (name.starts_with("BC7_")) return Encoding::kBc7;
   return Encoding::kChannels;
 }
 

@@ -49,6 +49,8 @@ enum class Encoding : uint8_t {
   kBc3,             // BC3 (DXT5): interpolated alpha, BC1 colors
   kBc4,             // BC4 (RGTC1): one interpolated channel, unsigned or signed
   kBc5,             // BC5 (RGTC2): two BC4 channels
+  kBc6h,            // BC6H (BPTC float): RGB half floats, unsigned or signed (bptc_decoder.h)
+  kBc7,             // BC7 (BPTC): RGBA 8-bit UNORM / sRGB, eight modes
 };
 // What a shader reads from an aspect of the format: floats or 32/64-bit integers.
 enum class TexelClass : uint8_t { kFloat, kUint, kSint };

@@ -50,10 +50,11 @@ SUPPORTED = (
        for size in ("4x4", "5x4", "5x5", "6x5", "6x6", "8x5", "8x6", "8x8", "10x5", "10x6", "10x8",
                     "10x10", "12x10", "12x12")
        for kind in ("UNORM", "SRGB")]
-    # BC1-BC5 (graphics/bc_decoder.h); BC6H and BC7 have no decoder yet and stay unsupported.
+    # BC1-BC5 (graphics/bc_decoder.h), BC6H and BC7 (graphics/bptc_decoder.h).
     + ["BC1_RGB_UNORM_BLOCK", "BC1_RGB_SRGB_BLOCK", "BC1_RGBA_UNORM_BLOCK", "BC1_RGBA_SRGB_BLOCK",
        "BC2_UNORM_BLOCK", "BC2_SRGB_BLOCK", "BC3_UNORM_BLOCK", "BC3_SRGB_BLOCK", "BC4_UNORM_BLOCK",
-       "BC4_SNORM_BLOCK", "BC5_UNORM_BLOCK", "BC5_SNORM_BLOCK"]
+       "BC4_SNORM_BLOCK", "BC5_UNORM_BLOCK", "BC5_SNORM_BLOCK", "BC6H_UFLOAT_BLOCK", "BC6H_SFLOAT_BLOCK",
+       "BC7_UNORM_BLOCK", "BC7_SRGB_BLOCK"]
 )
 
 

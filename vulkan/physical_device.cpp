@@ -270,10 +270,11 @@ PhysicalDevice::PhysicalDevice(Instance* instance) : instance_(instance) {
   features_.shaderResourceMinLod = VK_TRUE;       // the MinLod image operand
   // Cube and cube-array views: face selection and seamless filtering (graphics/cube_map.h).
   features_.imageCubeArray = VK_TRUE;
-  // Every ASTC LDR format is sampled, filtered linearly and blitted from (graphics/astc_decoder.h),
-  // the feature's definition. textureCompressionBC needs BC6H and BC7 too, which vksim does not
-  // decode (BC1-BC5 are supported format by format: graphics/bc_decoder.h).
+  // Every ASTC LDR format and every BC1-BC7 format is sampled, filtered linearly and blitted from
+  // (graphics/astc_decoder.h, graphics/bc_decoder.h, graphics/bptc_decoder.h), the features'
+  // definition (tests/vulkan/image_bc_test.cpp checks the bits of each format).
   features_.textureCompressionASTC_LDR = VK_TRUE;
+  features_.textureCompressionBC = VK_TRUE;
 
   vulkan11_features_.storageBuffer16BitAccess = VK_TRUE;
   vulkan11_features_.uniformAndStorageBuffer16BitAccess = VK_TRUE;

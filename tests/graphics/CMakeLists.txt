@@ -5,6 +5,7 @@ add_executable(vksim_graphics_test
   astc_decoder_test.cpp
   attachments_test.cpp
   bc_decoder_test.cpp
+  bptc_decoder_test.cpp
   clipping_test.cpp
   cube_map_test.cpp
   depth_blend_test.cpp

@@ -41,6 +41,11 @@ test::bc::Layout LayoutOf(const FormatInfo& format) {
     case Encoding::kBc3: layout.kind = test::bc::Kind::kBc3; break;
     case Encoding::kBc4: layout.kind = test::bc::Kind::kBc4; break;
     case Encoding::kBc5: layout.kind = test::bc::Kind::kBc5; break;
+    case Encoding::kBc6h:
+      layout.kind = test::bc::Kind::kBc6h;
+      layout.is_signed = format.channels[0].numeric == NumericFormat::kSfloat;
+      break;
+    case Encoding::kBc7: layout.kind = test::bc::Kind::kBc7; break;
     case Encoding::kChannels:
     case Encoding::kSharedExponent:
     case Encoding::kAstc:
@@ -68,8 +73,8 @@ std::vector<FormatId> BcFormats() {
   return formats;
 }
 
-TEST(BcDecoderTest, TheTableHasBc1ToBc5AndNothingElseOfBc) {
-  EXPECT_EQ(BcFormats().size(), 12u);
+TEST(BcDecoderTest, TheTableHasEveryBcFormat) {
+  EXPECT_EQ(BcFormats().size(), 16u);
   EXPECT_EQ(Info(FormatId::kBC1_RGB_UNORM_BLOCK).texel_bytes, 8);
   EXPECT_EQ(Info(FormatId::kBC4_SNORM_BLOCK).texel_bytes, 8);
   EXPECT_EQ(Info(FormatId::kBC3_SRGB_BLOCK).texel_bytes, 16);
@@ -86,7 +91,9 @@ TEST_P(BcEveryFormatTest, RandomBlocksDecodeAsTheSpecTablesSay) {
   const FormatInfo& format = Info(GetParam());
   std::mt19937_64 random(static_cast<uint64_t>(GetParam()));
   std::array<uint8_t, 16> block{};
-  for (int n = 0; n < 20000; ++n) {
+  // BC6H and BC7 have their own test of every mode and partition (bptc_decoder_test.cpp).
+  const bool bptc = format.encoding == Encoding::kBc6h || format.encoding == Encoding::kBc7;
+  for (int n = 0; n < (bptc ? 2000 : 20000); ++n) {
     for (uint8_t& b : block) b = static_cast<uint8_t>(random());
     if (n % 4 == 0) block[2] = block[0], block[3] = block[1];  // equal endpoints: BC1's 3-color mode
     for (unsigned texel = 0; texel < 16; ++texel) {

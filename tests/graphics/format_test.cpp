@@ -25,8 +25,8 @@ std::vector<std::byte> Bytes(T value) {
 
 TEST(FormatTableTest, ListsEveryAdvertisedFamily) {
   // Which VkFormats are (not) supported is vulkan/format_map's test; here: the ids are dense.
-  EXPECT_EQ(SupportedFormats().size(), 169u);
-  EXPECT_EQ(kFormatCount, 169u);
+  EXPECT_EQ(SupportedFormats().size(), 173u);
+  EXPECT_EQ(kFormatCount, 173u);
   for (size_t i = 0; i < SupportedFormats().size(); ++i) {
     EXPECT_EQ(SupportedFormats()[i].id, static_cast<FormatId>(i)) << SupportedFormats()[i].name;
   }

@@ -3,7 +3,8 @@
 // independently of graphics/bc_decoder.cpp: endpoints converted to UNORM/SNORM floats first,
 // then the tables' mixes ((2 RGB0 + RGB1) / 3, (6 red0 + red1) / 7, ...) in floating point, and
 // the sRGB EOTF of the spec's "sRGB transfer functions" for sRGB formats. Shared by
-// tests/graphics/bc_decoder_test.cpp and tests/vulkan/image_bc_test.cpp.
+// tests/graphics/bc_decoder_test.cpp and tests/vulkan/image_bc_test.cpp. BC6H and BC7 texels come
+// from tests/support/bptc_reference.h.
 #pragma once
 
 #include <algorithm>
@@ -11,13 +12,15 @@
 #include <cmath>
 #include <cstdint>
 
+#include "tests/support/bptc_reference.h"
+
 namespace vksim::test::bc {
 
-enum class Kind { kBc1Rgb, kBc1Rgba, kBc2, kBc3, kBc4, kBc5 };
+enum class Kind { kBc1Rgb, kBc1Rgba, kBc2, kBc3, kBc4, kBc5, kBc6h, kBc7 };
 
 struct Layout {
   Kind kind;
-  bool is_signed = false;  // BC4/BC5 SNORM
+  bool is_signed = false;  // BC4/BC5 SNORM, BC6H SFLOAT
   bool srgb = false;
 };
 
@@ -102,6 +105,8 @@ inline Rgba SpecTexel(const Layout& layout, const uint8_t* b, unsigned texel) {
       out[0] = SpecChannel(b, texel, layout.is_signed);
       out[1] = SpecChannel(b + 8, texel, layout.is_signed);
       break;
+    case Kind::kBc6h: return bptc::Bc6hTexel(b, static_cast<int>(texel), layout.is_signed);
+    case Kind::kBc7: return bptc::Bc7Texel(b, static_cast<int>(texel), layout.srgb);
   }
   if (layout.srgb) {
     for (unsigned c = 0; c < 3; ++c) out[c] = SrgbEotf(out[c]);

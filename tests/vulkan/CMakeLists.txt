@@ -31,7 +31,7 @@ vksim_add_shaders(vksim_vulkan_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DI
                           shaders/message_passing_glsl450.comp shaders/spin_lock_vmm.comp
                           shaders/spin_lock_glsl450.comp shaders/bindless.comp shaders/image_ops.comp
                           shaders/graphics_color.vert shaders/graphics_color.frag
-                          shaders/image_cube.comp shaders/image_bc.comp
+                          shaders/image_cube.comp shaders/image_bc.comp shaders/image_bptc.comp
                           shaders/image_depth_compare.comp shaders/bindless_images.comp
                           shaders/storage_roundtrip_float.comp shaders/storage_roundtrip_uint.comp
                           shaders/storage_roundtrip_sint.comp shaders/graphics_counter.frag

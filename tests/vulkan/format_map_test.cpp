@@ -79,16 +79,15 @@ TEST(FormatMap, EveryVkFormatWithFeaturesMapsAndRoundTrips) {
   for (const FormatInfo& info : graphics::SupportedFormats()) {
     EXPECT_EQ(FormatOf(VkFormatOf(info.id)), &info) << info.name;
   }
-  // Not supported: BC6H and BC7 (no decoder), ETC2/EAC, multi-planar, D16_UNORM_S8_UINT,
-  // extensions.
-  for (VkFormat f : {VK_FORMAT_UNDEFINED, VK_FORMAT_BC6H_UFLOAT_BLOCK, VK_FORMAT_BC7_SRGB_BLOCK,
-                     VK_FORMAT_ETC2_R8G8B8_UNORM_BLOCK, VK_FORMAT_G8_B8R8_2PLANE_420_UNORM,
+  // Not supported: ETC2/EAC, multi-planar, D16_UNORM_S8_UINT, extensions.
+  for (VkFormat f : {VK_FORMAT_UNDEFINED, VK_FORMAT_ETC2_R8G8B8_UNORM_BLOCK, VK_FORMAT_EAC_R11_UNORM_BLOCK, VK_FORMAT_G8_B8R8_2PLANE_420_UNORM,
                      VK_FORMAT_D16_UNORM_S8_UINT, VK_FORMAT_A4R4G4B4_UNORM_PACK16}) {
     EXPECT_EQ(FormatOf(f), nullptr) << f;
   }
-  EXPECT_EQ(FormatName(VK_FORMAT_BC7_UNORM_BLOCK), "VkFormat 145");
+  EXPECT_EQ(FormatName(VK_FORMAT_ETC2_R8G8B8_UNORM_BLOCK), "VkFormat 147");
   EXPECT_NE(FormatOf(VK_FORMAT_BC1_RGB_UNORM_BLOCK), nullptr);
-  EXPECT_NE(FormatOf(VK_FORMAT_BC5_SNORM_BLOCK), nullptr);
+  EXPECT_NE(FormatOf(VK_FORMAT_BC6H_SFLOAT_BLOCK), nullptr);
+  EXPECT_NE(FormatOf(VK_FORMAT_BC7_SRGB_BLOCK), nullptr);
 }
 
 TEST(FormatMap, GraphicsTraitsAgreeWithTheVulkanHeaders) {

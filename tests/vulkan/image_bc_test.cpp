@@ -1,13 +1,20 @@
-// BC1-BC5 textures through the loader (shaders/image_bc.comp): random blocks uploaded with
+// BC1-BC7 textures through the loader (shaders/image_bc.comp): random blocks uploaded with
 // vkCmdCopyBufferToImage into an 8x8 image of each format, every texel fetched, sampled nearest
-// and sampled linearly, each against the specification's tables (tests/support/bc_reference.h)
-// and, for linear filtering, the spec's bilinear weights with clamp-to-edge. The formats must
-// advertise what the test uses (SAMPLED_IMAGE, SAMPLED_IMAGE_FILTER_LINEAR, TRANSFER_DST).
+// and sampled linearly, each against the specification's tables (tests/support/bc_reference.h,
+// tests/support/bptc_reference.h) and, for linear filtering, the spec's bilinear weights with
+// clamp-to-edge. The formats must advertise what the test uses (SAMPLED_IMAGE,
+// SAMPLED_IMAGE_FILTER_LINEAR, TRANSFER_DST), and textureCompressionBC must be on. BC6H and BC7
+// also decode a 128x64 image of 512 blocks, every mode with every partition
+// (shaders/image_bptc.comp): on lavapipe (VKSIM_TEST_DRIVER) that checks the reference's
+// transcription of the spec's tables against Mesa's decoder (it agrees to 1e-6 on every texel).
 //
-// Tolerances: vksim decodes in double (float rounding only, 1e-6). Another driver checked with
-// VKSIM_TEST_DRIVER (lavapipe) decodes to 8 bits with its own rounding, so 5/255 there.
+// Tolerances: vksim decodes in double (float rounding only, 1e-6; BC6H relative to the value's
+// size). Another driver checked with VKSIM_TEST_DRIVER (lavapipe) decodes to 8 bits with its own
+// rounding and filters with 8-bit weights, so 5/255 there (BC6H: of the largest texel mixed).
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <initializer_list>
 #include <cstdlib>
 #include <cstring>
 #include <random>
@@ -39,7 +46,22 @@ const BcFormat kBcFormats[] = {
     {VK_FORMAT_BC4_SNORM_BLOCK, "BC4_SNORM", {bc::Kind::kBc4, true, false}},
     {VK_FORMAT_BC5_UNORM_BLOCK, "BC5_UNORM", {bc::Kind::kBc5, false, false}},
     {VK_FORMAT_BC5_SNORM_BLOCK, "BC5_SNORM", {bc::Kind::kBc5, true, false}},
+    {VK_FORMAT_BC6H_UFLOAT_BLOCK, "BC6H_UFLOAT", {bc::Kind::kBc6h, false, false}},
+    {VK_FORMAT_BC6H_SFLOAT_BLOCK, "BC6H_SFLOAT", {bc::Kind::kBc6h, true, false}},
+    {VK_FORMAT_BC7_UNORM_BLOCK, "BC7_UNORM", {bc::Kind::kBc7, false, false}},
+    {VK_FORMAT_BC7_SRGB_BLOCK, "BC7_SRGB", {bc::Kind::kBc7, false, true}},
 };
+
+bool IsBptc(const BcFormat& bc) { return bc.layout.kind == bc::Kind::kBc6h || bc.layout.kind == bc::Kind::kBc7; }
+
+// The largest magnitude among `values`' RGB, at least 1: BC6H's tolerances scale with it.
+double Scale(std::initializer_list<bc::Rgba> values) {
+  double scale = 1;
+  for (const bc::Rgba& v : values) {
+    for (unsigned c = 0; c < 3; ++c) scale = std::max(scale, std::fabs(v[c]));
+  }
+  return scale;
+}
 
 bool OnVksim() {
   const char* other = std::getenv("VKSIM_TEST_DRIVER");
@@ -54,6 +76,9 @@ struct Results {
 
 TEST_P(ImageBcTest, FetchNearestAndLinearMatchTheSpecTables) {
   const BcFormat& bc = GetParam();
+  VkPhysicalDeviceFeatures features;
+  vkGetPhysicalDeviceFeatures(physical_, &features);
+  EXPECT_TRUE(features.textureCompressionBC);
   VkFormatProperties props;
   vkGetPhysicalDeviceFormatProperties(physical_, bc.format, &props);
   const VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
@@ -78,7 +103,10 @@ TEST_P(ImageBcTest, FetchNearestAndLinearMatchTheSpecTables) {
   auto* blocks = static_cast<uint8_t*>(staging.mapped);
   std::mt19937 random(static_cast<uint32_t>(bc.format));
   for (unsigned k = 0; k < 4 * block_bytes; ++k) blocks[k] = static_cast<uint8_t>(random());
-  blocks[2] = blocks[0], blocks[3] = blocks[1];
+  if (!IsBptc(bc)) blocks[2] = blocks[0], blocks[3] = blocks[1];
+  // BPTC blocks of four different modes, with partitions where the mode has them.
+  for (int k = 0; k < 4 && bc.layout.kind == bc::Kind::kBc7; ++k) bptc::SetBc7Mode(blocks + 16 * k, 2 * k + 1, 5 * k + 3);
+  for (int k = 0; k < 4 && bc.layout.kind == bc::Kind::kBc6h; ++k) bptc::SetBc6hMode(blocks + 16 * k, 3 * k + 1, 7 * k + 2);
   const Buffer results = MakeBuffer(sizeof(Results));
   std::memset(results.mapped, 0xff, results.size);
 
@@ -108,10 +136,14 @@ TEST_P(ImageBcTest, FetchNearestAndLinearMatchTheSpecTables) {
     return bc::SpecTexel(bc.layout, block, static_cast<unsigned>(4 * (y % 4) + x % 4));
   };
   const auto& out = *static_cast<const Results*>(results.mapped);
-  const double tolerance = OnVksim() ? 1e-6 : 5.0 / 255;
+  const double base_tolerance = OnVksim() ? 1e-6 : 5.0 / 255;
   for (int i = 0; i < 64; ++i) {
     const int x = i % 8, y = i / 8;
     const bc::Rgba want = texel(x, y);
+    const double tolerance =
+        base_tolerance * (bc.layout.kind != bc::Kind::kBc6h
+                              ? 1.0
+                              : Scale({texel(x - 1, y), texel(x, y), texel(x - 1, y + 1), texel(x, y + 1)}));
     // Linear at (x + 0.25, y + 0.875): footprint (x - 1, y), (x, y + 1), weights 0.75 and 0.375.
     bc::Rgba filtered{};
     for (unsigned c = 0; c < 4; ++c) {
@@ -128,6 +160,72 @@ TEST_P(ImageBcTest, FetchNearestAndLinearMatchTheSpecTables) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, ImageBcTest, ::testing::ValuesIn(kBcFormats),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
+
+class ImageBptcTest : public ImageFixture, public ::testing::WithParamInterface<BcFormat> {};
+
+TEST_P(ImageBptcTest, EveryModeAndPartitionFetchesAsTheReference) {
+  const BcFormat& bc = GetParam();
+  constexpr uint32_t kWidth = 128, kHeight = 64, kBlocks = kWidth / 4 * kHeight / 4;
+  const Pipeline pipeline =
+      MakePipeline("image_bptc.comp.spv", {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+  const TestImage image = MakeImage(bc.format, kWidth, kHeight, 1, VK_IMAGE_USAGE_SAMPLED_BIT);
+  VkSamplerCreateInfo sampler_info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  const VkSampler sampler = MakeSampler(sampler_info);
+  // Block b: BC7 mode b % 8 with partition b / 8 (64 blocks a mode: every partition); BC6H mode
+  // b % 14 with partition b / 14 (36 blocks a mode: every partition of the two-subset ones).
+  const Buffer staging = MakeBuffer(kBlocks * 16);
+  auto* blocks = static_cast<uint8_t*>(staging.mapped);
+  std::mt19937 random(static_cast<uint32_t>(bc.format) * 7u);
+  for (uint32_t k = 0; k < kBlocks * 16; ++k) blocks[k] = static_cast<uint8_t>(random());
+  for (int b = 0; b < static_cast<int>(kBlocks); ++b) {
+    if (bc.layout.kind == bc::Kind::kBc7) bptc::SetBc7Mode(blocks + 16 * b, b % 8, b / 8);
+    else bptc::SetBc6hMode(blocks + 16 * b, b % 14, b / 14);
+  }
+  const Buffer results = MakeBuffer(kWidth * kHeight * 16);
+  std::memset(results.mapped, 0xff, results.size);
+
+  const VkDescriptorSet set = AllocateImageSet(pipeline.set_layout);
+  const VkDescriptorImageInfo image_info{sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  const VkDescriptorBufferInfo results_info{results.buffer, 0, VK_WHOLE_SIZE};
+  VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+  for (uint32_t b = 0; b < 2; ++b) {
+    writes[b].dstSet = set;
+    writes[b].dstBinding = b;
+    writes[b].descriptorCount = 1;
+  }
+  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  writes[0].pImageInfo = &image_info;
+  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  writes[1].pBufferInfo = &results_info;
+  vkUpdateDescriptorSets(device_, 2, writes, 0, nullptr);
+
+  VkCommandBuffer cb = BeginCommands();
+  UploadLevel0(cb, staging, 0, image);
+  DispatchOnceAndWait(cb, pipeline, set);
+
+  const auto* out = static_cast<const std::array<float, 4>*>(results.mapped);
+  // Fetches are exact integer arithmetic by the spec (then a float conversion): lavapipe agrees
+  // to 1e-6 too (BC6H: relative), so a misplaced partition, anchor or field cannot hide here.
+  const double base_tolerance = 1e-6;
+  int failures = 0;
+  for (uint32_t i = 0; i < kWidth * kHeight && failures < 20; ++i) {
+    const uint32_t x = i % kWidth, y = i / kWidth, block = (y / 4) * (kWidth / 4) + x / 4;
+    const bc::Rgba want = bc::SpecTexel(bc.layout, blocks + 16 * block, 4 * (y % 4) + x % 4);
+    const double tolerance = base_tolerance * (bc.layout.kind == bc::Kind::kBc6h ? Scale({want}) : 1.0);
+    for (unsigned c = 0; c < 4; ++c) {
+      if (std::fabs(out[i][c] - want[c]) > tolerance) {
+        ++failures;
+        ADD_FAILURE() << bc.name << " texel (" << x << ", " << y << ") channel " << c << ": " << out[i][c]
+                      << ", the reference says " << want[c] << "; block " << block << " of mode "
+                      << (bc.layout.kind == bc::Kind::kBc7 ? block % 8 : bptc::kBc6hModeTexts[block % 14].mode);
+        break;
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, ImageBptcTest, ::testing::ValuesIn(std::begin(kBcFormats) + 12, std::end(kBcFormats)),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace

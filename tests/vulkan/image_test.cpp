@@ -69,21 +69,20 @@ TEST_F(ImageTest, FormatPropertiesFollowTheTable) {
   vkGetPhysicalDeviceFormatProperties(physical_, VK_FORMAT_R64_UINT, &props);
   EXPECT_FALSE(props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT);  // no Int64ImageEXT
   EXPECT_EQ(props.bufferFeatures, 0u);
-  // BC1-BC5 are decoded (graphics/bc_decoder.h); BC6H and BC7 are not, so textureCompressionBC,
-  // which needs all seven, is not advertised. Every ASTC LDR format is, so ASTC_LDR is.
+  // Every BC1-BC7 format is decoded (graphics/bc_decoder.h, graphics/bptc_decoder.h), so
+  // textureCompressionBC, which needs all of them, is advertised; every ASTC LDR format too.
   const VkFormatFeatureFlags compressed = VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_BLIT_SRC_BIT |
                                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
                                           VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
   for (int f = VK_FORMAT_BC1_RGB_UNORM_BLOCK; f <= VK_FORMAT_BC7_SRGB_BLOCK; ++f) {
     vkGetPhysicalDeviceFormatProperties(physical_, static_cast<VkFormat>(f), &props);
-    const bool decoded = f <= VK_FORMAT_BC5_SNORM_BLOCK;
-    EXPECT_EQ(props.optimalTilingFeatures, decoded ? compressed : 0u) << f;
+    EXPECT_EQ(props.optimalTilingFeatures, compressed) << f;
     EXPECT_EQ(props.linearTilingFeatures, 0u) << f;
     EXPECT_EQ(props.bufferFeatures, 0u) << f;
   }
   VkPhysicalDeviceFeatures features;
   vkGetPhysicalDeviceFeatures(physical_, &features);
-  EXPECT_FALSE(features.textureCompressionBC);
+  EXPECT_TRUE(features.textureCompressionBC);
   EXPECT_TRUE(features.textureCompressionASTC_LDR);
   EXPECT_FALSE(features.textureCompressionETC2);
   VkImageFormatProperties limits;
