@@ -149,6 +149,17 @@ std::byte* TextureImage::AtomicTexel(std::array<int32_t, 3> texel, int32_t layer
   return TexelAddress(texel, layer);
 }
 
+uint32_t TextureImage::RawTexelBytes() const {
+  const FormatInfo& format = *image_.format;
+  // A combined depth/stencil texel is not one run of bytes of the view's aspect.
+  if (format.compressed() || (format.has_depth() && format.has_stencil())) return 0;
+  return format.texel_bytes;
+}
+
+std::byte* TextureImage::RawTexel(std::array<int32_t, 3> texel, int32_t layer) const {
+  return RawTexelBytes() != 0 ? TexelAddress(texel, layer) : nullptr;
+}
+
 simt::ImageExtent TextureImage::Size(int32_t level) const {
   if (level < 0 || static_cast<uint32_t>(level) >= image_.level_count) return {0, 0, 0, 0};
   const SubresourceView& view = image_.levels[static_cast<size_t>(level)];

@@ -38,6 +38,8 @@ class TextureImage final : public simt::ShaderImage {
   simt::TexelWords Load(std::array<int32_t, 3> texel, int32_t layer, int32_t level) const override;
   void Store(std::array<int32_t, 3> texel, int32_t layer, const simt::TexelWords& value) const override;
   std::byte* AtomicTexel(std::array<int32_t, 3> texel, int32_t layer) const override;
+  uint32_t RawTexelBytes() const override;
+  std::byte* RawTexel(std::array<int32_t, 3> texel, int32_t layer) const override;
   simt::ImageExtent Size(int32_t level) const override;
   uint32_t Levels() const override { return image_.level_count; }
   uint32_t Samples() const override { return 1; }

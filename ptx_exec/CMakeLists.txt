@@ -4,6 +4,7 @@ add_library(vksim_ptx_exec STATIC
   decode.cpp
   handlers.cpp
   handlers_f16.cpp
+  handlers_texture.cpp
   instruction.cpp
   lexer.cpp
   parser.cpp

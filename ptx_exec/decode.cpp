@@ -64,6 +64,7 @@ enum Category : uint32_t {
   kShiftAmt = 1u << 25,   // .shiftamt
   kBarRed = 1u << 26,     // .popc .and .or (bar.red)
   kMembarLevel = 1u << 27,  // .cta .gl .sys
+  kTexture = 1u << 28,    // geometries, .base .level .grad, tld4's component, queries, suld/sust clamps
 };
 
 std::optional<Rounding> RoundingOf(std::string_view m) {
@@ -201,6 +202,13 @@ const OperationSpec kOperations[] = {
     {"activemask", Operation::kActivemask, kTypes, 1, 1, 1, 1},
     {"match", Operation::kMatch, kTypes | kSync | kVote, 1, 1, 3, 4},
     {"nanosleep", Operation::kNanosleep, kTypes, 1, 1, 1, 1},
+    // tex.{lod}.geom.v4.dtype.ctype d, [a, {b,} c] {, lod | dPdx, dPdy} {, e} {, f}
+    {"tex", Operation::kTex, kTypes | kVector | kTexture, 2, 2, 2, 6},
+    {"tld4", Operation::kTld4, kTypes | kVector | kTexture, 2, 2, 2, 4},
+    {"txq", Operation::kTxq, kTypes | kTexture, 1, 1, 2, 3},
+    {"suld", Operation::kSuld, kTypes | kVector | kTexture | kCache, 1, 1, 2, 2},
+    {"sust", Operation::kSust, kTypes | kVector | kTexture | kCache, 1, 1, 2, 2},
+    {"suq", Operation::kSuq, kTypes | kTexture, 1, 1, 2, 2},
     {"trap", Operation::kTrap, 0, 0, 0, 0, 0},
     {"brkpt", Operation::kBrkpt, 0, 0, 0, 0, 0},
     {"pmevent", Operation::kPmevent, 0, 0, 0, 1, 1},
@@ -442,6 +450,20 @@ class FunctionDecoder {
           out.symbol = operand.name;
         }
         return out;
+      case Operand::Kind::kImageAddress: {
+        out.kind = DecodedOperand::Kind::kImageAddress;
+        if (!operand.base_is_register) {
+          Fail(operand.where, "texture references by name (" + operand.name +
+                                  ") are not supported: pass a .u64 texture object");
+        }
+        DecodedOperand handle = DecodeRegister(operand.name, operand.where);
+        if (handle.kind != DecodedOperand::Kind::kRegister) Fail(operand.where, "a texture handle must be a register");
+        out.reg = handle.reg;
+        for (const Operand& element : operand.elements) {
+          out.elements.push_back(DecodeOperand(element, operation, false));
+        }
+        return out;
+      }
       case Operand::Kind::kVector:
         out.kind = DecodedOperand::Kind::kVector;
         for (const Operand& element : operand.elements) {
@@ -684,6 +706,7 @@ class FunctionDecoder {
         if (m == ".clamp") { out.shift = ShiftMode::kClamp; continue; }
         if (m == ".wrap") { out.shift = ShiftMode::kWrap; continue; }
       }
+      if (has(kTexture) && ReadTextureModifier(m, spec.operation, out)) continue;
       if (spec.operation == Operation::kTestp) {
         // testp.finite/.infinite/.number/.notanumber/.normal/.subnormal: kept in `text`.
         static constexpr std::string_view kTests[] = {".finite", ".infinite", ".number",
@@ -691,6 +714,62 @@ class FunctionDecoder {
         if (std::find(std::begin(kTests), std::end(kTests), m) != std::end(kTests)) continue;
       }
       Fail(instruction.where, "unsupported modifier " + m + " on " + out.text);
+    }
+  }
+
+  // A texture/surface modifier of `operation` (tex, tld4, txq, suld, sust, suq), read into out.
+  static bool ReadTextureModifier(std::string_view m, Operation operation, DecodedInstruction& out) {
+    static const std::pair<std::string_view, TextureGeometry> kGeometries[] = {
+        {".1d", TextureGeometry::k1d},     {".2d", TextureGeometry::k2d},
+        {".3d", TextureGeometry::k3d},     {".a1d", TextureGeometry::kA1d},
+        {".a2d", TextureGeometry::kA2d},   {".cube", TextureGeometry::kCube},
+        {".acube", TextureGeometry::kACube}, {".2dms", TextureGeometry::k2dms},
+        {".a2dms", TextureGeometry::kA2dms}};
+    static const std::pair<std::string_view, TextureQuery> kQueries[] = {
+        {".width", TextureQuery::kWidth},   {".height", TextureQuery::kHeight},
+        {".depth", TextureQuery::kDepth},   {".array_size", TextureQuery::kArraySize},
+        {".num_mipmap_levels", TextureQuery::kNumMipmapLevels},
+        {".num_samples", TextureQuery::kNumSamples}};
+    const bool queries = operation == Operation::kTxq || operation == Operation::kSuq;
+    if (!queries) {
+      for (const auto& [name, geometry] : kGeometries) {
+        if (m == name) {
+          out.geometry = geometry;
+          return true;
+        }
+      }
+    }
+    switch (operation) {
+      case Operation::kTex:
+        if (m == ".base") { out.lod = TextureLod::kBase; return true; }
+        if (m == ".level") { out.lod = TextureLod::kLevel; return true; }
+        if (m == ".grad") { out.lod = TextureLod::kGrad; return true; }
+        return false;
+      case Operation::kTld4:
+        if (m.size() == 2 && std::string_view("rgba").find(m[1]) != std::string_view::npos) {
+          out.gather_component = static_cast<uint8_t>(std::string_view("rgba").find(m[1]));
+          return true;
+        }
+        return false;
+      case Operation::kTxq:
+      case Operation::kSuq:
+        if (operation == Operation::kTxq && m == ".level") { out.query_level = true; return true; }
+        for (const auto& [name, query] : kQueries) {
+          if (m == name) {
+            out.query = query;
+            return true;
+          }
+        }
+        return false;
+      case Operation::kSuld:
+      case Operation::kSust:
+        if (m == ".b") { out.surface_raw = true; return true; }
+        if (m == ".trap") { out.surface_clamp = SurfaceClamp::kTrap; return true; }
+        if (m == ".clamp") { out.surface_clamp = SurfaceClamp::kClamp; return true; }
+        if (m == ".zero") { out.surface_clamp = SurfaceClamp::kZero; return true; }
+        return false;
+      default:
+        return false;
     }
   }
 
@@ -725,6 +804,14 @@ class FunctionDecoder {
       if (out.vote == VoteMode::kNone) fail("needs a mode (.all .any .uni .ballot)");
     } else if (op == Operation::kCvta) {
       if (out.space == StateSpace::kGeneric) fail("needs a state space");
+    } else if (op == Operation::kTex || op == Operation::kTld4 || op == Operation::kSuld || op == Operation::kSust) {
+      if (out.geometry == TextureGeometry::kNone) fail("needs a geometry (.1d .2d .3d .a1d .a2d .cube .acube)");
+      if ((op == Operation::kTex || op == Operation::kTld4) && out.vector_width != 4) fail("needs .v4");
+      if ((op == Operation::kSuld || op == Operation::kSust) && !out.surface_raw) {
+        fail("formatted surface access (.p) is not supported: only .b");
+      }
+    } else if (op == Operation::kTxq || op == Operation::kSuq) {
+      if (out.query == TextureQuery::kNone) fail("needs an attribute (.width .height .depth ...)");
     } else if (op == Operation::kSqrt || op == Operation::kRcp) {
       if (is_float && !rounded && !out.approx) fail("needs a rounding modifier or .approx");
     } else if (op == Operation::kSin || op == Operation::kCos || op == Operation::kLg2 ||
@@ -756,6 +843,16 @@ class FunctionDecoder {
       const size_t expected =
           (op == Operation::kAtom ? 3u : 2u) + (out.atomic == AtomicOp::kCas ? 1u : 0u);
       if (out.operands.size() != expected) fail("wrong number of operands");
+    } else if (op == Operation::kTex || op == Operation::kTld4 || op == Operation::kSuld) {
+      if (!is_destination(out.operands[0])) fail("the destination must be registers");
+      if (out.operands[1].kind != Kind::kImageAddress) fail("the source must be an image address [a, c]");
+    } else if (op == Operation::kSust) {
+      if (out.operands[0].kind != Kind::kImageAddress) fail("the destination must be an image address [a, c]");
+    } else if (op == Operation::kTxq || op == Operation::kSuq) {
+      if (!is_destination(out.operands[0])) fail("the destination must be a register");
+      if (out.operands[1].kind != Kind::kAddress || !out.operands[1].has_base_register || out.operands[1].bits != 0) {
+        fail("the source must be a handle register [a]");
+      }
     } else if (op == Operation::kBra) {
       if (out.operands[0].kind != Kind::kLabel) fail("the target must be a label");
     } else if (op == Operation::kCall) {

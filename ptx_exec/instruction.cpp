@@ -124,6 +124,12 @@ const char* OperationName(Operation operation) {
     case Operation::kShr: return "shr";
     case Operation::kMov: return "mov";
     case Operation::kShfl: return "shfl";
+    case Operation::kTex: return "tex";
+    case Operation::kTld4: return "tld4";
+    case Operation::kTxq: return "txq";
+    case Operation::kSuld: return "suld";
+    case Operation::kSust: return "sust";
+    case Operation::kSuq: return "suq";
     case Operation::kPrmt: return "prmt";
     case Operation::kLd: return "ld";
     case Operation::kLdu: return "ldu";

@@ -48,6 +48,8 @@ enum class Operation : uint8_t {
   // Synchronization and communication (9.7.13)
   kBarSync, kBarArrive, kBarRed, kMembar, kFence, kAtom, kRed, kVote, kActivemask,
   kMatch, kNanosleep,
+  // Texture and surface instructions (9.7.10-9.7.11)
+  kTex, kTld4, kTxq, kSuld, kSust, kSuq,
   // Miscellaneous (9.7.19)
   kTrap, kBrkpt, kPmevent,
 };
@@ -79,6 +81,16 @@ enum class MemoryOrder : uint8_t { kNone, kRelaxed, kAcquire, kRelease, kAcqRel,
                                    kVolatile };
 enum class ShiftMode : uint8_t { kNone, kClamp, kWrap, kLeft, kRight };
 
+// Texture and surface geometries (.1d .2d .3d .a1d .a2d .cube .acube .2dms .a2dms).
+enum class TextureGeometry : uint8_t { kNone, k1d, k2d, k3d, kA1d, kA2d, kCube, kACube, k2dms, kA2dms };
+// tex's level-of-detail form: none (the texture's own rule), .base, .level (lod operand),
+// .grad (dPdx, dPdy operands).
+enum class TextureLod : uint8_t { kNone, kBase, kLevel, kGrad };
+// txq / suq attributes.
+enum class TextureQuery : uint8_t { kNone, kWidth, kHeight, kDepth, kArraySize, kNumMipmapLevels, kNumSamples };
+// suld/sust out-of-range handling (.trap .clamp .zero).
+enum class SurfaceClamp : uint8_t { kNone, kTrap, kClamp, kZero };
+
 // Special registers (section 10).
 enum class SpecialRegister : uint8_t {
   kTid, kNtid, kCtaid, kNctaid, kLaneid, kWarpid, kNwarpid, kWarpsize, kSmid, kNsmid,
@@ -98,6 +110,7 @@ struct DecodedOperand {
     kFunction,     // call target: `symbol` names it
     kVector,       // elements in `elements`
     kSink,         // _
+    kImageAddress, // [a, {b,} c]: reg = handle a; elements = b (if any), then c
   };
   Kind kind = Kind::kNone;
   uint32_t reg = 0;            // kRegister; kAddress base register when has_base_register
@@ -138,6 +151,13 @@ struct DecodedInstruction {
   bool ftz = false, sat = false, approx = false, full = false, uniform = false, sync = false,
        aligned = false, cc = false, bfind_shiftamt = false, non_coherent = false,
        warp_barrier = false;  // bar.warp.sync
+  TextureGeometry geometry = TextureGeometry::kNone;  // tex tld4 suld sust
+  TextureLod lod = TextureLod::kNone;                 // tex
+  TextureQuery query = TextureQuery::kNone;           // txq suq
+  SurfaceClamp surface_clamp = SurfaceClamp::kNone;   // suld sust
+  bool surface_raw = false;         // suld.b / sust.b (unformatted)
+  uint8_t gather_component = 0;     // tld4.r .g .b .a
+  bool query_level = false;         // txq.level
   std::optional<uint32_t> guard;    // predicate register index
   bool guard_negated = false;
   std::vector<DecodedOperand> operands;

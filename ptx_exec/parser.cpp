@@ -709,7 +709,7 @@ class Parser {
     Fail(token, "expected " + std::string(what) + ", found " + DescribeToken(token));
   }
 
-  // [reg], [reg+imm], [reg+-imm], [reg-imm], [symbol+imm], [imm]
+  // [reg], [reg+imm], [reg+-imm], [reg-imm], [symbol+imm], [imm], and image addresses [a, {b,} c]
   Operand ParseAddress() {
     Operand address;
     address.kind = Operand::Kind::kAddress;
@@ -719,6 +719,16 @@ class Parser {
       address.name = Current().text;
       address.base_is_register = address.name[0] == '%';
       Next();
+      if (AcceptPunct(',')) {
+        // [texture, coordinates] or [texture, sampler, coordinates] (tex, tld4, suld, sust).
+        address.kind = Operand::Kind::kImageAddress;
+        do {
+          if (address.elements.size() >= 2) Fail(Current(), "an image address has at most three parts");
+          address.elements.push_back(ParseOperand());
+        } while (AcceptPunct(','));
+        ExpectPunct(']', "to close the image address");
+        return address;
+      }
       if (Current().IsPunct('+') || Current().IsPunct('-')) {
         bool minus = Current().IsPunct('-');
         Next();

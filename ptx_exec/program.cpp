@@ -208,6 +208,7 @@ class ProgramBuilder {
         Fail(inst, "special registers are supported as the source of mov only");
       case DecodedOperand::Kind::kNone:
       case DecodedOperand::Kind::kAddress:
+      case DecodedOperand::Kind::kImageAddress:
       case DecodedOperand::Kind::kLabel:
       case DecodedOperand::Kind::kFunction:
       case DecodedOperand::Kind::kVector:
@@ -531,6 +532,150 @@ class ProgramBuilder {
     Push(inst, instr, index);
   }
 
+  // tex, tld4, txq, suld, sust, suq: the operands in a TextureOp (handlers_texture.cpp says
+  // what each operation reads).
+  void EmitTexture(const DecodedInstruction& inst, uint32_t index) {
+    const Operation op = inst.operation;
+    TextureOp t;
+    t.operation = op;
+    t.geometry = inst.geometry;
+    t.lod = inst.lod;
+    t.query = inst.query;
+    t.clamp = inst.surface_clamp;
+    t.component = inst.gather_component;
+    auto elements_of = [&](const DecodedOperand& operand) {
+      std::vector<const DecodedOperand*> list;
+      if (operand.kind == DecodedOperand::Kind::kVector) {
+        for (const DecodedOperand& e : operand.elements) list.push_back(&e);
+      } else {
+        list.push_back(&operand);
+      }
+      if (list.size() > 4) Fail(inst, "a vector of more than four elements");
+      return list;
+    };
+    auto handle = [&](const DecodedOperand& operand) {
+      if (register_bytes_[operand.reg] != 8) Fail(inst, "a texture, sampler or surface handle is a 64-bit register");
+      return register_offsets_[operand.reg];
+    };
+    if (inst.geometry == TextureGeometry::k2dms || inst.geometry == TextureGeometry::kA2dms) {
+      Fail(inst, "multisampled textures (.2dms, .a2dms) are not supported yet");
+    }
+    const bool is_query = op == Operation::kTxq || op == Operation::kSuq;
+    const bool is_surface = op == Operation::kSuld || op == Operation::kSust;
+    if (is_query) {
+      const DecodedOperand& address = inst.operands[1];
+      t.handle = register_offsets_[address.reg];
+      if (register_bytes_[address.reg] != 8) Fail(inst, "a texture or surface handle is a 64-bit register");
+      if (inst.type != ScalarType::kB32) Fail(inst, "queries need .b32");
+      t.value_count = 1;
+      t.values[0] = Destination(inst, inst.operands[0], ScalarType::kB32);
+      if (inst.query_level) {
+        if (inst.operands.size() != 3) Fail(inst, "txq.level takes d, [a], lod");
+        t.has_lod = true;
+        t.lod_reg = Value(inst, inst.operands[2], ScalarType::kS32);
+      } else if (inst.operands.size() != 2) {
+        Fail(inst, "takes d, [a]");
+      }
+    } else {
+      const DecodedOperand& address = inst.operands[op == Operation::kSust ? 0 : 1];
+      t.handle = handle(address);
+      if (address.elements.empty()) Fail(inst, "the image address has no coordinates");
+      if (address.elements.size() == 2) {
+        if (is_surface) Fail(inst, "a surface access takes no sampler");
+        if (address.elements[0].kind != DecodedOperand::Kind::kRegister) Fail(inst, "the sampler must be a register");
+        t.has_sampler = true;
+        t.sampler = handle(address.elements[0]);
+      }
+      const ScalarType element_type = is_surface ? ScalarType::kS32 : inst.source_type;
+      if (!is_surface && element_type != ScalarType::kF32 && element_type != ScalarType::kS32) {
+        Fail(inst, "coordinates must be .f32 or .s32");
+      }
+      t.integer_coordinates = element_type == ScalarType::kS32;
+      if (op == Operation::kTld4 && t.integer_coordinates) Fail(inst, "tld4 takes .f32 coordinates");
+      const bool arrayed = inst.geometry == TextureGeometry::kA1d || inst.geometry == TextureGeometry::kA2d ||
+                           inst.geometry == TextureGeometry::kACube;
+      const std::vector<const DecodedOperand*> coords = elements_of(address.elements.back());
+      for (size_t i = 0; i < coords.size(); ++i) {
+        // The array index of .a1d/.a2d/.acube is an unsigned 32-bit integer whatever the coordinates are.
+        const ScalarType type = arrayed && i == 0 ? ScalarType::kU32 : element_type;
+        t.coords[i] = Value(inst, *coords[i], type == ScalarType::kF32 ? ScalarType::kF32 : ScalarType::kB32);
+      }
+      t.coord_count = static_cast<uint32_t>(coords.size());
+      const uint32_t needed = inst.geometry == TextureGeometry::k1d ? 1
+                              : inst.geometry == TextureGeometry::k2d || inst.geometry == TextureGeometry::kA1d ? 2
+                                                                                                               : 4;
+      if (t.coord_count != needed) Fail(inst, "the geometry takes " + std::to_string(needed) + " coordinates");
+      if (is_surface && (inst.geometry == TextureGeometry::kCube || inst.geometry == TextureGeometry::kACube)) {
+        Fail(inst, "cube surfaces are not a suld/sust geometry");
+      }
+      // Data: tex/tld4 write four 32-bit words; suld/sust move vector_width elements of .bN.
+      const DecodedOperand& data = inst.operands[op == Operation::kSust ? 1 : 0];
+      const std::vector<const DecodedOperand*> values = elements_of(data);
+      const uint32_t count = is_surface ? inst.vector_width : 4;
+      if (values.size() != count) Fail(inst, "the data vector must have " + std::to_string(count) + " elements");
+      if (is_surface && inst.type != ScalarType::kB8 && inst.type != ScalarType::kB16 &&
+          inst.type != ScalarType::kB32 && inst.type != ScalarType::kB64) {
+        Fail(inst, "surface accesses move .b8 .b16 .b32 or .b64 elements");
+      }
+      if (!is_surface && inst.type != ScalarType::kF32 && inst.type != ScalarType::kS32 && inst.type != ScalarType::kU32) {
+        Fail(inst, "texture results are .f32, .s32 or .u32 (.f16 is not supported yet)");
+      }
+      t.value_bytes = is_surface ? ScalarTypeBytes(inst.type) : 4;
+      const ScalarType as = t.value_bytes == 8 ? ScalarType::kB64 : t.value_bytes == 4 ? ScalarType::kB32
+                            : t.value_bytes == 2 ? ScalarType::kB16 : ScalarType::kB8;
+      for (uint32_t i = 0; i < count; ++i) {
+        if (values[i]->kind == DecodedOperand::Kind::kSink) {
+          if (op == Operation::kSust) Fail(inst, "sust needs values, not _");
+          t.sink[i] = true;
+          continue;
+        }
+        if (op == Operation::kSust) {
+          t.values[i] = Value(inst, *values[i], as);
+        } else {
+          const ScalarType type = is_surface ? as : inst.type == ScalarType::kF32 ? ScalarType::kF32 : ScalarType::kB32;
+          t.values[i] = Destination(inst, *values[i], type);
+        }
+      }
+      t.value_count = count;
+      // The optional operands after the address: lod | dPdx, dPdy, then offset e, then depth f.
+      size_t next = 2;
+      if (op == Operation::kTex && inst.lod == TextureLod::kLevel) {
+        if (next >= inst.operands.size()) Fail(inst, "tex.level needs a lod operand");
+        t.has_lod = true;
+        t.lod_reg = Value(inst, inst.operands[next++], t.integer_coordinates ? ScalarType::kS32 : ScalarType::kF32);
+      } else if (op == Operation::kTex && inst.lod == TextureLod::kGrad) {
+        if (next + 1 >= inst.operands.size()) Fail(inst, "tex.grad needs dPdx and dPdy");
+        if (t.integer_coordinates) Fail(inst, "tex.grad takes .f32 coordinates");
+        const std::vector<const DecodedOperand*> dx = elements_of(inst.operands[next++]);
+        const std::vector<const DecodedOperand*> dy = elements_of(inst.operands[next++]);
+        if (dx.size() != dy.size()) Fail(inst, "dPdx and dPdy differ in size");
+        t.has_gradients = true;
+        t.grad_count = static_cast<uint32_t>(dx.size());
+        for (size_t i = 0; i < dx.size(); ++i) {
+          t.grad_x[i] = Value(inst, *dx[i], ScalarType::kF32);
+          t.grad_y[i] = Value(inst, *dy[i], ScalarType::kF32);
+        }
+      }
+      if (is_surface && inst.operands.size() > 2) Fail(inst, "takes two operands");
+      if (next < inst.operands.size() && inst.operands[next].kind == DecodedOperand::Kind::kVector) {
+        const std::vector<const DecodedOperand*> offsets = elements_of(inst.operands[next++]);
+        t.has_offset = true;
+        t.offset_count = static_cast<uint32_t>(offsets.size());
+        for (size_t i = 0; i < offsets.size(); ++i) t.offset[i] = Value(inst, *offsets[i], ScalarType::kB32);
+      }
+      if (next < inst.operands.size()) {
+        t.has_dref = true;
+        t.dref = Value(inst, inst.operands[next++], ScalarType::kF32);
+      }
+      if (next != inst.operands.size()) Fail(inst, "too many operands");
+    }
+    Instr instr;
+    instr.run = PickTexture(op);
+    instr.aux = static_cast<uint32_t>(p_->textures.size());
+    p_->textures.push_back(t);
+    Push(inst, instr, index);
+  }
+
   void EmitInstruction(const DecodedInstruction& inst, uint32_t index) {
     const Operation op = inst.operation;
     const ScalarType type = inst.type;
@@ -793,6 +938,10 @@ class ProgramBuilder {
         instr.a = Value(inst, inst.operands[1], type);
         break;
       }
+      case Operation::kTex: case Operation::kTld4: case Operation::kTxq:
+      case Operation::kSuld: case Operation::kSust: case Operation::kSuq:
+        EmitTexture(inst, index);
+        return;
       case Operation::kMad24: case Operation::kFns: case Operation::kDp4a:
       case Operation::kDp2a:
       case Operation::kTestp: case Operation::kCopysign: case Operation::kSet: case Operation::kSlct:
@@ -827,6 +976,13 @@ PtxArgument PtxArgument::Buffer(void* data, uint64_t size) {
   argument.buffer = simt::BufferView{static_cast<std::byte*>(data), size};
   return argument;
 }
+PtxArgument PtxArgument::Texture(const simt::ShaderImage* image, const simt::ShaderSampler* sampler) {
+  PtxArgument argument;
+  argument.is_texture = true;
+  argument.texture = simt::TextureObject{image, sampler};
+  return argument;
+}
+
 PtxArgument PtxArgument::U32(uint32_t value) {
   PtxArgument argument;
   argument.value.resize(4);
@@ -912,15 +1068,20 @@ PtxLaunchResult RunPtxKernel(const PtxLaunch& launch) {
   for (size_t i = 0; i < parameters.size(); ++i) {
     const PtxArgument& argument = launch.arguments[i];
     const PtxParameterInfo& parameter = parameters[i];
-    if (argument.is_buffer) {
+    if (argument.is_buffer || argument.is_texture) {
       if (!parameter.is_pointer_sized) {
-        result.error = "parameter " + parameter.name + " is not 64 bits: it cannot take a buffer";
+        result.error = "parameter " + parameter.name + " is not 64 bits: it cannot take a " +
+                       (argument.is_buffer ? "buffer" : "texture, sampler or surface handle");
         return result;
       }
       const uint64_t pointer = uint64_t{kFirstBufferRoot + static_cast<uint32_t>(i)} << simt::kRootShift;
       std::memcpy(parameter_bytes.data() + parameter.offset, &pointer, 8);
-      grid.bound_roots[kFirstBufferRoot + i] =
-          simt::RootView{argument.buffer.data, argument.buffer.size, 0, true};
+      if (argument.is_texture) {
+        // A handle's root has no memory; the texture handlers find its object (handlers_texture.cpp).
+        grid.bound_roots[kFirstBufferRoot + i].texture = &argument.texture;
+      } else {
+        grid.bound_roots[kFirstBufferRoot + i] = simt::RootView{argument.buffer.data, argument.buffer.size, 0, true};
+      }
     } else {
       if (argument.value.size() != parameter.bytes) {
         result.error = "parameter " + parameter.name + " takes " + std::to_string(parameter.bytes) +

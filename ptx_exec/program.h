@@ -35,6 +35,7 @@
 #include "simt/machine_config.h"
 #include "simt/observer.h"
 #include "simt/resources.h"
+#include "simt/texture_unit.h"
 
 namespace vksim::ptx_exec {
 
@@ -87,14 +88,18 @@ struct PtxInstructionSource {
 };
 const std::vector<PtxInstructionSource>& DescribePtxInstructions(const Program& program);
 
-// One kernel argument, in parameter order: a buffer (for a pointer parameter) or the bytes of a
-// value parameter.
+// One kernel argument, in parameter order: a buffer (for a pointer parameter), a texture,
+// sampler or surface handle (a .u64 parameter that tex/tld4/txq/suld/sust/suq use; CUDA's
+// texture and surface objects), or the bytes of a value parameter.
 struct PtxArgument {
   simt::BufferView buffer;         // used when is_buffer
+  simt::TextureObject texture;     // used when is_texture (an image and/or a sampler; null: a null descriptor)
   std::vector<std::byte> value;    // used otherwise (little-endian, the parameter's size)
   bool is_buffer = false;
+  bool is_texture = false;
 
   static PtxArgument Buffer(void* data, uint64_t size);
+  static PtxArgument Texture(const simt::ShaderImage* image, const simt::ShaderSampler* sampler);
   static PtxArgument U32(uint32_t value);
   static PtxArgument U64(uint64_t value);
 };

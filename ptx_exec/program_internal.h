@@ -56,6 +56,34 @@ struct ShuffleInfo {
   uint32_t predicate = 0;
 };
 
+// tex, tld4, txq, suld, sust, suq (handlers_texture.cpp): register offsets of the operands.
+struct TextureOp {
+  Operation operation = Operation::kTex;
+  TextureGeometry geometry = TextureGeometry::k2d;
+  TextureLod lod = TextureLod::kNone;
+  TextureQuery query = TextureQuery::kNone;
+  SurfaceClamp clamp = SurfaceClamp::kNone;
+  uint8_t component = 0;           // tld4
+  bool integer_coordinates = false;  // tex/tld4 .s32 coordinates (an unfiltered texel fetch)
+  uint32_t handle = 0;             // the .u64 texture or surface handle a
+  bool has_sampler = false;
+  uint32_t sampler = 0;            // the .u64 sampler handle b
+  uint32_t coord_count = 0;        // elements of c
+  uint32_t coords[4] = {};
+  uint32_t value_count = 0;        // destination (tex tld4 suld txq suq) or source (sust) elements
+  uint32_t values[4] = {};
+  bool sink[4] = {};
+  uint32_t value_bytes = 4;        // bytes of each destination/source register
+  bool has_lod = false;            // tex.level's lod, txq.level's lod
+  uint32_t lod_reg = 0;
+  bool has_gradients = false;
+  uint32_t grad_count = 0, grad_x[4] = {}, grad_y[4] = {};
+  bool has_offset = false;
+  uint32_t offset_count = 0, offset[4] = {};
+  bool has_dref = false;
+  uint32_t dref = 0;
+};
+
 struct GuardedInfo {
   simt::Instr inner;
   uint32_t guard = 0;  // predicate register offset
@@ -77,6 +105,7 @@ class Program : public simt::Kernel {
   std::vector<CompareInfo> compares;
   std::vector<ShuffleInfo> shuffles;
   std::vector<GuardedInfo> guarded;
+  std::vector<TextureOp> textures;
   std::vector<SpecialInfo> specials;
   std::vector<PtxInstructionSource> instruction_sources;  // by machine instruction index (kernel.h's sources: by PTX instruction)
 };
@@ -101,6 +130,8 @@ simt::Handler PickVote(VoteMode mode);
 simt::Handler PickActivemask();
 simt::Handler PickSpecial();
 simt::Handler PickGuarded();
+// Textures and surfaces (handlers_texture.cpp).
+simt::Handler PickTexture(Operation op);
 simt::Handler PickBitField(Operation op, ScalarType type, const DecodedInstruction& inst);
 simt::Handler PickFloatFunction(Operation op, ScalarType type, const DecodedInstruction& inst);
 // Half precision (handlers_f16.cpp).

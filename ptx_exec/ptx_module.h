@@ -38,6 +38,7 @@ struct Operand {
     kFloat,      // 0f3F800000 (f32 bits), 0d3FF0000000000000 or 1.5 (f64 bits)
     kSymbol,     // a variable, parameter, function or label name
     kAddress,    // [base+offset], [base], [offset]: base is a register or symbol (or empty)
+    kImageAddress,  // [a, c] / [a, b, c] of tex, tld4, suld, sust: name is a; elements b?, c
     kVector,     // {a, b, ...}: elements are registers, immediates or the sink
     kSink,       // _
   };
@@ -49,7 +50,7 @@ struct Operand {
   uint64_t integer_bits = 0;   // kInteger value; kFloat bits; kAddress byte offset
   bool is_f32_literal = false; // kFloat written as 0f...: integer_bits holds 32 bits
   bool base_is_register = false;  // kAddress: name is a register (else a symbol or empty)
-  std::vector<Operand> elements;  // kVector
+  std::vector<Operand> elements;  // kVector; kImageAddress: the operands after the handle
 };
 
 struct Instruction {

@@ -11,6 +11,7 @@ const char* FaultKindName(FaultKind kind) {
     case FaultKind::kBarrierDeadlock: return "barrier deadlock";
     case FaultKind::kOutOfBoundsAccess: return "out-of-bounds access";
     case FaultKind::kUnreachableExecuted: return "OpUnreachable executed";
+    case FaultKind::kInvalidHandle: return "invalid texture or surface handle";
     case FaultKind::kInternal: return "internal error";
   }
   return "unknown fault";

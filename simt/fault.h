@@ -16,6 +16,7 @@ enum class FaultKind : uint8_t {
   kBarrierDeadlock,
   kOutOfBoundsAccess,  // only when robust access is set to fault
   kUnreachableExecuted,
+  kInvalidHandle,  // a PTX texture/sampler/surface operand that names no handle of the launch
   kInternal,
 };
 

@@ -78,10 +78,25 @@ class ShaderImage {
   // OpImageTexelPointer: the 4-byte texel an image atomic works on (R32_UINT / R32_SINT views),
   // or null when the texel is outside the image (the atomic then does nothing and returns 0).
   virtual std::byte* AtomicTexel(std::array<int32_t, 3> texel, int32_t layer) const = 0;
+  // PTX's suld.b / sust.b move texels unformatted: the bytes of one texel of the view's
+  // uncompressed format (0 for formats whose texels are not one run of bytes: compressed,
+  // combined depth/stencil), and the texel's address in level 0, or null outside the image.
+  virtual uint32_t RawTexelBytes() const = 0;
+  virtual std::byte* RawTexel(std::array<int32_t, 3> texel, int32_t layer) const = 0;
   // OpImageQuerySize(Lod), OpImageQueryLevels, OpImageQuerySamples.
   virtual ImageExtent Size(int32_t level) const = 0;
   virtual uint32_t Levels() const = 0;
   virtual uint32_t Samples() const = 0;
+};
+
+// What a PTX texture or surface handle names (a .u64 kernel parameter of a texture object, in
+// CUDA's terms): an image, with the sampler that filters it for tex/tld4 (null for surfaces and
+// for images sampled through a separate sampler handle); a handle of a sampler alone has no
+// image. The launch owns these; a handle register holds the root that points at one
+// (simt/warp.h RootView::texture), so an invalid handle is caught, never dereferenced.
+struct TextureObject {
+  const ShaderImage* image = nullptr;
+  const ShaderSampler* sampler = nullptr;
 };
 
 }  // namespace vksim::simt

@@ -31,6 +31,8 @@
 
 namespace vksim::simt {
 
+struct TextureObject;  // simt/texture_unit.h
+
 struct RootView {
   std::byte* base = nullptr;
   uint64_t size = 0;
@@ -40,6 +42,9 @@ struct RootView {
   // by the pointer's element bits; elements never written are empty views (null descriptors).
   const RootView* elements = nullptr;
   uint64_t element_count = 0;
+  // A texture/surface/sampler handle's root (PTX tex, suld, sust): what the handle names. Its
+  // memory window is empty, so loads and stores through a handle reach nothing.
+  const TextureObject* texture = nullptr;
 };
 
 struct PendingEntry {

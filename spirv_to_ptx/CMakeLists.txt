@@ -8,6 +8,7 @@ add_library(vksim_spirv_to_ptx STATIC
   translate_alu.cpp
   translate_f16.cpp
   translate_glsl.cpp
+  translate_image.cpp
   translate_pointers.cpp
   translate_sync.cpp)
 target_include_directories(vksim_spirv_to_ptx PUBLIC ${PROJECT_SOURCE_DIR})

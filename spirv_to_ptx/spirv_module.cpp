@@ -173,7 +173,14 @@ std::string FileInstructions(SpirvModule& m) {
         for (size_t i = 0; i < inst.OperandCount(); ++i) t.members.push_back(inst.Operand(i));
         break;
       }
-      case spv::OpTypeImage: case spv::OpTypeSampler: case spv::OpTypeSampledImage:
+      case spv::OpTypeImage: {
+        SpirvType& t = add_type(T::kOther);
+        t.element = inst.Operand(0);
+        t.image = {inst.Operand(1), inst.Operand(2), inst.Operand(3), inst.Operand(4), inst.Operand(5), inst.Operand(6)};
+        break;
+      }
+      case spv::OpTypeSampledImage: add_type(T::kOther).element = inst.Operand(0); break;
+      case spv::OpTypeSampler:
       case spv::OpTypeOpaque: case spv::OpTypeEvent: case spv::OpTypeDeviceEvent:
       case spv::OpTypeReserveId: case spv::OpTypeQueue: case spv::OpTypePipe:
       case spv::OpTypeAccelerationStructureKHR: case spv::OpTypeRayQueryKHR:
@@ -292,16 +299,22 @@ std::string Reflect(SpirvModule& m, std::span<const uint32_t> words, std::string
     for (const auto& r : resources.storage_buffers) add(r, false);
     for (const auto& r : resources.uniform_buffers) add(r, false);
     for (const auto& r : resources.push_constant_buffers) add(r, true);
-    auto refuse = [&](const auto& list, const char* what) -> std::string {
-      if (list.empty()) return {};
-      return std::string(what) + " (" + m.Name(list[0].id) + ") are not translated";
+    auto add_opaque = [&](const auto& list, ReflectedResource::Kind kind) {
+      for (const spirv_cross::Resource& r : list) {
+        ReflectedResource out;
+        out.kind = kind;
+        out.variable = r.id;
+        out.set = compiler.get_decoration(r.id, spv::DecorationDescriptorSet);
+        out.binding = compiler.get_decoration(r.id, spv::DecorationBinding);
+        m.resources.push_back(out);
+      }
     };
-    for (std::string why : {refuse(resources.storage_images, "storage images"),
-                            refuse(resources.sampled_images, "sampled images"),
-                            refuse(resources.separate_images, "images"),
-                            refuse(resources.separate_samplers, "samplers"),
-                            refuse(resources.acceleration_structures, "acceleration structures")}) {
-      if (!why.empty()) return why;
+    add_opaque(resources.sampled_images, ReflectedResource::Kind::kSampledImage);
+    add_opaque(resources.separate_images, ReflectedResource::Kind::kImage);
+    add_opaque(resources.separate_samplers, ReflectedResource::Kind::kSampler);
+    add_opaque(resources.storage_images, ReflectedResource::Kind::kStorageImage);
+    if (!resources.acceleration_structures.empty()) {
+      return "acceleration structures (" + m.Name(resources.acceleration_structures[0].id) + ") are not translated";
     }
   } catch (const std::exception& e) {
     return std::string("SPIRV-Cross cannot reflect the module: ") + e.what();

@@ -45,6 +45,10 @@ struct SpirvType {
   spv::StorageClass storage = spv::StorageClassMax;  // kPointer
   std::vector<uint32_t> members;                     // kStruct; kFunction: return, parameters
   spv::Op opcode = spv::OpNop;                       // for messages about kOther
+  // kOther of OpTypeImage (element: the sampled type) and OpTypeSampledImage (element: the image type).
+  struct Image {
+    uint32_t dim = 0, depth = 0, arrayed = 0, multisampled = 0, sampled = 0, format = 0;
+  } image;
 };
 
 struct SpirvConstant {
@@ -81,6 +85,9 @@ struct SpirvVariable {
 
 // One buffer or push-constant block as SPIRV-Cross reflects it.
 struct ReflectedResource {
+  // Buffers and push constants, or the opaque descriptors of images (translate_image.cpp).
+  enum class Kind : uint8_t { kBuffer, kSampledImage, kImage, kSampler, kStorageImage };
+  Kind kind = Kind::kBuffer;
   uint32_t variable = 0;
   uint32_t set = 0, binding = 0;
   uint64_t declared_bytes = 0;  // SPIRV-Cross' declared struct size (a runtime array counts 0)

@@ -730,6 +730,10 @@ void Translator::DeclareInterface() {
   out_ = &prologue_;
   for (const ReflectedResource& reflected : module_.resources) {
     const SpirvVariable& variable = module_.variables.at(reflected.variable);
+    if (reflected.kind != ReflectedResource::Kind::kBuffer) {
+      DeclareImageResource(reflected, variable);
+      continue;
+    }
     const uint32_t pointee = Type(variable.pointer_type).element;
     Resource r;
     r.reflected = reflected;
@@ -1216,7 +1220,9 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
       if (!ptr.pointer) Refuse(inst, "a load through a value that is not a pointer");
       const Pointer p = *ptr.pointer;
       Value v;
-      if (p.builtin >= 0) {
+      if (!p.handle.empty()) {
+        v.scalars = {p.handle};  // an image, sampler or combined image sampler descriptor
+      } else if (p.builtin >= 0) {
         v = LoadBuiltin(inst, static_cast<spv::BuiltIn>(p.builtin));
         if (p.component >= 0) v.scalars = {v.scalars.at(static_cast<size_t>(p.component))};
       } else if (Type(inst.type_id).kind == SpirvType::Kind::kPointer) {
@@ -1317,7 +1323,7 @@ void Translator::TranslateInstruction(const SpirvInstruction& inst) {
       break;
   }
   if (TranslateArithmetic(inst) || TranslateComposite(inst) || TranslateConversion(inst) ||
-      TranslateAtomic(inst) || TranslateBarrier(inst) || TranslateSubgroup(inst)) {
+      TranslateAtomic(inst) || TranslateBarrier(inst) || TranslateSubgroup(inst) || TranslateImage(inst)) {
     return;
   }
   Refuse(inst, "not translated to PTX yet");

@@ -10,6 +10,9 @@
 //     access against that range, so robust access behaves as on the SPIR-V path
 //   - where the shader asks for a runtime array's length, a `.param .u64` holds the range's size
 //   - the push-constant block is one `.param .align 16 .b8 push_constants[N]`
+//   - every image, sampler, combined image sampler, texel buffer or storage image is a
+//     `.param .u64` handle (CUDA's texture/surface objects); tex/tld4/txq sample, fetch and
+//     query, suld.b/sust.b move raw texels of storage images (translate_image.cpp)
 //   - the workgroup size is the kernel's `.reqntid`; builtins are special registers
 // What it cannot translate fails, naming the instruction (its opcode and result id).
 #pragma once
@@ -38,6 +41,11 @@ struct KernelParameter {
     kBuffer,         // u64 pointer to the descriptor (set, binding, element)'s range
     kBufferBytes,    // u64: the size in bytes of that range (for OpArrayLength)
     kPushConstants,  // `bytes` of push constants, from offset 0
+    // u64 handles (ptx_exec's texture objects) of the descriptor (set, binding, element):
+    kSampledImage,   // a combined image sampler: the image with its sampler (tex, tld4, txq)
+    kImage,          // a sampled image or uniform texel buffer without a sampler (tex .s32, txq)
+    kSampler,        // a sampler alone (the b of tex [a, b, c])
+    kStorageImage,   // a storage image or storage texel buffer (suld.b, sust.b, suq)
   };
   Kind kind = Kind::kBuffer;
   std::string name;

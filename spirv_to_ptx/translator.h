@@ -47,6 +47,7 @@ struct Pointer {
   int resource = -1;              // the buffer it points into (index in resources_), if known
   uint32_t element = 0;           // which descriptor of that binding
   int builtin = -1;               // an Input builtin variable (spv::BuiltIn)
+  std::string handle;             // an image or sampler descriptor variable: its loaded .u64 handle
   int component = -1;             // ... and the component chosen from it
 };
 
@@ -191,6 +192,16 @@ class Translator {
   void AtomicFloatMinMax(const SpirvInstruction& inst);
   bool TranslateBarrier(const SpirvInstruction& inst);     // translate_sync.cpp
   bool TranslateSubgroup(const SpirvInstruction& inst);    // translate_sync.cpp
+  // --- images (translate_image.cpp) ---
+  void DeclareImageResource(const ReflectedResource& reflected, const SpirvVariable& variable);
+  bool TranslateImage(const SpirvInstruction& inst);
+  const SpirvType& ImageTypeOf(uint32_t value_id) const;
+  std::string GeometryOf(const SpirvInstruction& inst, const SpirvType& image, bool surface) const;
+  std::string CoordinateVector(const std::string& geometry, const std::vector<std::string>& coords, uint32_t dims,
+                               bool has_layer, const std::string& layer);
+  void TranslateTextureRead(const SpirvInstruction& inst);
+  void TranslateSurfaceAccess(const SpirvInstruction& inst);
+  void TranslateImageQuery(const SpirvInstruction& inst);
 
   // shared helpers of the families
   std::vector<std::string> Unary(const SpirvInstruction& inst, uint32_t operand,

@@ -151,6 +151,11 @@ std::array<BoundSet, spirv_exec::kMaxBoundDescriptorSets>* BoundSetsOf(CommandBu
 void vkCmdBindPipeline(VkCommandBuffer commandBuffer, VkPipelineBindPoint pipelineBindPoint,
                        VkPipeline pipeline) {
   const Pipeline* p = FromHandle<Pipeline>(pipeline);
+  if (p == nullptr) {  // e.g. the handle a failed vkCreate*Pipelines left: the binding stays as it was
+    Report(FromHandle<CommandBuffer>(commandBuffer)->device(), MessageKind::kInvalidUsage,
+           "vkCmdBindPipeline: pipeline is VK_NULL_HANDLE (VUID-vkCmdBindPipeline-pipeline-parameter); ignored");
+    return;
+  }
   if (pipelineBindPoint == VK_PIPELINE_BIND_POINT_GRAPHICS) {
     GraphicsBinding& graphics = FromHandle<CommandBuffer>(commandBuffer)->graphics();
     graphics.pipeline = p->graphics();

@@ -70,10 +70,14 @@ void Record(const char* dir, const PtxPipelineProgram& ptx, const ComputeBinding
   static std::atomic<uint32_t> next{0};
   uint64_t total = 0;
   for (const Snapshot& s : snapshots) total += s.size;
-  if (total > (uint64_t{64} << 20) || base.x != 0 || base.y != 0 || base.z != 0 || ptx.reaches_device_addresses) {
+  bool has_textures = false;
+  for (const ptx_exec::PtxArgument& a : arguments) has_textures = has_textures || a.is_texture;
+  if (total > (uint64_t{64} << 20) || base.x != 0 || base.y != 0 || base.z != 0 || ptx.reaches_device_addresses ||
+      has_textures) {
     std::fprintf(stderr,
-                 "vksim: VKSIM_PTX_RECORD_DIR: %s not recorded (over 64 MiB of buffers, a base group, or buffer device "
-                 "addresses, which are host addresses a replay cannot reproduce)\n",
+                 "vksim: VKSIM_PTX_RECORD_DIR: %s not recorded (over 64 MiB of buffers, a base group, buffer device "
+                 "addresses, which are host addresses a replay cannot reproduce, or images, which the replay runner "
+                 "does not create texture objects for)\n",
                  binding.pipeline_name.c_str());
     return;
   }
@@ -127,15 +131,16 @@ void RunDispatchBothWays(ExecutionContext& context, const ComputeBinding& bindin
     if (seen) continue;
     TakeSnapshot(snapshots, a.buffer, &ptx.parameters[i]);
   }
-  // Memory reached through device addresses is in no argument: snapshot every allocation, so
-  // that the PTX path starts from the same memory and its results there are compared too.
-  if (ptx.reaches_device_addresses) {
+  // Memory reached through device addresses or written through storage images is in no buffer
+  // argument: snapshot every allocation, so that the PTX path starts from the same memory and
+  // its results there are compared too.
+  if (ptx.reaches_device_addresses || ptx.writes_images) {
     const std::vector<simt::BufferView> allocations = context.device->allocations().All();
     uint64_t total = 0;
     for (const simt::BufferView& a : allocations) total += a.size;
     if (total > kMaxSnapshotBytes) {
       std::fprintf(stderr,
-                   "vksim: VKSIM_EXECUTOR=both: %s reaches device addresses and the device holds %llu MiB "
+                   "vksim: VKSIM_EXECUTOR=both: %s reaches device addresses or storage images and the device holds %llu MiB "
                    "(over %llu MiB): this dispatch runs on the SPIR-V path only, not compared\n",
                    binding.pipeline_name.c_str(), static_cast<unsigned long long>(total >> 20),
                    static_cast<unsigned long long>(kMaxSnapshotBytes >> 20));

@@ -40,6 +40,12 @@ bool DeclaresCapability(const std::vector<uint32_t>& words, uint32_t capability)
   return false;
 }
 
+bool IsImageOrSamplerDescriptor(VkDescriptorType type) {
+  return type == VK_DESCRIPTOR_TYPE_SAMPLER || type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER ||
+         type == VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE || type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE ||
+         type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER || type == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
+}
+
 }  // namespace
 
 bool IsPtxText(const void* code, size_t bytes) {
@@ -133,6 +139,14 @@ VkResult CreatePtxComputePipeline(Device* device, const ShaderModule& module,
         IsBufferDescriptor(binding->type)) {
       mapped.kind = PtxPipelineProgram::Parameter::Kind::kBuffer;
       mapped.binding = static_cast<uint32_t>(i);
+    } else if (parameter.is_pointer_sized && binding != nullptr && IsImageOrSamplerDescriptor(binding->type)) {
+      // A texture, surface or sampler object parameter (tex, suld, sust ...).
+      mapped.kind = binding->type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER ? PtxPipelineProgram::Parameter::Kind::kTexture
+                    : binding->type == VK_DESCRIPTOR_TYPE_SAMPLER              ? PtxPipelineProgram::Parameter::Kind::kSampler
+                                                                               : PtxPipelineProgram::Parameter::Kind::kImage;
+      mapped.binding = static_cast<uint32_t>(i);
+      ptx->writes_images = ptx->writes_images || binding->type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE ||
+                           binding->type == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER;
     } else {
       const uint32_t alignment = parameter.bytes >= 8 ? 8 : parameter.bytes >= 4 ? 4 : parameter.bytes;
       push_offset = alignment <= 1 ? push_offset : (push_offset + alignment - 1) / alignment * alignment;
@@ -217,6 +231,13 @@ std::shared_ptr<const PtxPipelineProgram> CreateTranslatedPtxProgram(
       case spirv_to_ptx::KernelParameter::Kind::kBuffer: mapped.kind = PtxPipelineProgram::Parameter::Kind::kBuffer; break;
       case spirv_to_ptx::KernelParameter::Kind::kBufferBytes: mapped.kind = PtxPipelineProgram::Parameter::Kind::kBufferBytes; break;
       case spirv_to_ptx::KernelParameter::Kind::kPushConstants: mapped.kind = PtxPipelineProgram::Parameter::Kind::kPushConstants; break;
+      case spirv_to_ptx::KernelParameter::Kind::kSampledImage: mapped.kind = PtxPipelineProgram::Parameter::Kind::kTexture; break;
+      case spirv_to_ptx::KernelParameter::Kind::kImage: mapped.kind = PtxPipelineProgram::Parameter::Kind::kImage; break;
+      case spirv_to_ptx::KernelParameter::Kind::kSampler: mapped.kind = PtxPipelineProgram::Parameter::Kind::kSampler; break;
+      case spirv_to_ptx::KernelParameter::Kind::kStorageImage:
+        mapped.kind = PtxPipelineProgram::Parameter::Kind::kImage;
+        ptx->writes_images = true;
+        break;
     }
     ptx->parameters.push_back(mapped);
   }
@@ -248,6 +269,16 @@ std::vector<ptx_exec::PtxArgument> PtxArguments(const PtxPipelineProgram& ptx, c
         break;
       case PtxPipelineProgram::Parameter::Kind::kBufferBytes:
         arguments.push_back(ptx_exec::PtxArgument::U64(d != nullptr ? d->buffer.size : 0));
+        break;
+      // A null or unbound descriptor is a handle of nothing: reads give zeros, writes are dropped.
+      case PtxPipelineProgram::Parameter::Kind::kTexture:
+        arguments.push_back(ptx_exec::PtxArgument::Texture(d != nullptr ? d->image : nullptr, d != nullptr ? d->sampler : nullptr));
+        break;
+      case PtxPipelineProgram::Parameter::Kind::kImage:
+        arguments.push_back(ptx_exec::PtxArgument::Texture(d != nullptr ? d->image : nullptr, nullptr));
+        break;
+      case PtxPipelineProgram::Parameter::Kind::kSampler:
+        arguments.push_back(ptx_exec::PtxArgument::Texture(nullptr, d != nullptr ? d->sampler : nullptr));
         break;
       case PtxPipelineProgram::Parameter::Kind::kPushConstants: {
         ptx_exec::PtxArgument value;

@@ -4,7 +4,8 @@
 // (docs/ptx.md says the same for users):
 //   - parameter i, when it is 64 bits wide and set 0 of the pipeline layout has binding i
 //     (a storage or uniform buffer): a pointer to that buffer (bounds-checked: the kernel
-//     cannot reach outside it)
+//     cannot reach outside it); when binding i is an image, sampler, combined image sampler,
+//     texel buffer or storage image: its texture/surface object handle (tex, suld, sust ...)
 //   - every other parameter, in order: a value read from the push constants, each at the next
 //     offset aligned to its size (so `unsigned m, n, k` after three pointers read push-constant
 //     bytes 0, 4 and 8, like GLSL's `uniform Params { uint m, n, k; }`)
@@ -55,6 +56,9 @@ struct PtxPipelineProgram {
       kBuffer,         // the descriptor (set, binding, element)'s range
       kBufferBytes,    // the size of that range, as a u64 value
       kPushConstants,  // `bytes` push-constant bytes from push_offset
+      kTexture,        // the descriptor's image and sampler as a texture handle (combined image sampler)
+      kImage,          // the descriptor's image alone (sampled image, texel buffer, storage image)
+      kSampler,        // the descriptor's sampler alone
     };
     Kind kind = Kind::kBuffer;
     uint32_t set = 0, binding = 0, element = 0;
@@ -68,6 +72,9 @@ struct PtxPipelineProgram {
   // PhysicalStorageBufferAddresses): under VKSIM_EXECUTOR=both every allocation is then
   // snapshotted, not only the bound buffers.
   bool reaches_device_addresses = false;
+  // The kernel writes storage images (memory no buffer argument covers): under
+  // VKSIM_EXECUTOR=both every allocation is snapshotted too.
+  bool writes_images = false;
 };
 
 // Whether `bytes` of shader code are PTX text (see above).

@@ -54,9 +54,6 @@ endforeach()
 # (VKSIM_EXECUTOR=both loses the device at the first difference). Only vksim has the PTX path.
 if(VKSIM_E2E_DRIVER STREQUAL "${CMAKE_BINARY_DIR}/vksim_icd.json")
   foreach(sample IN LISTS VKSIM_SAMPLES)
-    if(sample STREQUAL "texture_mips")
-      continue()  # images are not on the PTX path yet (the translator has no image instructions)
-    endif()
     vksim_e2e_test(e2e.sample.${sample}.both COMMAND $<TARGET_FILE:${sample}> ${e2e_small_args_${sample}}
                    ENVIRONMENT VKSIM_EXECUTOR=both VKSIM_PTX_DUMP_DIR=${VKSIM_PTX_DUMP_DIR})
     set_property(GLOBAL APPEND PROPERTY VKSIM_DUAL_PATH_TESTS e2e.sample.${sample}.both)

@@ -1,8 +1,8 @@
 # Tests of the PTX executor (ptx_exec/), run directly (no Vulkan), and of the CUDA kernels'
 # PTX in shaders/cuda (committed copies always; the build's own when nvcc or clang made them).
 add_executable(vksim_ptx_exec_tests decode_test.cpp executor_test.cpp half_test.cpp observer_test.cpp
-  parser_test.cpp scalar_rules_test.cpp)
-target_link_libraries(vksim_ptx_exec_tests PRIVATE vksim_ptx_exec vksim_trace GTest::gtest_main)
+  parser_test.cpp scalar_rules_test.cpp texture_test.cpp)
+target_link_libraries(vksim_ptx_exec_tests PRIVATE vksim_ptx_exec vksim_trace vksim_graphics GTest::gtest_main)
 target_compile_definitions(vksim_ptx_exec_tests PRIVATE
   VKSIM_COMMITTED_PTX_DIR="${VKSIM_COMMITTED_PTX_DIR}" VKSIM_BUILT_PTX_DIR="${VKSIM_PTX_DIR}")
 add_dependencies(vksim_ptx_exec_tests vksim_cuda_ptx)

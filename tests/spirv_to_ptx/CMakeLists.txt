@@ -2,7 +2,7 @@
 # translated kernels run on the PTX executor directly, and ptxas on every PTX it writes.
 # Shaders of the translator's own tests (the others come from the samples and tests/spirv_exec).
 vksim_add_shaders(vksim_spirv_to_ptx_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders
-  SOURCES shaders/storage_image.comp)
+  SOURCES shaders/storage_image.comp shaders/image_atomic.comp)
 add_executable(vksim_spirv_to_ptx_tests translate_test.cpp)
 target_link_libraries(vksim_spirv_to_ptx_tests PRIVATE vksim_spirv_to_ptx vksim_ptx_exec GTest::gtest_main)
 target_compile_definitions(vksim_spirv_to_ptx_tests PRIVATE

@@ -72,9 +72,20 @@ TEST(SpirvToPtx, ArrayLengthReadsTheRangesSize) {
 }
 
 TEST(SpirvToPtx, RefusalsNameWhatCannotBeTranslated) {
-  EXPECT_NE(Translate(VKSIM_OWN_SPV_DIR "/storage_image.comp.spv").error.find("storage images"), std::string::npos);
+  EXPECT_NE(Translate(VKSIM_OWN_SPV_DIR "/image_atomic.comp.spv").error.find("image atomics"), std::string::npos);
   EXPECT_NE(TranslateCompute(std::vector<uint32_t>{1, 2, 3}, "main", {}).error.find("cannot be parsed"),
             std::string::npos);
+}
+
+TEST(SpirvToPtx, StorageImagesBecomeSurfaceAccesses) {
+  // An r32f storage image is a .u64 surface handle and its texel a raw 4-byte suld at x * 4.
+  const Translation t = Translate(VKSIM_OWN_SPV_DIR "/storage_image.comp.spv");
+  ASSERT_EQ(t.error, "");
+  ASSERT_EQ(t.parameters.size(), 2u);
+  EXPECT_EQ(t.parameters[1].kind, KernelParameter::Kind::kStorageImage);  // after the buffers
+  EXPECT_EQ(t.parameters[1].binding, 0u);
+  EXPECT_NE(t.ptx.find("suld.b.2d.b32.zero"), std::string::npos) << t.ptx;
+  EXPECT_NE(t.ptx.find("mul.lo.s32"), std::string::npos) << t.ptx;  // x as a byte offset
 }
 
 TEST(SpirvToPtx, PointersLoadedFromMemoryAreGlobalAddresses) {

@@ -51,6 +51,12 @@ inline bool RunOnPtx(ShaderRun& run, const std::string& shader) {
       case spirv_to_ptx::KernelParameter::Kind::kBufferBytes:
         launch.arguments.push_back(ptx_exec::PtxArgument::U64(buffer.size()));
         break;
+      case spirv_to_ptx::KernelParameter::Kind::kSampledImage:
+      case spirv_to_ptx::KernelParameter::Kind::kImage:
+      case spirv_to_ptx::KernelParameter::Kind::kSampler:
+      case spirv_to_ptx::KernelParameter::Kind::kStorageImage:
+        run.build_error = "the PTX harness binds buffers only: " + p.name + " is an image or sampler";
+        return false;
       case spirv_to_ptx::KernelParameter::Kind::kPushConstants: {
         ptx_exec::PtxArgument value;
         value.value.assign(p.bytes, std::byte{0});

@@ -93,3 +93,10 @@ foreach(name loader compute combined_program stress image memory_model graphics)
   gtest_discover_tests(${target} TEST_PREFIX "vulkan_${name}_validation."
                        PROPERTIES ENVIRONMENT "${env};VKSIM_TEST_VALIDATION=1")
 endforeach()
+# Images on the PTX path (issue 15): the image tests whose shaders the translator takes run with
+# VKSIM_EXECUTOR=both, so every dispatch also runs as PTX (tex, tld4, suld, sust) from the same
+# memory and any byte that differs loses the device: BC textures fetched and filtered, cube and
+# cube-array sampling and gathers, an Rgba8 storage cube.
+gtest_discover_tests(vksim_vulkan_compute_test TEST_PREFIX "vulkan_compute_both."
+                     TEST_FILTER "Formats/ImageBcTest.*:ImageCubeTest.*"
+                     PROPERTIES ENVIRONMENT "VKSIM_INSTRUCTION_BUDGET=50000000;VKSIM_EXECUTOR=both;VKSIM_PTX_DUMP_DIR=${VKSIM_PTX_DUMP_DIR}")

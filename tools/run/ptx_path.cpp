@@ -60,6 +60,11 @@ std::string RunPtxKernelOn(const PtxKernel& kernel, const RunOptions& options,
       case spirv_to_ptx::KernelParameter::Kind::kBufferBytes:
         launch.arguments.push_back(ptx_exec::PtxArgument::U64(buffer != nullptr ? buffer->size() : 0));
         break;
+      case spirv_to_ptx::KernelParameter::Kind::kSampledImage:
+      case spirv_to_ptx::KernelParameter::Kind::kImage:
+      case spirv_to_ptx::KernelParameter::Kind::kSampler:
+      case spirv_to_ptx::KernelParameter::Kind::kStorageImage:
+        return "vksim-run binds buffers only: " + p.name + " is an image or sampler";
       case spirv_to_ptx::KernelParameter::Kind::kPushConstants: {
         ptx_exec::PtxArgument value;
         value.value.assign(p.bytes, std::byte{0});
