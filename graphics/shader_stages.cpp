@@ -97,6 +97,8 @@ spirv_exec::DispatchResult RunVertexStage(const VertexStageLaunch& launch, Shade
   stage.resources = launch.resources;
   stage.warps = warps;
   stage.machine = launch.machine;
+  stage.observer = launch.observer;
+  stage.label = "vertex warps";
   spirv_exec::DispatchResult result = spirv_exec::RunStage(stage);
   if (result.fault) return result;
   for (uint32_t w = 0; w < warp_count; ++w) {
@@ -149,11 +151,12 @@ std::vector<VaryingSource> FragmentVaryings(const spirv_exec::Program& program) 
 
 SeamFragmentStage::SeamFragmentStage(const spirv_exec::Program& program,
                                      spirv_exec::BoundResources resources,
-                                     const simt::MachineConfig* machine)
+                                     const simt::MachineConfig* machine, simt::Observer* observer)
     : program_(program),
       info_(spirv_exec::GetProgramInfo(program)),
       resources_(resources),
-      machine_(machine) {
+      machine_(machine),
+      observer_(observer) {
   for (const InterfaceSlot& s : info_.outputs) {
     if (s.builtin == InterfaceBuiltin::kFragDepth) frag_depth_ = &s;
   }
@@ -185,6 +188,8 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
     stage.program = &program_;
     stage.resources = resources_;
     stage.machine = machine_;
+    stage.observer = observer_;
+    stage.label = "fragment warps";
     batch.stage_state = std::make_unique<SeamTileState>(stage, info_);
   }
   SeamTileState& tile = static_cast<SeamTileState&>(*batch.stage_state);

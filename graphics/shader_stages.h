@@ -41,6 +41,7 @@ struct VertexStageLaunch {
   std::span<const uint32_t> vertex_index;  // VertexIndex of each vertex to shade
   uint32_t instance_index = 0;
   VertexFetch fetch;
+  simt::Observer* observer = nullptr;  // the trace tool's (vulkan/capture.h); null: unobserved
 };
 
 // The words per vertex a vertex program's Location outputs need (4 per location up to the
@@ -55,8 +56,10 @@ std::vector<VaryingSource> FragmentVaryings(const spirv_exec::Program& program);
 
 class SeamFragmentStage : public FragmentStage {
  public:
+  // `observer` (the trace tool's, or null) hears every fragment batch's launch; tiles shade on
+  // several threads at once, so it must take calls from several threads.
   SeamFragmentStage(const spirv_exec::Program& program, spirv_exec::BoundResources resources,
-                    const simt::MachineConfig* machine);
+                    const simt::MachineConfig* machine, simt::Observer* observer = nullptr);
   bool Shade(FragmentBatch& batch) override;
   bool WritesDepth() const override { return frag_depth_ != nullptr; }
   // The first fault of any batch (empty when none).
@@ -67,6 +70,7 @@ class SeamFragmentStage : public FragmentStage {
   const spirv_exec::ProgramInfo& info_;
   spirv_exec::BoundResources resources_;
   const simt::MachineConfig* machine_;
+  simt::Observer* observer_;
   const spirv_exec::InterfaceSlot* frag_depth_ = nullptr;
   mutable std::mutex fault_mutex_;
   std::string fault_;

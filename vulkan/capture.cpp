@@ -28,6 +28,7 @@ struct CaptureSettings {
   std::string pipeline;
   std::string shader;  // hex prefix, lower case
   uint64_t first_dispatch = 0, last_dispatch = ~uint64_t{0};
+  uint64_t first_draw = 0, last_draw = ~uint64_t{0};
   uint64_t max = 16;
   bool listing = true, json = true, html = true, timeline = false, trace = false;
 };
@@ -59,13 +60,13 @@ std::string Parse(const std::string& text, CaptureSettings& s) {
       if (s.shader.empty() || s.shader.size() > 16 || s.shader.find_first_not_of("0123456789abcdef") != std::string::npos) {
         return "shader=" + value + " is not a hex hash prefix";
       }
-    } else if (key == "dispatch") {
+    } else if (key == "dispatch" || key == "draw") {
       const size_t dash = value.find('-');
       const std::optional<uint64_t> first = Number(value.substr(0, dash));
       const std::optional<uint64_t> last = dash == std::string::npos ? first : Number(value.substr(dash + 1));
-      if (!first || !last || *last < *first) return "dispatch=" + value + " is not N or N-M";
-      s.first_dispatch = *first;
-      s.last_dispatch = *last;
+      if (!first || !last || *last < *first) return key + "=" + value + " is not N or N-M";
+      (key == "draw" ? s.first_draw : s.first_dispatch) = *first;
+      (key == "draw" ? s.last_draw : s.last_dispatch) = *last;
     } else if (key == "max") {
       const std::optional<uint64_t> max = Number(value);
       if (!max || *max == 0) return "max=" + value + " is not a positive integer";
@@ -86,7 +87,7 @@ std::string Parse(const std::string& text, CaptureSettings& s) {
         else return "outputs: unknown output '" + o + "' (listing, json, html, timeline, trace)";
       }
     } else {
-      return "unknown key '" + key + "' (dir, pipeline, shader, dispatch, max, outputs)";
+      return "unknown key '" + key + "' (dir, pipeline, shader, dispatch, draw, max, outputs)";
     }
   }
   if (s.dir.empty()) return "dir=FOLDER is missing";
@@ -113,6 +114,7 @@ const CaptureSettings& Settings() {
 }
 
 std::atomic<uint64_t> next_dispatch{0};
+std::atomic<uint64_t> next_draw{0};
 std::atomic<uint64_t> captured{0};
 
 void Write(const std::string& path, const std::string& text) {
@@ -131,19 +133,21 @@ class Capture : public DispatchCapture {
     simt::Dim3 workgroup_size{1, 1, 1};
   };
 
-  Capture(const CaptureSettings& settings, Subject subject, const std::string& pipeline_name, uint64_t index,
-          simt::Dim3 group_count)
+  // `base`: the files' name before the extension ("dispatch-3", "draw-0.fragment"); `label`: what it was.
+  Capture(const CaptureSettings& settings, Subject subject, std::string label, std::string base,
+          simt::Dim3 group_count, bool timeline)
       : settings_(settings),
-        index_(index),
+        base_(settings.dir + "/" + std::move(base)),
+        timeline_on_(timeline && settings.timeline),
         listing_(std::move(subject.listing)),
         statistics_(subject.instruction_count, subject.warp_width),
         instruction_trace_(listing_, subject.warp_width, trace::TraceSelection{{trace::WarpKey{}}, ~uint64_t{0}, 2000}) {
-    dispatch_.label = "dispatch " + std::to_string(index) + " of the process, pipeline " + pipeline_name;
+    dispatch_.label = std::move(label);
     dispatch_.group_count = group_count;
     dispatch_.workgroup_size = subject.workgroup_size;
     dispatch_.warp_width = subject.warp_width;
     observers_.Add(&statistics_);
-    if (settings.timeline) observers_.Add(&timeline_);
+    if (timeline_on_) observers_.Add(&timeline_);
     if (settings.trace) observers_.Add(&instruction_trace_);
   }
 
@@ -151,7 +155,7 @@ class Capture : public DispatchCapture {
 
   void Finish(const std::string& fault) override {
     const trace::DispatchStatistics stats = statistics_.Result();
-    const std::string base = settings_.dir + "/dispatch-" + std::to_string(index_);
+    const std::string& base = base_;
     if (settings_.listing) {
       std::string text = trace::FormatListing(listing_, dispatch_, stats);
       if (!fault.empty()) text = "the dispatch faulted: " + fault + "\n" + text;
@@ -163,13 +167,14 @@ class Capture : public DispatchCapture {
       Write(base + ".json", j.dump(1) + "\n");
     }
     if (settings_.html) Write(base + ".html", trace::FormatHtml(listing_, dispatch_, stats));
-    if (settings_.timeline) Write(base + ".timeline.json", timeline_.ChromeTrace().dump() + "\n");
+    if (timeline_on_) Write(base + ".timeline.json", timeline_.ChromeTrace().dump() + "\n");
     if (settings_.trace) Write(base + ".trace.txt", instruction_trace_.Format());
   }
 
  private:
   const CaptureSettings& settings_;
-  uint64_t index_;
+  std::string base_;
+  bool timeline_on_;
   trace::ProgramListing listing_;
   trace::DispatchDescription dispatch_;
   trace::StatisticsCollector statistics_;
@@ -178,15 +183,27 @@ class Capture : public DispatchCapture {
   trace::ObserverList observers_;
 };
 
-// Counts the dispatch; its index when the settings choose it.
-std::optional<uint64_t> Choose(const CaptureSettings& s, const std::string& pipeline_name) {
+// Counts the dispatch (or draw); its index when the settings choose it.
+std::optional<uint64_t> Choose(const CaptureSettings& s, const std::string& pipeline_name, bool draw = false) {
   if (!s.enabled) return std::nullopt;
-  const uint64_t index = next_dispatch.fetch_add(1);
-  if (index < s.first_dispatch || index > s.last_dispatch) return std::nullopt;
+  const uint64_t index = (draw ? next_draw : next_dispatch).fetch_add(1);
+  if (index < (draw ? s.first_draw : s.first_dispatch) || index > (draw ? s.last_draw : s.last_dispatch)) {
+    return std::nullopt;
+  }
   if (!s.pipeline.empty() && pipeline_name.find(s.pipeline) == std::string::npos) return std::nullopt;
   if (!s.shader.empty() && pipeline_name.find("module 0x" + s.shader) == std::string::npos) return std::nullopt;
   if (captured.fetch_add(1) >= s.max) return std::nullopt;
   return index;
+}
+
+Capture::Subject SubjectOf(const spirv_exec::Program& program) {
+  const spirv_exec::ProgramInfo& info = spirv_exec::GetProgramInfo(program);
+  return Capture::Subject{trace::ListProgram(program), spirv_exec::InstructionCount(program), info.warp_width,
+                          info.workgroup_size};
+}
+
+std::string DispatchLabel(uint64_t index, const std::string& pipeline_name) {
+  return "dispatch " + std::to_string(index) + " of the process, pipeline " + pipeline_name;
 }
 
 }  // namespace
@@ -196,10 +213,8 @@ std::unique_ptr<DispatchCapture> StartCapture(const spirv_exec::Program& program
   const CaptureSettings& s = Settings();
   const std::optional<uint64_t> index = Choose(s, pipeline_name);
   if (!index) return nullptr;
-  const spirv_exec::ProgramInfo& info = spirv_exec::GetProgramInfo(program);
-  return std::make_unique<Capture>(
-      s, Capture::Subject{trace::ListProgram(program), spirv_exec::InstructionCount(program), info.warp_width, info.workgroup_size},
-      pipeline_name, *index, group_count);
+  return std::make_unique<Capture>(s, SubjectOf(program), DispatchLabel(*index, pipeline_name),
+                                   "dispatch-" + std::to_string(*index), group_count, true);
 }
 
 std::unique_ptr<DispatchCapture> StartPtxCapture(const ptx_exec::Program& program, std::string_view ptx_text,
@@ -211,7 +226,44 @@ std::unique_ptr<DispatchCapture> StartPtxCapture(const ptx_exec::Program& progra
   const auto count = static_cast<uint32_t>(ptx_exec::DescribePtxInstructions(program).size());
   return std::make_unique<Capture>(
       s, Capture::Subject{trace::ListPtxProgram(program, ptx_text), count, info.warp_width, info.block_size},
-      pipeline_name, *index, group_count);
+      DispatchLabel(*index, pipeline_name), "dispatch-" + std::to_string(*index), group_count, true);
+}
+
+namespace {
+
+class StageCaptures final : public DrawCapture {
+ public:
+  StageCaptures(std::unique_ptr<Capture> vertex, std::unique_ptr<Capture> fragment)
+      : vertex_(std::move(vertex)), fragment_(std::move(fragment)) {}
+  simt::Observer* vertex_observer() override { return vertex_->observer(); }
+  simt::Observer* fragment_observer() override { return fragment_ ? fragment_->observer() : nullptr; }
+  void Finish(const std::string& fault) override {
+    vertex_->Finish(fault);
+    if (fragment_) fragment_->Finish(fault);
+  }
+
+ private:
+  std::unique_ptr<Capture> vertex_, fragment_;
+};
+
+}  // namespace
+
+std::unique_ptr<DrawCapture> StartDrawCapture(const spirv_exec::Program& vertex, const spirv_exec::Program* fragment,
+                                              const std::string& pipeline_name) {
+  const CaptureSettings& s = Settings();
+  const std::optional<uint64_t> index = Choose(s, pipeline_name, true);
+  if (!index) return nullptr;
+  const std::string draw = "draw " + std::to_string(*index) + " of the process, pipeline " + pipeline_name;
+  const std::string base = "draw-" + std::to_string(*index);
+  // Stage launches have no grid: group_count stays 1x1x1 (the listing's header says "warps").
+  auto vertex_capture = std::make_unique<Capture>(s, SubjectOf(vertex), draw + ", vertex shader", base + ".vertex",
+                                                  simt::Dim3{1, 1, 1}, false);
+  std::unique_ptr<Capture> fragment_capture;
+  if (fragment != nullptr) {
+    fragment_capture = std::make_unique<Capture>(s, SubjectOf(*fragment), draw + ", fragment shader",
+                                                 base + ".fragment", simt::Dim3{1, 1, 1}, false);
+  }
+  return std::make_unique<StageCaptures>(std::move(vertex_capture), std::move(fragment_capture));
 }
 
 }  // namespace vksim::icd

@@ -15,6 +15,7 @@
 #include "graphics/shader_stages.h"
 #include "simt/machine_config.h"
 #include "vulkan/buffer.h"
+#include "vulkan/capture.h"
 #include "vulkan/debug.h"
 #include "vulkan/device.h"
 #include "vulkan/image.h"
@@ -272,9 +273,18 @@ void DrawCommand::Run(ExecutionContext& context, const DrawParameters& p) const 
   input.depth_bias = {values.depth_bias, values.depth_bias_constant, values.depth_bias_clamp,
                       values.depth_bias_slope};
 
+  // VKSIM_CAPTURE (capture.h): a chosen draw runs its shader stages observed; the image is the same.
+  const std::unique_ptr<DrawCapture> capture =
+      StartDrawCapture(*pipeline.vertex, pipeline.fragment.get(), state_.pipeline_name);
+  const auto lose = [&](const std::string& why) {
+    if (capture) capture->Finish(why);
+    device->Lose(std::string(command) + " of " + state_.pipeline_name + ": " + why);
+  };
   std::optional<graphics::SeamFragmentStage> seam;
   NoFragmentShader no_shader;
-  if (pipeline.fragment != nullptr) seam.emplace(*pipeline.fragment, resources, nullptr);
+  if (pipeline.fragment != nullptr) {
+    seam.emplace(*pipeline.fragment, resources, nullptr, capture ? capture->fragment_observer() : nullptr);
+  }
   graphics::FragmentStage& stage = seam ? static_cast<graphics::FragmentStage&>(*seam) : no_shader;
   graphics::DrawOptions options;
   options.max_threads = simt::DefaultMachineConfig().worker_threads;
@@ -289,6 +299,7 @@ void DrawCommand::Run(ExecutionContext& context, const DrawParameters& p) const 
     launch.resources = resources;
     launch.vertex_index = stream.vertex_index;
     launch.instance_index = p.first_instance + instance;
+    launch.observer = capture ? capture->vertex_observer() : nullptr;
     launch.fetch = [&](uint32_t v, const spirv_exec::InterfaceSlot& slot, std::byte* out) {
       std::array<uint32_t, 4> words{0, 0, 0, 0x3f800000u};  // (0, 0, 0, 1.0f)
       const graphics::VertexAttribute* a = slot.location < by_location.size() ? by_location[slot.location] : nullptr;
@@ -303,8 +314,7 @@ void DrawCommand::Run(ExecutionContext& context, const DrawParameters& p) const 
     const spirv_exec::DispatchResult result = graphics::RunVertexStage(launch, shaded);
     statistics.vertex_invocations += stream.vertex_index.size();
     if (result.fault) {
-      device->Lose(std::string(command) + " of " + state_.pipeline_name + ": vertex shader: " +
-                   result.fault.Describe());
+      lose("vertex shader: " + result.fault.Describe());
       return;
     }
     primitives.clear();
@@ -320,11 +330,11 @@ void DrawCommand::Run(ExecutionContext& context, const DrawParameters& p) const 
     const bool ok = graphics::RasterizeDraw(input, draw_targets, stage, options, counters);
     statistics.Add(counters);
     if (!ok) {
-      device->Lose(std::string(command) + " of " + state_.pipeline_name + ": fragment shader: " +
-                   (seam ? seam->FaultReport() : std::string()));
+      lose("fragment shader: " + (seam ? seam->FaultReport() : std::string()));
       return;
     }
   }
+  if (capture) capture->Finish("");
   for (ActiveQuery& query : context.active_queries) query.graphics.Add(statistics);
 }
 

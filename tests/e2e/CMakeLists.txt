@@ -227,6 +227,13 @@ if(VKSIM_E2E_DRIVER STREQUAL "${CMAKE_BINARY_DIR}/vksim_icd.json")
                          "-DEXPECT=\"warp_width\": 32;\"simd_efficiency\": 1.0"
                          -P ${check_capture}
                  TIMEOUT 900)  # 45 s of CPU: 203 s on a machine with load 10, over the default 300
+  # A draw's vertex and fragment shaders (the thesis's triangle): statistics of each stage.
+  vksim_e2e_test(e2e.capture.triangle_draw
+                 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:thesis_triangle> "-DARGS=--validate"
+                         -DCAPTURE_DIR=${CMAKE_CURRENT_BINARY_DIR}/capture_triangle -DCAPTURE=draw=0
+                         "-DSTEMS=draw-0.vertex;draw-0.fragment"
+                         "-DEXPECT=\"warp_instructions\": [1-9];\"warp_width\": 32;draw 0 of the process"
+                         -P ${check_capture})
   # On the PTX path: the thesis's PTX module (not under the validation layer, which knows only
   # SPIR-V modules), and a SPIR-V sample translated (VKSIM_EXECUTOR=ptx); figures by PTX line.
   vksim_e2e_test(e2e.capture.ptx_module

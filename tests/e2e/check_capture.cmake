@@ -5,7 +5,8 @@
 #   cmake -DPROGRAM=<exe> "-DARGS=a;b" -DCAPTURE_DIR=<dir> -DCAPTURE=<settings> \
 #         "-DEXPECT=regex;regex" -P check_capture.cmake
 # CAPTURE is VKSIM_CAPTURE without dir= (added from CAPTURE_DIR). Each EXPECT regex must match
-# the captured dispatch-0.json. -DEXECUTOR=ptx runs both with VKSIM_EXECUTOR=ptx.
+# the captured dispatch-0.json, or each of the captures STEMS names ("draw-0.vertex;draw-0.fragment"
+# for a draw's stages). -DEXECUTOR=ptx runs both with VKSIM_EXECUTOR=ptx.
 cmake_minimum_required(VERSION 3.25)
 
 file(REMOVE_RECURSE "${CAPTURE_DIR}")
@@ -31,16 +32,21 @@ string(REGEX REPLACE "(^|\n)time:[^\n]*" "" captured_results "${captured}")
 if(NOT plain_results STREQUAL captured_results)
   message(FATAL_ERROR "results differ with capture on:\n--- plain\n${plain_results}\n--- captured\n${captured_results}")
 endif()
-foreach(suffix .txt .json .html)
-  if(NOT EXISTS "${CAPTURE_DIR}/dispatch-0${suffix}")
-    file(GLOB written "${CAPTURE_DIR}/*")
-    message(FATAL_ERROR "no ${CAPTURE_DIR}/dispatch-0${suffix}; written: ${written}")
-  endif()
-endforeach()
-file(READ "${CAPTURE_DIR}/dispatch-0.json" json)
-foreach(expect IN LISTS EXPECT)
-  if(NOT json MATCHES "${expect}")
-    message(FATAL_ERROR "dispatch-0.json does not match '${expect}'")
-  endif()
+if(NOT STEMS)
+  set(STEMS dispatch-0)
+endif()
+foreach(stem IN LISTS STEMS)
+  foreach(suffix .txt .json .html)
+    if(NOT EXISTS "${CAPTURE_DIR}/${stem}${suffix}")
+      file(GLOB written "${CAPTURE_DIR}/*")
+      message(FATAL_ERROR "no ${CAPTURE_DIR}/${stem}${suffix}; written: ${written}")
+    endif()
+  endforeach()
+  file(READ "${CAPTURE_DIR}/${stem}.json" json)
+  foreach(expect IN LISTS EXPECT)
+    if(NOT json MATCHES "${expect}")
+      message(FATAL_ERROR "${stem}.json does not match '${expect}'")
+    endif()
+  endforeach()
 endforeach()
 message(STATUS "capture ok: results identical, files in ${CAPTURE_DIR}")
