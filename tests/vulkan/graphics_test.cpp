@@ -183,24 +183,36 @@ TEST_F(Graphics, DynamicRenderingWithClearAttachmentsScissorAndCulling) {
               {{40, 40, 56, 48, Rgba8(kRed)}, {8, 8, 24, 24, Rgba8(kGreen)}, {0, 60, 64, 64, Rgba8(kWhite)}});
 }
 
-TEST_F(Graphics, IndirectDrawsReadTheirParametersWhenExecuted) {
-  VkRenderPass pass = MakeRenderPass(1, false);
-  VkFramebuffer framebuffer = MakeFramebuffer(pass, {color_.view});
-  PipelineOptions o;
-  o.render_pass = pass;
-  VkPipeline pipeline = MakePipeline(o);
-  Buffer vertices = VertexBuffer<4>({Rect(0, 0, 8, 8, 0, kRed), Rect(0, 16, 8, 24, 0, kGreen)});
-  Buffer indices = MakeBuffer(64, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-  const uint16_t strip[4] = {0, 1, 2, 3};
-  std::memcpy(indices.mapped, strip, sizeof(strip));
+// The indirect-draw tests' scene: a render pass on color_, the default pipeline, a red and a
+// green rectangle as two strips of four vertices and an index buffer 0..3, recorded up to the
+// draws (pass begun, pipeline, push constants and buffers bound).
+class GraphicsIndirect : public Graphics {
+ protected:
+  VkCommandBuffer BeginIndirectScene() {
+    VkRenderPass pass = MakeRenderPass(1, false);
+    VkFramebuffer framebuffer = MakeFramebuffer(pass, {color_.view});
+    PipelineOptions o;
+    o.render_pass = pass;
+    VkPipeline pipeline = MakePipeline(o);
+    vertices_ = VertexBuffer<4>({Rect(0, 0, 8, 8, 0, kRed), Rect(0, 16, 8, 24, 0, kGreen)});
+    indices_ = MakeBuffer(64, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    const uint16_t strip[4] = {0, 1, 2, 3};
+    std::memcpy(indices_.mapped, strip, sizeof(strip));
+    VkCommandBuffer cb = BeginCommands();
+    BeginPass(cb, pass, framebuffer, 1);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    Push(cb, 0.5f, 0);
+    VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cb, 0, 1, &vertices_.buffer, &offset);
+    vkCmdBindIndexBuffer(cb, indices_.buffer, 0, VK_INDEX_TYPE_UINT16);
+    return cb;
+  }
+  Buffer vertices_, indices_;
+};
+
+TEST_F(GraphicsIndirect, IndirectDrawsReadTheirParametersWhenExecuted) {
   Buffer indirect = MakeBuffer(256, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-  VkCommandBuffer cb = BeginCommands();
-  BeginPass(cb, pass, framebuffer, 1);
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-  Push(cb, 0.5f, 0);
-  VkDeviceSize offset = 0;
-  vkCmdBindVertexBuffers(cb, 0, 1, &vertices.buffer, &offset);
-  vkCmdBindIndexBuffer(cb, indices.buffer, 0, VK_INDEX_TYPE_UINT16);
+  VkCommandBuffer cb = BeginIndirectScene();
   vkCmdDrawIndirect(cb, indirect.buffer, 0, 2, sizeof(VkDrawIndirectCommand));
   vkCmdDrawIndexedIndirect(cb, indirect.buffer, 64, 1, sizeof(VkDrawIndexedIndirectCommand));
   vkCmdEndRenderPass(cb);
@@ -217,33 +229,18 @@ TEST_F(Graphics, IndirectDrawsReadTheirParametersWhenExecuted) {
 // vkCmdDraw(Indexed)IndirectCount read their draw count from the count buffer when they execute
 // and run min(count, maxDrawCount) draws: the third non-indexed command (count 2) and the second
 // indexed one (maxDrawCount 1 of a count of 5) draw nothing.
-class GraphicsIndirectCount : public Graphics {
+class GraphicsIndirectCount : public GraphicsIndirect {
  protected:
   void RequestFeatures(VkPhysicalDeviceFeatures& f, VkPhysicalDeviceVulkan12Features& f12) override {
-    Graphics::RequestFeatures(f, f12);
+    GraphicsIndirect::RequestFeatures(f, f12);
     f12.drawIndirectCount = VK_TRUE;
   }
 };
 
 TEST_F(GraphicsIndirectCount, CountDrawsRunTheSmallerOfTheCountAndTheMaximum) {
-  VkRenderPass pass = MakeRenderPass(1, false);
-  VkFramebuffer framebuffer = MakeFramebuffer(pass, {color_.view});
-  PipelineOptions o;
-  o.render_pass = pass;
-  VkPipeline pipeline = MakePipeline(o);
-  Buffer vertices = VertexBuffer<4>({Rect(0, 0, 8, 8, 0, kRed), Rect(0, 16, 8, 24, 0, kGreen)});
-  Buffer indices = MakeBuffer(64, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-  const uint16_t strip[4] = {0, 1, 2, 3};
-  std::memcpy(indices.mapped, strip, sizeof(strip));
   Buffer indirect = MakeBuffer(256, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
   Buffer counts = MakeBuffer(16, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-  VkCommandBuffer cb = BeginCommands();
-  BeginPass(cb, pass, framebuffer, 1);
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-  Push(cb, 0.5f, 0);
-  VkDeviceSize offset = 0;
-  vkCmdBindVertexBuffers(cb, 0, 1, &vertices.buffer, &offset);
-  vkCmdBindIndexBuffer(cb, indices.buffer, 0, VK_INDEX_TYPE_UINT16);
+  VkCommandBuffer cb = BeginIndirectScene();
   vkCmdDrawIndirectCount(cb, indirect.buffer, 0, counts.buffer, 0, 3, sizeof(VkDrawIndirectCommand));
   vkCmdDrawIndexedIndirectCount(cb, indirect.buffer, 64, counts.buffer, 4, 1, sizeof(VkDrawIndexedIndirectCommand));
   vkCmdEndRenderPass(cb);
