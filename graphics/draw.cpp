@@ -36,6 +36,7 @@ struct DrawPlan {
   bool skips = true;
   BarycentricNeeds needs;       // the weights the fragment shader's inputs interpolate with
   std::vector<ColorTargetWriter> color_writers;  // one per color target
+  bool centre_is_sample_0 = false;  // one sample, at the pixel centre
 };
 
 DrawPlan MakePlan(const DrawInput& input, const DrawTargets& targets, const FragmentStage& stage,
@@ -45,6 +46,9 @@ DrawPlan MakePlan(const DrawInput& input, const DrawTargets& targets, const Frag
   plan.targets = &targets;
   plan.pattern = *StandardSamplePattern(input.multisample.samples);
   plan.all_samples = (1u << plan.pattern.count) - 1;
+  plan.centre_is_sample_0 = plan.pattern.count == 1 &&
+                            plan.pattern.offset[0].x == kSubpixelScale / 2 &&
+                            plan.pattern.offset[0].y == kSubpixelScale / 2;
   if (targets.depth) plan.depth = &*targets.depth;
   if (targets.stencil) plan.stencil = &*targets.stencil;
   if (plan.depth) plan.representation = DepthRepresentationOf(*plan.depth->view.format);
@@ -160,9 +164,10 @@ class TileBatcher {
       return true;
     }
     std::array<std::array<double, kMaxSamples>, 4> z{};
+    std::array<QuadWeights, kMaxSamples> weights;  // at each sample point, for Prepare too
     for (uint32_t s = 0; s < plan_.pattern.count; ++s) {
-      const std::array<double, kQuadPoints> depth =
-          QuadDepthAt(triangle.setup, triangle.interpolants, QuadSamplePoints(raster_quad, s));
+      weights[s] = QuadWeightsAt(triangle.setup, QuadSamplePoints(raster_quad, s));
+      const std::array<double, kQuadPoints> depth = QuadDepthAt(triangle.interpolants, weights[s]);
       for (uint32_t p = 0; p < 4; ++p) {
         if ((input_samples[p] >> s) & 1) z[p][s] = SampleDepth(triangle, depth[p]);
       }
@@ -191,7 +196,7 @@ class TileBatcher {
         return true;
       }
     }
-    if (!plan_.per_sample) return Prepare(triangle, raster_quad, kAllSamples, input_samples, samples, z);
+    if (!plan_.per_sample) return Prepare(triangle, raster_quad, kAllSamples, input_samples, samples, z, weights);
     for (uint32_t s = 0; s < plan_.pattern.count; ++s) {
       std::array<uint32_t, 4> in{}, out{};
       bool any_sample = false;
@@ -200,7 +205,7 @@ class TileBatcher {
         out[p] = samples[p] & (1u << s);
         any_sample |= out[p] != 0;
       }
-      if (any_sample && !Prepare(triangle, raster_quad, s, in, out, z)) return false;
+      if (any_sample && !Prepare(triangle, raster_quad, s, in, out, z, weights)) return false;
     }
     return true;
   }
@@ -234,7 +239,8 @@ class TileBatcher {
   // sample `sample` only. `input_samples` are SampleMaskIn, `samples` what goes on.
   bool Prepare(const RasterTriangle& triangle, const Quad& raster_quad, uint32_t sample,
                const std::array<uint32_t, 4>& input_samples, const std::array<uint32_t, 4>& samples,
-               const std::array<std::array<double, kMaxSamples>, 4>& z) {
+               const std::array<std::array<double, kMaxSamples>, 4>& z,
+               const std::array<QuadWeights, kMaxSamples>& sample_weights) {
     const uint32_t q = batch_.quad_count++;
     Quad quad{raster_quad.x, raster_quad.y, 0, 0};
     for (uint32_t p = 0; p < 4; ++p) {
@@ -247,17 +253,28 @@ class TileBatcher {
     batch_.triangle[q] = &triangle;
     const bool at_sample = sample != kAllSamples;
     // The quad's four points: pixel centres, or sample `sample` of each pixel.
+    // The weights there are AddQuad's when its sample points are these (sample shading, or the
+    // one sample at the pixel centre).
     QuadPoints points;
+    const QuadWeights* weights = nullptr;
+    QuadWeights centre_weights;
     if (at_sample) {
       points = QuadSamplePoints(quad, sample);
+      weights = &sample_weights[sample];
     } else {
       for (uint32_t p = 0; p < 4; ++p) {
         points.x[p] = PixelCentre(quad.x + static_cast<int32_t>(p & 1));
         points.y[p] = PixelCentre(quad.y + static_cast<int32_t>(p >> 1));
       }
+      if (plan_.centre_is_sample_0) {
+        weights = &sample_weights[0];
+      } else {
+        centre_weights = QuadWeightsAt(triangle.setup, points);
+        weights = &centre_weights;
+      }
     }
     QuadBarycentrics b;
-    QuadBarycentricsAt(triangle.setup, triangle.interpolants, points, plan_.needs, b);
+    QuadBarycentricsAt(triangle.interpolants, *weights, plan_.needs, b);
     const FixedPoint offset = plan_.pattern.offset[at_sample ? sample : 0];
     const std::array<float, 2> sample_position = {static_cast<float>(offset.x) / kSubpixelScale,
                                                   static_cast<float>(offset.y) / kSubpixelScale};

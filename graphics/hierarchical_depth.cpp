@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 
 #include "graphics/multisample.h"
 
@@ -61,16 +62,19 @@ TileDepthBounds::Range TileDepthBounds::BlockRange(int32_t x, int32_t y) {
     for (int32_t py = block.y0; py < block.y1; ++py) {
       if (whole_float_) {
         // A row of the block is consecutive texels: read it as floats, not texel by texel.
+        // Floats convert to doubles exactly and in order, so the float bounds are the bounds.
         const size_t stride = plane.format->texel_bytes;
         const std::byte* row = plane.BlockAt(static_cast<uint32_t>(block.x0),
                                              static_cast<uint32_t>(py), target_.layer);
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
         for (int32_t px = block.x0; px < block.x1; ++px, row += stride) {
           float stored;
           std::memcpy(&stored, row, sizeof(stored));
-          const double d = stored;
-          r.min = std::min(r.min, d);
-          r.max = std::max(r.max, d);
+          lo = std::min(lo, stored);
+          hi = std::max(hi, stored);
         }
+        r.min = std::min(r.min, static_cast<double>(lo));
+        r.max = std::max(r.max, static_cast<double>(hi));
         continue;
       }
       for (int32_t px = block.x0; px < block.x1; ++px) {

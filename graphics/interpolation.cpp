@@ -32,11 +32,6 @@ namespace {
 // compiler unrolls or vectorizes these loops: depth, 1/w and the perspective denominator are
 // rounded products added; the attribute weights and the interpolated values are fused.
 template <size_t N>
-struct PointWeights {
-  std::array<std::array<double, N>, 3> l{};  // screen-space barycentrics of the piece
-};
-
-template <size_t N>
 PointWeights<N> ScreenWeights(const SetupTriangle& triangle, const int64_t* x, const int64_t* y) {
   const double area = static_cast<double>(triangle.double_area);
   PointWeights<N> w;
@@ -145,19 +140,20 @@ double DepthAt(const SetupTriangle& triangle, const TriangleInterpolants& interp
   return z[0];
 }
 
-void QuadBarycentricsAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants,
-                        const QuadPoints& points, BarycentricNeeds needs, QuadBarycentrics& out) {
-  const PointWeights<kQuadPoints> w =
-      ScreenWeights<kQuadPoints>(triangle, points.x.data(), points.y.data());
-  out = QuadBarycentrics{};
-  WeightsAt(interpolants, w, needs, out.perspective, out.linear, out.z, out.inv_w);
+QuadWeights QuadWeightsAt(const SetupTriangle& triangle, const QuadPoints& points) {
+  return ScreenWeights<kQuadPoints>(triangle, points.x.data(), points.y.data());
 }
 
-std::array<double, kQuadPoints> QuadDepthAt(const SetupTriangle& triangle,
-                                            const TriangleInterpolants& interpolants,
-                                            const QuadPoints& points) {
+void QuadBarycentricsAt(const TriangleInterpolants& interpolants, const QuadWeights& weights,
+                        BarycentricNeeds needs, QuadBarycentrics& out) {
+  out = QuadBarycentrics{};
+  WeightsAt(interpolants, weights, needs, out.perspective, out.linear, out.z, out.inv_w);
+}
+
+std::array<double, kQuadPoints> QuadDepthAt(const TriangleInterpolants& interpolants,
+                                            const QuadWeights& weights) {
   std::array<double, kQuadPoints> z{};
-  DepthOf(interpolants, ScreenWeights<kQuadPoints>(triangle, points.x.data(), points.y.data()), z);
+  DepthOf(interpolants, weights, z);
   return z;
 }
 

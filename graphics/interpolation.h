@@ -79,11 +79,18 @@ struct QuadBarycentrics {
   std::array<double, kQuadPoints> z{};
   std::array<double, kQuadPoints> inv_w{};
 };
-void QuadBarycentricsAt(const SetupTriangle& triangle, const TriangleInterpolants& interpolants,
-                        const QuadPoints& points, BarycentricNeeds needs, QuadBarycentrics& out);
-std::array<double, kQuadPoints> QuadDepthAt(const SetupTriangle& triangle,
-                                            const TriangleInterpolants& interpolants,
-                                            const QuadPoints& points);
+// The screen-space barycentrics l_i of the piece at N points ([edge][point]): the first step of
+// every function here, kept by a caller that needs several results at the same points.
+template <size_t N>
+struct PointWeights {
+  std::array<std::array<double, N>, 3> l{};
+};
+using QuadWeights = PointWeights<kQuadPoints>;
+QuadWeights QuadWeightsAt(const SetupTriangle& triangle, const QuadPoints& points);
+void QuadBarycentricsAt(const TriangleInterpolants& interpolants, const QuadWeights& weights,
+                        BarycentricNeeds needs, QuadBarycentrics& out);
+std::array<double, kQuadPoints> QuadDepthAt(const TriangleInterpolants& interpolants,
+                                            const QuadWeights& weights);
 
 // One attribute component at a fragment: `values` are the component's 32-bit words at the three
 // original vertices (float bits for kSmooth/kNoPerspective), `provoking` the provoking vertex's

@@ -137,8 +137,61 @@ void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool reg
   CoverQuads(triangle, region, region_fully_covered, SingleSamplePattern(), out);
 }
 
+namespace {
+
+// CoverQuads with one sample at the pixel centre, the common case: a quad's four pixels are one
+// edge value per edge plus 0, a, b and a + b steps, tested together into a 4-bit mask; the
+// pixels of the region are a row mask AND a column mask. The same integers and the same
+// inside rule as the general loop below, so the same quads.
+void CoverQuadsAtCentres(const SetupTriangle& triangle, const PixelRect& region,
+                         bool region_fully_covered, std::vector<Quad>& out) {
+  const int32_t qx0 = region.x0 & ~1, qy0 = region.y0 & ~1;
+  const std::array<EdgeFunction, 3>& edge = triangle.edge;
+  std::array<int64_t, 3> step_x{}, step_y{};
+  for (size_t i = 0; i < 3; ++i) {
+    step_x[i] = edge[i].a * kSubpixelScale;
+    step_y[i] = edge[i].b * kSubpixelScale;
+  }
+  // Quad pixel bits: 1 = (x, y), 2 = (x + 1, y), 4 = (x, y + 1), 8 = (x + 1, y + 1); qx0 and qy0
+  // lie at most one pixel before the region, so only the first column and row can fall outside
+  // on that side, and only the last on the other.
+  for (int32_t qy = qy0; qy < region.y1; qy += 2) {
+    const uint32_t rows = (qy >= region.y0 ? 0x3u : 0u) | (qy + 1 < region.y1 ? 0xCu : 0u);
+    std::array<int64_t, 3> at{};  // edge value + bias at the quad's top-left pixel centre
+    for (size_t i = 0; i < 3; ++i) {
+      at[i] = edge[i].Evaluate(PixelCentre(qx0), PixelCentre(qy)) + edge[i].bias;
+    }
+    for (int32_t qx = qx0; qx < region.x1; qx += 2) {
+      const uint32_t columns = (qx >= region.x0 ? 0x5u : 0u) | (qx + 1 < region.x1 ? 0xAu : 0u);
+      uint32_t coverage = rows & columns;
+      if (!region_fully_covered) {
+        for (size_t i = 0; i < 3; ++i) {
+          const int64_t v = at[i];
+          coverage &= (v >= 0 ? 1u : 0u) | (v + step_x[i] >= 0 ? 2u : 0u) |
+                      (v + step_y[i] >= 0 ? 4u : 0u) | (v + step_x[i] + step_y[i] >= 0 ? 8u : 0u);
+        }
+      }
+      if (coverage != 0) {
+        // Sample 0 of pixel p is bit kMaxSamples * p of Quad::samples.
+        const uint32_t samples = (coverage & 1u) | ((coverage & 2u) << (kMaxSamples - 1)) |
+                                 ((coverage & 4u) << (2 * kMaxSamples - 2)) |
+                                 ((coverage & 8u) << (3 * kMaxSamples - 3));
+        out.push_back(Quad{qx, qy, static_cast<uint8_t>(coverage), static_cast<uint16_t>(samples)});
+      }
+      for (size_t i = 0; i < 3; ++i) at[i] += 2 * step_x[i];
+    }
+  }
+}
+
+}  // namespace
+
 void CoverQuads(const SetupTriangle& triangle, const PixelRect& region, bool region_fully_covered,
                 const SamplePattern& pattern, std::vector<Quad>& out) {
+  if (pattern.count == 1 && pattern.offset[0].x == kSubpixelScale / 2 &&
+      pattern.offset[0].y == kSubpixelScale / 2) {
+    CoverQuadsAtCentres(triangle, region, region_fully_covered, out);
+    return;
+  }
   const int32_t qx0 = region.x0 & ~1, qy0 = region.y0 & ~1;
   const std::array<EdgeFunction, 3>& edge = triangle.edge;
   const uint32_t all_samples = (1u << pattern.count) - 1;

@@ -164,25 +164,97 @@ SeamFragmentStage::SeamFragmentStage(const spirv_exec::Program& program,
 
 namespace {
 
-// A tile's machine session and interface buffers, kept with its batch (FragmentStageState).
+// A tile's machine session, kept with its batch (FragmentStageState).
 struct SeamTileState final : FragmentStageState {
-  SeamTileState(const spirv_exec::StageLaunch& launch, const spirv_exec::ProgramInfo& info)
-      : session(launch) {
-    const uint32_t warp_count = (kLanesPerBatch + info.warp_width - 1) / info.warp_width;
-    for (uint32_t w = 0; w < warp_count; ++w) {
-      inputs.emplace_back(info.inputs, info.warp_width);
-      outputs.emplace_back(info.outputs, info.warp_width);
-    }
+  SeamTileState(const spirv_exec::StageLaunch& launch, uint32_t warp_count) : session(launch) {
     warps.resize(warp_count);
   }
   spirv_exec::StageSession session;
-  std::vector<WarpInterface> inputs, outputs;
   std::vector<spirv_exec::StageWarp> warps;
 };
+
+// What the machine's invocation-memory callbacks of one warp need (simt::WarpInvocations).
+struct WarpValues {
+  const spirv_exec::ProgramInfo* info = nullptr;
+  FragmentBatch* batch = nullptr;
+  uint32_t first_lane = 0;  // the batch lane of the warp's lane 0
+};
+
+// Places each lane's inputs straight into its invocation memory: builtins from the batch's
+// lanes, Location inputs from its interpolated varyings (in FragmentVaryings order).
+void PlaceFragmentInputs(void* context, std::byte* memory, size_t lane_bytes, uint32_t lanes) {
+  const WarpValues& values = *static_cast<const WarpValues*>(context);
+  const FragmentBatch& batch = *values.batch;
+  const std::vector<InterfaceSlot>& slots = values.info->inputs;
+  for (uint32_t l = 0; l < lanes; ++l) {
+    const uint32_t lane = values.first_lane + l;
+    const FragmentLane& fragment = batch.lane[lane];
+    std::byte* invocation = memory + l * lane_bytes;
+    const uint32_t* varyings = batch.varyings.data() + size_t{lane} * batch.varying_count;
+    for (const InterfaceSlot& slot : slots) {
+      std::byte* at = invocation + slot.offset;
+      switch (slot.builtin) {
+        case InterfaceBuiltin::kFragCoord:
+          std::memcpy(at, fragment.frag_coord.data(), std::min<size_t>(slot.bytes, 16));
+          break;
+        case InterfaceBuiltin::kFrontFacing: {
+          const uint32_t front = fragment.front_facing ? 1 : 0;
+          std::memcpy(at, &front, std::min<size_t>(slot.bytes, 4));
+          break;
+        }
+        case InterfaceBuiltin::kNone:
+          simt::CopySlotValue(at, reinterpret_cast<const std::byte*>(varyings), slot.bytes);
+          varyings += (slot.bytes + 3) / 4;
+          break;
+        case InterfaceBuiltin::kPointCoord:
+          std::memcpy(at, fragment.point_coord.data(), std::min<size_t>(slot.bytes, 8));
+          break;
+        case InterfaceBuiltin::kSampleId:
+          std::memcpy(at, &fragment.sample_id, std::min<size_t>(slot.bytes, 4));
+          break;
+        case InterfaceBuiltin::kSamplePosition:
+          std::memcpy(at, fragment.sample_position.data(), std::min<size_t>(slot.bytes, 8));
+          break;
+        case InterfaceBuiltin::kSampleMask:  // SampleMaskIn: one word (maxSampleMaskWords 1)
+          std::memcpy(at, &fragment.sample_mask_in, std::min<size_t>(slot.bytes, 4));
+          break;
+        default:
+          break;  // not a fragment input
+      }
+    }
+  }
+}
+
+// Reads each lane's outputs straight from its invocation memory into the batch: FragDepth,
+// SampleMask and the color outputs of the batch's targets (and their second sources).
+void TakeFragmentOutputs(void* context, std::byte* memory, size_t lane_bytes, uint32_t lanes) {
+  const WarpValues& values = *static_cast<const WarpValues*>(context);
+  FragmentBatch& batch = *values.batch;
+  const std::vector<InterfaceSlot>& slots = values.info->outputs;
+  for (uint32_t l = 0; l < lanes; ++l) {
+    const uint32_t lane = values.first_lane + l;
+    const std::byte* invocation = memory + l * lane_bytes;
+    for (const InterfaceSlot& slot : slots) {
+      const std::byte* at = invocation + slot.offset;
+      if (slot.builtin == InterfaceBuiltin::kFragDepth) {
+        std::memcpy(&batch.frag_depth[lane], at, 4);
+      } else if (slot.builtin == InterfaceBuiltin::kSampleMask) {
+        std::memcpy(&batch.sample_mask[lane], at, 4);
+      } else if (slot.builtin == InterfaceBuiltin::kNone && slot.location < batch.color_count) {
+        // Index 1: the second source of dual-source blending.
+        std::array<uint32_t, 4>& color = (slot.index == 1 ? batch.color1 : batch.color)[
+            size_t{lane} * batch.color_count + slot.location];
+        simt::CopySlotValue(reinterpret_cast<std::byte*>(color.data() + slot.component), at,
+                            std::min<uint32_t>(slot.bytes, 4 * (4 - slot.component)));
+      }
+    }
+  }
+}
 
 }  // namespace
 
 bool SeamFragmentStage::Shade(FragmentBatch& batch) {
+  const uint32_t width = info_.warp_width;
   if (batch.stage_state == nullptr) {
     spirv_exec::StageLaunch stage;
     stage.program = &program_;
@@ -190,66 +262,24 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
     stage.machine = machine_;
     stage.observer = observer_;
     stage.label = "fragment warps";
-    batch.stage_state = std::make_unique<SeamTileState>(stage, info_);
+    batch.stage_state =
+        std::make_unique<SeamTileState>(stage, (kLanesPerBatch + width - 1) / width);
   }
   SeamTileState& tile = static_cast<SeamTileState&>(*batch.stage_state);
-  const uint32_t width = info_.warp_width;
   const uint32_t lanes_total = batch.LaneCount();
   const uint32_t warp_count = (lanes_total + width - 1) / width;
-  std::vector<WarpInterface>& inputs = tile.inputs;
-  std::vector<WarpInterface>& outputs = tile.outputs;
   const std::span<spirv_exec::StageWarp> warps(tile.warps.data(), warp_count);
+  std::array<WarpValues, kLanesPerBatch> values;  // one per warp (at least one lane each)
   const uint32_t covered = batch.CoveredMask();
   for (uint32_t w = 0; w < warp_count; ++w) {
     const uint32_t first = w * width, lanes = std::min(width, lanes_total - first);
-    for (uint32_t l = 0; l < lanes; ++l) {
-      const uint32_t lane = first + l;
-      const FragmentLane& fragment = batch.lane[lane];
-      uint32_t varying = 0;
-      for (size_t s = 0; s < info_.inputs.size(); ++s) {
-        const InterfaceSlot& slot = info_.inputs[s];
-        std::byte* at = inputs[w].At(s, l);
-        switch (slot.builtin) {
-          case InterfaceBuiltin::kFragCoord:
-            std::memcpy(at, fragment.frag_coord.data(), std::min<size_t>(slot.bytes, 16));
-            break;
-          case InterfaceBuiltin::kFrontFacing: {
-            const uint32_t front = fragment.front_facing ? 1 : 0;
-            std::memcpy(at, &front, std::min<size_t>(slot.bytes, 4));
-            break;
-          }
-          case InterfaceBuiltin::kNone: {
-            const uint32_t words = (slot.bytes + 3) / 4;
-            simt::CopySlotValue(
-                at,
-                reinterpret_cast<const std::byte*>(batch.varyings.data() +
-                                                   size_t{lane} * batch.varying_count + varying),
-                slot.bytes);
-            varying += words;
-            break;
-          }
-          case InterfaceBuiltin::kPointCoord:
-            std::memcpy(at, fragment.point_coord.data(), std::min<size_t>(slot.bytes, 8));
-            break;
-          case InterfaceBuiltin::kSampleId:
-            std::memcpy(at, &fragment.sample_id, std::min<size_t>(slot.bytes, 4));
-            break;
-          case InterfaceBuiltin::kSamplePosition:
-            std::memcpy(at, fragment.sample_position.data(), std::min<size_t>(slot.bytes, 8));
-            break;
-          case InterfaceBuiltin::kSampleMask:  // SampleMaskIn: one word (maxSampleMaskWords 1)
-            std::memcpy(at, &fragment.sample_mask_in, std::min<size_t>(slot.bytes, 4));
-            break;
-          default:
-            break;  // not a fragment input
-        }
-      }
-    }
+    values[w] = WarpValues{&info_, &batch, first};
     warps[w].launched = simt::FullMask(lanes);
     const uint32_t covered_here = (covered >> first) & (lanes == 32 ? ~0u : (1u << lanes) - 1);
     warps[w].may_store = covered_here;
-    warps[w].inputs = inputs[w].data();
-    warps[w].outputs = outputs[w].data();
+    warps[w].place_inputs = PlaceFragmentInputs;
+    warps[w].take_outputs = TakeFragmentOutputs;
+    warps[w].context = &values[w];
   }
   const spirv_exec::DispatchResult result = tile.session.Run(warps);
   if (result.fault) {
@@ -259,26 +289,7 @@ bool SeamFragmentStage::Shade(FragmentBatch& batch) {
   }
   uint32_t kept = 0;
   for (uint32_t w = 0; w < warp_count; ++w) {
-    const uint32_t first = w * width, lanes = std::min(width, lanes_total - first);
-    kept |= static_cast<uint32_t>(warps[w].kept) << first;
-    for (uint32_t l = 0; l < lanes; ++l) {
-      const uint32_t lane = first + l;
-      for (size_t s = 0; s < info_.outputs.size(); ++s) {
-        const InterfaceSlot& slot = info_.outputs[s];
-        const std::byte* at = outputs[w].At(s, l);
-        if (slot.builtin == InterfaceBuiltin::kFragDepth) {
-          std::memcpy(&batch.frag_depth[lane], at, 4);
-        } else if (slot.builtin == InterfaceBuiltin::kSampleMask) {
-          std::memcpy(&batch.sample_mask[lane], at, 4);
-        } else if (slot.builtin == InterfaceBuiltin::kNone && slot.location < batch.color_count) {
-          // Index 1: the second source of dual-source blending.
-          std::array<uint32_t, 4>& color = (slot.index == 1 ? batch.color1 : batch.color)[
-              size_t{lane} * batch.color_count + slot.location];
-          simt::CopySlotValue(reinterpret_cast<std::byte*>(color.data() + slot.component), at,
-                              std::min<uint32_t>(slot.bytes, 4 * (4 - slot.component)));
-        }
-      }
-    }
+    kept |= static_cast<uint32_t>(warps[w].kept) << (w * width);
   }
   batch.kept &= kept;
   return true;

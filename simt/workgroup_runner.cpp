@@ -301,11 +301,15 @@ bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, std::span<const In
   LaunchWarp(ctx, w, desc.launched, desc.may_store & desc.launched, used >= ctx.budget ? 0 : ctx.budget - used,
              WarpId{Dim3{index, 0, 0}, 0}, arena);
   uint64_t base = 0;
-  for (const InvocationSlot& slot : inputs) {
-    for (uint32_t l = 0; l < lanes; ++l) {
-      CopySlotValue(arena + l * lane_bytes + slot.offset, desc.inputs + base + uint64_t{l} * slot.bytes, slot.bytes);
+  if (desc.place_inputs != nullptr) {
+    desc.place_inputs(desc.context, arena, lane_bytes, lanes);
+  } else {
+    for (const InvocationSlot& slot : inputs) {
+      for (uint32_t l = 0; l < lanes; ++l) {
+        CopySlotValue(arena + l * lane_bytes + slot.offset, desc.inputs + base + uint64_t{l} * slot.bytes, slot.bytes);
+      }
+      base += uint64_t{slot.bytes} * width;
     }
-    base += uint64_t{slot.bytes} * width;
   }
   if (p.builtins_in_memory) FillBuiltins(ctx, w, arena);
   RunWarp(w);
@@ -327,11 +331,15 @@ bool RunInvocationWarp(DispatchContext& ctx, WorkerState& ws, std::span<const In
     return false;
   }
   base = 0;
-  for (const InvocationSlot& slot : outputs) {
-    for (uint32_t l = 0; l < lanes; ++l) {
-      CopySlotValue(desc.outputs + base + uint64_t{l} * slot.bytes, arena + l * lane_bytes + slot.offset, slot.bytes);
+  if (desc.take_outputs != nullptr) {
+    desc.take_outputs(desc.context, arena, lane_bytes, lanes);
+  } else {
+    for (const InvocationSlot& slot : outputs) {
+      for (uint32_t l = 0; l < lanes; ++l) {
+        CopySlotValue(desc.outputs + base + uint64_t{l} * slot.bytes, arena + l * lane_bytes + slot.offset, slot.bytes);
+      }
+      base += uint64_t{slot.bytes} * width;
     }
-    base += uint64_t{slot.bytes} * width;
   }
   desc.kept = w.may_store & w.launched;
   return true;

@@ -75,12 +75,24 @@ inline void CopySlotValue(std::byte* to, const std::byte* from, uint32_t bytes) 
 
 // One warp of independent invocations. Values are slot-major: slot s of lane l lies at
 // (sum of slots[i].bytes * width for i < s) + l * slots[s].bytes from `inputs` (or `outputs`).
+//
+// A caller may instead move the values itself, straight between its own data and the lanes'
+// invocation memory (graphics: a fragment batch's interpolated inputs and its color outputs,
+// without a slot-major copy in between): `place_inputs`, when set, is called instead of copying
+// `inputs`, with the warp's invocation memory (lane l's at memory + l * lane_bytes, each slot at
+// its InvocationSlot::offset, zeroed) before the warp runs; `take_outputs`, when set, instead of
+// copying to `outputs` after it ran to its end. Both get `context`.
+using InvocationMemoryAccess = void (*)(void* context, std::byte* memory, size_t lane_bytes,
+                                        uint32_t lanes);
 struct WarpInvocations {
   LaneMask launched = 0;   // the lowest lanes of the warp
   LaneMask may_store = 0;  // launched lanes that are not helpers
   const std::byte* inputs = nullptr;
   std::byte* outputs = nullptr;
   LaneMask kept = 0;  // out: lanes that may still store at the end (not demoted, not killed)
+  InvocationMemoryAccess place_inputs = nullptr;
+  InvocationMemoryAccess take_outputs = nullptr;
+  void* context = nullptr;
 };
 
 struct WarpLaunch : LaunchBase {  // kernel->warps_per_workgroup must be 1

@@ -222,6 +222,48 @@ TEST(RasterizerTest, ClassifyRegionAgreesWithPerPixelCoverage) {
   }
 }
 
+TEST(RasterizerTest, CentreCoverageAgreesWithTheGeneralSampleLoop) {
+  // CoverQuads at one centre sample takes its own path (four pixels' edge values tested
+  // together); a pattern of two samples both at the centre takes the general per-sample loop.
+  // Both must give the same quads, over regions with odd corners and whole-covered ones.
+  SamplePattern two_at_centre;
+  two_at_centre.count = 2;
+  two_at_centre.offset = {FixedPoint{128, 128}, FixedPoint{128, 128}, FixedPoint{}, FixedPoint{}};
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> coord(-20, 60);
+  std::uniform_int_distribution<int32_t> corner(-3, 41), extent(1, 23);
+  int compared = 0;
+  for (int iteration = 0; iteration < 400; ++iteration) {
+    SetupTriangle t;
+    if (SetUpWindow(
+            {W(coord(rng), coord(rng)), W(coord(rng), coord(rng)), W(coord(rng), coord(rng))}, t) !=
+        SetupOutcome::kVisible) {
+      continue;
+    }
+    const int32_t x0 = corner(rng), y0 = corner(rng);
+    const PixelRect region =
+        Intersect(PixelRect{x0, y0, x0 + extent(rng), y0 + extent(rng)}, t.bounds);
+    if (region.Empty()) continue;
+    for (bool whole : {false, true}) {
+      if (whole && ClassifyRegion(t, region) != RegionCoverage::kFull) continue;
+      std::vector<Quad> fast, general;
+      CoverQuads(t, region, whole, SingleSamplePattern(), fast);
+      CoverQuads(t, region, whole, two_at_centre, general);
+      ASSERT_EQ(fast.size(), general.size()) << "iteration " << iteration;
+      for (size_t i = 0; i < fast.size(); ++i) {
+        EXPECT_EQ(fast[i].x, general[i].x);
+        EXPECT_EQ(fast[i].y, general[i].y);
+        EXPECT_EQ(fast[i].coverage, general[i].coverage) << "iteration " << iteration;
+        // Sample 0 of every pixel: bit 4p; the general loop also sets sample 1 (bit 4p + 1).
+        EXPECT_EQ(fast[i].samples, general[i].samples & 0x1111) << "iteration " << iteration;
+        EXPECT_EQ(fast[i].samples & 0xEEEE, 0);
+      }
+      compared += static_cast<int>(fast.size());
+    }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
 TEST(RasterizerTest, DegenerateAndHostileTrianglesAreSafe) {
   SetupTriangle t;
   EXPECT_EQ(SetUpWindow({W(1, 1), W(5, 5), W(9, 9)}, t), SetupOutcome::kDegenerate);  // collinear
